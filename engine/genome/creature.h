@@ -1,0 +1,27 @@
+#pragma once
+// A creature as saved and shared: the stage-1 genome, and any number of stage-2 brains.
+// One body can carry several brains (for several paths or behaviours), chosen by name.
+#include <string>
+#include <vector>
+
+#include "genome/genome.h"
+
+namespace evo {
+
+// A stage-2 network's genes: plain numbers, interpreted by brain/ (network layout there).
+struct BrainRecord {
+  std::string name = "follow";   // unique within the creature
+  int hidden = 0;                // H, hidden units
+  std::vector<double> weights;   // the chromosome, layout as brain/network.h
+  std::string trained_on;        // the path it was trained on (informational)
+  double fitness = 0.0;          // stage-2 fitness when saved (lower is better)
+};
+
+struct Creature {
+  std::string name = "creature";
+  Genome genome;
+  std::vector<BrainRecord> brains;
+  double fitness = 0.0;          // stage-1 fitness when saved (higher is better)
+};
+
+}  // namespace evo

@@ -1,0 +1,66 @@
+#include "sim/body_plan.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+
+namespace evo {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+bool finite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+}  // namespace
+
+double capsule_mass(double radius, double length) {
+  return kBodyDensity * (kPi * radius * radius * length + 4.0 / 3.0 * kPi * radius * radius * radius);
+}
+
+void assign_motor_strength(BodyPlan& plan) {
+  for (size_t i = 1; i < plan.parts.size(); ++i) {
+    PartPlan& p = plan.parts[i];
+    const double r = std::max(p.radius, plan.parts[size_t(p.parent)].radius);
+    p.max_torque = kMuscleStress * kPi * r * r * r;
+  }
+}
+
+double body_length(const BodyPlan& plan) {
+  // The longest distance between two points of the body: the farthest pair among the
+  // capsules' end points, each pushed out by its radius (a capsule's extreme points lie on
+  // its end spheres, so the pairwise maximum over end spheres is exact).
+  double best = 0.0;
+  const auto& ps = plan.parts;
+  for (size_t i = 0; i < ps.size(); ++i) {
+    const glm::dvec3 ei[2] = {ps[i].start, ps[i].end()};
+    for (size_t j = i; j < ps.size(); ++j) {
+      const glm::dvec3 ej[2] = {ps[j].start, ps[j].end()};
+      for (const auto& a : ei)
+        for (const auto& b : ej) best = std::max(best, glm::length(a - b) + ps[i].radius + ps[j].radius);
+    }
+  }
+  return best;
+}
+
+std::string validate_plan(const BodyPlan& plan) {
+  if (plan.parts.empty()) return "body has no parts";
+  if (!(plan.period > 0.0) || !std::isfinite(plan.period)) return "period must be positive";
+  for (size_t i = 0; i < plan.parts.size(); ++i) {
+    const PartPlan& p = plan.parts[i];
+    const std::string at = "part " + std::to_string(i) + ": ";
+    if (i == 0 ? p.parent != -1 : (p.parent < 0 || p.parent >= int(i))) return at + "bad parent";
+    if (!(p.length > 0.0) || !(p.radius > 0.0) || !std::isfinite(p.length) || !std::isfinite(p.radius))
+      return at + "size must be positive and finite";
+    if (!finite(p.start) || !finite(p.rotation[0]) || !finite(p.rotation[1]) || !finite(p.rotation[2]))
+      return at + "pose is not finite";
+    for (int k = 0; k < 2; ++k) {
+      if (!(p.range[k] >= 0.0) || p.range[k] > kPi) return at + "joint range outside [0, π]";
+      const auto& c = p.motor[k].curve;
+      if (c.count < kMinControlPoints || c.count > kMaxControlPoints) return at + "control point count outside 2-6";
+      for (int j = 0; j < c.count; ++j)
+        if (!(std::abs(c.points[j]) <= 1.0)) return at + "control point outside [-1, 1]";
+    }
+  }
+  return "";
+}
+
+}  // namespace evo

@@ -1,0 +1,57 @@
+#include "sim/drag.h"
+
+#include <cmath>
+#include <glm/geometric.hpp>
+
+namespace evo {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}
+
+double drag_area(const CapsuleShape& c, double sin_theta) {
+  return 2.0 * c.radius * c.length * sin_theta + kPi * c.radius * c.radius;
+}
+
+glm::dvec3 drag_force(const CapsuleShape& c, const glm::dvec3& axis, const glm::dvec3& v, double rho) {
+  const double speed = glm::length(v);
+  if (speed <= 0.0) return glm::dvec3(0.0);
+  // sinθ from the cross product is exact near θ = 0 and θ = π, where acos loses digits.
+  const double sin_theta = std::min(1.0, glm::length(glm::cross(axis, v)) / speed);
+  return -rho * drag_area(c, sin_theta) * speed * v;
+}
+
+glm::dvec3 drag_force_crossflow(const CapsuleShape& c, const glm::dvec3& axis, const glm::dvec3& v, double rho) {
+  const glm::dvec3 vt = glm::dot(v, axis) * axis;
+  const glm::dvec3 vn = v - vt;
+  const double end_area = kPi * c.radius * c.radius;
+  const double side_area = 2.0 * c.radius * c.length + end_area;
+  return -rho * (side_area * glm::length(vn) * vn + end_area * glm::length(vt) * vt);
+}
+
+double drag_torque_body_transverse(const CapsuleShape& c, double rho) {
+  const double L = c.length;
+  return rho * c.radius * L * L * L * L / 16.0;
+}
+
+double drag_torque_caps_transverse(const CapsuleShape& c, double rho) {
+  const double d = 0.5 * c.length + 4.0 * c.radius / (3.0 * kPi);
+  return rho * kPi * c.radius * c.radius * d * d * d;
+}
+
+double drag_torque_axial(const CapsuleShape& c, double rho) {
+  const double R = c.radius;
+  return rho * (c.length + 2.0 * R) * R * R * R * R / 2.0;
+}
+
+glm::dvec3 drag_torque_coefficients(const CapsuleShape& c, double rho) {
+  const double t = drag_torque_body_transverse(c, rho) + drag_torque_caps_transverse(c, rho);
+  return {t, t, drag_torque_axial(c, rho)};
+}
+
+glm::dvec3 drag_torque_local(const CapsuleShape& c, const glm::dvec3& w, double rho) {
+  const glm::dvec3 k = drag_torque_coefficients(c, rho);
+  return {-k.x * w.x * std::abs(w.x), -k.y * w.y * std::abs(w.y), -k.z * w.z * std::abs(w.z)};
+}
+
+}  // namespace evo

@@ -1,0 +1,55 @@
+#pragma once
+// Simplified hydrodynamic drag on a capsule (SPEC §4, Shim & Kim §5). Pure functions of the
+// capsule's size and velocities, so every term is testable against its analytic value.
+//
+// Conventions: R radius, L cylinder length without caps, ρ water density. The capsule's axis
+// is its local z. The formulas use the paper's coefficient ρ·A·|v|·v (no factor 1/2).
+//
+// Derivation of the torque terms (the printed paper has slips, see SPEC §4 notes):
+// - Cylinder body about a transverse axis (x or y): a slice at height z (z from -L/2 to L/2)
+//   of projected area 2R dz moves at ω z and feels force ρ 2R (ωz)² dz at arm z:
+//     T = 2 · 2ρR ω|ω| ∫_0^{L/2} z³ dz = ρ R L⁴ / 16 · ω|ω|.
+//   The paper's ∫_0^L z³ dz is this with L read as the half-length.
+// - Each hemispherical cap, transverse: its projected half-disc (area πR²/2) at its centroid,
+//   d = L/2 + 4R/(3π) from the centre, moves at ω d: force ρ (πR²/2)(ωd)², torque × d, so
+//     T_caps = 2 · ρ (πR²/2) d³ ω|ω| = ρ π R² d³ ω|ω|.
+//   (The printed ρπR²ω²(4R/3π + L/2)² is a force; the arm gives the cube.)
+// - About the axis z: strips of the axial section (length L + 2R, caps included) at radius r
+//   move at ω r:  T = 2 ρ (L + 2R) ω|ω| ∫_0^R r³ dr = ρ (L + 2R) R⁴ / 2 · ω|ω|.
+#include <glm/vec3.hpp>
+
+namespace evo {
+
+struct CapsuleShape {
+  double radius = 0.1;  // R, m
+  double length = 0.2;  // L, cylinder without caps, m
+};
+
+// Projected area the flow sees: 2RL sinθ + πR², θ between the velocity and the axis.
+double drag_area(const CapsuleShape& c, double sin_theta);
+
+// Drag force for centre-of-mass velocity v, both in the same frame; `axis` is the capsule's
+// unit axis in that frame.  F = -ρ (2RL sinθ + πR²) |v| v.
+glm::dvec3 drag_force(const CapsuleShape& c, const glm::dvec3& axis, const glm::dvec3& v, double rho);
+
+// Cross-flow drag (the "independence principle" of slender-body hydrodynamics): the velocity
+// is split into its part along the axis, v_t, and across it, v_n, each dragged by the area
+// that faces it:  F = -ρ [ (2RL + πR²) |v_n| v_n + πR² |v_t| v_t ].
+// It equals the paper's formula when the flow is along or across the axis, but in between the
+// force is not parallel to v. The paper's force always is, so a body sliding obliquely gets
+// no sideways push; that sideways push is what lets eels and fish turn a sideways tail beat
+// into forward thrust (resistive-force theory). See SimConfig::drag_model.
+glm::dvec3 drag_force_crossflow(const CapsuleShape& c, const glm::dvec3& axis, const glm::dvec3& v, double rho);
+
+// Coefficients c with T_i = -c_i ω_i|ω_i| about the local axes (x, y transverse; z axial).
+glm::dvec3 drag_torque_coefficients(const CapsuleShape& c, double rho);
+
+// Drag torque in the capsule's local frame for local angular velocity omega_local.
+glm::dvec3 drag_torque_local(const CapsuleShape& c, const glm::dvec3& omega_local, double rho);
+
+// Parts of the transverse coefficient, exposed for the tests.
+double drag_torque_body_transverse(const CapsuleShape& c, double rho);  // ρ R L⁴/16
+double drag_torque_caps_transverse(const CapsuleShape& c, double rho);  // ρ π R² d³
+double drag_torque_axial(const CapsuleShape& c, double rho);            // ρ (L+2R) R⁴/2
+
+}  // namespace evo

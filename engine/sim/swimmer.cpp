@@ -1,0 +1,350 @@
+#include "sim/swimmer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <ode/ode.h>
+
+#include "sim/drag.h"
+#include "sim/ode_context.h"
+
+namespace evo {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+// Joint stops correct half their overshoot each step (ODE's default 0.2 lets a strong motor
+// push a few hundredths of a radian past the stop).
+constexpr double kStopErp = 0.5;
+
+glm::dvec3 to_glm(const dReal* v) { return {v[0], v[1], v[2]}; }
+
+glm::dmat3 to_glm_rotation(const dReal* r) {
+  // ODE's dMatrix3 is row-major 3x4; glm is column-major.
+  glm::dmat3 m;
+  for (int row = 0; row < 3; ++row)
+    for (int col = 0; col < 3; ++col) m[col][row] = r[row * 4 + col];
+  return m;
+}
+
+void to_ode_rotation(const glm::dmat3& m, dMatrix3 r) {
+  for (int row = 0; row < 3; ++row) {
+    for (int col = 0; col < 3; ++col) r[row * 4 + col] = m[col][row];
+    r[row * 4 + 3] = 0.0;
+  }
+}
+
+bool finite3(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+}  // namespace
+
+struct Swimmer::Ode {
+  dWorldID world = nullptr;
+  dJointGroupID contacts = nullptr;
+  std::vector<dBodyID> bodies;
+  std::vector<dJointID> joints;  // joints[i] connects part i to its parent; joints[0] unused
+  ~Ode() {
+    if (contacts) dJointGroupDestroy(contacts);
+    if (world) dWorldDestroy(world);  // destroys bodies and joints too
+  }
+};
+
+double segment_distance(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& q0,
+                        const glm::dvec3& q1, glm::dvec3* a, glm::dvec3* b) {
+  // Closest points of two segments (the standard clamped solution of the 2x2 system).
+  const glm::dvec3 d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
+  const double aa = glm::dot(d1, d1), ee = glm::dot(d2, d2), f = glm::dot(d2, r);
+  double s = 0.0, t = 0.0;
+  constexpr double eps = 1e-12;
+  if (aa <= eps && ee <= eps) {
+    s = t = 0.0;
+  } else if (aa <= eps) {
+    t = std::clamp(f / ee, 0.0, 1.0);
+  } else {
+    const double c = glm::dot(d1, r);
+    if (ee <= eps) {
+      s = std::clamp(-c / aa, 0.0, 1.0);
+    } else {
+      const double bb = glm::dot(d1, d2);
+      const double denom = aa * ee - bb * bb;
+      s = denom > eps ? std::clamp((bb * f - c * ee) / denom, 0.0, 1.0) : 0.0;
+      t = (bb * s + f) / ee;
+      if (t < 0.0) {
+        t = 0.0;
+        s = std::clamp(-c / aa, 0.0, 1.0);
+      } else if (t > 1.0) {
+        t = 1.0;
+        s = std::clamp((bb - c) / aa, 0.0, 1.0);
+      }
+    }
+  }
+  const glm::dvec3 ca = p0 + d1 * s, cb = q0 + d2 * t;
+  if (a) *a = ca;
+  if (b) *b = cb;
+  return glm::length(ca - cb);
+}
+
+Swimmer::Swimmer(const BodyPlan& plan, const SimConfig& config)
+    : plan_(plan), config_(config), ode_(std::make_unique<Ode>()) {
+  ensure_ode_thread();
+  Ode& o = *ode_;
+  o.world = dWorldCreate();
+  dWorldSetGravity(o.world, 0, 0, 0);  // neutral buoyancy: weight and buoyancy cancel
+  dWorldSetQuickStepNumIterations(o.world, config_.quick_iterations);
+  // ODE's auto-disable would freeze a creature that pauses between strokes.
+  dWorldSetAutoDisableFlag(o.world, 0);
+  o.contacts = dJointGroupCreate(0);
+
+  const auto& parts = plan_.parts;
+  o.bodies.resize(parts.size());
+  o.joints.assign(parts.size(), nullptr);
+  masses_.resize(parts.size());
+  for (size_t i = 0; i < parts.size(); ++i) {
+    const PartPlan& p = parts[i];
+    dBodyID b = dBodyCreate(o.world);
+    dMass m;
+    dMassSetCapsule(&m, kBodyDensity, 3, p.radius, p.length);  // axis z, caps included
+    dBodySetMass(b, &m);
+    const glm::dvec3 c = p.centre();
+    dBodySetPosition(b, c.x, c.y, c.z);
+    dMatrix3 r;
+    to_ode_rotation(p.rotation, r);
+    dBodySetRotation(b, r);
+    o.bodies[i] = b;
+    masses_[i] = m.mass;
+    total_mass_ += m.mass;
+  }
+  for (size_t i = 1; i < parts.size(); ++i) {
+    const PartPlan& p = parts[i];
+    dBodyID parent = o.bodies[size_t(p.parent)], child = o.bodies[i];
+    const glm::dvec3 ax = p.rotation[0], ay = p.rotation[1];
+    dJointID j;
+    if (p.joint == JointType::Hinge) {
+      j = dJointCreateHinge(o.world, nullptr);
+      dJointAttach(j, parent, child);
+      dJointSetHingeAnchor(j, p.start.x, p.start.y, p.start.z);
+      dJointSetHingeAxis(j, ax.x, ax.y, ax.z);
+      dJointSetHingeParam(j, dParamLoStop, -p.range[0]);
+      dJointSetHingeParam(j, dParamHiStop, p.range[0]);
+      dJointSetHingeParam(j, dParamFMax, p.max_torque);
+      dJointSetHingeParam(j, dParamVel, 0.0);
+      dJointSetHingeParam(j, dParamStopERP, kStopErp);
+    } else {
+      j = dJointCreateUniversal(o.world, nullptr);
+      dJointAttach(j, parent, child);
+      dJointSetUniversalAnchor(j, p.start.x, p.start.y, p.start.z);
+      dJointSetUniversalAxis1(j, ax.x, ax.y, ax.z);
+      dJointSetUniversalAxis2(j, ay.x, ay.y, ay.z);
+      dJointSetUniversalParam(j, dParamLoStop, -p.range[0]);
+      dJointSetUniversalParam(j, dParamHiStop, p.range[0]);
+      dJointSetUniversalParam(j, dParamLoStop2, -p.range[1]);
+      dJointSetUniversalParam(j, dParamHiStop2, p.range[1]);
+      dJointSetUniversalParam(j, dParamFMax, p.max_torque);
+      dJointSetUniversalParam(j, dParamFMax2, p.max_torque);
+      dJointSetUniversalParam(j, dParamVel, 0.0);
+      dJointSetUniversalParam(j, dParamVel2, 0.0);
+      dJointSetUniversalParam(j, dParamStopERP, kStopErp);
+      dJointSetUniversalParam(j, dParamStopERP2, kStopErp);
+    }
+    o.joints[i] = j;
+    dof_ += dof_count(p.joint);
+  }
+
+  if (config_.self_collision) {
+    // Parent and child overlap at their joint by construction; pairs that already touch in
+    // the rest pose (siblings on one attach point) are left alone too, or the first step
+    // would kick them apart.
+    for (size_t i = 0; i < parts.size(); ++i)
+      for (size_t j = i + 1; j < parts.size(); ++j) {
+        if (parts[j].parent == int(i) || parts[i].parent == int(j)) continue;
+        const double d = segment_distance(parts[i].start, parts[i].end(), parts[j].start, parts[j].end(), nullptr, nullptr);
+        if (d < parts[i].radius + parts[j].radius) continue;
+        contact_pairs_.emplace_back(int(i), int(j));
+      }
+  }
+}
+
+Swimmer::~Swimmer() = default;
+
+void Swimmer::set_motor_targets(const double* omega) {
+  int k = 0;
+  for (size_t i = 1; i < plan_.parts.size(); ++i) {
+    dJointID j = ode_->joints[i];
+    if (plan_.parts[i].joint == JointType::Hinge) {
+      dJointSetHingeParam(j, dParamVel, omega[k++]);
+    } else {
+      dJointSetUniversalParam(j, dParamVel, omega[k++]);
+      dJointSetUniversalParam(j, dParamVel2, omega[k++]);
+    }
+  }
+}
+
+void Swimmer::drive_controllers() {
+  double targets[2 * 16];
+  std::vector<double> heap;
+  double* out = targets;
+  if (dof_ > 32) {
+    heap.resize(size_t(dof_));
+    out = heap.data();
+  }
+  const double s = time_ / plan_.period;
+  const double rate = 2.0 * kPi / plan_.period;
+  int k = 0;
+  for (size_t i = 1; i < plan_.parts.size(); ++i) {
+    const PartPlan& p = plan_.parts[i];
+    for (int d = 0; d < dof_count(p.joint); ++d) {
+      const double phase = plan_.phase_offsets ? p.motor[d].phase : 0.0;
+      out[k++] = p.mirror_sign * p.range[d] * rate * controller_value(p.motor[d].curve, s + phase);
+    }
+  }
+  set_motor_targets(out);
+}
+
+void Swimmer::apply_drag() {
+  const double rho = config_.water_density;
+  for (size_t i = 0; i < plan_.parts.size(); ++i) {
+    dBodyID b = ode_->bodies[i];
+    const CapsuleShape shape{plan_.parts[i].radius, plan_.parts[i].length};
+    const glm::dmat3 rot = to_glm_rotation(dBodyGetRotation(b));
+    // Flow velocity on a capsule is minus its centre-of-mass velocity (SPEC §4).
+    const glm::dvec3 v = to_glm(dBodyGetLinearVel(b));
+    const glm::dvec3 f = config_.drag_model == DragModel::Paper ? drag_force(shape, rot[2], v, rho)
+                                                                : drag_force_crossflow(shape, rot[2], v, rho);
+    dBodyAddForce(b, f.x, f.y, f.z);
+    const glm::dvec3 w_local = glm::transpose(rot) * to_glm(dBodyGetAngularVel(b));
+    const glm::dvec3 t = drag_torque_local(shape, w_local, rho);
+    dBodyAddRelTorque(b, t.x, t.y, t.z);
+  }
+}
+
+void Swimmer::collide() {
+  dJointGroupEmpty(ode_->contacts);
+  for (const auto& [i, j] : contact_pairs_) {
+    const PartState a = part(i), b = part(j);
+    const PartPlan& pa = plan_.parts[size_t(i)];
+    const PartPlan& pb = plan_.parts[size_t(j)];
+    const glm::dvec3 ha = a.rotation[2] * (0.5 * pa.length), hb = b.rotation[2] * (0.5 * pb.length);
+    glm::dvec3 ca, cb;
+    const double d = segment_distance(a.position - ha, a.position + ha, b.position - hb, b.position + hb, &ca, &cb);
+    const double depth = pa.radius + pb.radius - d;
+    if (depth <= 0.0 || d < 1e-9) continue;
+    const glm::dvec3 n = (ca - cb) / d;  // from b towards a, as ODE wants for body1 = a
+    dContact c{};
+    c.surface.mode = dContactSoftERP | dContactSoftCFM;
+    c.surface.mu = 0.0;  // wet skin: no friction, contacts only keep parts apart
+    c.surface.soft_erp = 0.2;
+    c.surface.soft_cfm = 1e-4;
+    const glm::dvec3 pos = 0.5 * (ca + cb);
+    c.geom.pos[0] = pos.x; c.geom.pos[1] = pos.y; c.geom.pos[2] = pos.z;
+    c.geom.normal[0] = n.x; c.geom.normal[1] = n.y; c.geom.normal[2] = n.z;
+    c.geom.depth = depth;
+    dJointID cj = dJointCreateContact(ode_->world, ode_->contacts, &c);
+    dJointAttach(cj, ode_->bodies[size_t(i)], ode_->bodies[size_t(j)]);
+  }
+}
+
+void Swimmer::check_blowup() {
+  for (size_t i = 0; i < plan_.parts.size(); ++i) {
+    const PartState s = part(int(i));
+    if (!finite3(s.position) || !finite3(s.velocity) || !finite3(s.angular_velocity) ||
+        !finite3(s.rotation[0]) || !finite3(s.rotation[2])) {
+      blowup_reason_ = "non-finite state of part " + std::to_string(i);
+    } else if (glm::length(s.velocity) > config_.max_speed) {
+      blowup_reason_ = "part " + std::to_string(i) + " faster than " + std::to_string(config_.max_speed) + " m/s";
+    } else if (glm::length(s.angular_velocity) > config_.max_spin) {
+      blowup_reason_ = "part " + std::to_string(i) + " spins faster than " + std::to_string(config_.max_spin) + " rad/s";
+    } else if (glm::length(s.position) > config_.max_distance) {
+      blowup_reason_ = "part " + std::to_string(i) + " is beyond " + std::to_string(config_.max_distance) + " m";
+    } else if (i > 0) {
+      // The joint anchor seen from both bodies must coincide.
+      const PartPlan& p = plan_.parts[i];
+      const PartState parent = part(p.parent);
+      const PartPlan& pp = plan_.parts[size_t(p.parent)];
+      // Anchor in the child's frame is its start; in the parent's frame it is the rest offset.
+      const glm::dvec3 child_anchor = s.position - s.rotation[2] * (0.5 * p.length);
+      const glm::dvec3 rest_offset = glm::transpose(pp.rotation) * (p.start - pp.centre());
+      const glm::dvec3 parent_anchor = parent.position + parent.rotation * rest_offset;
+      if (glm::length(child_anchor - parent_anchor) > config_.max_joint_separation)
+        blowup_reason_ = "joint " + std::to_string(i) + " came apart";
+    }
+    if (!blowup_reason_.empty()) {
+      blown_up_ = true;
+      return;
+    }
+  }
+}
+
+bool Swimmer::step() {
+  if (blown_up_) return false;
+  // State set from outside (tests, the GUI) is checked before ODE sees it: ODE asserts on
+  // a non-finite quaternion instead of returning.
+  if (steps_ == 0 || external_change_) {
+    check_blowup();
+    external_change_ = false;
+    if (blown_up_) return false;
+  }
+  apply_drag();
+  if (!contact_pairs_.empty()) collide();
+  try {
+    if (config_.stepper == Stepper::Step)
+      dWorldStep(ode_->world, config_.dt);
+    else
+      dWorldQuickStep(ode_->world, config_.dt);
+  } catch (const OdeFailure& f) {
+    blown_up_ = true;
+    blowup_reason_ = f.message;
+    return false;
+  }
+  time_ += config_.dt;
+  ++steps_;
+  check_blowup();
+  return !blown_up_;
+}
+
+PartState Swimmer::part(int i) const {
+  dBodyID b = ode_->bodies[size_t(i)];
+  PartState s;
+  s.position = to_glm(dBodyGetPosition(b));
+  s.rotation = to_glm_rotation(dBodyGetRotation(b));
+  s.velocity = to_glm(dBodyGetLinearVel(b));
+  s.angular_velocity = to_glm(dBodyGetAngularVel(b));
+  return s;
+}
+
+glm::dvec3 Swimmer::centre_of_mass() const {
+  glm::dvec3 c(0.0);
+  for (size_t i = 0; i < ode_->bodies.size(); ++i) c += masses_[i] * to_glm(dBodyGetPosition(ode_->bodies[i]));
+  return c / total_mass_;
+}
+
+glm::dvec3 Swimmer::centre_of_mass_velocity() const {
+  glm::dvec3 v(0.0);
+  for (size_t i = 0; i < ode_->bodies.size(); ++i) v += masses_[i] * to_glm(dBodyGetLinearVel(ode_->bodies[i]));
+  return v / total_mass_;
+}
+
+std::vector<double> Swimmer::joint_angles() const {
+  std::vector<double> a;
+  a.reserve(size_t(dof_));
+  for (size_t i = 1; i < plan_.parts.size(); ++i) {
+    dJointID j = ode_->joints[i];
+    if (plan_.parts[i].joint == JointType::Hinge) {
+      a.push_back(dJointGetHingeAngle(j));
+    } else {
+      a.push_back(dJointGetUniversalAngle1(j));
+      a.push_back(dJointGetUniversalAngle2(j));
+    }
+  }
+  return a;
+}
+
+void Swimmer::set_part_velocity(int i, const glm::dvec3& v, const glm::dvec3& w) {
+  dBodyID b = ode_->bodies[size_t(i)];
+  dBodySetLinearVel(b, v.x, v.y, v.z);
+  dBodySetAngularVel(b, w.x, w.y, w.z);
+  external_change_ = true;
+}
+
+void Swimmer::add_part_force(int i, const glm::dvec3& f) {
+  dBodyAddForce(ode_->bodies[size_t(i)], f.x, f.y, f.z);
+}
+
+}  // namespace evo

@@ -1,0 +1,119 @@
+#pragma once
+// One creature in its own ODE world in still water: the changing state of a simulation, built
+// from a shared read-only BodyPlan. A Swimmer is used by one thread at a time; separate
+// Swimmers may step on separate threads at once.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/gtc/quaternion.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/vec3.hpp>
+
+#include "sim/body_plan.h"
+
+namespace evo {
+
+enum class Stepper : uint8_t {
+  Step,       // dWorldStep: direct (Dantzig LCP) solve; exact joints, deterministic
+  QuickStep,  // dWorldQuickStep: iterative SOR; faster for big bodies, softer joints
+};
+
+enum class DragModel : uint8_t {
+  Paper,      // F = -ρ (2RL sinθ + πR²)|v| v, always opposite v (Shim & Kim §5)
+  CrossFlow,  // normal and axial parts dragged separately (drag.h): lets undulation thrust
+};
+
+struct SimConfig {
+  // Fixed time step. 100 Hz resolves the fastest controller (D = 0.3 s, 6 pieces) with 5
+  // steps a piece, keeps the explicit drag of the smallest capsule far inside its stability
+  // limit (c |v| dt < 0.2 at 5 m/s), and makes the paper's 1000-2000 steps 10-20 s of
+  // swimming. tests/sim checks halving it changes a swim by only a few per cent.
+  double dt = 0.01;
+  double water_density = kWaterDensity;
+  DragModel drag_model = DragModel::CrossFlow;
+  Stepper stepper = Stepper::Step;
+  int quick_iterations = 20;
+  // Capsules that are not parent and child (and do not already touch in the rest pose)
+  // push each other apart, so limbs do not pass through each other in a render or a game.
+  bool self_collision = true;
+  // Blow-up limits: beyond these the integration has failed (real swimmers are far slower).
+  double max_speed = 50.0;          // m/s, any part
+  double max_spin = 200.0;          // rad/s, any part
+  double max_distance = 1.0e4;      // m from the origin
+  double max_joint_separation = 0.5;// m: a joint's two anchors drifting apart means failure
+};
+
+struct PartState {
+  glm::dvec3 position{0.0};   // centre of the capsule, world
+  glm::dmat3 rotation{1.0};   // columns: the part's x, y, z axes, world
+  glm::dvec3 velocity{0.0};
+  glm::dvec3 angular_velocity{0.0};
+};
+
+class Swimmer {
+ public:
+  explicit Swimmer(const BodyPlan& plan, const SimConfig& config = {});
+  ~Swimmer();
+  Swimmer(const Swimmer&) = delete;
+  Swimmer& operator=(const Swimmer&) = delete;
+
+  const BodyPlan& plan() const { return plan_; }
+  const SimConfig& config() const { return config_; }
+  int part_count() const { return int(plan_.parts.size()); }
+  int dof() const { return dof_; }
+
+  // Motor target angular velocities, one per degree of freedom in part order (part 1's
+  // DOFs, then part 2's, ...), rad/s. They hold until set again.
+  void set_motor_targets(const double* omega);
+
+  // The paper's stage-1 drive: targets from each part's MotorProgram at the current time,
+  // ω = mirror_sign · range · (2π/D) · U(t/D + phase). The 2π/D makes a full-amplitude
+  // sinusoidal U sweep the joint through ± its range.
+  void drive_controllers();
+
+  // Applies drag, resolves self-contacts and advances dt. Returns false once blown up (and
+  // then does nothing more).
+  bool step();
+
+  double time() const { return time_; }
+  int steps() const { return steps_; }
+  bool blown_up() const { return blown_up_; }
+  const std::string& blowup_reason() const { return blowup_reason_; }
+
+  PartState part(int i) const;
+  glm::dvec3 centre_of_mass() const;
+  glm::dvec3 centre_of_mass_velocity() const;
+  double total_mass() const { return total_mass_; }
+  // Joint angles (rad), one per degree of freedom, in the order of set_motor_targets.
+  std::vector<double> joint_angles() const;
+
+  // Kicks for tests: set a part's velocities directly.
+  void set_part_velocity(int i, const glm::dvec3& v, const glm::dvec3& w);
+  void add_part_force(int i, const glm::dvec3& f);
+
+ private:
+  struct Ode;
+  void apply_drag();
+  void collide();
+  void check_blowup();
+
+  BodyPlan plan_;
+  SimConfig config_;
+  std::unique_ptr<Ode> ode_;
+  std::vector<double> masses_;
+  std::vector<std::pair<int, int>> contact_pairs_;
+  double total_mass_ = 0.0;
+  int dof_ = 0;
+  double time_ = 0.0;
+  int steps_ = 0;
+  bool blown_up_ = false;
+  bool external_change_ = false;
+  std::string blowup_reason_;
+};
+
+// Distance between segments [p0,p1] and [q0,q1]; closest points returned through a and b.
+double segment_distance(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& q0,
+                        const glm::dvec3& q1, glm::dvec3* a, glm::dvec3* b);
+
+}  // namespace evo

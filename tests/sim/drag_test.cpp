@@ -1,0 +1,103 @@
+// Drag terms against their analytic values (SPEC §4; derivations in engine/sim/drag.h).
+#include "sim/drag.h"
+
+#include <cmath>
+#include <functional>
+#include <gtest/gtest.h>
+#include <glm/geometric.hpp>
+
+namespace evo {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kRho = 1000.0;
+
+// Midpoint-rule integral, to check closed forms against the integrals they come from.
+double integrate(const std::function<double(double)>& f, double a, double b, int n = 200000) {
+  double h = (b - a) / n, s = 0.0;
+  for (int i = 0; i < n; ++i) s += f(a + (i + 0.5) * h);
+  return s * h;
+}
+
+TEST(Drag, AreaAlongAndAcrossAxis) {
+  const CapsuleShape c{0.2, 0.6};
+  EXPECT_DOUBLE_EQ(drag_area(c, 0.0), kPi * 0.04);                 // end-on: a disc
+  EXPECT_DOUBLE_EQ(drag_area(c, 1.0), 2 * 0.2 * 0.6 + kPi * 0.04); // side-on: rectangle + disc
+}
+
+TEST(Drag, PaperForceOpposesVelocityWithProjectedArea) {
+  const CapsuleShape c{0.15, 0.5};
+  const glm::dvec3 axis(0, 0, 1);
+  for (double th : {0.0, 0.3, 0.9, kPi / 2, 2.5}) {
+    const glm::dvec3 v = 1.7 * glm::dvec3(std::sin(th), 0.0, std::cos(th));
+    const glm::dvec3 f = drag_force(c, axis, v, kRho);
+    const double expected = kRho * (2 * 0.15 * 0.5 * std::abs(std::sin(th)) + kPi * 0.15 * 0.15) * 1.7 * 1.7;
+    EXPECT_NEAR(glm::length(f), expected, 1e-9 * expected) << th;
+    EXPECT_NEAR(glm::dot(f, v) / (glm::length(f) * glm::length(v)), -1.0, 1e-12);  // opposite v
+  }
+  EXPECT_EQ(glm::length(drag_force(c, axis, glm::dvec3(0.0), kRho)), 0.0);
+}
+
+TEST(Drag, CrossFlowMatchesPaperAlongAndAcrossAndPushesSideways) {
+  const CapsuleShape c{0.1, 0.8};
+  const glm::dvec3 axis = glm::normalize(glm::dvec3(1, 2, -0.5));
+  const glm::dvec3 across = glm::normalize(glm::cross(axis, glm::dvec3(0, 0, 1)));
+  for (const glm::dvec3& v : {2.0 * axis, -0.7 * across}) {
+    const glm::dvec3 a = drag_force(c, axis, v, kRho), b = drag_force_crossflow(c, axis, v, kRho);
+    EXPECT_NEAR(glm::length(a - b), 0.0, 1e-9 * glm::length(a));
+  }
+  // Oblique flow: the force still opposes the motion, but leans towards the axis normal.
+  const glm::dvec3 v = 1.0 * axis + 1.0 * across;
+  const glm::dvec3 f = drag_force_crossflow(c, axis, v, kRho);
+  EXPECT_LT(glm::dot(f, v), 0.0);
+  EXPECT_GT(std::abs(glm::dot(f, across)), 5.0 * std::abs(glm::dot(f, axis)));
+}
+
+TEST(Drag, TransverseTorqueIsTheSliceIntegral) {
+  const CapsuleShape c{0.12, 0.7};
+  const double w = 1.0;
+  // Slices of area 2R dz at height z move at w z: dT = z · ρ 2R (w z)² dz over -L/2..L/2.
+  const double body = integrate([&](double z) { return std::abs(z) * kRho * 2 * c.radius * (w * z) * (w * z); },
+                                -c.length / 2, c.length / 2);
+  EXPECT_NEAR(drag_torque_body_transverse(c, kRho), body, 1e-6 * body);
+  // Paper form: 4ρR ∫_0^{L/2} z³ dz.
+  EXPECT_NEAR(drag_torque_body_transverse(c, kRho),
+              4 * kRho * c.radius * integrate([](double z) { return z * z * z; }, 0, c.length / 2), 1e-6 * body);
+}
+
+TEST(Drag, CapTorqueIsHalfDiscAtItsCentroid) {
+  const CapsuleShape c{0.3, 0.4};
+  // The centroid of a half-disc of radius R lies 4R/(3π) from its diameter.
+  const double centroid = integrate([&](double y) { return y * 2 * std::sqrt(c.radius * c.radius - y * y); }, 0, c.radius) /
+                          (kPi * c.radius * c.radius / 2);
+  EXPECT_NEAR(centroid, 4 * c.radius / (3 * kPi), 1e-6);
+  const double d = c.length / 2 + centroid;
+  const double one_cap = d * kRho * (kPi * c.radius * c.radius / 2) * d * d;  // arm × force
+  EXPECT_NEAR(drag_torque_caps_transverse(c, kRho), 2 * one_cap, 1e-5 * one_cap);
+}
+
+TEST(Drag, AxialTorqueIsTheStripIntegral) {
+  const CapsuleShape c{0.2, 0.5};
+  const double strips = 2 * kRho * (c.length + 2 * c.radius) * integrate([](double r) { return r * r * r; }, 0, c.radius);
+  EXPECT_NEAR(drag_torque_axial(c, kRho), strips, 1e-6 * strips);
+}
+
+TEST(Drag, TorqueOpposesSpinOnEveryAxisAndIsQuadratic) {
+  const CapsuleShape c{0.15, 0.6};
+  const glm::dvec3 k = drag_torque_coefficients(c, kRho);
+  for (int axis = 0; axis < 3; ++axis)
+    for (double w : {-3.0, -0.5, 0.5, 2.0}) {
+      glm::dvec3 om(0.0);
+      om[axis] = w;
+      const glm::dvec3 t = drag_torque_local(c, om, kRho);
+      EXPECT_LT(t[axis] * w, 0.0);
+      EXPECT_NEAR(t[axis], -k[axis] * w * std::abs(w), 1e-12);
+      for (int other = 0; other < 3; ++other) {
+        if (other != axis) EXPECT_EQ(t[other], 0.0);
+      }
+    }
+  EXPECT_GT(k.x, k.z);  // a long capsule resists tumbling more than spinning about its axis
+}
+
+}  // namespace
+}  // namespace evo
