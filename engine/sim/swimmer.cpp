@@ -15,6 +15,11 @@ constexpr double kPi = 3.14159265358979323846;
 // Joint stops correct half their overshoot each step (ODE's default 0.2 lets a strong motor
 // push a few hundredths of a radian past the stop).
 constexpr double kStopErp = 0.5;
+// ODE's documented "jumping" at a stop: when a motor drives a joint away from the stop it
+// rests on, too much force is applied for one step. With the strength rule's large torques
+// on light limbs that kick blew up 8% of random genomes (tests/genome property test); 0.1
+// brings it to 0.1% and leaves the fish's swim unchanged.
+constexpr double kStopFudge = 0.1;
 
 glm::dvec3 to_glm(const dReal* v) { return {v[0], v[1], v[2]}; }
 
@@ -39,11 +44,16 @@ bool finite3(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v
 struct Swimmer::Ode {
   dWorldID world = nullptr;
   dJointGroupID contacts = nullptr;
+  // Without its own threading implementation a world uses ODE's one global self-threaded
+  // implementation, whose job lists have no locks: worlds stepped at once on several
+  // threads corrupt it (crashes in dWorldStep/dWorldDestroy). One per world avoids that.
+  dThreadingImplementationID threading = nullptr;
   std::vector<dBodyID> bodies;
   std::vector<dJointID> joints;  // joints[i] connects part i to its parent; joints[0] unused
   ~Ode() {
     if (contacts) dJointGroupDestroy(contacts);
     if (world) dWorldDestroy(world);  // destroys bodies and joints too
+    if (threading) dThreadingFreeImplementation(threading);
   }
 };
 
@@ -87,6 +97,8 @@ Swimmer::Swimmer(const BodyPlan& plan, const SimConfig& config)
   ensure_ode_thread();
   Ode& o = *ode_;
   o.world = dWorldCreate();
+  o.threading = dThreadingAllocateSelfThreadedImplementation();
+  dWorldSetStepThreadingImplementation(o.world, dThreadingImplementationGetFunctions(o.threading), o.threading);
   dWorldSetGravity(o.world, 0, 0, 0);  // neutral buoyancy: weight and buoyancy cancel
   dWorldSetQuickStepNumIterations(o.world, config_.quick_iterations);
   // ODE's auto-disable would freeze a creature that pauses between strokes.
@@ -127,6 +139,7 @@ Swimmer::Swimmer(const BodyPlan& plan, const SimConfig& config)
       dJointSetHingeParam(j, dParamFMax, p.max_torque);
       dJointSetHingeParam(j, dParamVel, 0.0);
       dJointSetHingeParam(j, dParamStopERP, kStopErp);
+      dJointSetHingeParam(j, dParamFudgeFactor, kStopFudge);
     } else {
       j = dJointCreateUniversal(o.world, nullptr);
       dJointAttach(j, parent, child);
@@ -143,6 +156,8 @@ Swimmer::Swimmer(const BodyPlan& plan, const SimConfig& config)
       dJointSetUniversalParam(j, dParamVel2, 0.0);
       dJointSetUniversalParam(j, dParamStopERP, kStopErp);
       dJointSetUniversalParam(j, dParamStopERP2, kStopErp);
+      dJointSetUniversalParam(j, dParamFudgeFactor, kStopFudge);
+      dJointSetUniversalParam(j, dParamFudgeFactor2, kStopFudge);
     }
     o.joints[i] = j;
     dof_ += dof_count(p.joint);

@@ -1,0 +1,276 @@
+// The creature file: exact round trips, the reference fish, and one-line errors naming the
+// file and the field for every kind of bad file.
+#include "genome/creature_file.h"
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "genome/expand.h"
+#include "genome/operators.h"
+#include "genome_test_util.h"
+
+namespace evo {
+namespace {
+
+using Json = nlohmann::ordered_json;
+using test::same_genome;
+
+const char* const kFile = "test.creature.json";
+
+Creature sample_creature() {
+  Rng rng(77);
+  Creature c;
+  c.name = "sample";
+  c.fitness = 12.375;
+  c.genome = random_genome(rng, true);
+  BrainRecord b;
+  b.name = "follow";
+  b.hidden = 4;
+  for (int i = 0; i < 30; ++i) b.weights.push_back(rng.normal() * std::pow(10.0, rng.integer(-12, 12)));
+  b.trained_on = "s-curve";
+  b.fitness = -3.25;
+  c.brains = {b};
+  return c;
+}
+
+void expect_same_creature(const Creature& a, const Creature& b) {
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.fitness, b.fitness);
+  EXPECT_TRUE(same_genome(a.genome, b.genome));
+  ASSERT_EQ(a.brains.size(), b.brains.size());
+  for (size_t i = 0; i < a.brains.size(); ++i) {
+    EXPECT_EQ(a.brains[i].name, b.brains[i].name);
+    EXPECT_EQ(a.brains[i].hidden, b.brains[i].hidden);
+    EXPECT_EQ(a.brains[i].weights, b.brains[i].weights);  // bit for bit
+    EXPECT_EQ(a.brains[i].trained_on, b.brains[i].trained_on);
+    EXPECT_EQ(a.brains[i].fitness, b.brains[i].fitness);
+  }
+}
+
+TEST(CreatureFile, RoundTripIsExact) {
+  for (int seed = 0; seed < 300; ++seed) {
+    Rng rng(stream_seed(21, uint64_t(seed)));
+    Creature c;
+    c.name = "c";
+    c.name += std::to_string(seed);
+    c.fitness = rng.uniform() * 100.0;
+    c.genome = random_genome(rng, seed % 2 == 0);
+    for (int k = 0; k < 3; ++k) mutate(c.genome, rng);
+    BrainRecord b;
+    b.name = "brain";
+    b.hidden = rng.integer(1, 40);
+    // Awkward doubles: tiny, huge, negative zero, denormal, values with 17 significant digits.
+    b.weights = {rng.normal(), -0.0, 5e-324, 1.7976931348623157e308, 0.1, 1.0 / 3.0, rng.uniform() * 1e-300};
+    c.brains = {b};
+    const std::string text = creature_to_json_text(c);
+    const Creature back = creature_from_json_text(text, kFile);
+    expect_same_creature(c, back);
+    ASSERT_EQ(creature_to_json_text(back), text);
+    EXPECT_TRUE(std::signbit(back.brains[0].weights[1]));
+  }
+}
+
+TEST(CreatureFile, SaveAndLoadThroughAFile) {
+  const std::string path = testing::TempDir() + "/evq_roundtrip_" + std::to_string(::getpid()) + ".creature.json";
+  const Creature c = sample_creature();
+  save_creature(path, c);
+  expect_same_creature(c, load_creature(path));
+  // A creature that would not load is not saved, and the old file stays.
+  Creature bad = c;
+  bad.genome.nodes[0].radius = 0.9;
+  try {
+    save_creature(path, bad);
+    FAIL() << "saved an invalid creature";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("genome.nodes[0].radius: 0.9 is outside [0.1, 0.4]"), std::string::npos) << e.what();
+  }
+  expect_same_creature(c, load_creature(path));
+  Creature nan_weight = c;
+  nan_weight.brains[0].weights[3] = std::nan("");
+  EXPECT_THROW(save_creature(path, nan_weight), InputError);
+  EXPECT_THROW(save_creature("/nonexistent-dir/x.creature.json", c), InputError);
+}
+
+TEST(CreatureFile, PhasesAreKeptWhenUnused) {
+  Creature c = sample_creature();
+  c.genome.phase_offsets = false;
+  c.genome.nodes[0].motor[1].phase = 0.375;
+  const Creature back = creature_from_json_text(creature_to_json_text(c), kFile);
+  EXPECT_FALSE(back.genome.phase_offsets);
+  EXPECT_EQ(back.genome.nodes[0].motor[1].phase, 0.375);
+}
+
+TEST(CreatureFile, BrainsAreOptional) {
+  Json doc = Json::parse(creature_to_json_text(sample_creature()));
+  doc.erase("brains");
+  EXPECT_TRUE(creature_from_json_text(doc.dump(), kFile).brains.empty());
+}
+
+TEST(CreatureFile, TheReferenceFish) {
+  // The hand-made creature of issue 2 (its numbers are tuned elsewhere): it loads, has three
+  // links, and survives a save and load unchanged.
+  const std::string path = std::string(EVQ_SOURCE_DIR) + "/assets/creatures/fish.creature.json";
+  const Creature fish = load_creature(path);
+  const BodyPlan plan = expand(fish.genome);
+  ASSERT_EQ(plan.parts.size(), 3u);
+  EXPECT_EQ(plan.dof(), dof_count(plan.parts[1].joint) + dof_count(plan.parts[2].joint));
+  EXPECT_GT(body_length(plan), 0.7);
+  expect_same_creature(fish, creature_from_json_text(creature_to_json_text(fish), path));
+}
+
+// Loads `text` and returns the error message ("" if it loaded).
+std::string error_of(const std::string& text) {
+  try {
+    creature_from_json_text(text, kFile);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// A valid document edited by `edit`, then loaded: the error must be one line, start with the
+// file name, and contain `expected` (the field and the problem).
+void expect_error(const std::function<void(Json&)>& edit, const std::string& expected) {
+  Json doc = Json::parse(creature_to_json_text(sample_creature()));
+  edit(doc);
+  const std::string msg = error_of(doc.dump(1));
+  EXPECT_EQ(msg.rfind(std::string(kFile) + ": ", 0), 0u) << msg;
+  EXPECT_NE(msg.find(expected), std::string::npos) << "got: " << msg << "\nwant: " << expected;
+  EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+}
+
+void expect_text_error(const std::string& text, const std::string& expected) {
+  const std::string msg = error_of(text);
+  EXPECT_EQ(msg.rfind(std::string(kFile) + ": ", 0), 0u) << msg;
+  EXPECT_NE(msg.find(expected), std::string::npos) << "got: " << msg << "\nwant: " << expected;
+  EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+  EXPECT_LT(msg.size(), 400u);
+}
+
+TEST(CreatureFileErrors, EmptyNotJsonNotAnObject) {
+  expect_text_error("", "file is empty");
+  expect_text_error(" \n\t\n", "file is empty");
+  expect_text_error("[1, 2, 3]", "the top level is array, not an object");
+  expect_text_error("42", "the top level is number");
+  // Syntax errors give the line and column (of the offending token's last character, where
+  // nlohmann's parser stops), and the field being read.
+  expect_text_error("{\"format\": \"evoquarium-creature\",\n  \"version\": 1,\n  \"name\": \"x\" \"fitness\": 1}",
+                    ": syntax error at line 3, column ");
+  expect_text_error("{\"format\": \"evoquarium-creature\", \"version\": 1", "syntax error at line 1");
+  expect_text_error("{\"genome\": {\"nodes\": [{\"length\": 0.5,}]}}", "genome.nodes[0]: syntax error at line 1, column 38");
+  expect_text_error("{\"name\": \"x\", \"name\": \"y\"}", "name: duplicate field");
+}
+
+TEST(CreatureFileErrors, BinaryGarbage) {
+  Rng rng(9);
+  for (int k = 0; k < 200; ++k) {
+    std::string junk;
+    const int n = rng.integer(1, 300);
+    for (int i = 0; i < n; ++i) junk.push_back(char(rng.integer(0, 255)));
+    if (k % 2) junk = "{\"name\": \"" + junk;  // garbage inside a string
+    const std::string msg = error_of(junk);
+    ASSERT_EQ(msg.rfind(std::string(kFile) + ": ", 0), 0u) << k;
+    ASSERT_EQ(msg.find('\n'), std::string::npos) << k;
+    for (const char ch : msg) ASSERT_TRUE(ch >= 0x20 && ch < 0x7f) << k << ": " << msg;
+  }
+  expect_text_error(std::string("\x7f" "ELF\x02\x01\x01\0\0\0", 10), "syntax error at line 1, column 1");
+}
+
+TEST(CreatureFileErrors, DeepNestingIsRefusedQuickly) {
+  // A million '[' would cost nlohmann gigabytes to build; the guard stops at 32 levels.
+  const std::string deep = "{\"name\": " + std::string(1000000, '[') + std::string(1000000, ']') + "}";
+  expect_text_error(deep, "nested deeper than 32 levels");
+  std::string objects;
+  for (int i = 0; i < 100000; ++i) objects += "{\"a\":";
+  expect_text_error(objects, "nested deeper than 32 levels");
+}
+
+TEST(CreatureFileErrors, FormatAndVersion) {
+  expect_error([](Json& d) { d["format"] = "gltf"; }, "format: \"gltf\" is not \"evoquarium-creature\"");
+  expect_error([](Json& d) { d.erase("format"); }, "format: missing");
+  expect_error([](Json& d) { d["version"] = 2; }, "version: 2 is not supported (this program reads version 1)");
+  expect_error([](Json& d) { d["version"] = "1"; }, "version: must be a whole number, not string");
+}
+
+TEST(CreatureFileErrors, MissingFieldsAndWrongTypes) {
+  expect_error([](Json& d) { d["genome"]["nodes"][0].erase("radius"); }, "genome.nodes[0].radius: missing");
+  expect_error([](Json& d) { d.erase("genome"); }, "genome: missing");
+  expect_error([](Json& d) { d["genome"]["edges"][0].erase("reflect"); }, "genome.edges[0].reflect: missing");
+  expect_error([](Json& d) { d["genome"]["nodes"][0]["radius"] = "big"; }, "genome.nodes[0].radius: must be a number, not string");
+  expect_error([](Json& d) { d["genome"]["nodes"][0]["radius"] = nullptr; }, "genome.nodes[0].radius: must be a number, not null");
+  expect_error([](Json& d) { d["genome"]["phase_offsets"] = 1; }, "genome.phase_offsets: must be true or false, not a number");
+  expect_error([](Json& d) { d["genome"]["nodes"] = Json::object(); }, "genome.nodes: must be an array, not object");
+  expect_error([](Json& d) { d["genome"]["nodes"][0]["joint"] = "ball"; }, "genome.nodes[0].joint: \"ball\" is not \"hinge\" or \"universal\"");
+  expect_error([](Json& d) { d["genome"]["nodes"][0]["recursion_limit"] = 1.5; }, "genome.nodes[0].recursion_limit: must be a whole number");
+  expect_error([](Json& d) { d["genome"]["nodes"][0]["joint_range"] = {0.5}; }, "genome.nodes[0].joint_range: 1 values, need 2");
+  expect_error([](Json& d) { d["genome"]["nodes"][0]["motors"][1]["points"] = {0.5, 0.1, 0, 0, 0, 0, 0}; },
+               "genome.nodes[0].motors[1].points: 7 points, need 2 to 6");
+  expect_error([](Json& d) { d["genome"]["nodes"][0]["lenght"] = 0.5; }, "genome.nodes[0].lenght: unknown field");
+  expect_error([](Json& d) { d["genome"]["edges"][0] = 3; }, "genome.edges[0]: must be an object, not a number");
+}
+
+TEST(CreatureFileErrors, OutOfRangeAndNonFinite) {
+  expect_error([](Json& d) { d["genome"]["nodes"][0]["radius"] = 0.9; }, "genome.nodes[0].radius: 0.9 is outside [0.1, 0.4]");
+  expect_error([](Json& d) { d["genome"]["nodes"][0]["length"] = 1e300; }, "genome.nodes[0].length: 1e+300 is outside [0.2, 1]");
+  expect_error([](Json& d) { d["genome"]["period"] = 0.1; }, "genome.period: 0.1 is outside [0.3, 1.2]");
+  expect_error([](Json& d) { d["genome"]["edges"][0]["attach"] = -0.5; }, "genome.edges[0].attach: -0.5 is outside [0, 1]");
+  expect_error([](Json& d) { d["genome"]["nodes"][0]["motors"][0]["points"][1] = 1.5; },
+               "genome.nodes[0].motors[0].points[1]: 1.5 is outside [-1, 1]");
+  expect_error([](Json& d) { d["genome"]["edges"][0]["to"] = 99; }, "genome.edges[0].to: 99 is outside [0, ");
+  expect_error([](Json& d) { d["genome"]["root"] = -1; }, "genome.root: -1 is outside [0, ");
+  expect_error([](Json& d) { d["genome"]["root"] = 18446744073709551615ull; }, "genome.root: 18446744073709551615 is outside [0, ");
+  // JSON has no NaN or infinity; an overflowing literal is how a file says it.
+  expect_text_error(
+      "{\"format\": \"evoquarium-creature\", \"version\": 1, \"genome\": {\"nodes\": [{\"radius\": 1e999}]}}",
+      "genome.nodes[0].radius: syntax error at line 1, column 85: number overflow parsing '1e999'");
+  expect_text_error("{\"format\": \"evoquarium-creature\", \"version\": 1, \"fitness\": -1e400}", "fitness: syntax error");
+}
+
+TEST(CreatureFileErrors, AbsurdStructure) {
+  expect_error([](Json& d) { d["genome"]["nodes"][0]["recursion_limit"] = 1000000000; },
+               "genome.nodes[0].recursion_limit: 1000000000 is outside [1, 4]");
+  expect_error([](Json& d) {
+    Json& nodes = d["genome"]["nodes"];
+    while (nodes.size() < 11) nodes.push_back(nodes[0]);
+  }, "genome.nodes: 11 nodes, need 1 to 10");
+  expect_error([](Json& d) {
+    Json& edges = d["genome"]["edges"];
+    while (edges.size() < 21) edges.push_back(edges[0]);
+  }, "genome.edges: 21 edges, need 0 to 20");
+  expect_error([](Json& d) { d["genome"]["nodes"] = Json::array(); }, "genome.nodes: 0 nodes, need 1 to 10");
+  expect_error([](Json& d) { d["genome"]["edges"] = Json::array(); }, "genome.nodes[1]: not reachable from the root");
+  expect_error([](Json& d) {
+    d["genome"]["nodes"] = Json::array({d["genome"]["nodes"][0]});
+    d["genome"]["edges"] = Json::array();
+  }, "genome.edges: the genome expands to 1 links, need at least 3");
+}
+
+TEST(CreatureFileErrors, Brains) {
+  expect_error([](Json& d) { d["brains"].push_back(d["brains"][0]); }, "brains[1].name: \"follow\" is already the name of brains[0]");
+  expect_text_error(
+      "{\"format\": \"evoquarium-creature\", \"version\": 1, \"brains\": [{\"weights\": [0.5, 1e999]}]}",
+      "brains[0].weights[1]: syntax error");
+  expect_error([](Json& d) { d["brains"][0]["weights"][2] = "x"; }, "brains[0].weights[2]: must be a number, not string");
+  expect_error([](Json& d) { d["brains"][0]["weights"][2] = nullptr; }, "brains[0].weights[2]: must be a number, not null");
+  expect_error([](Json& d) { d["brains"][0]["name"] = ""; }, "brains[0].name: must not be empty");
+  expect_error([](Json& d) { d["brains"][0]["hidden"] = -3; }, "brains[0].hidden: -3 is outside [0, 4096]");
+  expect_error([](Json& d) { d["brains"] = Json::object(); }, "brains: must be an array, not object");
+}
+
+TEST(CreatureFileErrors, MissingFileNamesIt) {
+  try {
+    load_creature("/nonexistent/fish.creature.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("/nonexistent/fish.creature.json: ", 0), 0u) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace evo
