@@ -1,0 +1,108 @@
+#include "evolve/evolution.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace evo {
+
+namespace {
+bool in01(double x) { return x >= 0.0 && x <= 1.0; }
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+std::string validate_settings(const EvolutionSettings& s) {
+  auto bad = [](const char* field, const std::string& what) { return std::string(field) + ": " + what; };
+  if (s.population < 2 || s.population > 100000) return bad("population", std::to_string(s.population) + " is outside [2, 100000]");
+  if (s.generations < 1 || s.generations > 1000000) return bad("generations", std::to_string(s.generations) + " is outside [1, 1000000]");
+  if (s.trial.steps < 1 || s.trial.steps > 10000000) return bad("steps", std::to_string(s.trial.steps) + " is outside [1, 10000000]");
+  if (!(s.trial.sim.dt > 0.0 && s.trial.sim.dt <= 0.1)) return bad("dt", "must be in (0, 0.1] s");
+  if (!in01(s.trial.cutoff_fraction)) return bad("cutoff_fraction", "must be in [0, 1]");
+  if (!(s.cutoff_ratio >= 0.0 && s.cutoff_ratio <= 1.0)) return bad("cutoff_ratio", "must be in [0, 1]");
+  if (!(std::isfinite(s.trial.params.k_a) && std::isfinite(s.trial.params.k_b))) return bad("k_a", "fitness weights must be finite");
+  const SelectionSettings& q = s.selection;
+  if (!in01(q.elite_fraction)) return bad("elite_fraction", "must be in [0, 1]");
+  if (!in01(q.tournament_win)) return bad("tournament_win", "must be in [0, 1]");
+  if (!in01(q.reproduction) || !in01(q.crossover) || q.reproduction + q.crossover > 1.0)
+    return bad("reproduction", "reproduction and crossover shares must be in [0, 1] and sum to at most 1");
+  if (!(q.mutation_strength >= 0.0 && q.mutation_strength <= 100.0)) return bad("mutation_strength", "must be in [0, 100]");
+  return "";
+}
+
+double cutoff_threshold(const std::vector<Individual>& previous, double ratio) {
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const Individual& ind : previous)
+    if (ind.evaluated && ind.score.completed()) lowest = std::min(lowest, ind.fitness());
+  return std::isfinite(lowest) ? ratio * lowest : 0.0;
+}
+
+EvolutionState start_evolution(const EvolutionSettings& s) {
+  EvolutionState st;
+  st.settings = s;
+  return st;
+}
+
+GenerationStats population_stats(const std::vector<Individual>& pop, int generation) {
+  GenerationStats g;
+  g.generation = generation;
+  if (pop.empty()) return g;
+  g.best = -std::numeric_limits<double>::infinity();
+  g.min = std::numeric_limits<double>::infinity();
+  double sum = 0.0;
+  for (const Individual& ind : pop) {
+    g.best = std::max(g.best, ind.fitness());
+    g.min = std::min(g.min, ind.fitness());
+    sum += ind.fitness();
+    g.blowups += ind.score.blew_up;
+    g.cutoffs += ind.score.cut_off;
+  }
+  g.mean = sum / double(pop.size());
+  return g;
+}
+
+GenerationStats run_generation(EvolutionState& state, Evaluator& evaluator,
+                               const std::function<void(size_t, size_t)>& on_progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const EvolutionSettings& s = state.settings;
+  const int gen = state.generation + 1;
+  std::vector<Individual> next =
+      gen == 0 ? initial_population(s.population, s.seed, s.phase_offsets)
+               : next_generation(state.population, s.seed, gen, s.selection);
+
+  SwimTrial trial = s.trial;
+  trial.cutoff_threshold = gen == 0 ? 0.0 : cutoff_threshold(state.population, s.cutoff_ratio);
+
+  std::vector<size_t> todo;
+  std::vector<const Genome*> genomes;
+  for (size_t i = 0; i < next.size(); ++i) {
+    // A carried elite that was cut off has only a partial score; it runs again in full
+    // (under this generation's threshold) so its rank is not frozen by an old cut-off.
+    if (next[i].evaluated && !next[i].score.cut_off) continue;
+    todo.push_back(i);
+    genomes.push_back(&next[i].genome);
+  }
+  const auto te = std::chrono::steady_clock::now();
+  std::function<void(size_t)> progress;
+  if (on_progress) progress = [&](size_t done) { on_progress(done, genomes.size()); };
+  const std::vector<SwimScore> scores = evaluator.evaluate(genomes, trial, progress);
+  const double eval_seconds = seconds_since(te);
+  for (size_t k = 0; k < todo.size(); ++k) {
+    next[todo[k]].score = scores[k];
+    next[todo[k]].evaluated = true;
+  }
+
+  GenerationStats g = population_stats(next, gen);
+  g.evaluations = int(todo.size());
+  g.evals_per_s = eval_seconds > 0.0 ? double(todo.size()) / eval_seconds : 0.0;
+  g.seconds = seconds_since(t0);
+  state.population = std::move(next);
+  state.generation = gen;
+  state.history.push_back(g);
+  return g;
+}
+
+}  // namespace evo

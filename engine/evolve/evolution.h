@@ -1,0 +1,72 @@
+#pragma once
+// The stage-1 evolution loop (SPEC §5): settings, per-generation statistics and the state a
+// run carries from one generation to the next. The state is plain data and everything the
+// next generation depends on (population with scores, generation number, run seed, settings)
+// is in it, so a run saved after generation k and resumed continues exactly as if unbroken.
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "evolve/evaluator.h"
+#include "evolve/population.h"
+#include "evolve/selection.h"
+#include "evolve/swim_fitness.h"
+
+namespace evo {
+
+struct EvolutionSettings {
+  int population = 60;
+  int generations = 40;
+  uint64_t seed = 1;
+  bool phase_offsets = false;   // paper §9 phase-shift genes (off: paper-faithful)
+  SwimTrial trial;              // steps, physics, fitness weights; the threshold is set per generation
+  double cutoff_ratio = 0.2;    // quarter-time cut-off below 1/5 of the reference (paper)
+  SelectionSettings selection;
+};
+
+// Checks ranges (population >= 2, steps >= 1, fractions in [0, 1], ...); "" or the first problem
+// naming the field.
+std::string validate_settings(const EvolutionSettings& s);
+
+struct GenerationStats {
+  int generation = 0;
+  double best = 0.0, mean = 0.0, min = 0.0;  // fitness over the whole population
+  int blowups = 0, cutoffs = 0;              // in the population of this generation
+  int evaluations = 0;                       // simulations run (unchanged elites are not re-run)
+  double evals_per_s = 0.0;                  // evaluations / evaluation wall time
+  double seconds = 0.0;                      // wall time of the generation
+};
+
+struct EvolutionState {
+  EvolutionSettings settings;
+  int generation = -1;                  // last completed generation; -1 before the first
+  std::vector<Individual> population;   // that generation, evaluated
+  std::vector<GenerationStats> history; // one entry per completed generation
+  bool finished() const { return generation + 1 >= settings.generations; }
+};
+
+// The quarter-time cut-off threshold for the generation after `previous` (SPEC §5 leaves
+// "the previous generation's lowest fitness" open; a lowest of 0 from a blow-up would switch
+// the rule off, and a cut-off creature's partial score would ratchet it down). Reading chosen:
+//   ratio x the lowest fitness among the previous generation's individuals that completed
+//   the trial (neither blew up nor were cut off);
+// 0 (no cut-off) when there is no previous generation (generation 0) or none completed.
+double cutoff_threshold(const std::vector<Individual>& previous, double ratio);
+
+EvolutionState start_evolution(const EvolutionSettings& s);
+
+// Thrown from an evaluation progress callback to abandon the generation under way; the state
+// is left at the last completed generation.
+struct EvaluationCancelled {};
+
+// Makes and evaluates the next generation (generation 0: random genomes; later: selection
+// and variation of the current one), appends its statistics and returns them. Elites whose
+// score is complete keep it (the simulation is deterministic, re-running it would give the
+// same bits); the rest are evaluated with the cut-off of cutoff_threshold(). Strong
+// exception guarantee: if evaluation throws (e.g. EvaluationCancelled) the state is unchanged.
+GenerationStats run_generation(EvolutionState& state, Evaluator& evaluator,
+                               const std::function<void(size_t done, size_t total)>& on_progress = {});
+
+GenerationStats population_stats(const std::vector<Individual>& pop, int generation);
+
+}  // namespace evo

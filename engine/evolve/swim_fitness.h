@@ -1,0 +1,78 @@
+#pragma once
+// Stage-1 fitness (SPEC §5, paper §6): how far and how straight a creature swims.
+//   f = k_a Σ_i |p_i - p_{i-1}| + k_b |p_end - p_start|,  p_i the centre of mass after step i
+// The first term rewards any motion, the second moving away from the start (straightness).
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "sim/body_plan.h"
+#include "sim/swimmer.h"
+
+namespace evo {
+
+struct SwimFitnessParams {
+  double k_a = 0.5;   // weight of the path length (paper)
+  double k_b = 1.0;   // weight of the net displacement (paper)
+};
+
+// Accumulates f along a trajectory, one centre-of-mass sample at a time.
+class SwimFitnessMeter {
+ public:
+  explicit SwimFitnessMeter(const glm::dvec3& start, SwimFitnessParams params = {});
+  void add(const glm::dvec3& p);
+  double value() const;  // f for the samples so far
+  double path_length() const { return path_; }
+  const glm::dvec3& start() const { return start_; }
+  const glm::dvec3& last() const { return last_; }
+
+ private:
+  SwimFitnessParams params_;
+  glm::dvec3 start_, last_;
+  double path_ = 0.0;
+};
+
+// f of a whole trajectory p_0..p_n (p_0 the start); 0 for fewer than two points.
+double swim_fitness(const std::vector<glm::dvec3>& trajectory, SwimFitnessParams params = {});
+
+struct SwimTrial {
+  int steps = 600;           // simulation steps (paper: 1000-2000)
+  SimConfig sim;             // time step, stepper, blow-up limits
+  SwimFitnessParams params;
+  // Quarter-time cut-off (SPEC §5): once cutoff_fraction of the steps are done, a creature
+  // whose fitness so far is below `cutoff_threshold` stops there. <= 0 disables it.
+  double cutoff_threshold = 0.0;
+  double cutoff_fraction = 0.25;
+};
+
+struct SwimScore {
+  double fitness = 0.0;   // 0 after a blow-up; the fitness so far when cut off
+  bool blew_up = false;
+  bool cut_off = false;
+  int steps = 0;          // steps actually simulated
+  // A "normal" result ran the whole trial; only those set the next generation's cut-off.
+  bool completed() const { return !blew_up && !cut_off; }
+};
+
+// The step at which the cut-off is checked: after this many steps (at least 1).
+int cutoff_step(const SwimTrial& trial);
+
+// Swims `plan` straight from rest in still water, driven by its motor programs.
+SwimScore swim_trial(const BodyPlan& plan, const SwimTrial& trial);
+
+// How fast a creature swims (evoquarium swim): net displacement of the centre of mass over
+// `seconds` from rest (start-up included, as a viewer sees it), and that in body lengths.
+struct SwimReport {
+  double seconds = 0.0;         // simulated (less than asked if it blew up)
+  double distance_m = 0.0;      // |p_end - p_start|
+  double path_m = 0.0;          // Σ |p_i - p_{i-1}|
+  double speed_m_per_s = 0.0;   // distance_m / seconds
+  double body_length_m = 0.0;   // body_length(plan)
+  double speed_bl_per_s = 0.0;
+  double fitness = 0.0;         // stage-1 f over the same run (0 after a blow-up)
+  bool blew_up = false;
+};
+SwimReport measure_swim(const BodyPlan& plan, double seconds, const SimConfig& sim = {},
+                        SwimFitnessParams params = {});
+
+}  // namespace evo

@@ -1,0 +1,129 @@
+// evoquarium evolve: stage-1 evolution of bodies and motor controllers (SPEC §5), in
+// parallel, deterministic for a seed whatever the thread count, resumable.
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "commands.h"
+#include "core/error.h"
+#include "core/progress.h"
+#include "evolve/checkpoint.h"
+#include "evolve/evaluator.h"
+#include "evolve/evolution.h"
+
+namespace evo::cli {
+
+namespace {
+
+struct EvolveOptions {
+  // Defaults sized to finish in about 2-4 minutes on 2 cores (10 s swims, as the paper's
+  // 1000 steps); the paper's scale is 300-500 creatures, 1000-2000 steps.
+  int population = 100;
+  int generations = 50;
+  int steps = 1000;
+  uint64_t seed = 1;
+  int threads = 0;
+  bool phase_offsets = false;
+  std::string out;
+  bool resume = false;
+};
+
+// With --resume the checkpoint's settings rule; an option given again must agree with them
+// (only --generations, to extend the run, and --threads may change).
+void check_same(const CLI::App* app, const char* option, const std::string& checkpoint, const char* field,
+                long long given, long long saved) {
+  if (app->count(option) && given != saved)
+    throw InputError(input_message(checkpoint, std::string("settings.") + field,
+                                   std::to_string(saved) + " in the checkpoint, " + option + " " +
+                                       std::to_string(given) + " given (omit it to resume)"));
+}
+
+int run_evolve(const EvolveOptions& o, const CLI::App* app) {
+  const std::string checkpoint = o.out + "/checkpoint.json";
+  EvolutionState state;
+  if (o.resume) {
+    state = load_checkpoint(checkpoint);
+    const EvolutionSettings& s = state.settings;
+    check_same(app, "--population", checkpoint, "population", o.population, s.population);
+    check_same(app, "--steps", checkpoint, "steps", o.steps, s.trial.steps);
+    check_same(app, "--seed", checkpoint, "seed", (long long)o.seed, (long long)s.seed);
+    check_same(app, "--phase-offsets", checkpoint, "phase_offsets", o.phase_offsets, s.phase_offsets);
+    if (app->count("--generations")) state.settings.generations = o.generations;
+    if (state.generation + 1 > state.settings.generations)
+      throw InputError(input_message(checkpoint, "generation",
+                                     std::to_string(state.generation + 1) + " generations already done, --generations " +
+                                         std::to_string(state.settings.generations) + " asks for fewer"));
+  } else {
+    EvolutionSettings s;
+    s.population = o.population;
+    s.generations = o.generations;
+    s.trial.steps = o.steps;
+    s.seed = o.seed;
+    s.phase_offsets = o.phase_offsets;
+    const std::string problem = validate_settings(s);
+    if (!problem.empty()) throw InputError(input_message("", "", problem));
+    state = start_evolution(s);
+  }
+
+  // Fail before the first generation, not after it, if DIR cannot be made.
+  std::error_code ec;
+  std::filesystem::create_directories(o.out, ec);
+  if (ec) throw InputError(input_message(o.out, "", "cannot create directory: " + ec.message()));
+
+  ThreadEvaluator evaluator(o.threads);
+  const EvolutionSettings& s = state.settings;
+  std::fprintf(stderr, "evolve: population %d, generations %d, %d steps of %.3g s, seed %llu, %d threads%s -> %s\n",
+               s.population, s.generations, s.trial.steps, s.trial.sim.dt, (unsigned long long)s.seed,
+               evaluator.concurrency(), o.resume ? " (resumed)" : "", o.out.c_str());
+  ProgressBar bar("evolve", s.generations, state.generation + 1);
+  std::string status;
+  while (!state.finished()) {
+    const int gen = state.generation + 1;
+    const GenerationStats g = run_generation(state, evaluator, [&](size_t done, size_t total) {
+      // Stay short of the next whole unit: the generation counts as done once its files are written.
+      bar.update(gen + 0.999 * (total ? double(done) / double(total) : 1.0), status);
+    });
+    char line[160];
+    std::snprintf(line, sizeof line, "gen %d best %.3f mean %.3f min %.3f | blowups %d cutoffs %d | %.0f evals/s",
+                  g.generation, g.best, g.mean, g.min, g.blowups, g.cutoffs, g.evals_per_s);
+    status = line;
+    write_generation_files(o.out, state);
+    bar.update(gen + 1, status);
+  }
+  bar.finish();
+  write_population_files(o.out, state, elite_count(s.population, s.selection.elite_fraction));
+  const GenerationStats& last = state.history.back();
+  double total = 0.0;
+  for (const GenerationStats& g : state.history) total += g.seconds;
+  std::fprintf(stderr, "evolve: best fitness %.4f after %d generations (%.1f s of evolution) -> %s/best.creature.json\n",
+               last.best, state.generation + 1, total, o.out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+Command add_evolve(CLI::App& root) {
+  auto o = std::make_shared<EvolveOptions>();
+  CLI::App* app = root.add_subcommand(
+      "evolve",
+      "Evolve swimming creatures (stage 1: bodies and motor controllers, Shim & Kim 2005 §6).\n"
+      "Writes DIR/best.creature.json, DIR/population/ (the top 20%, best first), DIR/generations.csv\n"
+      "and DIR/checkpoint.json (after every generation; --resume continues from it exactly).\n"
+      "The defaults (100 creatures, 50 generations, 1000 steps) take a few minutes on a 2-core\n"
+      "machine; the paper's scale is --population 300..500 --steps 1000..2000 (50-300 generations).");
+  app->add_option("--population", o->population, "Creatures per generation (default 100; paper 300-500)")
+      ->check(CLI::Range(2, 100000));
+  app->add_option("--generations", o->generations, "Generations to run in total (default 50; paper 50-300)")
+      ->check(CLI::Range(1, 1000000));
+  app->add_option("--steps", o->steps, "Simulation steps of 0.01 s per evaluation (default 1000; paper 1000-2000)")
+      ->check(CLI::Range(1, 10000000));
+  app->add_option("--seed", o->seed, "Run seed: the same seed gives the same run on any thread count (default 1)");
+  app->add_option("--threads", o->threads, "Evaluation threads (default 0: every core)")->check(CLI::Range(0, 1024));
+  app->add_flag("--phase-offsets", o->phase_offsets, "Evolve a phase shift per motor (paper §9; default off)");
+  app->add_option("--out", o->out, "Output directory")->required();
+  app->add_flag("--resume", o->resume, "Continue the run saved in DIR/checkpoint.json");
+  return {app, [o, app] { return run_evolve(*o, app); }};
+}
+
+}  // namespace evo::cli

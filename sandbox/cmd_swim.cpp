@@ -1,0 +1,56 @@
+// evoquarium swim: swims a creature straight from rest and reports how fast it goes.
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "core/error.h"
+#include "evolve/swim_fitness.h"
+#include "genome/creature_file.h"
+#include "genome/expand.h"
+
+namespace evo::cli {
+
+Command add_swim(CLI::App& root) {
+  struct Options {
+    std::string creature;
+    double seconds = 10.0;
+    bool json = false;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* app = root.add_subcommand(
+      "swim", "Swim a creature straight from rest in still water and report its speed\n"
+              "(distance of the centre of mass, in metres and in body lengths per second).");
+  app->add_option("--creature", o->creature, "Creature file (.creature.json)")->required();
+  app->add_option("--seconds", o->seconds, "Simulated time, s (default 10)")->check(CLI::Range(0.01, 3600.0));
+  app->add_flag("--json", o->json, "Print one JSON object instead of text");
+  return {app, [o] {
+            const Creature c = load_creature(o->creature);
+            const BodyPlan plan = expand(c.genome);
+            const SwimReport r = measure_swim(plan, o->seconds);
+            if (o->json) {
+              const nlohmann::json j{{"creature", o->creature},
+                                     {"seconds", r.seconds},
+                                     {"distance_m", r.distance_m},
+                                     {"path_m", r.path_m},
+                                     {"speed_m_per_s", r.speed_m_per_s},
+                                     {"body_length_m", r.body_length_m},
+                                     {"speed_bl_per_s", r.speed_bl_per_s},
+                                     {"fitness", r.fitness},
+                                     {"links", plan.parts.size()},
+                                     {"blew_up", r.blew_up}};
+              std::printf("%s\n", j.dump().c_str());
+            } else {
+              std::printf("%s: %zu links, body length %.3f m\n", o->creature.c_str(), plan.parts.size(),
+                          r.body_length_m);
+              std::printf("swam %.3f m in %.2f s: %.3f m/s = %.3f body lengths/s%s\n", r.distance_m, r.seconds,
+                          r.speed_m_per_s, r.speed_bl_per_s, r.blew_up ? " (the simulation blew up)" : "");
+            }
+            return 0;
+          }};
+}
+
+}  // namespace evo::cli

@@ -1,0 +1,177 @@
+#include "evolve/evolution_run.h"
+
+#include <algorithm>
+#include <chrono>
+#include <set>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "evolve/checkpoint.h"
+#include "evolve_fixtures.h"
+
+namespace evo {
+namespace {
+
+using namespace std::chrono_literals;
+
+// A snapshot is whole: one generation, its ranks a permutation of the kept individuals.
+void expect_consistent(const EvolutionSnapshot& s, int n) {
+  if (s.generation < 0) {
+    EXPECT_TRUE(s.population.empty());
+    return;
+  }
+  ASSERT_EQ(s.population.size(), size_t(n));
+  ASSERT_EQ(s.rank.size(), size_t(n));
+  EXPECT_EQ(s.history.size(), size_t(s.generation + 1));
+  EXPECT_EQ(s.history.back().generation, s.generation);
+  std::set<int> ranks;
+  for (size_t i = 0; i < s.population.size(); ++i) {
+    EXPECT_TRUE(s.population[i].evaluated);
+    if (s.population[i].removed) {
+      EXPECT_EQ(s.rank[i], -1);
+    } else {
+      ranks.insert(s.rank[i]);
+      for (size_t j = 0; j < s.population.size(); ++j)
+        if (!s.population[j].removed && s.rank[j] < s.rank[i]) {
+          EXPECT_GE(s.population[j].fitness(), s.population[i].fitness());
+        }
+    }
+  }
+  EXPECT_EQ(ranks.size(), size_t(n - std::count_if(s.population.begin(), s.population.end(),
+                                                     [](const Individual& i) { return i.removed; })));
+  if (!ranks.empty()) {
+    EXPECT_EQ(*ranks.begin(), 0);
+    EXPECT_EQ(*ranks.rbegin(), int(ranks.size()) - 1);
+  }
+}
+
+template <class Pred>
+bool wait_for(Pred p, std::chrono::milliseconds limit = 60000ms) {
+  const auto end = std::chrono::steady_clock::now() + limit;
+  while (!p()) {
+    if (std::chrono::steady_clock::now() > end) return false;
+    std::this_thread::sleep_for(1ms);
+  }
+  return true;
+}
+
+TEST(BackgroundEvolution, SnapshotsPauseResumeKeepAndRemove) {
+  const int n = 12;
+  EvolutionRun run(small_settings(n, 6, 120), 2);
+  EXPECT_EQ(run.status(), RunStatus::Idle);
+  run.start();
+  // Read snapshots while it runs (the reader here, the worker and the pool threads race
+  // freely for TSan to see).
+  ASSERT_TRUE(wait_for([&] {
+    auto s = run.snapshot();
+    expect_consistent(*s, n);
+    (void)run.progress();
+    return s->generation >= 1;
+  }));
+
+  run.pause();
+  EXPECT_EQ(run.status(), RunStatus::Paused);
+  // Held: after in-flight evaluations finish, nothing more completes.
+  std::this_thread::sleep_for(300ms);
+  const int held = run.snapshot()->generation;
+  ASSERT_LE(held, 3);  // so the removal below has a generation left to take effect
+  const size_t held_evals = run.progress().evaluated;
+  std::this_thread::sleep_for(200ms);
+  EXPECT_EQ(run.snapshot()->generation, held);
+  EXPECT_EQ(run.progress().evaluated, held_evals);
+
+  // Keep the worst, discard the best, of the generation on screen.
+  auto s = run.snapshot();
+  expect_consistent(*s, n);
+  uint64_t worst = 0, best = 0;
+  for (size_t i = 0; i < s->population.size(); ++i) {
+    if (s->rank[i] == 0) best = s->population[i].id;
+    if (s->rank[i] == n - 1) worst = s->population[i].id;
+  }
+  EXPECT_TRUE(run.keep(worst));
+  EXPECT_TRUE(run.remove(best));
+  EXPECT_FALSE(run.remove(0xdeadbeefull));  // no such individual
+  // The requests show at once.
+  auto shown = run.snapshot();
+  for (const Individual& i : shown->population) {
+    if (i.id == worst) {
+      EXPECT_TRUE(i.pinned);
+    }
+    if (i.id == best) {
+      EXPECT_TRUE(i.removed);
+    }
+  }
+  expect_consistent(*shown, n);
+
+  run.resume();
+  EXPECT_EQ(run.status(), RunStatus::Running);
+  run.wait();
+  EXPECT_EQ(run.status(), RunStatus::Finished);
+  const auto last = run.snapshot();
+  EXPECT_EQ(last->generation, 5);
+  expect_consistent(*last, n);
+  bool kept = false;
+  for (const Individual& i : last->population) {
+    EXPECT_NE(i.id, best);  // discarded: replaced at the next generation
+    if (i.id == worst) kept = i.pinned;
+  }
+  EXPECT_TRUE(kept);  // pinned: survives every generation
+  const EvolutionState st = run.final_state();
+  EXPECT_EQ(st.generation, 5);
+  EXPECT_EQ(population_hash(st.population), population_hash(last->population));
+}
+
+TEST(BackgroundEvolution, StopAbandonsTheGenerationUnderWay) {
+  TempDir dir("evq-bg");
+  EvolutionRun run(small_settings(12, 1000, 120), 2, dir.str());
+  run.start();
+  ASSERT_TRUE(wait_for([&] { return run.snapshot()->generation >= 0; }));
+  run.stop();
+  run.wait();
+  EXPECT_EQ(run.status(), RunStatus::Stopped);
+  const EvolutionState st = run.final_state();
+  EXPECT_LT(st.generation, 999);
+  EXPECT_EQ(st.generation, run.snapshot()->generation);
+  // The checkpoint on disk is the last completed generation: resuming continues from it.
+  const EvolutionState saved = load_checkpoint(dir.str() + "/checkpoint.json");
+  EXPECT_EQ(saved.generation, st.generation);
+  EXPECT_EQ(population_hash(saved.population), population_hash(st.population));
+}
+
+TEST(BackgroundEvolution, StopWhilePausedAndBeforeStart) {
+  {
+    EvolutionRun run(small_settings(12, 50, 120), 2);
+    run.start();
+    run.pause();
+    run.stop();
+    run.wait();
+    EXPECT_EQ(run.status(), RunStatus::Stopped);
+  }
+  {
+    EvolutionRun run(small_settings(12, 2, 50), 1);
+    run.stop();
+    run.wait();
+    EXPECT_EQ(run.status(), RunStatus::Stopped);
+    run.start();  // too late: nothing runs
+    EXPECT_EQ(run.status(), RunStatus::Stopped);
+  }
+  // Destroyed while running: the destructor stops and joins.
+  EvolutionRun run(small_settings(12, 50, 120), 2);
+  run.start();
+  std::this_thread::sleep_for(20ms);
+}
+
+TEST(BackgroundEvolution, SameResultAsTheForegroundLoop) {
+  const EvolutionSettings s = small_settings(12, 3, 100);
+  EvolutionRun run(s, 2);
+  run.start();
+  run.wait();
+  ThreadEvaluator ev(1);
+  EvolutionState st = start_evolution(s);
+  while (!st.finished()) run_generation(st, ev);
+  EXPECT_EQ(population_hash(run.final_state().population), population_hash(st.population));
+}
+
+}  // namespace
+}  // namespace evo

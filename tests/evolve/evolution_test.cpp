@@ -1,0 +1,211 @@
+#include "evolve/evolution.h"
+
+#include <algorithm>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "evolve/checkpoint.h"
+#include "genome/creature_file.h"
+#include "evolve_fixtures.h"
+
+namespace evo {
+namespace {
+
+EvolutionState run(const EvolutionSettings& s, int threads) {
+  ThreadEvaluator ev(threads);
+  EvolutionState st = start_evolution(s);
+  while (!st.finished()) run_generation(st, ev);
+  return st;
+}
+
+uint64_t bits(double x) {
+  uint64_t b;
+  std::memcpy(&b, &x, sizeof b);
+  return b;
+}
+
+TEST(Determinism, SameResultOnOneTwoAndThreeThreads) {
+  const EvolutionSettings s = small_settings(12, 3, 150);
+  const EvolutionState one = run(s, 1);
+  const EvolutionState two = run(s, 2);
+  const EvolutionState three = run(s, 3);
+  EXPECT_EQ(population_hash(one.population), population_hash(two.population));
+  EXPECT_EQ(population_hash(one.population), population_hash(three.population));
+  ASSERT_EQ(one.history.size(), 3u);
+  for (size_t g = 0; g < 3; ++g) {
+    EXPECT_EQ(bits(one.history[g].best), bits(three.history[g].best));
+    EXPECT_EQ(bits(one.history[g].mean), bits(two.history[g].mean));
+  }
+  // Another seed is another run.
+  EvolutionSettings other = s;
+  other.seed = s.seed + 1;
+  other.generations = 1;
+  EvolutionSettings first = s;
+  first.generations = 1;
+  EXPECT_NE(population_hash(run(other, 2).population), population_hash(run(first, 2).population));
+}
+
+TEST(Evolution, StatsAndTheCutOffRule) {
+  EvolutionSettings s = small_settings(16, 3, 200);
+  const EvolutionState st = run(s, 2);
+  ASSERT_EQ(st.history.size(), 3u);
+  // No cut-off in generation 0: there is no previous generation to compare with.
+  EXPECT_EQ(st.history[0].cutoffs, 0);
+  EXPECT_EQ(st.history[0].evaluations, 16);
+  for (const GenerationStats& g : st.history) {
+    EXPECT_GE(g.best, g.mean);
+    EXPECT_GE(g.mean, g.min);
+    EXPECT_GE(g.min, 0.0);
+    EXPECT_GT(g.evals_per_s, 0.0);
+    EXPECT_GT(g.seconds, 0.0);
+  }
+  // Unchanged elites keep their score and are not run again.
+  EXPECT_LE(st.history[1].evaluations, 16 - elite_count(16, 0.2));
+  // The best never gets worse: elites are kept with their scores.
+  EXPECT_GE(st.history[1].best, st.history[0].best);
+  EXPECT_GE(st.history[2].best, st.history[1].best);
+  // Cut-off individuals really stopped at a quarter of the trial, below the threshold.
+  EvolutionState two = start_evolution(s);
+  ThreadEvaluator ev(2);
+  run_generation(two, ev);
+  const double threshold = cutoff_threshold(two.population, 0.2);
+  EXPECT_GT(threshold, 0.0);
+  run_generation(two, ev);
+  for (const Individual& i : two.population)
+    if (i.score.cut_off) {
+      EXPECT_EQ(i.score.steps, 50);
+      EXPECT_LT(i.fitness(), threshold);
+    } else if (!i.score.blew_up) {
+      EXPECT_EQ(i.score.steps, 200);
+    }
+}
+
+TEST(Determinism, ResumedRunEqualsUnbrokenRun) {
+  const EvolutionSettings s = small_settings(12, 4, 150);
+  const EvolutionState straight = run(s, 2);
+
+  TempDir dir("evq-resume");
+  {
+    EvolutionSettings first = s;
+    ThreadEvaluator ev(2);
+    EvolutionState st = start_evolution(first);
+    for (int g = 0; g < 2; ++g) {
+      run_generation(st, ev);
+      write_generation_files(dir.str(), st);
+    }
+  }  // "stopped" after generation 1
+  EvolutionState resumed = load_checkpoint(dir.str() + "/checkpoint.json");
+  EXPECT_EQ(resumed.generation, 1);
+  ThreadEvaluator ev(1);  // another thread count too
+  while (!resumed.finished()) run_generation(resumed, ev);
+  EXPECT_EQ(resumed.generation, 3);
+  EXPECT_EQ(population_hash(resumed.population), population_hash(straight.population));
+  EXPECT_EQ(bits(resumed.history.back().best), bits(straight.history.back().best));
+  // Same genomes, one by one (the hash covers them too; this names the first difference).
+  ASSERT_EQ(resumed.population.size(), straight.population.size());
+  for (size_t i = 0; i < straight.population.size(); ++i) {
+    Creature a, b;
+    a.genome = resumed.population[i].genome;
+    b.genome = straight.population[i].genome;
+    EXPECT_EQ(creature_to_json_text(a), creature_to_json_text(b)) << "slot " << i;
+    EXPECT_EQ(bits(resumed.population[i].fitness()), bits(straight.population[i].fitness())) << "slot " << i;
+  }
+}
+
+TEST(Evolution, CheckpointRoundTripsExactly) {
+  EvolutionSettings s = small_settings(12, 2, 100);
+  s.phase_offsets = true;
+  s.trial.sim.stepper = Stepper::QuickStep;
+  EvolutionState st = run(s, 2);
+  st.population[3].pinned = true;
+  st.population[5].removed = true;
+  const std::string text = checkpoint_to_json_text(st);
+  const EvolutionState back = checkpoint_from_json_text(text, "cp.json");
+  EXPECT_EQ(checkpoint_to_json_text(back), text);
+  EXPECT_EQ(population_hash(back.population), population_hash(st.population));
+  EXPECT_TRUE(back.population[3].pinned);
+  EXPECT_TRUE(back.population[5].removed);
+  EXPECT_EQ(back.settings.trial.sim.stepper, Stepper::QuickStep);
+  EXPECT_TRUE(back.settings.phase_offsets);
+  EXPECT_EQ(back.settings.seed, s.seed);
+  EXPECT_EQ(back.history.size(), 2u);
+}
+
+void expect_error(const std::string& text, const std::string& want) {
+  try {
+    checkpoint_from_json_text(text, "cp.json");
+    ADD_FAILURE() << "no error for " << want;
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(want), std::string::npos) << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+    EXPECT_EQ(m.rfind("cp.json: ", 0), 0u) << m;
+  }
+}
+
+TEST(Evolution, BadCheckpointsGiveOneLineErrors) {
+  const EvolutionState st = run(small_settings(12, 1, 50), 2);
+  const std::string good = checkpoint_to_json_text(st);
+  auto replace = [&](const std::string& from, const std::string& to) {
+    std::string t = good;
+    const size_t at = t.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return t.replace(at, from.size(), to);
+  };
+  expect_error("{ not json", "not valid JSON");
+  expect_error("[1, 2]", "expected a JSON object");
+  expect_error(replace("\"evoquarium-evolution-checkpoint\"", "\"other\""), "format");
+  expect_error(replace("\"population\": 12", "\"population\": 1"), "settings.population: 1 is outside");
+  // (keys are written sorted, settings' fields at an indent of 2)
+  expect_error(replace("\n  \"steps\": 50", "\n  \"steps\": \"many\""), "settings.steps: expected an integer");
+  expect_error(replace("\"id\": 0", "\"id\": -4"), "population[0].id: expected a non-negative integer");
+  expect_error(replace("\"stepper\": \"step\"", "\"stepper\": \"rk4\""), "settings.sim.stepper");
+  expect_error(replace("\"generation\": 0,", "\"generation\": 5,"), "generation: 5 is outside");
+  expect_error(replace("\"pinned\": false", "\"pinned\": 3"), "population[0].pinned: expected true or false");
+  expect_error(replace("\"origin\": \"random\"", "\"origin\": \"magic\""), "population[0].origin");
+  expect_error(replace("\"nodes\"", "\"nodez\""), "population[0].creature");
+}
+
+TEST(Evolution, GenerationFilesHaveTheHeaderAndOneRowPerGeneration) {
+  const EvolutionState st = run(small_settings(12, 3, 80), 2);
+  TempDir dir("evq-files");
+  write_generation_files(dir.str(), st);
+  write_population_files(dir.str(), st, 3);
+  std::istringstream csv(read_file(dir.str() + "/generations.csv"));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "generation,best,mean,min,blowups,cutoffs,evals_per_s,seconds");
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    EXPECT_EQ(line.rfind(std::to_string(rows) + ",", 0), 0u) << line;
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 7);
+    ++rows;
+  }
+  EXPECT_EQ(rows, 3);
+  const Creature best = load_creature(dir.str() + "/best.creature.json");
+  EXPECT_EQ(best.fitness, st.history.back().best);
+  EXPECT_EQ(load_creature(dir.str() + "/population/000.creature.json").fitness, best.fitness);
+  EXPECT_GE(best.fitness, load_creature(dir.str() + "/population/001.creature.json").fitness);
+  EXPECT_TRUE(std::filesystem::exists(dir.path / "population/002.creature.json"));
+  EXPECT_FALSE(std::filesystem::exists(dir.path / "population/003.creature.json"));
+  EXPECT_TRUE(std::filesystem::exists(dir.path / "checkpoint.json"));
+}
+
+TEST(Evolution, SettingsAreValidated) {
+  EvolutionSettings s;
+  EXPECT_EQ(validate_settings(s), "");
+  s.population = 1;
+  EXPECT_EQ(validate_settings(s).rfind("population:", 0), 0u);
+  s = {};
+  s.selection.reproduction = 0.8;
+  s.selection.crossover = 0.3;
+  EXPECT_EQ(validate_settings(s).rfind("reproduction:", 0), 0u);
+}
+
+}  // namespace
+}  // namespace evo

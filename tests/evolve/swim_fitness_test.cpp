@@ -1,0 +1,124 @@
+#include "evolve/swim_fitness.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "evolve/evolution.h"
+#include "sim/sim_fixtures.h"
+
+namespace evo {
+namespace {
+
+TEST(SwimFitness, HandComputedClosedTrajectory) {
+  // Steps of length 5, 12 and 13 that return to the start: path 30, net displacement 0.
+  const std::vector<glm::dvec3> p = {{0, 0, 0}, {3, 4, 0}, {3, 4, 12}, {0, 0, 0}};
+  EXPECT_DOUBLE_EQ(swim_fitness(p), 0.5 * 30.0 + 1.0 * 0.0);
+}
+
+TEST(SwimFitness, HandComputedOpenTrajectory) {
+  // Path 1 + 1 + 2 = 4; end (1, 1, 2) - start (0, 0, 0) has length sqrt(6).
+  const std::vector<glm::dvec3> p = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {1, 1, 2}};
+  EXPECT_DOUBLE_EQ(swim_fitness(p), 0.5 * 4.0 + std::sqrt(6.0));
+  EXPECT_DOUBLE_EQ(swim_fitness(p, {2.0, 3.0}), 2.0 * 4.0 + 3.0 * std::sqrt(6.0));
+  // A straight swim of the same path length scores more: the k_b term rewards straightness.
+  const std::vector<glm::dvec3> straight = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {4, 0, 0}};
+  EXPECT_DOUBLE_EQ(swim_fitness(straight), 0.5 * 4.0 + 4.0);
+  EXPECT_DOUBLE_EQ(swim_fitness({{1, 2, 3}}), 0.0);
+}
+
+TEST(SwimFitness, MeterMatchesTheFormulaOnATrial) {
+  const BodyPlan fish = test_fish();
+  SwimTrial trial;
+  trial.steps = 200;
+  const SwimScore s = swim_trial(fish, trial);
+  // The same trajectory, recorded by hand.
+  Swimmer sw(fish, trial.sim);
+  std::vector<glm::dvec3> p = {sw.centre_of_mass()};
+  for (int i = 0; i < trial.steps; ++i) {
+    sw.drive_controllers();
+    ASSERT_TRUE(sw.step());
+    p.push_back(sw.centre_of_mass());
+  }
+  EXPECT_FALSE(s.blew_up);
+  EXPECT_FALSE(s.cut_off);
+  EXPECT_EQ(s.steps, 200);
+  EXPECT_NEAR(s.fitness, swim_fitness(p), 1e-12 * (1.0 + s.fitness));
+  EXPECT_GT(s.fitness, 0.01);  // the fish moves
+}
+
+TEST(SwimFitness, BlowUpScoresZeroAndStopsAtOnce) {
+  SwimTrial trial;
+  trial.steps = 300;
+  // Any motion faster than 1 µm/s counts as a blow-up: the first stroke trips it.
+  trial.sim.max_speed = 1e-6;
+  const SwimScore s = swim_trial(test_fish(), trial);
+  EXPECT_TRUE(s.blew_up);
+  EXPECT_FALSE(s.cut_off);
+  EXPECT_EQ(s.fitness, 0.0);
+  EXPECT_LT(s.steps, 5);
+  EXPECT_GE(s.steps, 1);
+}
+
+TEST(SwimFitness, CutOffAtQuarterTimeKeepsTheScoreSoFar) {
+  SwimTrial trial;
+  trial.steps = 200;
+  EXPECT_EQ(cutoff_step(trial), 50);
+  SwimTrial quarter = trial;
+  quarter.steps = 50;
+  const SwimScore partial = swim_trial(test_fish(), quarter);
+
+  // Threshold above what the fish reaches by step 50: stopped there, with that score.
+  trial.cutoff_threshold = partial.fitness * 1.0001;
+  const SwimScore cut = swim_trial(test_fish(), trial);
+  EXPECT_TRUE(cut.cut_off);
+  EXPECT_FALSE(cut.blew_up);
+  EXPECT_EQ(cut.steps, 50);
+  EXPECT_EQ(cut.fitness, partial.fitness);
+
+  // Just below: it swims on to the end.
+  trial.cutoff_threshold = partial.fitness * 0.9999;
+  const SwimScore kept = swim_trial(test_fish(), trial);
+  EXPECT_FALSE(kept.cut_off);
+  EXPECT_EQ(kept.steps, 200);
+  EXPECT_GT(kept.fitness, partial.fitness);
+
+  // No threshold: same full run.
+  trial.cutoff_threshold = 0.0;
+  EXPECT_EQ(swim_trial(test_fish(), trial).fitness, kept.fitness);
+}
+
+Individual scored(double f, bool blew_up = false, bool cut_off = false) {
+  Individual i;
+  i.evaluated = true;
+  i.score.fitness = f;
+  i.score.blew_up = blew_up;
+  i.score.cut_off = cut_off;
+  return i;
+}
+
+TEST(SwimFitness, CutOffThresholdIgnoresFailedIndividuals) {
+  // Lowest that completed is 2.0: a blow-up's 0 and a cut-off's partial 0.1 do not count.
+  std::vector<Individual> prev = {scored(3.0), scored(0.0, true), scored(2.0), scored(0.1, false, true), scored(5.0)};
+  EXPECT_DOUBLE_EQ(cutoff_threshold(prev, 0.2), 0.4);
+  // Nobody completed: no cut-off.
+  std::vector<Individual> failed = {scored(0.0, true), scored(0.3, false, true)};
+  EXPECT_EQ(cutoff_threshold(failed, 0.2), 0.0);
+  EXPECT_EQ(cutoff_threshold({}, 0.2), 0.0);
+}
+
+TEST(SwimFitness, MeasureSwimReportsSpeedInBodyLengths) {
+  const BodyPlan fish = test_fish();
+  const SwimReport r = measure_swim(fish, 2.0);
+  EXPECT_FALSE(r.blew_up);
+  EXPECT_NEAR(r.seconds, 2.0, 1e-9);
+  EXPECT_GT(r.distance_m, 0.0);
+  EXPECT_LE(r.distance_m, r.path_m + 1e-12);
+  EXPECT_DOUBLE_EQ(r.speed_m_per_s, r.distance_m / r.seconds);
+  EXPECT_DOUBLE_EQ(r.body_length_m, body_length(fish));
+  EXPECT_DOUBLE_EQ(r.speed_bl_per_s, r.speed_m_per_s / r.body_length_m);
+  EXPECT_DOUBLE_EQ(r.fitness, 0.5 * r.path_m + r.distance_m);
+}
+
+}  // namespace
+}  // namespace evo

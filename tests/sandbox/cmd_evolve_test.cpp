@@ -1,0 +1,91 @@
+// The evolve and swim commands end to end: files written, resume equal to an unbroken run,
+// one-line errors with a non-zero exit.
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include "core/atomic_file.h"
+
+namespace {
+
+struct Result {
+  int code = -1;
+  std::string out;  // stdout and stderr
+};
+
+Result run(const std::string& args) {
+  Result r;
+  const std::string cmd = std::string(EVQ_BINARY) + " " + args + " 2>&1";
+  std::FILE* p = ::popen(cmd.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+  const int status = ::pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+struct Dir {
+  std::filesystem::path path;
+  Dir() : path(std::filesystem::temp_directory_path() / ("evq-cmd-evolve-" + std::to_string(::getpid()))) {
+    std::filesystem::remove_all(path);
+  }
+  ~Dir() { std::filesystem::remove_all(path); }
+};
+
+TEST(EvolveCommand, WritesTheRunAndResumesExactly) {
+  if (!std::filesystem::exists(EVQ_BINARY)) GTEST_SKIP() << "evoquarium not built";
+  Dir d;
+  const std::string a = (d.path / "a").string(), b = (d.path / "b").string();
+  const std::string common = " --population 12 --steps 120 --seed 5";
+  Result r = run("evolve" + common + " --generations 3 --threads 2 --out " + a);
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* f : {"best.creature.json", "checkpoint.json", "generations.csv", "population/000.creature.json",
+                        "population/001.creature.json"})
+    EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(a) / f)) << f;
+  const std::string csv = evo::read_file(a + "/generations.csv");
+  EXPECT_EQ(csv.rfind("generation,best,mean,min,blowups,cutoffs,evals_per_s,seconds\n", 0), 0u);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
+
+  // Two generations, then resumed to three on one thread: the same best creature, bit for bit.
+  ASSERT_EQ(run("evolve" + common + " --generations 2 --out " + b).code, 0);
+  r = run("evolve --generations 3 --threads 1 --resume --out " + b);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(evo::read_file(a + "/best.creature.json"), evo::read_file(b + "/best.creature.json"));
+
+  r = run("swim --seconds 2 --json --creature " + a + "/best.creature.json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* k : {"distance_m", "speed_m_per_s", "body_length_m", "speed_bl_per_s", "blew_up"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_NEAR(j["speed_m_per_s"].get<double>(), j["distance_m"].get<double>() / 2.0, 1e-9);
+  EXPECT_NEAR(j["speed_bl_per_s"].get<double>(), j["speed_m_per_s"].get<double>() / j["body_length_m"].get<double>(), 1e-9);
+}
+
+TEST(EvolveCommand, BadInputGivesOneLineAndNonZeroExit) {
+  if (!std::filesystem::exists(EVQ_BINARY)) GTEST_SKIP() << "evoquarium not built";
+  Dir d;
+  Result r = run("evolve --resume --out " + (d.path / "none").string());
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find("checkpoint.json: cannot read"), std::string::npos) << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+
+  r = run("swim --creature " + (d.path / "missing.creature.json").string());
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find("missing.creature.json"), std::string::npos) << r.out;
+
+  const std::string c = (d.path / "c").string();
+  ASSERT_EQ(run("evolve --population 6 --generations 1 --steps 20 --out " + c).code, 0);
+  r = run("evolve --population 7 --generations 2 --resume --out " + c);
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find("settings.population"), std::string::npos) << r.out;
+}
+
+}  // namespace
