@@ -19,7 +19,7 @@ double capsule_mass(double radius, double length) {
 void assign_motor_strength(BodyPlan& plan) {
   for (size_t i = 1; i < plan.parts.size(); ++i) {
     PartPlan& p = plan.parts[i];
-    const double r = std::max(p.radius, plan.parts[size_t(p.parent)].radius);
+    const double r = std::min(p.radius, plan.parts[size_t(p.parent)].radius);
     p.max_torque = kMuscleStress * kPi * r * r * r;
   }
 }

@@ -26,12 +26,16 @@ inline constexpr double kWaterDensity = 1000.0;   // ρ, kg/m³ (SPEC §4)
 inline constexpr double kBodyDensity = 1000.0;    // equal to water: neutral buoyancy
 
 // Motor strength rule (the paper gives none). Sims 1994 made strength proportional to the
-// cross-section of the parts a joint connects; a torque also needs a lever arm, so here
-//   τ_max = kMuscleStress · π R² · R,   R = max(R_parent, R_child),
-// the force of a muscle filling the thicker part's cross-section acting at an arm of its
-// radius. kMuscleStress is vertebrate skeletal muscle's peak isometric stress (about
-// 0.2 MPa). Measured (tests/sim, notes on issue 2): with a third of it creatures only
-// creep, because every stroke is torque-limited and so power and recovery strokes match.
+// larger cross-section of the two parts a joint connects. A torque also needs a lever arm,
+// and the muscles that cross a joint must fit through its neck, so here
+//   τ_max = kMuscleStress · π R² · R,   R = min(R_parent, R_child):
+// a muscle filling the thinner part's cross-section acting at an arm of its radius.
+// kMuscleStress is vertebrate skeletal muscle's peak isometric stress (about 0.2 MPa).
+// Why the thinner part (measured, notes on issue 2): with the thicker one a fat torso gave a
+// thin 35 kg limb 37 kN·m, enough to whip it at 27 rad/s (tip speed 27 m/s) against its own
+// drag; such strokes are unresolved at dt = 0.01 and evolution harvested the integration
+// error (2.19 m/s at dt = 0.01, 1.56 m/s at 0.0025). With the thinner part the same limb
+// peaks near 3.5 rad/s, a real tail beat's range.
 inline constexpr double kMuscleStress = 2.0e5;  // Pa
 
 struct MotorProgram {

@@ -109,6 +109,7 @@ Swimmer::Swimmer(const BodyPlan& plan, const SimConfig& config)
   o.bodies.resize(parts.size());
   o.joints.assign(parts.size(), nullptr);
   masses_.resize(parts.size());
+  inertia_.resize(parts.size());
   for (size_t i = 0; i < parts.size(); ++i) {
     const PartPlan& p = parts[i];
     dBodyID b = dBodyCreate(o.world);
@@ -122,6 +123,7 @@ Swimmer::Swimmer(const BodyPlan& plan, const SimConfig& config)
     dBodySetRotation(b, r);
     o.bodies[i] = b;
     masses_[i] = m.mass;
+    inertia_[i] = glm::dvec3(m.I[0], m.I[5], m.I[10]);
     total_mass_ += m.mass;
   }
   for (size_t i = 1; i < parts.size(); ++i) {
@@ -213,19 +215,33 @@ void Swimmer::drive_controllers() {
   set_motor_targets(out);
 }
 
+// Drag is applied explicitly, from the velocities at the start of the step, as the paper's
+// first-order stepping does. A smooth "stable" scaling, F / (1 + c|v|dt), was tried and
+// dropped: motors drive limbs kinematically, so scaling their drag by their own mass
+// weakened fast strokes more than slow ones, and evolution turned that into thrust that
+// vanishes as dt -> 0 (1.67 m/s at dt = 0.01, 0.55 m/s converged). What is kept is a cap that
+// is inactive in resolved motion: drag may at most stop a body within one step
+// (|F| dt <= m|v|, |T_i| dt <= I_i|ω_i|), never fling it backwards.
 void Swimmer::apply_drag() {
   const double rho = config_.water_density;
+  const double dt = config_.dt;
   for (size_t i = 0; i < plan_.parts.size(); ++i) {
     dBodyID b = ode_->bodies[i];
     const CapsuleShape shape{plan_.parts[i].radius, plan_.parts[i].length};
     const glm::dmat3 rot = to_glm_rotation(dBodyGetRotation(b));
     // Flow velocity on a capsule is minus its centre-of-mass velocity (SPEC §4).
     const glm::dvec3 v = to_glm(dBodyGetLinearVel(b));
-    const glm::dvec3 f = config_.drag_model == DragModel::Paper ? drag_force(shape, rot[2], v, rho)
-                                                                : drag_force_crossflow(shape, rot[2], v, rho);
+    glm::dvec3 f = config_.drag_model == DragModel::Paper ? drag_force(shape, rot[2], v, rho)
+                                                          : drag_force_crossflow(shape, rot[2], v, rho);
+    const double fmag = glm::length(f), stop = masses_[i] * glm::length(v) / dt;
+    if (fmag > stop) f *= stop / fmag;
     dBodyAddForce(b, f.x, f.y, f.z);
     const glm::dvec3 w_local = glm::transpose(rot) * to_glm(dBodyGetAngularVel(b));
-    const glm::dvec3 t = drag_torque_local(shape, w_local, rho);
+    glm::dvec3 t = drag_torque_local(shape, w_local, rho);
+    for (int a = 0; a < 3; ++a) {
+      const double stop_t = inertia_[i][a] * std::abs(w_local[a]) / dt;
+      if (std::abs(t[a]) > stop_t) t[a] = std::copysign(stop_t, t[a]);
+    }
     dBodyAddRelTorque(b, t.x, t.y, t.z);
   }
 }

@@ -102,6 +102,7 @@ class Swimmer {
   SimConfig config_;
   std::unique_ptr<Ode> ode_;
   std::vector<double> masses_;
+  std::vector<glm::dvec3> inertia_;  // principal moments (local x, y, z) per part
   std::vector<std::pair<int, int>> contact_pairs_;
   double total_mass_ = 0.0;
   int dof_ = 0;

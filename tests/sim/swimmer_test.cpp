@@ -49,9 +49,25 @@ TEST(Swimmer, TerminalVelocityAlongAndAcrossTheAxis) {
   for (DragModel m : {DragModel::Paper, DragModel::CrossFlow}) {
     const double along = terminal_speed({0, 0, F}, m);
     const double across = terminal_speed({F, 0, 0}, m);
-    EXPECT_NEAR(along, std::sqrt(F / (kWaterDensity * kPi * R * R)), 1e-3);
-    EXPECT_NEAR(across, std::sqrt(F / (kWaterDensity * (2 * R * L + kPi * R * R))), 1e-3);
+    EXPECT_NEAR(along, std::sqrt(F / (kWaterDensity * kPi * R * R)), 1e-6);
+    EXPECT_NEAR(across, std::sqrt(F / (kWaterDensity * (2 * R * L + kPi * R * R))), 1e-6);
   }
+}
+
+TEST(Swimmer, StiffDragStopsButNeverReversesInOneStep) {
+  // A small capsule at 40 m/s: its explicit drag impulse would be c|v|dt = 75 times its
+  // momentum and fling it backwards; the cap stops it instead.
+  const double R = 0.1, L = 0.2;
+  Swimmer s(single_capsule(R, L));
+  s.set_part_velocity(0, {40.0, 0, 0}, {0, 0, 0});
+  s.step();
+  EXPECT_NEAR(s.part(0).velocity.x, 0.0, 1e-9);
+  // In resolved motion the cap is inactive: one step at 0.5 m/s loses exactly ρA v² dt / m.
+  Swimmer slow(single_capsule(R, L));
+  slow.set_part_velocity(0, {0.5, 0, 0}, {0, 0, 0});
+  slow.step();
+  const double loss = kWaterDensity * (2 * R * L + kPi * R * R) * 0.25 * 0.01 / capsule_mass(R, L);
+  EXPECT_NEAR(slow.part(0).velocity.x, 0.5 - loss, 1e-12);
 }
 
 // Spin about a principal axis decays as I ω' = -k ω², so ω(t) = ω0 / (1 + k ω0 t / I).
@@ -66,7 +82,7 @@ TEST(Swimmer, SpinDecaysAsTheQuadraticDragLawOnEachAxis) {
     glm::dvec3 w0(0.0);
     w0[axis] = 4.0;
     s.set_part_velocity(0, glm::dvec3(0.0), w0);
-    // ODE integrates velocities explicitly: the same recurrence, step by step, must match to
+    // ODE integrates the torque explicitly: the same recurrence, step by step, must match to
     // rounding, and the closed form to the integrator's first-order error.
     double discrete = 4.0;
     for (int i = 0; i < 200; ++i) {
