@@ -1,0 +1,65 @@
+#pragma once
+// Clips from the simulation: the "swim" loop of one controller period (or a few, see
+// kMaxSwimCycles) in the creature's own frame. ("follow" along a path: export/sample_follow.h.)
+#include <array>
+#include <vector>
+
+#include "export/rig.h"
+#include "sim/body_plan.h"
+#include "sim/swimmer.h"
+
+namespace evo::exporter {
+
+struct SwimSampling {
+  double fps = 30.0;           // wanted key rate; the actual rate is a whole number of steps
+  int settle_periods = 4;      // simulated before sampling, so the gait has settled
+  double max_dt = 0.01;        // the simulation's usual step (SimConfig::dt)
+  int cycles = 0;              // periods in the loop; 0 = the shortest that closes (see below)
+};
+
+// Most controller periods one swim loop may span. A settled gait usually repeats every
+// period D, but a driven nonlinear body can lock into a cycle of 2D (strokes alternate; seen
+// here while joint stops were soft), and one period of that cannot loop without a jump.
+inline constexpr int kMaxSwimCycles = 4;
+// Closure differences below this (body lengths + radians) count as equal.
+inline constexpr double kSwimClosureSlack = 1e-4;
+
+struct SwimSample {
+  Clip clip;                   // "swim": keys 0..N over exactly `cycles` periods, key N == key 0
+  int cycles = 1;              // periods in the loop (1 unless the gait repeats only every 2D+)
+  int torso = 0;               // brain/torso.h: closest on average to the centre of mass
+  // How the simulation ran, so a caller can replay it: keys are the states after
+  // first_step + k * stride steps of a Swimmer(plan, config) driven by drive_controllers().
+  SimConfig config;
+  int first_step = 0;
+  int stride = 1;
+  // The gait's own mismatch between the sampled shapes at t = cycles·D and t = 0 after
+  // removing the net motion; the last key is then set to the first, hiding this much.
+  double loop_error_m = 0.0;    // largest pivot distance
+  double loop_error_rad = 0.0;  // largest rotation angle
+  // The same mismatch for a loop of m periods, m = 1..kMaxSwimCycles ([0] unused).
+  std::array<double, kMaxSwimCycles + 1> gap_m{}, gap_rad{};
+};
+
+// Step size and key stride so one period D is a whole number of steps and of keys:
+// steps = stride * keys, dt = D / steps <= max_dt, keys close to D * fps (at least 4).
+// Exact alignment means every key is a real simulated state and the clip lasts exactly D.
+void swim_timing(double period, double fps, double max_dt, double* dt, int* stride, int* keys);
+
+// Simulates the creature straight ahead (its own controllers, no brain), lets the gait
+// settle, then samples kMaxSwimCycles periods and keeps the shortest whole number of periods
+// after which the body's shape repeats (choose_swim_cycles). The cycle's net rigid motion G (the torso's pose at D
+// relative to its pose at 0) is removed gradually over the period, G(s) for s = t/D,
+// interpolated about the torso, so the loop neither drifts nor jumps; the result is then
+// turned so the mean swimming direction is +Z and translated so the mean centre of mass is
+// the origin. Throws std::runtime_error if the simulation blows up.
+SwimSample sample_swim(const BodyPlan& plan, const SwimSampling& options = {});
+
+// score[m] (m = 1..size-1; score[0] unused): how badly the shape after m periods misses the
+// start. Returns the smallest m within twice the best score (plus kSwimClosureSlack).
+int choose_swim_cycles(const std::vector<double>& score);
+
+// World poses of every part of a swimmer now.
+std::vector<PartPose> part_poses(const Swimmer& s);
+
+}  // namespace evo::exporter
