@@ -1,0 +1,124 @@
+#include "brain/follow.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
+#include "brain/placement.h"
+#include "brain/warp.h"
+#include "sim/controller.h"
+
+namespace evo {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}
+
+FollowCourse make_course(const BodyPlan& rest_plan, const CreatureProbe& probe, const Path& path) {
+  FollowCourse c;
+  c.path = path;
+  c.plan = place_at_path_start(rest_plan, probe.forward, path);
+  c.torso = probe.torso;
+  c.body_length = probe.body_length;
+  c.dof = rest_plan.dof();
+  return c;
+}
+
+FollowCourse make_course(const BodyPlan& rest_plan, const Path& path, const SimConfig& sim) {
+  return make_course(rest_plan, probe_creature(rest_plan, sim), path);
+}
+
+PathFollower::PathFollower(const FollowCourse& course, const Network* brain, const FollowParams& params)
+    : course_(course), brain_(brain), params_(params), swimmer_(course.plan, params.sim),
+      base_period_(course.plan.period),
+      tracker_(course.path, {course.body_length, params.lookahead_time, params.min_lookahead_bl},
+               swimmer_.centre_of_mass(), swimmer_.centre_of_mass_velocity()) {
+  outputs_.assign(size_t(2 * course_.dof + 1), 0.0);
+  targets_.assign(size_t(course_.dof), 0.0);
+  command_ = neutral_command(course_.dof, base_period_);
+  start_cycle();
+}
+
+void PathFollower::start_cycle() {
+  ++cycles_;
+  if (!brain_) return;  // stays neutral: the stage-1 gait
+  const PartState torso = swimmer_.part(course_.torso);
+  const glm::dmat3 to_local = glm::transpose(torso.rotation);
+  const double bl = course_.body_length;
+  const glm::dvec3 v = to_local * tracker_.velocity() / bl;
+  const glm::dvec3 t = to_local * (tracker_.target().point.point - tracker_.com()) / bl;
+  const double v3[3] = {v.x, v.y, v.z}, t3[3] = {t.x, t.y, t.z};
+  network_inputs(v3, t3, outputs_, inputs_);
+  std::vector<double> out(outputs_.size());
+  brain_->evaluate(inputs_.data(), out.data());
+  outputs_ = std::move(out);
+  command_ = decode_outputs(outputs_, course_.dof, base_period_);
+}
+
+void PathFollower::compute_motor_targets() {
+  const BodyPlan& plan = swimmer_.plan();
+  const double tau = std::clamp((swimmer_.time() - cycle_start_) / command_.period, 0.0, 1.0);
+  const double rate = 2.0 * kPi / command_.period;
+  size_t k = 0;
+  for (size_t i = 1; i < plan.parts.size(); ++i) {
+    const PartPlan& p = plan.parts[i];
+    for (int d = 0; d < dof_count(p.joint); ++d, ++k) {
+      const double phase = plan.phase_offsets ? p.motor[size_t(d)].phase : 0.0;
+      const double warp = command_.warp[k];
+      const double u = controller_value(p.motor[size_t(d)].curve, time_warp(tau, warp) + phase);
+      targets_[k] = p.mirror_sign * p.range[size_t(d)] * rate * command_.scale[k] * u * time_warp_rate(tau, warp);
+    }
+  }
+}
+
+bool PathFollower::step() {
+  if (swimmer_.blown_up()) return false;
+  if (swimmer_.time() >= cycle_start_ + command_.period) {
+    cycle_start_ += command_.period;
+    start_cycle();
+  }
+  compute_motor_targets();
+  swimmer_.set_motor_targets(targets_.data());
+  if (!swimmer_.step()) return false;
+  tracker_.update(swimmer_.centre_of_mass(), swimmer_.centre_of_mass_velocity(), params_.sim.dt);
+  return true;
+}
+
+FollowResult run_follow(const FollowCourse& course, const Network* brain, const FollowParams& params,
+                        const FollowRunOptions& options) {
+  PathFollower follower(course, brain, params);
+  FollowFitnessMeter meter(params.fitness);
+  FollowResult r;
+  const int steps = std::max(0, int(std::lround(options.seconds / params.sim.dt)));
+  const double failure_distance = params.heading_failure_bl * course.body_length;
+  double distance_time = 0.0;
+  for (int s = 0; s < steps; ++s) {
+    // A blown-up step's state is garbage (possibly NaN): it is not measured.
+    if (!follower.step()) {
+      r.group = FollowGroup::BlowUp;
+      break;
+    }
+    const double d = follower.closest().distance;
+    meter.add(d, follower.along_speed(), follower.target_acceleration(), params.sim.dt);
+    distance_time += d * params.sim.dt;
+    r.max_distance = std::max(r.max_distance, d);
+    if (d > failure_distance) {
+      if (follower.time() <= options.check_time) {
+        r.group = FollowGroup::HeadingFailure;
+        break;
+      }
+      r.strayed = true;
+    }
+    if (options.stop_at_end && follower.reached_end()) break;
+  }
+  r.steps = follower.swimmer().steps();
+  r.seconds = follower.time();
+  r.mean_distance = meter.time() > 0.0 ? distance_time / meter.time() : 0.0;
+  r.progress = follower.progress();
+  r.reached_end = follower.reached_end();
+  r.fitness = meter.score(r.group, steps * params.sim.dt);
+  return r;
+}
+
+}  // namespace evo

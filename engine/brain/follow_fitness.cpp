@@ -1,0 +1,41 @@
+#include "brain/follow_fitness.h"
+
+#include <algorithm>
+
+namespace evo {
+
+const char* group_name(FollowGroup g) {
+  switch (g) {
+    case FollowGroup::Normal: return "normal";
+    case FollowGroup::HeadingFailure: return "heading_failure";
+    case FollowGroup::BlowUp: return "blow_up";
+  }
+  return "?";
+}
+
+double instantaneous_fitness(const FollowFitnessParams& k, double d_min, double v_t, double a_t) {
+  return k.k1 * d_min - k.k2 * v_t - k.k3 * a_t;
+}
+
+void FollowFitnessMeter::add(double d_min, double v_t, double a_t, double dt) {
+  integral_ += instantaneous_fitness(k_, d_min, v_t, a_t) * dt;
+  time_ += dt;
+}
+
+double FollowFitnessMeter::score(FollowGroup group, double run_time) const {
+  const double m = std::clamp(mean(), -kFailureMeanClamp, kFailureMeanClamp);
+  switch (group) {
+    case FollowGroup::HeadingFailure: return k_.heading_penalty + m;
+    case FollowGroup::BlowUp: return k_.blowup_penalty + m;
+    case FollowGroup::Normal: break;
+  }
+  if (time_ > 0.0 && time_ < run_time) return integral_ * (run_time / time_);
+  return integral_;
+}
+
+double next_check_time(double run_time, double alpha, int normal_count, int population) {
+  const double share = population > 0 ? std::clamp(double(normal_count) / population, 0.0, 1.0) : 0.0;
+  return run_time * ((1.0 - alpha) * share + alpha);
+}
+
+}  // namespace evo

@@ -1,0 +1,59 @@
+#pragma once
+// Stage-2 fitness (SPEC §6, paper §7.2), lower is better:
+//   f = ∫ ( k_1 d_min(t) - k_2 v_t(t) - k_3 a_T(t) ) dt,   k_1 = 0.1, k_2 = 2.0, k_3 = 1.0
+// d_min the distance to the path, v_t the velocity along the path at the closest point, a_T
+// the acceleration towards the current target. S(t) is the integrand.
+//
+// Three groups: normal; heading failure (too far from the path); blow-up (worst). A failure
+// stops the run at t_a and scores  P + (1/t_a)∫S dt  (heading) or  Q + ... (blow-up).
+// Decisions:
+// - P = 1e4, Q = 1e5. A normal run's |f| stays far below P: |S| is a few units per second
+//   (speeds of ~1 m/s, distances of metres) over runs of 10-20 s. The mean S of a failed run
+//   is clamped to ±kFailureMeanClamp so that the last, exploding step of a blow-up (a_T of
+//   thousands of m/s²) cannot move a failure into another group.
+// - A normal run that reaches the path's end before the run time T stops there and scores
+//   its integral scaled by T/t_a: as if it kept its average, so finishing early (being fast)
+//   is never worse than swimming on.
+#include <string>
+
+namespace evo {
+
+struct FollowFitnessParams {
+  double k1 = 0.1;   // distance weight (paper, Table 1)
+  double k2 = 2.0;   // speed-along-the-path weight
+  double k3 = 1.0;   // acceleration-towards-the-target weight
+  double heading_penalty = 1.0e4;   // P
+  double blowup_penalty = 1.0e5;    // Q
+};
+
+inline constexpr double kFailureMeanClamp = 1.0e3;
+
+enum class FollowGroup { Normal = 0, HeadingFailure = 1, BlowUp = 2 };
+const char* group_name(FollowGroup g);
+
+// S(t).
+double instantaneous_fitness(const FollowFitnessParams& k, double d_min, double v_t, double a_t);
+
+// Integrates S over a run.
+class FollowFitnessMeter {
+ public:
+  explicit FollowFitnessMeter(FollowFitnessParams params = {}) : k_(params) {}
+  void add(double d_min, double v_t, double a_t, double dt);
+  double integral() const { return integral_; }
+  double time() const { return time_; }
+  double mean() const { return time_ > 0.0 ? integral_ / time_ : 0.0; }
+  // The run's fitness in its group; `run_time` is T (a normal run that stopped early at
+  // the path's end is scaled to it).
+  double score(FollowGroup group, double run_time) const;
+
+ private:
+  FollowFitnessParams k_;
+  double integral_ = 0.0;
+  double time_ = 0.0;
+};
+
+// The growing check time (SPEC §6): failures are checked only while t <= t_c;
+//   t_c(g+1) = T ((1 - α) N_g / P_size + α),  N_g the normal survivors of generation g.
+double next_check_time(double run_time, double alpha, int normal_count, int population);
+
+}  // namespace evo

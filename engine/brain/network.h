@@ -1,0 +1,88 @@
+#pragma once
+// The stage-2 network (SPEC §6, paper §7.1): one hidden layer of bipolar sigmoid units that
+// modulates a stage-1 creature's motor controllers once per controller cycle.
+//
+// N = the body's degrees of freedom (motors), H = hidden units (the paper uses N..2N).
+// Inputs x, I = 2N + 8 of them:
+//   x[0..2]       v, the centre of mass velocity in the torso's frame, in body lengths per s
+//   x[3..5]       T - c, the target relative to the centre of mass in the torso's frame, in
+//                 body lengths (scaling by body length makes one brain's numbers mean the same
+//                 on a small and a big creature; speeds are ~0.2-2 BL/s, targets ~1-3 BL)
+//   x[6..2N+6]    the network's previous outputs o (2N + 1), fed back
+//   x[2N+7]       1, the bias
+// Hidden  h_j = σ(Σ_i W1[j][i] x_i),               j < H
+// Outputs o_k = σ(Σ_j W2[k][j] h_j + W2[k][H]),     k < 2N + 1
+//   o[0..N-1]  amplitude scale per motor:  s = 1 + o, in (0, 2)
+//   o[N..2N-1] phase warp per motor:       p = kMaxWarp · o (brain/warp.h)
+//   o[2N]      cycle duration for all:     D = D0 · 1.5^o, clamped to [0.3, 1.2] s
+// Every output's zero means "as stage 1" (s = 1, no warp, the creature's own period D0), so
+// an all-zero chromosome swims exactly the stage-1 gait and training starts from it.
+//
+// Chromosome: W1 row by row (H × I, the bias weight last in each row), then W2 row by row
+// ((2N+1) × (H+1), the bias weight last). Length H(2N+8) + (2N+1)(H+1).
+// The paper prints (H+1)(4N+9) = (H+1)((2N+8) + (2N+1)): it counts the output bias as a
+// (H+1)-th hidden unit with its own input weights, which a constant unit does not use. Ours
+// is shorter by exactly those 2N+8 unused weights (tests/brain/network_test.cpp).
+#include <string>
+#include <vector>
+
+#include "brain/warp.h"
+#include "genome/creature.h"
+
+namespace evo {
+
+inline constexpr int kMaxHiddenUnits = 128;
+inline constexpr double kMaxBrainWeight = 1.0e3;   // |w|: beyond this a weight is garbage
+inline constexpr double kPeriodRange = 1.5;        // D = D0 · 1.5^o
+inline constexpr double kMinCyclePeriod = 0.3;     // s, Table 1
+inline constexpr double kMaxCyclePeriod = 1.2;     // s, Table 1
+
+// Bipolar sigmoid 2/(1+e^-x) - 1 (= tanh(x/2)), values in (-1, 1).
+double bipolar_sigmoid(double x);
+
+struct NetworkShape {
+  int dof = 1;      // N
+  int hidden = 1;   // H
+  int inputs() const { return 2 * dof + 8; }
+  int outputs() const { return 2 * dof + 1; }
+  size_t weight_count() const;        // H(2N+8) + (2N+1)(H+1)
+  size_t paper_weight_count() const;  // (H+1)(4N+9)
+};
+
+class Network {
+ public:
+  // weights.size() must be shape.weight_count() (std::invalid_argument otherwise).
+  Network(NetworkShape shape, std::vector<double> weights);
+  const NetworkShape& shape() const { return shape_; }
+  const std::vector<double>& weights() const { return weights_; }
+  // in: shape.inputs() values; out: shape.outputs() values. Const and thread-safe: one
+  // Network may serve many simulations at once.
+  void evaluate(const double* in, double* out) const;
+
+ private:
+  NetworkShape shape_;
+  std::vector<double> weights_;
+};
+
+// Fills the input vector x (layout above) from scaled velocity, scaled target and the
+// previous outputs (2N + 1 values).
+void network_inputs(const double velocity_bl[3], const double target_bl[3],
+                    const std::vector<double>& previous_outputs, std::vector<double>& x);
+
+// What a cycle runs with, decoded from the outputs.
+struct CycleCommand {
+  std::vector<double> scale;   // s per motor
+  std::vector<double> warp;    // p per motor
+  double period = 0.8;         // D, s
+};
+CycleCommand decode_outputs(const std::vector<double>& outputs, int dof, double base_period);
+// The stage-1 gait: s = 1, p = 0, D = D0.
+CycleCommand neutral_command(int dof, double base_period);
+
+// "" if the record fits a body with `dof` motors, else "FIELD: problem" (field relative to
+// the record, e.g. "weights: 37 values, 3 motors and 4 hidden units need 60").
+std::string validate_brain(const BrainRecord& record, int dof);
+// Network of a record; throws InputError "SOURCE: brains[INDEX].FIELD: problem".
+Network network_from_record(const BrainRecord& record, int dof, const std::string& source, int index);
+
+}  // namespace evo

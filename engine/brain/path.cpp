@@ -1,0 +1,162 @@
+#include "brain/path.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "genome/json_dom.h"
+
+namespace evo {
+
+namespace {
+
+constexpr size_t kMaxPathFileBytes = 16u << 20;
+
+std::string index_field(const std::string& base, size_t i) { return base + "[" + std::to_string(i) + "]"; }
+
+// Closest point on segment k to p.
+PathPoint closest_on_segment(const Path& path, int k, const glm::dvec3& p, double t_lo, double t_hi) {
+  const glm::dvec3 a = path.points[size_t(k)], b = path.points[size_t(k) + 1];
+  const glm::dvec3 ab = b - a;
+  const double len2 = glm::dot(ab, ab);
+  const double t = std::clamp(glm::dot(p - a, ab) / len2, t_lo, t_hi);
+  PathPoint r;
+  r.segment = k;
+  r.t = t;
+  r.point = a + ab * t;
+  r.arc = path.arc[size_t(k)] + t * path.segment_length(k);
+  r.distance = glm::length(p - r.point);
+  return r;
+}
+
+}  // namespace
+
+glm::dvec3 Path::direction(int k) const {
+  return (points[size_t(k) + 1] - points[size_t(k)]) / segment_length(k);
+}
+
+Path make_path(const std::vector<glm::dvec3>& points, const std::string& source, const std::string& name) {
+  if (points.size() > kMaxPathPoints)
+    throw InputError(input_message(source, "points", std::to_string(points.size()) + " points, at most " +
+                                                          std::to_string(kMaxPathPoints) + " allowed"));
+  Path path;
+  path.name = name;
+  for (size_t i = 0; i < points.size(); ++i) {
+    const glm::dvec3& q = points[i];
+    for (int c = 0; c < 3; ++c) {
+      if (!std::isfinite(q[c]))
+        throw InputError(input_message(source, index_field(index_field("points", i), size_t(c)), "not a finite number"));
+      if (std::abs(q[c]) > kMaxPathCoordinate)
+        throw InputError(input_message(source, index_field(index_field("points", i), size_t(c)),
+                                       "beyond ±" + std::to_string(int(kMaxPathCoordinate)) + " m"));
+    }
+    if (!path.points.empty() && glm::length(q - path.points.back()) < kPathPointMerge) continue;
+    path.points.push_back(q);
+  }
+  if (path.points.size() < 2)
+    throw InputError(input_message(source, "points", "a path needs at least 2 distinct points, got " +
+                                                          std::to_string(path.points.size())));
+  path.arc.resize(path.points.size());
+  path.arc[0] = 0.0;
+  for (size_t i = 1; i < path.points.size(); ++i)
+    path.arc[i] = path.arc[i - 1] + glm::length(path.points[i] - path.points[i - 1]);
+  return path;
+}
+
+Path path_from_json_text(const std::string& text, const std::string& source) {
+  // The guarded parser caps nesting (a path needs 3 levels) and names line and column.
+  JsonParseResult parsed = parse_json_guarded(text);
+  if (!parsed.ok) throw InputError(input_message(source, parsed.field, parsed.problem));
+  const nlohmann::ordered_json& doc = parsed.value;
+  if (!doc.is_object()) throw InputError(input_message(source, "", "expected a JSON object {\"points\": [...]}"));
+  std::string name;
+  if (const auto it = doc.find("name"); it != doc.end()) {
+    if (!it->is_string()) throw InputError(input_message(source, "name", "not a string"));
+    name = it->get<std::string>();
+  }
+  const auto it = doc.find("points");
+  if (it == doc.end()) throw InputError(input_message(source, "points", "missing"));
+  if (!it->is_array()) throw InputError(input_message(source, "points", "not an array of [x, y, z]"));
+  if (it->size() > kMaxPathPoints)
+    throw InputError(input_message(source, "points", std::to_string(it->size()) + " points, at most " +
+                                                          std::to_string(kMaxPathPoints) + " allowed"));
+  std::vector<glm::dvec3> points;
+  points.reserve(it->size());
+  for (size_t i = 0; i < it->size(); ++i) {
+    const nlohmann::ordered_json& p = (*it)[i];
+    const std::string field = index_field("points", i);
+    if (!p.is_array() || p.size() != 3)
+      throw InputError(input_message(source, field, p.is_array() ? "expected [x, y, z], got " + std::to_string(p.size()) + " values"
+                                                                 : "expected [x, y, z]"));
+    glm::dvec3 q;
+    for (size_t c = 0; c < 3; ++c) {
+      if (!p[c].is_number()) throw InputError(input_message(source, index_field(field, c), "not a number"));
+      q[int(c)] = p[c].get<double>();
+    }
+    points.push_back(q);
+  }
+  return make_path(points, source, name);
+}
+
+Path load_path(const std::string& file) {
+  return path_from_json_text(read_file(file, kMaxPathFileBytes), file);
+}
+
+std::string path_to_json_text(const Path& path) {
+  // One point per line; numbers as nlohmann writes them (they read back bit for bit).
+  using J = nlohmann::ordered_json;
+  std::string out = "{\n";
+  if (!path.name.empty()) out += "  \"name\": " + J(path.name).dump() + ",\n";
+  out += "  \"points\": [\n";
+  for (size_t i = 0; i < path.points.size(); ++i) {
+    const glm::dvec3& p = path.points[i];
+    out += "    [" + J(p.x).dump() + ", " + J(p.y).dump() + ", " + J(p.z).dump() + "]";
+    out += i + 1 < path.points.size() ? ",\n" : "\n";
+  }
+  return out + "  ]\n}\n";
+}
+
+void save_path(const std::string& file, const Path& path) { write_file_atomic(file, path_to_json_text(path)); }
+
+PathPoint closest_point(const Path& path, const glm::dvec3& p) {
+  return closest_point_in_arc_range(path, p, 0.0, path.length());
+}
+
+PathPoint closest_point_in_arc_range(const Path& path, const glm::dvec3& p, double arc_lo, double arc_hi) {
+  arc_lo = std::clamp(arc_lo, 0.0, path.length());
+  arc_hi = std::clamp(arc_hi, arc_lo, path.length());
+  PathPoint best;
+  best.distance = std::numeric_limits<double>::infinity();
+  // First segment whose end lies at or beyond arc_lo.
+  int k = int(std::lower_bound(path.arc.begin() + 1, path.arc.end(), arc_lo) - path.arc.begin()) - 1;
+  for (; k < path.segments() && path.arc[size_t(k)] <= arc_hi; ++k) {
+    const double len = path.segment_length(k);
+    const double t_lo = std::clamp((arc_lo - path.arc[size_t(k)]) / len, 0.0, 1.0);
+    const double t_hi = std::clamp((arc_hi - path.arc[size_t(k)]) / len, 0.0, 1.0);
+    const PathPoint c = closest_on_segment(path, k, p, t_lo, t_hi);
+    if (c.distance < best.distance) best = c;
+  }
+  return best;
+}
+
+PathPoint point_at_arc(const Path& path, double arc) {
+  arc = std::clamp(arc, 0.0, path.length());
+  int k = int(std::lower_bound(path.arc.begin() + 1, path.arc.end(), arc) - path.arc.begin()) - 1;
+  k = std::clamp(k, 0, path.segments() - 1);
+  PathPoint r;
+  r.segment = k;
+  r.t = std::clamp((arc - path.arc[size_t(k)]) / path.segment_length(k), 0.0, 1.0);
+  r.point = path.points[size_t(k)] + (path.points[size_t(k) + 1] - path.points[size_t(k)]) * r.t;
+  r.arc = arc;
+  return r;
+}
+
+double path_progress(const Path& path, double arc) {
+  return std::clamp(arc / path.length(), 0.0, 1.0);
+}
+
+}  // namespace evo

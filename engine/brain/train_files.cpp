@@ -1,0 +1,353 @@
+#include "brain/train_files.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "brain/network.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "genome/creature_file.h"
+#include "genome/json_dom.h"
+
+namespace evo {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+constexpr const char* kFormat = "evoquarium-brain-checkpoint";
+
+// A JSON value together with where it is ("population[3].weights"), so every read can fail
+// with a one-line message naming the field.
+class Field {
+ public:
+  Field(const Json& v, std::string where, const std::string& source) : v_(v), where_(std::move(where)), source_(source) {}
+
+  [[noreturn]] void fail(const std::string& problem) const { throw InputError(input_message(source_, where_, problem)); }
+
+  Field operator[](const char* key) const {
+    if (!v_.is_object()) fail("expected an object");
+    const auto it = v_.find(key);
+    const std::string where = where_.empty() ? key : where_ + "." + key;
+    if (it == v_.end()) throw InputError(input_message(source_, where, "missing"));
+    return Field(*it, where, source_);
+  }
+  Field operator[](size_t i) const { return Field(v_[i], where_ + "[" + std::to_string(i) + "]", source_); }
+  size_t size(size_t max) const {
+    if (!v_.is_array()) fail("expected an array");
+    if (v_.size() > max) fail(std::to_string(v_.size()) + " entries, at most " + std::to_string(max));
+    return v_.size();
+  }
+  double number() const {
+    if (!v_.is_number()) fail("expected a number");
+    const double x = v_.get<double>();
+    if (!std::isfinite(x)) fail("not finite");
+    return x;
+  }
+  double number(double lo, double hi) const {
+    const double x = number();
+    if (x < lo || x > hi) fail(std::to_string(x) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return x;
+  }
+  int integer(int lo, int hi) const {
+    if (!v_.is_number_integer()) fail("expected an integer");
+    const int64_t x = v_.is_number_unsigned() && v_.get<uint64_t>() > uint64_t(INT64_MAX) ? INT64_MAX : v_.get<int64_t>();
+    if (x < lo || x > hi)
+      fail(std::to_string(x) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return int(x);
+  }
+  uint64_t unsigned_integer() const {
+    if (!v_.is_number_unsigned() && !(v_.is_number_integer() && v_.get<int64_t>() >= 0))
+      fail("expected a non-negative integer");
+    return v_.get<uint64_t>();
+  }
+  bool boolean() const {
+    if (!v_.is_boolean()) fail("expected true or false");
+    return v_.get<bool>();
+  }
+  std::string string() const {
+    if (!v_.is_string()) fail("expected a string");
+    return v_.get<std::string>();
+  }
+
+ private:
+  const Json& v_;
+  std::string where_;
+  const std::string& source_;
+};
+
+void fnv(uint64_t& h, const void* data, size_t n) {
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (size_t i = 0; i < n; ++i) {
+    h ^= p[i];
+    h *= 0x100000001b3ull;
+  }
+}
+void fnv(uint64_t& h, double x) { fnv(h, &x, sizeof x); }
+void fnv(uint64_t& h, const glm::dvec3& v) {
+  for (int i = 0; i < 3; ++i) fnv(h, v[i]);
+}
+
+Json settings_json(const TrainSettings& s) {
+  const FollowParams& f = s.follow;
+  return Json{{"population", s.population},
+              {"generations", s.generations},
+              {"steps", s.steps},
+              {"seed", s.seed},
+              {"hidden", s.hidden},
+              {"alpha", s.alpha},
+              {"elite_fraction", s.elite_fraction},
+              {"tournament_win", s.tournament_win},
+              {"reproduction", s.reproduction},
+              {"max_crossover_points", s.max_crossover_points},
+              {"mutation_rate", s.mutation_rate},
+              {"mutation_sigma", s.mutation_sigma},
+              {"init_sigma", s.init_sigma},
+              {"dt", f.sim.dt},
+              {"lookahead_time", f.lookahead_time},
+              {"min_lookahead_bl", f.min_lookahead_bl},
+              {"heading_failure_bl", f.heading_failure_bl},
+              {"k1", f.fitness.k1},
+              {"k2", f.fitness.k2},
+              {"k3", f.fitness.k3},
+              {"heading_penalty", f.fitness.heading_penalty},
+              {"blowup_penalty", f.fitness.blowup_penalty}};
+}
+
+TrainSettings settings_from(const Field& j) {
+  TrainSettings s;
+  s.population = j["population"].integer(2, 100000);
+  s.generations = j["generations"].integer(1, 1000000);
+  s.steps = j["steps"].integer(1, 100000000);
+  s.seed = j["seed"].unsigned_integer();
+  s.hidden = j["hidden"].integer(0, kMaxHiddenUnits);
+  s.alpha = j["alpha"].number(0.0, 1.0);
+  s.elite_fraction = j["elite_fraction"].number(0.0, 1.0);
+  s.tournament_win = j["tournament_win"].number(0.0, 1.0);
+  s.reproduction = j["reproduction"].number(0.0, 1.0);
+  s.max_crossover_points = j["max_crossover_points"].integer(1, 1000000);
+  s.mutation_rate = j["mutation_rate"].number(0.0, 1.0);
+  s.mutation_sigma = j["mutation_sigma"].number(0.0, 100.0);
+  s.init_sigma = j["init_sigma"].number(0.0, 100.0);
+  FollowParams& f = s.follow;
+  f.sim.dt = j["dt"].number(1e-5, 1.0);
+  f.lookahead_time = j["lookahead_time"].number(0.0, 1e3);
+  f.min_lookahead_bl = j["min_lookahead_bl"].number(0.0, 1e3);
+  f.heading_failure_bl = j["heading_failure_bl"].number(0.0, 1e6);
+  f.fitness.k1 = j["k1"].number();
+  f.fitness.k2 = j["k2"].number();
+  f.fitness.k3 = j["k3"].number();
+  f.fitness.heading_penalty = j["heading_penalty"].number();
+  f.fitness.blowup_penalty = j["blowup_penalty"].number();
+  return s;
+}
+
+Json result_json(const FollowResult& r) {
+  return Json{{"fitness", r.fitness},           {"group", int(r.group)},
+              {"seconds", r.seconds},           {"steps", r.steps},
+              {"mean_distance", r.mean_distance}, {"max_distance", r.max_distance},
+              {"progress", r.progress},         {"reached_end", r.reached_end},
+              {"strayed", r.strayed}};
+}
+
+FollowResult result_from(const Field& j) {
+  FollowResult r;
+  r.fitness = j["fitness"].number();
+  r.group = FollowGroup(j["group"].integer(0, 2));
+  r.seconds = j["seconds"].number(0.0, 1e12);
+  r.steps = j["steps"].integer(0, 2000000000);
+  r.mean_distance = j["mean_distance"].number(0.0, 1e12);
+  r.max_distance = j["max_distance"].number(0.0, 1e12);
+  r.progress = j["progress"].number(0.0, 1.0);
+  r.reached_end = j["reached_end"].boolean();
+  r.strayed = j["strayed"].boolean();
+  return r;
+}
+
+Json stats_json(const TrainGenerationStats& g) {
+  return Json{{"generation", g.generation},
+              {"best", g.best},
+              {"mean", g.mean},
+              {"median", g.median},
+              {"normal", g.normal},
+              {"heading_failures", g.heading_failures},
+              {"stayed", g.stayed},
+              {"blowups", g.blowups},
+              {"check_time", g.check_time},
+              {"best_mean_distance_bl", g.best_mean_distance_bl},
+              {"best_progress", g.best_progress},
+              {"evaluations", g.evaluations}};
+}
+
+TrainGenerationStats stats_from(const Field& j) {
+  TrainGenerationStats g;
+  g.generation = j["generation"].integer(0, 1000000);
+  g.best = j["best"].number();
+  g.mean = j["mean"].number();
+  g.median = j["median"].number();
+  g.normal = j["normal"].integer(0, 100000);
+  g.heading_failures = j["heading_failures"].integer(0, 100000);
+  g.stayed = j["stayed"].integer(0, 100000);
+  g.blowups = j["blowups"].integer(0, 100000);
+  g.check_time = j["check_time"].number();
+  g.best_mean_distance_bl = j["best_mean_distance_bl"].number();
+  g.best_progress = j["best_progress"].number(0.0, 1.0);
+  g.evaluations = j["evaluations"].integer(0, 100000);
+  return g;
+}
+
+std::string number_text(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", x);
+  return buf;
+}
+
+}  // namespace
+
+uint64_t course_hash(const FollowCourse& c) {
+  uint64_t h = 0xcbf29ce484222325ull;
+  fnv(h, c.plan.period);
+  const uint8_t phase = c.plan.phase_offsets;
+  fnv(h, &phase, 1);
+  for (const PartPlan& p : c.plan.parts) {
+    fnv(h, &p.parent, sizeof p.parent);
+    const uint8_t joint = uint8_t(p.joint);
+    fnv(h, &joint, 1);
+    fnv(h, p.length);
+    fnv(h, p.radius);
+    fnv(h, p.start);
+    for (int k = 0; k < 3; ++k) fnv(h, p.rotation[k]);
+    for (int d = 0; d < 2; ++d) {
+      fnv(h, p.range[size_t(d)]);
+      fnv(h, p.motor[size_t(d)].phase);
+      fnv(h, &p.motor[size_t(d)].curve.count, sizeof(int));
+      for (double x : p.motor[size_t(d)].curve.points) fnv(h, x);
+    }
+    fnv(h, p.mirror_sign);
+    fnv(h, p.max_torque);
+  }
+  fnv(h, &c.torso, sizeof c.torso);
+  fnv(h, c.body_length);
+  for (const glm::dvec3& q : c.path.points) fnv(h, q);
+  return h;
+}
+
+std::string train_checkpoint_to_json_text(const TrainState& st, uint64_t hash) {
+  Json pop = Json::array();
+  for (const BrainIndividual& ind : st.population)
+    pop.push_back(Json{{"weights", ind.weights},
+                       {"evaluated", ind.evaluated},
+                       {"evaluated_check_time", ind.evaluated_check_time},
+                       {"result", result_json(ind.result)}});
+  Json history = Json::array();
+  for (const TrainGenerationStats& g : st.history) history.push_back(stats_json(g));
+  const Json doc{{"format", kFormat},
+                 {"version", kBrainCheckpointVersion},
+                 {"course_hash", hash},
+                 {"dof", st.dof},
+                 {"hidden", st.hidden},
+                 {"settings", settings_json(st.settings)},
+                 {"generation", st.generation},
+                 {"check_time", st.check_time},
+                 {"population", std::move(pop)},
+                 {"history", std::move(history)}};
+  return doc.dump() + "\n";
+}
+
+TrainState train_checkpoint_from_json_text(const std::string& text, const std::string& source, uint64_t* hash) {
+  JsonParseResult parsed = parse_json_guarded(text);
+  if (!parsed.ok) throw InputError(input_message(source, parsed.field, parsed.problem));
+  const Field doc(parsed.value, "", source);
+  if (doc["format"].string() != kFormat) doc["format"].fail("not a brain training checkpoint");
+  doc["version"].integer(kBrainCheckpointVersion, kBrainCheckpointVersion);
+  TrainState st;
+  st.settings = settings_from(doc["settings"]);
+  const std::string problem = validate_train_settings(st.settings);
+  // problem is "FIELD: what": the message reads "SOURCE: settings.FIELD: what".
+  if (!problem.empty()) throw InputError(input_message(source, "", "settings." + problem));
+  if (hash) *hash = doc["course_hash"].unsigned_integer();
+  st.dof = doc["dof"].integer(1, 10000);
+  st.hidden = doc["hidden"].integer(1, kMaxHiddenUnits);
+  st.generation = doc["generation"].integer(-1, st.settings.generations - 1);
+  st.check_time = doc["check_time"].number(0.0, 1e12);
+  const size_t weights = NetworkShape{st.dof, st.hidden}.weight_count();
+  const Field pop = doc["population"];
+  const size_t n = pop.size(size_t(st.settings.population));
+  if (st.generation >= 0 && n != size_t(st.settings.population))
+    pop.fail(std::to_string(n) + " individuals, settings.population is " + std::to_string(st.settings.population));
+  for (size_t i = 0; i < n; ++i) {
+    const Field e = pop[i];
+    BrainIndividual ind;
+    const Field w = e["weights"];
+    if (w.size(weights) != weights) w.fail("expected " + std::to_string(weights) + " weights");
+    ind.weights.resize(weights);
+    for (size_t k = 0; k < weights; ++k) ind.weights[k] = w[k].number(-kMaxBrainWeight, kMaxBrainWeight);
+    ind.evaluated = e["evaluated"].boolean();
+    ind.evaluated_check_time = e["evaluated_check_time"].number();
+    ind.result = result_from(e["result"]);
+    st.population.push_back(std::move(ind));
+  }
+  const Field history = doc["history"];
+  const size_t h = history.size(1000000);
+  if (h != size_t(st.generation + 1))
+    history.fail(std::to_string(h) + " rows for " + std::to_string(st.generation + 1) + " completed generations");
+  for (size_t i = 0; i < h; ++i) st.history.push_back(stats_from(history[i]));
+  return st;
+}
+
+TrainState load_train_checkpoint(const std::string& file, uint64_t* hash) {
+  return train_checkpoint_from_json_text(read_file(file), file, hash);
+}
+
+std::string train_generations_csv(const std::vector<TrainGenerationStats>& history) {
+  std::string out = std::string(kTrainCsvHeader) + "\n";
+  for (const TrainGenerationStats& g : history) {
+    out += std::to_string(g.generation) + "," + number_text(g.best) + "," + number_text(g.mean) + "," +
+           number_text(g.median) + "," + std::to_string(g.normal) + "," + std::to_string(g.heading_failures) + "," +
+           std::to_string(g.blowups) + "," + number_text(g.check_time) + "," + number_text(g.best_mean_distance_bl) +
+           "," + number_text(g.best_progress) + "," + std::to_string(g.evaluations) + "," + std::to_string(g.stayed) + "\n";
+  }
+  return out;
+}
+
+BrainRecord best_brain_record(const TrainState& st, const std::string& name, const std::string& trained_on) {
+  const BrainIndividual& best = st.best();
+  BrainRecord r;
+  r.name = name;
+  r.hidden = st.hidden;
+  r.weights = best.weights;
+  r.trained_on = trained_on;
+  r.fitness = best.result.fitness;
+  return r;
+}
+
+int find_brain(const Creature& c, const std::string& name) {
+  for (size_t i = 0; i < c.brains.size(); ++i)
+    if (c.brains[i].name == name) return int(i);
+  return -1;
+}
+
+Creature creature_with_brain(Creature base, const BrainRecord& brain) {
+  const int i = find_brain(base, brain.name);
+  if (i >= 0)
+    base.brains[size_t(i)] = brain;
+  else
+    base.brains.push_back(brain);
+  return base;
+}
+
+void write_train_files(const std::string& dir, const TrainState& st, uint64_t hash, const Creature& base,
+                       const std::string& brain_name, const std::string& trained_on) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError(input_message(dir, "", "cannot create the directory: " + ec.message()));
+  write_file_atomic(dir + "/checkpoint.json", train_checkpoint_to_json_text(st, hash));
+  write_file_atomic(dir + "/generations.csv", train_generations_csv(st.history));
+  if (!st.population.empty() && st.generation >= 0)
+    save_creature(dir + "/best.creature.json", creature_with_brain(base, best_brain_record(st, brain_name, trained_on)));
+}
+
+}  // namespace evo

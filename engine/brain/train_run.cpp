@@ -1,0 +1,35 @@
+#include "brain/train_run.h"
+
+#include <cstdio>
+#include <memory>
+
+#include "core/progress.h"
+#include "core/thread_pool.h"
+#include "sim/ode_context.h"
+
+namespace evo {
+
+void run_training(TrainState& st, const FollowCourse& course, const Creature& base, const TrainRunOptions& o) {
+  ThreadPool pool(o.threads, [] { ensure_ode_thread(); });
+  const uint64_t hash = course_hash(course);
+  std::unique_ptr<ProgressBar> bar;
+  if (o.show_progress)
+    bar = std::make_unique<ProgressBar>("train", double(st.settings.generations), double(st.generation + 1), o.progress_out);
+  std::string status;
+  while (!st.finished()) {
+    const int g = st.generation + 1;
+    const TrainGenerationStats stats = run_training_generation(st, course, pool, [&](size_t done, size_t total) {
+      if (bar) bar->update(g + double(done) / double(total), status);
+    });
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "best %.2f  normal %d (stayed %d)/%d  t_c %.1fs  d %.2f BL  progress %.2f", stats.best,
+                  stats.normal, stats.stayed, st.settings.population, stats.check_time, stats.best_mean_distance_bl,
+                  stats.best_progress);
+    status = buf;
+    if (!o.out_dir.empty()) write_train_files(o.out_dir, st, hash, base, o.brain_name, o.trained_on);
+    if (bar) bar->update(g + 1, status);
+  }
+  if (bar) bar->finish();
+}
+
+}  // namespace evo

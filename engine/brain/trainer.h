@@ -1,0 +1,131 @@
+#pragma once
+// The stage-2 genetic algorithm (SPEC §6, paper §7.2-8): a population of network chromosomes
+// (brain/network.h) evaluated on one course (creature + path, brain/follow.h).
+//
+// Settings as the paper's stage 1, adapted to weight vectors:
+// - the best 20% are copied unchanged (elites);
+// - the other 80%: the first parent wins a size-2 tournament (the better wins with
+//   probability 0.9), 40% are its mutated copies, 60% a crossover with an elite (the paper's
+//   30% crossover plus the 30% grafting, which joins graphs and has no meaning for a
+//   fixed-length weight vector) at 1-4 cut points (the paper allows "up to 4-point");
+// - every offspring is mutated: each weight with probability `mutation_rate` gets Gaussian
+//   noise of deviation `mutation_sigma`.
+// - Generation 0: slot 0 is the all-zero chromosome, the unmodulated stage-1 gait (so the
+//   search starts from "swim straight" and never ranks below it), the rest N(0, init_sigma).
+// - Failures are checked while t <= t_c; t_c starts at α T and grows with the share of normal
+//   survivors N_g (brain/follow_fitness.h), α = 0.25, with two guards: t_c never shrinks, and
+//   it grows by at most kMaxCheckTimeGrowth T per generation:
+//     t_c(g+1) = max(t_c(g), min(t_c(g) + kMaxCheckTimeGrowth T, formula(N_g)))
+//   Why, measured on train-turns: the bare formula oscillates (most survive a short t_c, so
+//   the next is near T, where most fail, so the one after is short again: 4 s, 13 s, 4 s...);
+//   with the floor alone t_c jumped from 5 s to T = 20 s after generation 0 and every run
+//   then failed for 35 generations; counting as N_g only the runs that stayed within the
+//   threshold all run long (TrainGenerationStats::stayed) left t_c stuck at 5 s, since
+//   nothing selects for staying after t_c. Rate-limited, the population adapts to each
+//   longer check before the next.
+// - Heading failure in training at `follow.heading_failure_bl` = kTrainHeadingFailureBl body
+//   lengths, tighter than the 2 BL at which `follow` reports a failure: the fitness weighs
+//   distance lightly (k1 = 0.1 against k2 = 2.0 for speed), so the threshold is what keeps the
+//   brain close to the path; a brain trained to stay within 1.5 BL keeps a margin on paths it
+//   never saw.
+// Deterministic: slot i of generation g draws only from stream_seed(seed, g, i), and every
+// evaluation is a pure function of (chromosome, course, t_c), so the thread count and the
+// order of evaluation change nothing.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "brain/follow.h"
+#include "core/rng.h"
+
+namespace evo {
+
+class ThreadPool;
+
+inline constexpr double kTrainHeadingFailureBl = 1.5;
+inline constexpr double kMaxCheckTimeGrowth = 0.05;  // of T per generation: αT to T in 15 generations at best
+
+// The t_c rule above.
+double grown_check_time(double current, double run_time, double alpha, int normal_count, int population);
+
+inline FollowParams training_follow_params() {
+  FollowParams f;
+  f.heading_failure_bl = kTrainHeadingFailureBl;
+  return f;
+}
+
+struct TrainSettings {
+  int population = 200;          // paper: 200-300
+  int generations = 100;         // paper: 100-200
+  int steps = 1500;              // paper: 1000-2000 steps (15 s at dt = 0.01 s)
+  uint64_t seed = 1;
+  int hidden = 0;                // H; 0 means N (the body's degrees of freedom)
+  double alpha = 0.25;           // t_c(0) = α T
+  double elite_fraction = 0.2;
+  double tournament_win = 0.9;
+  double reproduction = 0.4;     // share of the offspring; the rest is crossover
+  int max_crossover_points = 4;
+  double mutation_rate = 0.1;    // per weight
+  double mutation_sigma = 0.2;
+  double init_sigma = 0.1;   // small: generation 0 stays near the stage-1 gait (fewer instant heading failures)
+  FollowParams follow = training_follow_params();
+
+  double run_seconds() const { return steps * follow.sim.dt; }
+};
+
+// "" or the first problem, naming the setting, e.g. "population: 1 is below 2".
+std::string validate_train_settings(const TrainSettings& s);
+
+struct BrainIndividual {
+  std::vector<double> weights;
+  FollowResult result;
+  bool evaluated = false;
+  double evaluated_check_time = -1.0;  // t_c of `result`; elites keep it while t_c holds
+};
+
+struct TrainGenerationStats {
+  int generation = 0;
+  double best = 0.0, mean = 0.0, median = 0.0;  // fitness (lower is better)
+  int normal = 0, heading_failures = 0, blowups = 0;
+  int stayed = 0;                               // normal and never farther than the threshold: N_g
+  double check_time = 0.0;                      // t_c this generation ran with, s
+  double best_mean_distance_bl = 0.0;           // the best individual's, in body lengths
+  double best_progress = 0.0;
+  int evaluations = 0;                          // simulations actually run
+};
+
+struct TrainState {
+  TrainSettings settings;
+  int dof = 0, hidden = 0;
+  int generation = -1;                 // last completed generation; -1 before the first
+  double check_time = 0.0;             // t_c for the next generation
+  std::vector<BrainIndividual> population;  // the last completed generation, evaluated
+  std::vector<TrainGenerationStats> history;
+  bool finished() const { return generation + 1 >= settings.generations; }
+  const BrainIndividual& best() const;  // of the last completed generation
+};
+
+TrainState start_training(const TrainSettings& s, int dof);
+
+// Operators (pure functions of their inputs and rng).
+std::vector<double> crossover_weights(const std::vector<double>& a, const std::vector<double>& b, Rng& rng,
+                                      int max_points);
+void mutate_weights(std::vector<double>& w, Rng& rng, double rate, double sigma);
+// Indices sorted best first: lower fitness first, ties by index.
+std::vector<int> rank_brains(const std::vector<BrainIndividual>& pop);
+std::vector<BrainIndividual> initial_brains(const TrainSettings& s, size_t weight_count);
+std::vector<BrainIndividual> next_brain_generation(const std::vector<BrainIndividual>& pop, const TrainSettings& s,
+                                                   int generation);
+
+// One chromosome on the course with check time t_c.
+FollowResult evaluate_brain(const std::vector<double>& weights, int hidden, const FollowCourse& course,
+                            const TrainSettings& s, double check_time);
+
+// Makes (generation 0: initial_brains; later: next_brain_generation) and evaluates the next
+// generation on `pool`, updates t_c, appends and returns its statistics. `on_progress(done,
+// total)` after each evaluation, never concurrently with itself.
+TrainGenerationStats run_training_generation(TrainState& st, const FollowCourse& course, ThreadPool& pool,
+                                             const std::function<void(size_t, size_t)>& on_progress = {});
+
+}  // namespace evo

@@ -1,0 +1,112 @@
+// evoquarium follow: a creature with a stage-2 brain follows a path; the report says how well.
+// The creature starts on the path's first point, its measured stage-1 swimming direction
+// along the first segment, and runs until the path's end, a heading failure (farther than
+// the training threshold from the path), a blow-up or --seconds.
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "brain/follow.h"
+#include "brain/network.h"
+#include "brain/path.h"
+#include "brain/train_files.h"
+#include "commands.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "genome/creature_file.h"
+#include "genome/expand.h"
+
+namespace evo::cli {
+
+namespace {
+
+struct FollowOptions {
+  std::string creature, path, brain, report;
+  bool stage1 = false;
+  double seconds = 0.0;
+};
+
+// Without --seconds: three times as long as the stage-1 gait needs for the path's length,
+// within [20 s, 600 s] (the run stops at the path's end anyway).
+double automatic_seconds(double path_length, double speed) {
+  return std::clamp(3.0 * path_length / std::max(speed, 0.05), 20.0, 600.0);
+}
+
+int run_follow_command(const FollowOptions& o) {
+  const Creature creature = load_creature(o.creature);
+  const BodyPlan plan = expand(creature.genome);
+  const Path path = load_path(o.path);
+  const CreatureProbe probe = probe_creature(plan);
+  const FollowCourse course = make_course(plan, probe, path);
+
+  std::optional<Network> net;
+  std::string brain_name = "(stage-1 gait)";
+  if (!o.stage1) {
+    int index = o.brain.empty() ? (creature.brains.empty() ? -1 : 0) : find_brain(creature, o.brain);
+    if (!o.brain.empty() && index < 0) {
+      std::string names;
+      for (const BrainRecord& b : creature.brains) names += (names.empty() ? "" : ", ") + b.name;
+      throw InputError(input_message(o.creature, "brains", "no brain named \"" + o.brain + "\" (" +
+                                                               (names.empty() ? "it has none" : "it has " + names) + ")"));
+    }
+    if (index < 0) {
+      std::fprintf(stderr, "follow: %s has no brain; following with the stage-1 gait alone\n", o.creature.c_str());
+    } else {
+      net.emplace(network_from_record(creature.brains[size_t(index)], course.dof, o.creature, index));
+      brain_name = creature.brains[size_t(index)].name;
+    }
+  }
+
+  FollowParams params;
+  FollowRunOptions run;
+  run.seconds = o.seconds > 0.0 ? o.seconds : automatic_seconds(path.length(), probe.speed);
+  const FollowResult r = run_follow(course, net ? &*net : nullptr, params, run);
+
+  const nlohmann::ordered_json report{
+      {"creature", o.creature},
+      {"path", o.path},
+      {"brain", brain_name},
+      {"path_length_m", path.length()},
+      {"body_length_m", course.body_length},
+      {"mean_distance_m", r.mean_distance},
+      {"max_distance_m", r.max_distance},
+      {"mean_distance_bl", r.mean_distance / course.body_length},
+      {"progress", r.progress},
+      {"reached_end", r.reached_end},
+      {"seconds", r.seconds},
+      {"blew_up", r.blew_up()},
+      {"heading_failure", r.heading_failure()},
+  };
+  write_file_atomic(o.report, report.dump(2) + "\n");
+  std::printf("follow: %s [%s] on %s: mean distance %.3f m (%.2f BL), max %.3f m, progress %.3f, %.1f s%s%s\n",
+              o.creature.c_str(), brain_name.c_str(), o.path.c_str(), r.mean_distance,
+              r.mean_distance / course.body_length, r.max_distance, r.progress, r.seconds,
+              r.heading_failure() ? ", heading failure" : "", r.blew_up() ? ", blew up" : "");
+  return 0;
+}
+
+}  // namespace
+
+Command add_follow(CLI::App& root) {
+  auto o = std::make_shared<FollowOptions>();
+  CLI::App* app = root.add_subcommand(
+      "follow",
+      "Make a creature follow a path with one of its brains and report how well it did:\n"
+      "mean_distance_m, max_distance_m, progress (0-1), seconds, body_length_m, blew_up,\n"
+      "heading_failure. Stops at the path's end.");
+  app->add_option("--creature", o->creature, "Creature file with a brain (.creature.json)")->required();
+  app->add_option("--path", o->path, "Path to follow (.path.json)")->required();
+  app->add_option("--brain", o->brain, "Name of the brain to use (default: the creature's first)");
+  app->add_flag("--stage1", o->stage1, "Ignore the brains: the stage-1 gait alone (a baseline)");
+  app->add_option("--seconds", o->seconds,
+                  "Longest run in simulated seconds (default: 3x the stage-1 time for the path, 20-600 s)")
+      ->check(CLI::Range(0.0, 100000.0));
+  app->add_option("--report", o->report, "Report file (.json)")->required();
+  return {app, [o] { return run_follow_command(*o); }};
+}
+
+}  // namespace evo::cli

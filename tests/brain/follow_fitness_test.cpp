@@ -1,0 +1,81 @@
+#include "brain/follow_fitness.h"
+
+#include <cmath>
+#include <gtest/gtest.h>
+
+#include "brain/tracker.h"
+
+namespace evo {
+namespace {
+
+TEST(FollowFitness, TermsAndGroups) {
+  const FollowFitnessParams k;
+  EXPECT_DOUBLE_EQ(instantaneous_fitness(k, 2.0, 1.5, 0.5), 0.1 * 2.0 - 2.0 * 1.5 - 1.0 * 0.5);
+  FollowFitnessMeter m(k);
+  for (int i = 0; i < 100; ++i) m.add(1.0, 1.0, 0.0, 0.01);  // 1 s at 1 m from the path, 1 m/s along it
+  EXPECT_NEAR(m.integral(), -1.9, 1e-12);
+  EXPECT_NEAR(m.mean(), -1.9, 1e-12);
+  EXPECT_NEAR(m.score(FollowGroup::Normal, 1.0), -1.9, 1e-12);
+  EXPECT_NEAR(m.score(FollowGroup::Normal, 4.0), -7.6, 1e-12);  // reached the end early: scaled to T
+  EXPECT_NEAR(m.score(FollowGroup::HeadingFailure, 4.0), 1e4 - 1.9, 1e-9);
+  EXPECT_NEAR(m.score(FollowGroup::BlowUp, 4.0), 1e5 - 1.9, 1e-9);
+  // An exploding last step cannot lift a blow-up out of its group.
+  FollowFitnessMeter b(k);
+  b.add(0.0, 0.0, 1e9, 0.01);
+  EXPECT_DOUBLE_EQ(b.score(FollowGroup::BlowUp, 1.0), 1e5 - kFailureMeanClamp);
+  EXPECT_GT(b.score(FollowGroup::BlowUp, 1.0), m.score(FollowGroup::HeadingFailure, 1.0));
+}
+
+TEST(FollowFitness, CheckTimeGrowsWithNormalSurvivors) {
+  EXPECT_DOUBLE_EQ(next_check_time(15.0, 0.25, 0, 200), 3.75);
+  EXPECT_DOUBLE_EQ(next_check_time(15.0, 0.25, 100, 200), 15.0 * (0.75 * 0.5 + 0.25));
+  EXPECT_DOUBLE_EQ(next_check_time(15.0, 0.25, 200, 200), 15.0);
+}
+
+TEST(PathTracker, ScriptedTrajectoryGivesTheTerms) {
+  // Swimming at 2 m/s parallel to a straight path, 0.5 m beside it, for 3 s.
+  const Path p = make_path({{0, 0, 0}, {0, 0, 50}});
+  PathTracker tr(p, {1.0, 1.0, 1.0}, {0.5, 0, 0}, {0, 0, 2});
+  FollowFitnessMeter m;
+  const double dt = 0.01;
+  for (int i = 1; i <= 300; ++i) {
+    tr.update({0.5, 0, 2.0 * i * dt}, {0, 0, 2}, dt);
+    EXPECT_NEAR(tr.closest().distance, 0.5, 1e-12);
+    EXPECT_NEAR(tr.along_speed(), 2.0, 1e-12);
+    EXPECT_NEAR(tr.target_acceleration(), 0.0, 1e-12);
+    EXPECT_NEAR(tr.target().point.arc, 2.0 * i * dt + 2.0, 1e-9);  // v · 1 s ahead
+    m.add(tr.closest().distance, tr.along_speed(), tr.target_acceleration(), dt);
+  }
+  EXPECT_NEAR(m.integral(), (0.1 * 0.5 - 2.0 * 2.0) * 3.0, 1e-9);
+  EXPECT_NEAR(tr.progress(), 6.0 / 50.0, 1e-9);
+  // Accelerating straight at the target: a_T is the acceleration.
+  PathTracker a(p, {1.0, 1.0, 1.0}, {0, 0, 0}, {0, 0, 0});
+  a.update({0, 0, 0.0001}, {0, 0, 0.03}, dt);
+  EXPECT_NEAR(a.target_acceleration(), 3.0, 1e-12);
+  // Moving away from the path: the velocity along it is what counts.
+  PathTracker s(p, {1.0, 1.0, 1.0}, {0, 0, 1}, {0, 0, 0});
+  s.update({0.01, 0, 1}, {1, 0, -1}, dt);
+  EXPECT_NEAR(s.along_speed(), -1.0, 1e-12);
+}
+
+TEST(PathTracker, StaysOnItsPassAndSeesTheEnd) {
+  // A square that ends right where the creature starts: the whole path's closest point is
+  // the end, but a creature starts at the beginning.
+  const Path sq = make_path({{0, 0, 0}, {0, 0, 10}, {10, 0, 10}, {10, 0, 0}, {0.3, 0, 0}});
+  ASSERT_GT(closest_point(sq, {0.3, 0, 0}).arc, 39.0);
+  PathTracker tr(sq, {1.0, 1.0, 1.0}, {0.3, 0, 0}, {0, 0, 0});
+  EXPECT_EQ(tr.closest().arc, 0.0);
+  EXPECT_FALSE(tr.reached_end());
+  for (int i = 1; i <= 5; ++i) tr.update({0.3, 0, i * 0.5}, {0, 0, 1}, 0.5);
+  EXPECT_NEAR(tr.closest().arc, 2.5, 1e-12);
+  const Path line = make_path({{0, 0, 0}, {0, 0, 3}});
+  PathTracker e(line, {1.0, 1.0, 1.0}, {0, 0, 0}, {0, 0, 1});
+  e.update({0, 0, 2.9}, {0, 0, 1}, 1.0);
+  EXPECT_FALSE(e.reached_end());
+  e.update({0.1, 0, 3.1}, {0, 0, 1}, 1.0);
+  EXPECT_TRUE(e.reached_end());
+  EXPECT_DOUBLE_EQ(e.progress(), 1.0);
+}
+
+}  // namespace
+}  // namespace evo

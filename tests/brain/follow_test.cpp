@@ -1,0 +1,68 @@
+#include "brain/follow.h"
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include "brain_fixtures.h"
+#include "brain/train_files.h"
+
+namespace evo {
+namespace {
+
+TEST(PathFollower, AZeroBrainSwimsExactlyTheStageOneGait) {
+  const FollowCourse course = make_course(test::darter_plan(), test::preset("straight"));
+  const Network zero({course.dof, 3}, std::vector<double>(NetworkShape{course.dof, 3}.weight_count(), 0.0));
+  PathFollower follower(course, &zero, {});
+  Swimmer stage1(course.plan);
+  for (int i = 0; i < 300; ++i) {
+    ASSERT_TRUE(follower.step());
+    stage1.drive_controllers();
+    ASSERT_TRUE(stage1.step());
+  }
+  EXPECT_NEAR(glm::length(follower.swimmer().centre_of_mass() - stage1.centre_of_mass()), 0.0, 1e-9);
+  EXPECT_EQ(follower.cycles(), 1 + int(3.0 / course.plan.period - 1e-9));
+}
+
+TEST(PathFollower, StartsOnThePathHeadingAlongIt) {
+  const Path path = test::preset("s-curve");
+  const FollowCourse course = make_course(test::darter_plan(), path);
+  PathFollower f(course, nullptr, {});
+  EXPECT_NEAR(f.closest().distance, 0.0, 1e-9);
+  for (int i = 0; i < 200; ++i) f.step();
+  EXPECT_GT(f.closest().arc, 0.5);  // it swam forwards along the first segment
+}
+
+TEST(RunFollow, HeadingFailuresOnlyWhileCheckedAndTheEndStopsTheRun) {
+  const FollowCourse course = make_course(test::darter_plan(), test::preset("straight"));
+  FollowRunOptions o;
+  // The stage-1 gait drifts off a straight line: the darter (1.27 m, 0.78 m/s) is 2 BL off
+  // after 16.9 s (measured), so 24 s leaves room both for the failure and for straying further.
+  o.seconds = 24.0;
+  const FollowResult failed = run_follow(course, nullptr, {}, o);
+  EXPECT_TRUE(failed.heading_failure());
+  EXPECT_LT(failed.seconds, 24.0);
+  EXPECT_GT(failed.fitness, FollowFitnessParams{}.heading_penalty - kFailureMeanClamp);
+  EXPECT_NEAR(failed.max_distance, 2.0 * course.body_length, 0.05 * course.body_length);
+  o.check_time = 0.0;
+  const FollowResult unchecked = run_follow(course, nullptr, {}, o);
+  EXPECT_EQ(unchecked.group, FollowGroup::Normal);
+  EXPECT_FALSE(failed.strayed);
+  EXPECT_TRUE(unchecked.strayed);  // it left the path unchecked: TrainGenerationStats::stayed
+  EXPECT_GT(unchecked.max_distance, 2.0 * course.body_length);
+  EXPECT_NEAR(unchecked.seconds, 24.0, 1e-6);
+  EXPECT_LT(unchecked.fitness, 0.0);
+  // The bundled trained brain reaches the end of the straight path and stops there.
+  const Creature trained = load_creature(test::asset("creatures/darter-follow.creature.json"));
+  const Network net = network_from_record(trained.brains.at(0), course.dof, "darter-follow", 0);
+  o.seconds = 80.0;  // 40 m at 0.78 m/s takes 51 s
+  o.check_time = 1e300;
+  const FollowResult done = run_follow(course, &net, {}, o);
+  EXPECT_TRUE(done.reached_end);
+  EXPECT_EQ(done.group, FollowGroup::Normal);
+  EXPECT_DOUBLE_EQ(done.progress, 1.0);
+  EXPECT_LT(done.seconds, 70.0);  // 51 s straight, plus some for steering
+  EXPECT_LT(done.mean_distance, 0.5 * course.body_length);
+}
+
+}  // namespace
+}  // namespace evo

@@ -1,0 +1,153 @@
+#include "brain/path.h"
+
+#include <cmath>
+#include <filesystem>
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include "brain_fixtures.h"
+#include "core/error.h"
+
+namespace evo {
+namespace {
+
+std::string load_error(const std::string& text) {
+  try {
+    path_from_json_text(text, "p.path.json");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(PathFile, ValidationNamesFileAndField) {
+  EXPECT_EQ(load_error("nope").rfind("p.path.json: ", 0), 0u) << load_error("nope");
+  EXPECT_EQ(load_error("[1, 2]"), "p.path.json: expected a JSON object {\"points\": [...]}");
+  EXPECT_EQ(load_error("{}"), "p.path.json: points: missing");
+  EXPECT_EQ(load_error(R"({"points": 3})"), "p.path.json: points: not an array of [x, y, z]");
+  EXPECT_EQ(load_error(R"({"points": [[0,0,0]]})"), "p.path.json: points: a path needs at least 2 distinct points, got 1");
+  EXPECT_EQ(load_error(R"({"points": [[1,2,3],[1,2,3]]})"),
+            "p.path.json: points: a path needs at least 2 distinct points, got 1");
+  EXPECT_EQ(load_error(R"({"points": [[0,0,0],[1,"a",0]]})"), "p.path.json: points[1][1]: not a number");
+  EXPECT_EQ(load_error(R"({"points": [[0,0,0],[1,0]]})"), "p.path.json: points[1]: expected [x, y, z], got 2 values");
+  EXPECT_EQ(load_error(R"({"points": [[0,0,0],[1,0,0,0]]})"), "p.path.json: points[1]: expected [x, y, z], got 4 values");
+  EXPECT_EQ(load_error(R"({"points": [[0,0,0],5]})"), "p.path.json: points[1]: expected [x, y, z]");
+  EXPECT_EQ(load_error(R"({"points": [[0,0,0],[1e999,0,0]]})"),
+            "p.path.json: points[1][0]: syntax error at line 1, column 26: number overflow parsing '1e999'");
+  try {
+    make_path({{0, 0, 0}, {0, NAN, 1}}, "p.path.json");
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "p.path.json: points[1][1]: not a finite number");
+  }
+  EXPECT_EQ(load_error(R"({"points": [[0,0,0],[0,0,5000]]})"), "p.path.json: points[1][2]: beyond ±1000 m");
+  EXPECT_EQ(load_error(R"({"name": 1, "points": [[0,0,0],[1,0,0]]})"), "p.path.json: name: not a string");
+  std::string many = R"({"points": [)";
+  for (size_t i = 0; i <= kMaxPathPoints; ++i) many += (i ? ",[" : "[") + std::to_string(i % 1000) + ",0,0]";
+  EXPECT_EQ(load_error(many + "]}"), "p.path.json: points: 100001 points, at most 100000 allowed");
+  EXPECT_NE(load_error(std::string(100000, '[')), "");  // deep nesting: refused, no crash
+  for (const std::string& e : {load_error("nope"), load_error(std::string(100000, '['))})
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+}
+
+TEST(PathFile, MissingFileIsAnInputError) {
+  EXPECT_THROW(load_path("/nonexistent/x.path.json"), InputError);
+}
+
+TEST(PathFile, RoundTripAndDuplicateMerging) {
+  const Path p = make_path({{0, 0, 0}, {0, 0, 0}, {0.1, 1.0 / 3.0, 2}, {3, 4, 2}}, "t", "my path");
+  ASSERT_EQ(p.points.size(), 3u);  // the repeated first point merged
+  const Path q = path_from_json_text(path_to_json_text(p), "t");
+  EXPECT_EQ(q.name, "my path");
+  ASSERT_EQ(q.points.size(), p.points.size());
+  for (size_t i = 0; i < p.points.size(); ++i) EXPECT_EQ(q.points[i], p.points[i]);  // bit for bit
+}
+
+TEST(PathGeometry, ArcLengthClosestPointProgress) {
+  const Path p = make_path({{0, 0, 0}, {0, 0, 10}, {10, 0, 10}});
+  EXPECT_DOUBLE_EQ(p.length(), 20.0);
+  const PathPoint a = closest_point(p, {1, 0, 4});
+  EXPECT_EQ(a.segment, 0);
+  EXPECT_DOUBLE_EQ(a.arc, 4.0);
+  EXPECT_DOUBLE_EQ(a.distance, 1.0);
+  const PathPoint b = closest_point(p, {6, 2, 12});
+  EXPECT_EQ(b.segment, 1);
+  EXPECT_DOUBLE_EQ(b.arc, 16.0);
+  EXPECT_DOUBLE_EQ(b.distance, std::sqrt(8.0));
+  EXPECT_DOUBLE_EQ(path_progress(p, b.arc), 0.8);
+  const PathPoint c = closest_point(p, {20, 0, 20});  // beyond the end: the end point
+  EXPECT_EQ(c.segment, 1);
+  EXPECT_EQ(c.t, 1.0);
+  const PathPoint m = point_at_arc(p, 15.0);
+  EXPECT_EQ(m.point, glm::dvec3(5, 0, 10));
+}
+
+TEST(PathGeometry, ArcRangeKeepsToOnePass) {
+  // A hairpin: the two legs are 1 m apart; a point near the second leg's start is globally
+  // closest to the second leg, but a search limited to the first leg's arcs stays there.
+  const Path p = make_path({{0, 0, 0}, {0, 0, 10}, {1, 0, 10}, {1, 0, 0}});
+  const glm::dvec3 q(0.8, 0, 2);
+  EXPECT_EQ(closest_point(p, q).segment, 2);
+  const PathPoint r = closest_point_in_arc_range(p, q, 0.0, 5.0);
+  EXPECT_EQ(r.segment, 0);
+  EXPECT_DOUBLE_EQ(r.arc, 2.0);
+  EXPECT_DOUBLE_EQ(closest_point_in_arc_range(p, {0, 0, 9}, 0.0, 5.0).arc, 5.0);  // clamped to the range
+}
+
+// Radius of the circle through three points (infinite for collinear ones): exact for points
+// on an arc, so it measures the tightest bend of a sampled path.
+double circumradius(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+  const double ab = glm::length(b - a), bc = glm::length(c - b), ca = glm::length(a - c);
+  const double twice_area = glm::length(glm::cross(b - a, c - a));
+  return twice_area < 1e-12 ? 1e300 : ab * bc * ca / (2.0 * twice_area);
+}
+
+double tightest_bend(const Path& p) {
+  double r = 1e300;
+  for (size_t i = 1; i + 1 < p.points.size(); ++i)
+    r = std::min(r, circumradius(p.points[i - 1], p.points[i], p.points[i + 1]));
+  return r;
+}
+
+TEST(PathPresets, AllLoadAndAreSizedForMetreLongCreatures) {
+  int count = 0;
+  for (const auto& e : std::filesystem::directory_iterator(test::asset("paths"))) {
+    if (e.path().string().find(".path.json") == std::string::npos) continue;
+    const Path p = load_path(e.path().string());
+    // At least a few body lengths; at most about a minute at 2-3 m/s.
+    EXPECT_GE(p.length(), 20.0) << e.path();
+    EXPECT_LE(p.length(), 150.0) << e.path();
+    ++count;
+  }
+  EXPECT_GE(count, 9);
+  for (const char* name : {"straight", "train-wave", "train-turns", "s-curve", "spiral", "heart", "circle",
+                           "lane-change", "zigzag"})
+    EXPECT_NO_THROW(test::preset(name));
+  // The training path turns both ways, by well over a right angle each (left and right
+  // about +Y: the sign of the turn between consecutive segments).
+  const Path w = test::preset("train-turns");
+  double left = 0.0, right = 0.0;
+  for (int k = 1; k < w.segments(); ++k) {
+    const glm::dvec3 a = w.direction(k - 1), b = w.direction(k);
+    const double turn = std::atan2(glm::cross(a, b).y, glm::dot(a, b)) * 180.0 / M_PI;
+    (turn > 0.0 ? left : right) += turn;
+  }
+  EXPECT_GT(left, 180.0);  // 70 + 80 + 120 degrees
+  EXPECT_LT(right, -180.0);  // 110 + 90 degrees
+}
+
+TEST(PathPresets, UnseenPathsBendNoTighterThanTheDarterTurns) {
+  // A bend tighter than a creature's turning circle cannot be followed by steering, only by
+  // leaving the path. The paths a brain is tested on bend no tighter than 10 m (the heart's
+  // tip is rounded to 10 m for that reason, the other bends are 12 m): several body lengths
+  // for the 1.7 m darter at about 1 m/s. The training path has tighter bends (4-8 m) so that
+  // a short run meets turns both ways.
+  EXPECT_NEAR(circumradius({0, 0, 0}, {1, 1, 0}, {2, 0, 0}), 1.0, 1e-12);
+  for (const char* name : {"s-curve", "spiral", "heart", "circle", "lane-change", "zigzag"})
+    EXPECT_GE(tightest_bend(test::preset(name)), 9.9) << name;
+  EXPECT_GT(tightest_bend(test::preset("spiral")), 11.5);  // radius 12 m
+  EXPECT_NEAR(tightest_bend(test::preset("heart")), 10.0, 0.1);
+}
+
+}  // namespace
+}  // namespace evo

@@ -1,0 +1,198 @@
+#include "brain/trainer.h"
+
+#include <gtest/gtest.h>
+
+#include "brain/train_files.h"
+#include "brain/train_run.h"
+#include "brain_fixtures.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/thread_pool.h"
+#include "evolve/evolve_fixtures.h"
+#include "sim/ode_context.h"
+
+namespace evo {
+namespace {
+
+TEST(BrainOperators, CrossoverTakesEveryGeneFromOneParentWithUpToFourCuts) {
+  const std::vector<double> a(40, 0.0), b(40, 1.0);
+  for (int max_points : {1, 4}) {
+    for (uint64_t seed = 0; seed < 50; ++seed) {
+      Rng rng(seed);
+      const std::vector<double> c = crossover_weights(a, b, rng, max_points);
+      int switches = 0;
+      for (size_t i = 0; i < c.size(); ++i) {
+        ASSERT_TRUE(c[i] == 0.0 || c[i] == 1.0);
+        if (i && c[i] != c[i - 1]) ++switches;
+      }
+      EXPECT_EQ(c[0], 0.0);  // starts with the first parent
+      EXPECT_GE(switches, 1);
+      EXPECT_LE(switches, max_points);
+    }
+  }
+}
+
+TEST(BrainOperators, MutationRate) {
+  Rng rng(3);
+  std::vector<double> w(100, 0.5);
+  mutate_weights(w, rng, 0.0, 1.0);
+  EXPECT_EQ(w, std::vector<double>(100, 0.5));
+  mutate_weights(w, rng, 1.0, 1.0);
+  for (double x : w) EXPECT_NE(x, 0.5);
+}
+
+TEST(BrainOperators, GenerationsFromSeededStreams) {
+  TrainSettings s;
+  s.population = 10;
+  const auto pop = initial_brains(s, 7);
+  EXPECT_EQ(pop[0].weights, std::vector<double>(7, 0.0));  // the stage-1 gait
+  EXPECT_EQ(pop[3].weights, initial_brains(s, 7)[3].weights);
+  EXPECT_NE(pop[3].weights, pop[4].weights);
+  std::vector<BrainIndividual> scored = pop;
+  for (int i = 0; i < 10; ++i) scored[size_t(i)].result.fitness = double((i * 7) % 10);  // best: slot 0, then 3
+  const auto next = next_brain_generation(scored, s, 1);
+  ASSERT_EQ(next.size(), 10u);
+  EXPECT_EQ(next[0].weights, scored[0].weights);  // elites copied unchanged, best first
+  EXPECT_EQ(next[1].weights, scored[3].weights);
+  EXPECT_EQ(next[5].weights, next_brain_generation(scored, s, 1)[5].weights);
+  EXPECT_NE(next[5].weights, next_brain_generation(scored, s, 2)[5].weights);
+}
+
+TEST(Trainer, CheckTimeGrowsByTheFormulaRateLimitedAndNeverShrinks) {
+  const double T = 20.0, a = 0.25;
+  // Everyone survived a 5 s check: the formula says T, the step allows 5 + 0.05 T = 6 s.
+  EXPECT_DOUBLE_EQ(grown_check_time(5.0, T, a, 200, 200), 6.0);
+  // Half survived a 10 s check: the formula says 20 (0.75/2 + 0.25) = 12.5, capped at 11.
+  EXPECT_DOUBLE_EQ(grown_check_time(10.0, T, a, 100, 200), 11.0);
+  // Within one step of the formula: the formula.
+  EXPECT_DOUBLE_EQ(grown_check_time(12.0, T, a, 100, 200), 12.5);
+  // Few survived: the formula is below t_c, which stays.
+  EXPECT_DOUBLE_EQ(grown_check_time(12.0, T, a, 10, 200), 12.0);
+  EXPECT_DOUBLE_EQ(grown_check_time(T, T, a, 200, 200), T);
+  // From α T to T in (1 - α) / kMaxCheckTimeGrowth = 15 generations of full survival.
+  double tc = a * T;
+  for (int g = 0; g < 15; ++g) tc = grown_check_time(tc, T, a, 200, 200);
+  EXPECT_NEAR(tc, T, 1e-9);
+}
+
+TrainSettings tiny(int population, int generations, int steps) {
+  TrainSettings s;
+  s.population = population;
+  s.generations = generations;
+  s.steps = steps;
+  s.seed = 11;
+  return s;
+}
+
+void run_generations(TrainState& st, const FollowCourse& c, int threads) {
+  ThreadPool pool(threads, [] { ensure_ode_thread(); });
+  while (!st.finished()) run_training_generation(st, c, pool);
+}
+
+TEST(Trainer, DeterministicForAnyThreadCountAndResumable) {
+  const FollowCourse course = make_course(test::darter_plan(), test::preset("train-wave"));
+  TrainState one = start_training(tiny(8, 3, 300), course.dof);
+  run_generations(one, course, 1);
+  TrainState two = start_training(tiny(8, 3, 300), course.dof);
+  run_generations(two, course, 2);
+  const uint64_t h = course_hash(course);
+  EXPECT_EQ(train_checkpoint_to_json_text(one, h), train_checkpoint_to_json_text(two, h));
+  EXPECT_EQ(train_generations_csv(one.history), train_generations_csv(two.history));
+
+  // Stop after two generations, save, load, finish: the same bits as the unbroken run.
+  TrainState part = start_training(tiny(8, 2, 300), course.dof);
+  run_generations(part, course, 2);
+  uint64_t saved = 0;
+  TrainState resumed = train_checkpoint_from_json_text(train_checkpoint_to_json_text(part, h), "c.json", &saved);
+  EXPECT_EQ(saved, h);
+  EXPECT_EQ(train_checkpoint_to_json_text(resumed, h), train_checkpoint_to_json_text(part, h));
+  resumed.settings.generations = 3;
+  run_generations(resumed, course, 1);
+  EXPECT_EQ(train_checkpoint_to_json_text(resumed, h), train_checkpoint_to_json_text(one, h));
+}
+
+TEST(Trainer, RunFilesAndSeveralBrainsOnOneBody) {
+  const FollowCourse course = make_course(test::darter_plan(), test::preset("train-wave"));
+  TempDir dir("evq-train");
+  TrainState st = start_training(tiny(6, 2, 200), course.dof);
+  Creature base = load_creature(test::asset("creatures/darter-follow.creature.json"));
+  TrainRunOptions o;
+  o.out_dir = dir.str();
+  o.brain_name = "wave";
+  o.trained_on = "train-wave.path.json";
+  o.show_progress = false;
+  run_training(st, course, base, o);
+  const Creature out = load_creature(dir.str() + "/best.creature.json");
+  ASSERT_EQ(out.brains.size(), 2u);  // "follow" kept, "wave" added
+  EXPECT_EQ(out.brains[0].name, "follow");
+  EXPECT_EQ(out.brains[1].name, "wave");
+  EXPECT_EQ(out.brains[1].weights, st.best().weights);
+  EXPECT_EQ(out.brains[1].trained_on, "train-wave.path.json");
+  const std::string csv = read_file(dir.str() + "/generations.csv");
+  EXPECT_EQ(csv.rfind(std::string(kTrainCsvHeader) + "\n0,", 0), 0u);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
+  // Replacing a brain of the same name keeps its place.
+  BrainRecord again = out.brains[1];
+  again.name = "follow";
+  EXPECT_EQ(creature_with_brain(out, again).brains.size(), 2u);
+  EXPECT_EQ(creature_with_brain(out, again).brains[0].weights, again.weights);
+}
+
+TEST(Trainer, BadCheckpointsNameTheField) {
+  auto error = [](const std::string& text) {
+    try {
+      train_checkpoint_from_json_text(text, "c.json", nullptr);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error("{}"), "c.json: format: missing");
+  EXPECT_EQ(error(R"({"format": "x"})"), "c.json: format: not a brain training checkpoint");
+  const FollowCourse course = make_course(test::darter_plan(), test::preset("straight"));
+  TrainState st = start_training(tiny(4, 1, 50), course.dof);
+  run_generations(st, course, 1);
+  std::string text = train_checkpoint_to_json_text(st, 1);
+  const size_t at = text.find("\"population\":4");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 14, "\"population\":1");
+  EXPECT_EQ(error(text), "c.json: settings.population: 1 is outside [2, 100000]");
+}
+
+TEST(Trainer, ATinyBudgetBeatsAnUntrainedBrainOnUnseenPathsForEverySeed) {
+  // Trained on train-turns (turns both ways), tested on paths it never saw. The untrained
+  // gait swims straight and leaves a bending path within a few metres; a brain that learnt
+  // to steer at all gets much further. The claim must hold for every seed, not a lucky one.
+  const BodyPlan plan = test::darter_plan();
+  const CreatureProbe probe = probe_creature(plan);
+  const FollowCourse train = make_course(plan, probe, test::preset("train-turns"));
+#ifdef __SANITIZE_ADDRESS__
+  const int generations = 6;  // ~4x slower under ASan; the claim still holds at this budget
+#else
+  const int generations = 8;
+#endif
+  FollowRunOptions o;
+  o.seconds = 20.0;
+  std::vector<FollowCourse> unseen;
+  std::vector<FollowResult> before;
+  for (const char* name : {"circle", "zigzag"}) {
+    unseen.push_back(make_course(plan, probe, test::preset(name)));
+    before.push_back(run_follow(unseen.back(), nullptr, {}, o));
+  }
+  for (uint64_t seed : {1, 2, 3}) {
+    TrainSettings s = tiny(30, generations, 1000);
+    s.seed = seed;
+    TrainState st = start_training(s, train.dof);
+    run_generations(st, train, 0);
+    const Network trained({train.dof, st.hidden}, st.best().weights);
+    for (size_t k = 0; k < unseen.size(); ++k) {
+      const FollowResult after = run_follow(unseen[k], &trained, {}, o);
+      // Measured (seeds 1-3, 8 generations): 2.5-5 times as far along as the untrained gait.
+      EXPECT_GT(after.progress, 2.0 * before[k].progress) << "seed " << seed << ", path " << k << ": " << before[k].progress << " -> " << after.progress;
+      EXPECT_GT((after.progress - before[k].progress) * unseen[k].path.length(), 1.0) << "metres further";
+    }
+  }
+}
+
+}  // namespace
+}  // namespace evo
