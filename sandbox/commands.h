@@ -14,5 +14,10 @@ struct Command {
 Command add_demo(CLI::App& root);      // cmd_demo.cpp: the headless demo
 Command add_random(CLI::App& root);    // cmd_random.cpp
 Command add_check(CLI::App& root);     // cmd_check.cpp
+Command add_evolve(CLI::App& root);    // cmd_evolve.cpp: stage-1 evolution
+Command add_swim(CLI::App& root);      // cmd_swim.cpp: swim a creature straight, report its speed
+Command add_export(CLI::App& root);    // cmd_export.cpp: glTF 2.0 export of an animated creature
+Command add_train(CLI::App& root);     // cmd_train.cpp: stage-2 training of a path-following brain
+Command add_follow(CLI::App& root);    // cmd_follow.cpp: follow a path with a brain, report how well
 
 }  // namespace evo::cli

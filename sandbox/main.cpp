@@ -1,17 +1,47 @@
 // evoquarium: the sandbox (a window when a display is there) and the command line.
 #include <cstdio>
+#include <cstdlib>
+#include <string>
 #include <exception>
 #include <vector>
 
 #include "commands.h"
 #include "core/error.h"
+#if EVQ_HAVE_GUI
+#include "gui.h"
+#endif
 
 int main(int argc, char** argv) {
   CLI::App app{"Evoquarium: virtual sea creatures that evolve to swim, then learn to follow any path.\n"
                "Run with no command to open the sandbox (or, with no display, the headless demo)."};
   app.require_subcommand(0, 1);
+  // Top-level flags: the windowed sandbox (ignored when a subcommand is given).
+  struct {
+    bool demo = false;
+    int frames = -1;
+    std::string screenshot, script, out_dir = ".";
+    int width = 1280, height = 720;
+  } gui_flags;
+  app.add_flag("--demo", gui_flags.demo, "Open straight into a bundled creature following a preset path");
+  app.add_option("--frames", gui_flags.frames, "Quit the sandbox after N frames")->check(CLI::Range(1, 100000000));
+  app.add_option("--screenshot", gui_flags.screenshot, "Save the sandbox's last frame as a PNG");
+  app.add_option("--script", gui_flags.script, "Drive the sandbox's UI from a script (tests)");
+  app.add_option("--out-dir", gui_flags.out_dir, "Where the sandbox saves exports, paths, creatures")
+      ->capture_default_str();
+  app.add_option("--size", [&](const CLI::results_t& r) {
+        return r.size() == 2 && CLI::detail::lexical_cast(r[0], gui_flags.width) &&
+               CLI::detail::lexical_cast(r[1], gui_flags.height) && gui_flags.width >= 64 &&
+               gui_flags.height >= 64 && gui_flags.width <= 8192 && gui_flags.height <= 8192;
+      }, "Window size in pixels, W H (default 1280 720)")->expected(2);
   std::vector<evo::cli::Command> commands = {
       evo::cli::add_demo(app),
+      evo::cli::add_random(app),
+      evo::cli::add_check(app),
+      evo::cli::add_evolve(app),
+      evo::cli::add_swim(app),
+      evo::cli::add_export(app),
+      evo::cli::add_train(app),
+      evo::cli::add_follow(app),
   };
   try {
     app.parse(argc, argv);
@@ -21,7 +51,24 @@ int main(int argc, char** argv) {
   try {
     for (auto& c : commands)
       if (c.app && c.app->parsed()) return c.run();
-    // No subcommand: the demo command's defaults (opens the GUI when it can).
+    // No subcommand: the sandbox when a window can open, else the headless demo.
+#if EVQ_HAVE_GUI
+    if (evo::gui::display_available()) {
+      evo::gui::Options o;
+      o.demo = gui_flags.demo;
+      o.frames = gui_flags.frames;
+      o.screenshot = gui_flags.screenshot;
+      o.script = gui_flags.script;
+      o.out_dir = gui_flags.out_dir;
+      o.width = gui_flags.width;
+      o.height = gui_flags.height;
+      return evo::gui::run(o);
+    }
+    std::fprintf(stderr, "evoquarium: no display (%s): running the headless demo instead\n",
+                 std::getenv("DISPLAY") ? "cannot open a window" : "DISPLAY is not set");
+#else
+    std::fprintf(stderr, "evoquarium: built without the sandbox window (EVQ_GUI=OFF): running the headless demo\n");
+#endif
     for (auto& c : commands)
       if (c.app && c.app->get_name() == "demo") return c.run();
     return 0;

@@ -1,0 +1,93 @@
+#pragma once
+// Draws a RenderScene with OpenGL 3.3 core: the open water (a screen grid), the sand (a disc
+// of rings around the camera), the creatures, scenery, path and target (instanced capsules at
+// two levels of detail) and drifting specks. It only reads the scene; it owns its GL objects
+// and must be created and used with a current context.
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "render/shader.h"
+#include "scene/orbit_camera.h"
+#include "scene/scene.h"
+
+namespace evo {
+
+// Towards the sun through the surface: high and a little to the side, so shafts lean and
+// shadows fall beside the creature rather than hidden under it.
+inline const glm::vec3 kSunDirection{0.30519f, 0.94419f, 0.12398f};  // normalize(.32, .99, .13)
+
+struct RenderSettings {
+  // The 3D scene is drawn at this fraction of the window's resolution, then scaled up (the
+  // UI stays sharp). 1 on a GPU; Mesa's software renderer pays per pixel, and at 0.5 shades a
+  // quarter of them. Renderer() picks the default from GL_RENDERER; EVQ_RENDER_SCALE overrides.
+  float render_scale = 1.0f;
+  bool particles = true;
+  int particle_count = 1200;
+  float surface_height = 14.0f;  // the water surface above the sand, m (sets caustics, shafts)
+  bool profile = false;          // time every pass (glFinish after each: for measuring only)
+};
+
+class Renderer {
+ public:
+  // Loads the shaders from shader_dir (find_shader_dir()); throws InputError on any failure.
+  explicit Renderer(const std::string& shader_dir);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Draws into the default framebuffer, width x height pixels (replacing what was there).
+  void draw(const RenderScene& scene, const OrbitCamera& camera, int width, int height);
+  // Recompiles the shaders from disk; on failure keeps the old ones and returns the error.
+  std::string reload();
+
+  RenderSettings settings;
+  const std::string& shader_dir() const { return dir_; }
+  const std::string& gl_renderer() const { return gl_renderer_; }
+  int last_instance_count() const { return last_instances_; }
+
+  // With settings.profile: wall ms spent per pass, summed over profiled_frames.
+  enum Pass { kWater, kSand, kCapsules, kParticles, kPresent, kPassCount };
+  static const char* pass_name(int pass);
+  double pass_ms[kPassCount] = {};
+  int profiled_frames = 0;
+
+ private:
+  struct Programs {
+    ShaderProgram water, sand, capsule, particles, present;
+  };
+  struct Lod {
+    GLuint vao = 0, vbo = 0, ibo = 0;
+    GLsizei indices = 0;
+  };
+  static void load_programs(const std::string& dir, Programs* p);
+  void make_lod(Lod* lod, int segments, int rings);
+  void make_grids();
+  void bake_textures();
+  void bind_common(const ShaderProgram& p, const glm::mat4& view_proj, const glm::vec3& eye,
+                   float time, float surface_y) const;
+  void set_shadow_casters(const RenderScene& scene, const OrbitCamera& camera);
+  void draw_capsules(const Lod& lod, const std::vector<SceneCapsule>& capsules);
+  void ensure_target(int width, int height);
+
+  std::string dir_;
+  std::string gl_renderer_;
+  Programs programs_;
+  Lod detailed_, simple_;
+  GLuint instance_vbo_ = 0;
+  size_t instance_capacity_ = 0;
+  GLuint empty_vao_ = 0;
+  GLuint water_vao_ = 0, water_vbo_ = 0, water_ibo_ = 0;
+  GLsizei water_indices_ = 0;
+  GLuint sand_vao_ = 0, sand_vbo_ = 0, sand_ibo_ = 0;
+  GLsizei sand_indices_ = 0;
+  GLuint caustics_tex_ = 0, sand_tex_ = 0, noise_tex_ = 0;
+  GLuint fbo_ = 0, fbo_colour_ = 0, fbo_depth_ = 0;
+  int fbo_w_ = 0, fbo_h_ = 0;
+  int last_instances_ = 0;
+  std::vector<SceneCapsule> creatures_, scenery_;
+  std::vector<float> staging_;
+};
+
+}  // namespace evo

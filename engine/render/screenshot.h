@@ -1,0 +1,21 @@
+#pragma once
+// Reading back what was drawn: call before swapping buffers.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace evo {
+
+struct Image {
+  int width = 0, height = 0;
+  std::vector<uint8_t> rgb;  // rows top to bottom, 3 bytes a pixel
+};
+
+// The bound read framebuffer's colour (the back buffer of a window), rows flipped to run top
+// to bottom as images do.
+Image read_framebuffer(int width, int height);
+
+// Writes a PNG atomically; throws InputError naming the path if it cannot.
+void save_png(const std::string& path, const Image& image);
+
+}  // namespace evo

@@ -1,0 +1,35 @@
+#pragma once
+// The rows of the sandbox's Population table and their sorting, apart from ImGui so the
+// order can be tested: rank, fitness, links, degrees of freedom and speed per individual.
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "evolve/evolution_run.h"
+
+namespace evo {
+
+struct PopulationRow {
+  uint64_t id = 0;
+  int slot = 0;              // index in the snapshot's population
+  int rank = 0;              // 0 = best; removed individuals are not listed
+  double fitness = 0.0;
+  int links = 0;
+  int dof = 0;
+  std::optional<double> speed_bl;  // body lengths per second, once measured
+  bool pinned = false;
+  bool blew_up = false;
+};
+
+enum class PopulationColumn { Rank, Fitness, Links, Dof, Speed };
+
+// One row per individual of the snapshot that is not removed, in rank order.
+std::vector<PopulationRow> population_rows(const EvolutionSnapshot& snapshot);
+
+// Sorts by `column`; ties (and unmeasured speeds, which always go last) fall back to rank.
+void sort_rows(std::vector<PopulationRow>& rows, PopulationColumn column, bool ascending);
+
+// Index of the row with `id`, or -1.
+int find_row(const std::vector<PopulationRow>& rows, uint64_t id);
+
+}  // namespace evo

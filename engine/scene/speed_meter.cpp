@@ -1,0 +1,72 @@
+#include "scene/speed_meter.h"
+
+#include "brain/torso.h"
+#include "genome/expand.h"
+#include "sim/ode_context.h"
+
+namespace evo {
+
+SpeedMeter::SpeedMeter(SimConfig sim, double seconds)
+    : sim_(sim), seconds_(seconds), thread_([this] { worker(); }) {}
+
+SpeedMeter::~SpeedMeter() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    quit_ = true;
+  }
+  wake_.notify_all();
+  thread_.join();
+}
+
+void SpeedMeter::request(uint64_t id, const Genome& genome, bool urgent) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (done_.count(id) || pending_.count(id)) return;
+    pending_[id] = true;
+    if (urgent) queue_.emplace_front(id, genome);
+    else queue_.emplace_back(id, genome);
+  }
+  wake_.notify_one();
+}
+
+std::optional<SpeedResult> SpeedMeter::get(uint64_t id) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto it = done_.find(id);
+  if (it == done_.end()) return std::nullopt;
+  return it->second;
+}
+
+size_t SpeedMeter::queued() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return queue_.size();
+}
+
+void SpeedMeter::drain() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  idle_.wait(lock, [&] { return queue_.empty() && !busy_; });
+}
+
+void SpeedMeter::worker() {
+  ensure_ode_thread();
+  std::unique_lock<std::mutex> lock(mutex_);
+  for (;;) {
+    wake_.wait(lock, [&] { return quit_ || !queue_.empty(); });
+    if (quit_) return;
+    auto [id, genome] = std::move(queue_.front());
+    queue_.pop_front();
+    busy_ = true;
+    lock.unlock();
+    const CreatureProbe probe = probe_creature(expand(genome), sim_, seconds_);
+    SpeedResult r;
+    r.speed = probe.speed;
+    r.body_length = probe.body_length;
+    r.blew_up = probe.blew_up;
+    lock.lock();
+    done_[id] = r;
+    pending_.erase(id);
+    busy_ = false;
+    if (queue_.empty()) idle_.notify_all();
+  }
+}
+
+}  // namespace evo

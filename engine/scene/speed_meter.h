@@ -1,0 +1,55 @@
+#pragma once
+// Measures how fast individuals swim (body lengths per second) on one background thread, for
+// the Population table: requests are queued by id, results are read without waiting. One
+// thread only, so it never takes more than a core from evolution or the render loop.
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <mutex>
+#include <optional>
+#include <thread>
+#include <unordered_map>
+
+#include "genome/genome.h"
+#include "sim/swimmer.h"
+
+namespace evo {
+
+struct SpeedResult {
+  double speed = 0.0;        // m/s along the measured forward direction (brain/torso.h)
+  double body_length = 0.0;  // m
+  bool blew_up = false;
+  double bl_per_s() const { return body_length > 0.0 ? speed / body_length : 0.0; }
+};
+
+class SpeedMeter {
+ public:
+  explicit SpeedMeter(SimConfig sim = {}, double seconds = 4.0);
+  ~SpeedMeter();
+  SpeedMeter(const SpeedMeter&) = delete;
+  SpeedMeter& operator=(const SpeedMeter&) = delete;
+
+  // Queues `genome` under `id` unless it is measured or queued already. Newer requests go
+  // first when `urgent` (the row the user just selected).
+  void request(uint64_t id, const Genome& genome, bool urgent = false);
+  std::optional<SpeedResult> get(uint64_t id) const;
+  size_t queued() const;
+  // Blocks until the queue is empty (tests).
+  void drain();
+
+ private:
+  void worker();
+
+  SimConfig sim_;
+  double seconds_;
+  mutable std::mutex mutex_;
+  std::condition_variable wake_, idle_;
+  std::deque<std::pair<uint64_t, Genome>> queue_;
+  std::unordered_map<uint64_t, SpeedResult> done_;
+  std::unordered_map<uint64_t, bool> pending_;
+  bool busy_ = false;
+  bool quit_ = false;
+  std::thread thread_;
+};
+
+}  // namespace evo

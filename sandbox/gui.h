@@ -1,0 +1,22 @@
+#pragma once
+// The windowed sandbox (sandbox/gui_*.cpp, built when EVQ_GUI is on).
+#include <string>
+
+namespace evo::gui {
+
+struct Options {
+  bool demo = false;            // open on a bundled creature following a preset path
+  int frames = -1;              // quit after this many frames (-1: run until closed)
+  std::string screenshot;       // save the last frame here (PNG)
+  std::string script;           // drive the UI from this script (tests, see gui_script.h)
+  std::string out_dir = ".";    // where exports, saved paths and creatures go by default
+  int width = 1280, height = 720;
+};
+
+// True when a window can be opened: DISPLAY is set and GLFW initialises.
+bool display_available();
+
+// Opens the window and runs until closed (or `frames`); returns the exit code.
+int run(const Options& options);
+
+}  // namespace evo::gui

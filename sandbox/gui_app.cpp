@@ -1,0 +1,283 @@
+// The window and the frame loop: GLFW + OpenGL 3.3 core + Dear ImGui. Thin on purpose: the
+// tank (gui_tank.cpp) and the panels (gui_panel_*.cpp) do the work.
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <thread>
+
+#include "core/error.h"
+#include "core/thread_pool.h"
+#include "genome/creature_file.h"
+#include "genome/operators.h"
+#include "gui_app.h"
+#include "gui_script.h"
+#include "render/screenshot.h"
+#include "render/shader.h"
+
+namespace evo::gui {
+
+namespace fs = std::filesystem;
+
+void App::say(const std::string& text, bool error) {
+  message = text;
+  message_error = error;
+  message_time = clock;
+  log.push_back(text);
+  std::fprintf(error ? stderr : stdout, "%s%s\n", error ? "evoquarium: " : "", text.c_str());
+  std::fflush(error ? stderr : stdout);
+}
+
+std::atomic<int>& running_jobs() {
+  static std::atomic<int> count{0};
+  return count;
+}
+
+void wait_for_jobs() {
+  while (running_jobs().load() > 0) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+}
+
+bool display_available() {
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display) return false;
+  if (!glfwInit()) return false;
+  glfwTerminate();
+  return true;
+}
+
+namespace {
+
+std::string assets_dir() { return std::string(EVQ_SOURCE_DIR) + "/assets"; }
+
+std::vector<std::string> files_in(const std::string& dir, const std::string& suffix) {
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (e.is_regular_file() && name.size() > suffix.size() &&
+        name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+      out.push_back(e.path().string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// The bundled creature for the demo: the first in assets/creatures/ that carries a brain,
+// else the first at all. nullopt when none can be read.
+std::optional<Creature> bundled_creature(App& app, bool want_brain) {
+  std::optional<Creature> first;
+  for (const std::string& f : files_in(assets_dir() + "/creatures", ".creature.json")) {
+    try {
+      Creature c = load_creature(f);
+      if (!want_brain || !c.brains.empty()) return c;
+      if (!first) first = std::move(c);
+    } catch (const InputError& e) {
+      app.say(e.what(), true);
+    }
+  }
+  return first;
+}
+
+// The demo's path: a preset the bundled brain was not trained on, if the file says which.
+std::optional<std::string> demo_path(const App& app, const Creature& c) {
+  const std::string trained = c.brains.empty() ? "" : c.brains.front().trained_on;
+  for (const std::string& p : app.path_presets) {
+    const std::string stem = fs::path(p).stem().stem().string();
+    if (!trained.empty() && trained.find(stem) != std::string::npos) continue;
+    if (stem.find("s_curve") != std::string::npos || stem.find("scurve") != std::string::npos)
+      return p;
+  }
+  for (const std::string& p : app.path_presets) {
+    const std::string stem = fs::path(p).stem().stem().string();
+    if (trained.empty() || trained.find(stem) == std::string::npos) return p;
+  }
+  if (!app.path_presets.empty()) return app.path_presets.front();
+  return std::nullopt;
+}
+
+void open_first_creature(App& app) {
+  app.path_presets = files_in(assets_dir() + "/paths", ".json");
+  app.bundled = files_in(assets_dir() + "/creatures", ".creature.json");
+  if (app.options.demo) {
+    if (std::optional<Creature> c = bundled_creature(app, true)) {
+      if (std::optional<std::string> p = demo_path(app, *c)) {
+        if (load_path_file(app, *p)) {
+          app.follow_path = true;
+          app.brain_index = c->brains.empty() ? -1 : 0;
+        }
+      }
+      set_creature(app, *c, 0, c->name);
+      return;
+    }
+  } else if (std::optional<Creature> c = bundled_creature(app, false)) {
+    set_creature(app, *c, 0, c->name);
+    return;
+  }
+  // Nothing bundled yet: a random body, so the tank is never empty.
+  Rng rng(app.settings.seed);
+  Creature c;
+  c.name = "random";
+  c.genome = random_genome(rng);
+  set_creature(app, c, 0, "random creature");
+}
+
+void load_fonts(float scale) {
+  ImGuiIO& io = ImGui::GetIO();
+  const char* candidates[] = {"/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"};
+  for (const char* f : candidates) {
+    std::error_code ec;
+    if (fs::exists(f, ec)) {
+      io.Fonts->AddFontFromFileTTF(f, 15.0f * scale);
+      return;
+    }
+  }
+  io.Fonts->AddFontDefault();
+}
+
+}  // namespace
+
+int run(const Options& options) {
+  if (!glfwInit()) {
+    std::fprintf(stderr, "evoquarium: cannot open a window (glfwInit failed)\n");
+    return 1;
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  // No multisampling: the 3D scene is drawn offscreen (renderer.h) and ImGui needs none.
+  GLFWwindow* window = glfwCreateWindow(options.width, options.height,
+                                        "Evoquarium", nullptr, nullptr);
+  if (!window) {
+    std::fprintf(stderr, "evoquarium: cannot create an OpenGL 3.3 core window\n");
+    glfwTerminate();
+    return 1;
+  }
+  glfwMakeContextCurrent(window);
+  const bool automated = options.frames > 0 || !options.script.empty();
+  glfwSwapInterval(automated ? 0 : 1);
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  // Automated runs start from the default layout and leave the user's imgui.ini alone.
+  io.IniFilename = automated ? nullptr : "imgui.ini";
+  float xscale = 1.0f, yscale = 1.0f;
+  glfwGetWindowContentScale(window, &xscale, &yscale);
+  const float ui_scale = std::max(1.0f, yscale);
+  apply_style(ui_scale);
+  load_fonts(ui_scale);
+  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+
+  int exit_code = 0;
+  {
+    auto app = std::make_unique<App>();
+    app->options = options;
+    app->window = window;
+    app->threads = std::max(1, ThreadPool::default_threads() - 1);  // a core for the frames
+    app->export_file = (fs::path(options.out_dir) / "creature.glb").string();
+    app->speed_meter = std::make_unique<SpeedMeter>();
+    std::unique_ptr<Script> script;
+    try {
+      app->renderer = std::make_unique<Renderer>(find_shader_dir());
+      app->renderer->settings.profile = std::getenv("EVQ_PROFILE") != nullptr;
+      if (!options.script.empty()) script = std::make_unique<Script>(options.script);
+      open_first_creature(*app);
+    } catch (const InputError& e) {
+      std::fprintf(stderr, "evoquarium: %s\n", e.what());
+      exit_code = 2;
+    }
+
+    using clock = std::chrono::steady_clock;
+    const auto start = clock::now();
+    auto last = start;
+    while (exit_code == 0 && !glfwWindowShouldClose(window)) {
+      glfwPollEvents();
+      const auto now = clock::now();
+      app->frame_dt = std::chrono::duration<double>(now - last).count();
+      last = now;
+      app->clock = std::chrono::duration<double>(now - start).count();
+      if (app->frame > 0) app->frame_times.add(app->frame_dt);
+
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui_ImplGlfw_NewFrame();
+      if (script) script->inject(*app, io);
+      ImGui::NewFrame();
+
+      poll_evolution(*app);
+      poll_stages(*app);
+      poll_export(*app);
+      if (!app->hide_ui) {
+        evolution_panel(*app);
+        population_panel(*app);
+        stages_panel(*app);
+        path_panel(*app);
+        export_panel(*app);
+      }
+      status_overlay(*app);
+      handle_tank_mouse(*app);
+      update_tank(*app);
+      ImGui::Render();
+
+      int fb_w = 0, fb_h = 0;
+      glfwGetFramebufferSize(window, &fb_w, &fb_h);
+      app->renderer->draw(app->scene, app->camera, fb_w, fb_h);
+      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+
+      ++app->frame;
+      const bool last_frame = options.frames > 0 && app->frame >= options.frames;
+      if (script) {
+        script->after_frame(*app);
+        if (script->done()) {
+          if (script->failed()) {
+            std::fprintf(stderr, "evoquarium: %s\n", script->error().c_str());
+            exit_code = 1;
+          }
+          glfwSetWindowShouldClose(window, GLFW_TRUE);
+        }
+      }
+      const bool closing = last_frame || glfwWindowShouldClose(window);
+      if (closing && !options.screenshot.empty()) {
+        try {
+          save_png(options.screenshot, read_framebuffer(fb_w, fb_h));
+          std::printf("screenshot: %s (%dx%d)\n", options.screenshot.c_str(), fb_w, fb_h);
+        } catch (const InputError& e) {
+          std::fprintf(stderr, "evoquarium: %s\n", e.what());
+          exit_code = 2;
+        }
+      }
+      glfwSwapBuffers(window);
+      if (last_frame) glfwSetWindowShouldClose(window, GLFW_TRUE);
+    }
+    if (app->renderer && app->renderer->profiled_frames > 0) {
+      std::printf("render passes (ms/frame):");
+      for (int p = 0; p < Renderer::kPassCount; ++p)
+        std::printf(" %s %.2f", Renderer::pass_name(p),
+                    app->renderer->pass_ms[p] / app->renderer->profiled_frames);
+      std::printf("\n");
+    }
+    if (app->frame_times.count() > 0)
+      std::printf("frames: %d, frame time median %.2f ms, p99 %.2f ms\n", app->frame,
+                  1e3 * app->frame_times.median(), 1e3 * app->frame_times.p99());
+    if (app->run) app->run->stop();
+    // The App's jobs (evolution, speed meter, pending futures) end with it, before GL goes.
+    app.reset();
+    wait_for_jobs();
+  }
+
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  glfwDestroyWindow(window);
+  glfwTerminate();
+  return exit_code;
+}
+
+}  // namespace evo::gui

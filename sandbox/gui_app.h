@@ -1,0 +1,157 @@
+#pragma once
+// The sandbox's state, shared by the frame loop (gui_app.cpp), the tank (gui_tank.cpp) and
+// the panels (gui_panel_*.cpp). Only the render thread touches it; evolution, training,
+// export and speed measurement run elsewhere and are only ever polled, never waited for.
+#include <atomic>
+#include <chrono>
+#include <future>
+#include <memory>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "brain/path.h"
+#include "evolve/evolution_run.h"
+#include "genome/creature.h"
+#include "gui.h"
+#include "render/renderer.h"
+#include "scene/frame_stats.h"
+#include "scene/live_creature.h"
+#include "scene/orbit_camera.h"
+#include "scene/path_editor.h"
+#include "scene/population_table.h"
+#include "scene/scene.h"
+#include "scene/speed_meter.h"
+#include "scene/training_run.h"
+
+struct GLFWwindow;
+
+namespace evo::gui {
+
+// Jobs on their own threads. Unlike std::async, dropping a job's future never blocks the
+// render loop; the count lets the app wait for the stragglers when it closes.
+std::atomic<int>& running_jobs();
+void wait_for_jobs();
+
+template <class F>
+auto start_job(F f) -> std::future<decltype(f())> {
+  using R = decltype(f());
+  std::packaged_task<R()> task(std::move(f));
+  std::future<R> result = task.get_future();
+  running_jobs().fetch_add(1);
+  std::thread([t = std::move(task)]() mutable {
+    t();
+    running_jobs().fetch_sub(1);
+  }).detach();
+  return result;
+}
+
+// A job whose result the render loop picks up when it is ready.
+template <class T>
+struct Pending {
+  std::future<T> future;
+  std::string what;
+  bool active() const { return future.valid(); }
+  bool ready() const {
+    return future.valid() && future.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+  }
+};
+
+struct App {
+  Options options;
+  GLFWwindow* window = nullptr;
+  std::unique_ptr<Renderer> renderer;
+  OrbitCamera camera;
+  bool follow_camera = true;
+  bool framed = false;         // the camera has been framed on a creature once
+  RenderScene scene;
+  double clock = 0.0;          // wall seconds since start
+  double frame_dt = 0.0;
+  int frame = 0;
+  FrameTimes frame_times;
+  float sim_speed = 1.0f;      // playback rate of the live creature
+  bool hide_ui = false;        // H: only the tank and the overlay (for the stage)
+
+  // Evolution (Evolution and Population panels).
+  EvolutionSettings settings;
+  int threads = 1;
+  std::unique_ptr<EvolutionRun> run;
+  std::shared_ptr<const EvolutionSnapshot> snapshot;
+  int snapshot_generation = -2;          // of the rows below
+  std::vector<PopulationRow> rows;
+  int sort_column = 0;
+  bool sort_ascending = true;
+  std::unique_ptr<SpeedMeter> speed_meter;
+  bool watch_best = true;                // the best of each generation swims, until one is picked
+  int stage = 1;                         // which stage the Evolution panel shows and runs
+
+  // Stage 2 (Stages panel; its run shows in the Evolution panel as stage 2).
+  TrainSettings train_settings;
+  std::unique_ptr<TrainingRun> training;
+  std::shared_ptr<const TrainingSnapshot> training_snapshot;
+  Creature training_creature;            // the body being trained, as it was at the start
+  uint64_t training_creature_id = 0;
+  std::string training_brain_name = "follow";
+  std::string training_path_name;
+  bool training_collected = false;       // its brain was added to the creature
+
+  // The creature on stage: what swims in the tank, what Stages trains and Export writes.
+  Creature creature;
+  bool has_creature = false;
+  uint64_t creature_id = 0;              // individual id (0: not from the current run)
+  std::string creature_label;
+  int brain_index = -1;                  // -1: stage-1 gait, else creature.brains[i]
+  bool follow_path = false;              // swim along the path (stage 2) or straight (stage 1)
+  std::shared_ptr<LiveCreature> live;
+  Pending<std::shared_ptr<LiveCreature>> pending_live;
+
+  // Path editor.
+  PathEditor path;
+  bool editing_path = false;
+  std::string path_name = "sketch";
+  std::vector<std::string> path_presets;  // files in assets/paths/
+  std::vector<std::string> bundled;       // files in assets/creatures/
+
+  // Export.
+  std::string export_file;
+  bool export_skinned = false;
+  Pending<std::string> pending_export;    // the written path, or throws
+
+  // Messages for the status line (the last one, with the time it appeared).
+  std::string message;
+  bool message_error = false;
+  double message_time = -1e9;
+  std::vector<std::string> log;           // every message, for scripts and tests
+
+  void say(const std::string& text, bool error = false);
+};
+
+// gui_tank.cpp
+void update_tank(App& app);               // live creature, camera follow, scene
+void handle_tank_mouse(App& app);         // orbit, zoom, path sketching (when ImGui lets go)
+// Puts `c` on stage (stage 1, or following the path when follow_path is set).
+void set_creature(App& app, const Creature& c, uint64_t id, const std::string& label);
+// Loads a path file into the editor (and onto the follower); false (and said) on bad input.
+bool load_path_file(App& app, const std::string& file);
+// Loads a creature file onto the stage; one with brains follows the path with its first.
+void open_creature_file(App& app, const std::string& file);
+void restart_live(App& app);              // rebuilds the live creature from the current state
+std::optional<Path> current_path(const App& app);
+
+// gui_panel_*.cpp
+void evolution_panel(App& app);
+void population_panel(App& app);
+void poll_evolution(App& app);
+void stages_panel(App& app);
+void start_training_run(App& app);  // stage 2 on the creature on stage and the path
+void poll_stages(App& app);
+void path_panel(App& app);
+void export_panel(App& app);
+void poll_export(App& app);
+void status_overlay(App& app);
+
+// gui_style.cpp
+void apply_style(float scale);
+
+}  // namespace evo::gui

@@ -1,0 +1,212 @@
+// The Evolution panel: settings, start / pause / stop, progress and the live fitness plot
+// (best, mean, min per generation, as the paper's Fig. 10) for stage 1 or stage 2.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+
+#include "evolve/evolution.h"
+#include "gui_app.h"
+#include "gui_plot.h"
+#include "gui_script.h"
+
+namespace evo::gui {
+
+namespace {
+
+constexpr float kColumn = 206.0f;  // x of the second column of settings
+
+bool active(RunStatus s) { return s == RunStatus::Running || s == RunStatus::Paused; }
+
+void run_buttons(App& app, RunStatus status, bool can_start, const char* start_label,
+                 const std::function<void()>& start, const std::function<void()>& pause,
+                 const std::function<void()>& resume, const std::function<void()>& stop) {
+  ImGui::BeginDisabled(active(status) || !can_start);
+  if (ImGui::Button(start_label, ImVec2(96, 0))) start();
+  probe("Evolution/Start");
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!active(status));
+  if (status == RunStatus::Paused) {
+    if (ImGui::Button("Resume", ImVec2(80, 0))) resume();
+  } else if (ImGui::Button("Pause", ImVec2(80, 0))) {
+    pause();
+  }
+  probe("Evolution/Pause");
+  ImGui::SameLine();
+  if (ImGui::Button("Stop", ImVec2(80, 0))) stop();
+  probe("Evolution/Stop");
+  ImGui::EndDisabled();
+  (void)app;
+}
+
+// The settings both stages share, in two columns; the caller adds one more field after.
+void run_fields(int* population, int* threads, int* generations, uint64_t* seed, int* steps) {
+  ImGui::InputInt("population", population, 10);
+  ImGui::SameLine(kColumn);
+  ImGui::InputInt("threads", threads, 1);
+  ImGui::InputInt("generations", generations, 5);
+  ImGui::SameLine(kColumn);
+  int v = int(*seed);
+  if (ImGui::InputInt("seed", &v)) *seed = uint64_t(std::max(v, 0));
+  ImGui::InputInt("steps", steps, 100);
+  ImGui::SameLine(kColumn);
+}
+
+void progress_line(const RunProgress& p, int generations) {
+  const bool done = p.status == RunStatus::Finished;
+  const int generation = done ? generations : p.generation;
+  const float within = !done && p.to_evaluate > 0 ? float(p.evaluated) / float(p.to_evaluate) : 0.0f;
+  const float overall = generations > 0 ? (float(generation) + within) / float(generations) : 0.0f;
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%s  generation %d / %d  (%zu / %zu)", run_status_name(p.status),
+                std::min(generation, generations), generations, p.evaluated, p.to_evaluate);
+  ImGui::ProgressBar(std::clamp(overall, 0.0f, 1.0f), ImVec2(-1, 0), buf);
+}
+
+void stage1(App& app) {
+  const RunStatus status = app.run ? app.run->status() : RunStatus::Idle;
+  EvolutionSettings& s = app.settings;
+  ImGui::BeginDisabled(active(status));
+  ImGui::PushItemWidth(96);
+  run_fields(&s.population, &app.threads, &s.generations, &s.seed, &s.trial.steps);
+  ImGui::Checkbox("phase genes", &s.phase_offsets);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Per-motor phase offsets (paper section 9); off is paper-faithful.");
+  ImGui::PopItemWidth();
+  ImGui::EndDisabled();
+  s.population = std::clamp(s.population, 2, 5000);
+  s.generations = std::clamp(s.generations, 1, 10000);
+  s.trial.steps = std::clamp(s.trial.steps, 10, 20000);
+  app.threads = std::clamp(app.threads, 1, 64);
+
+  const std::string problem = validate_settings(s);
+  run_buttons(
+      app, status, problem.empty(), "Start",
+      [&] {
+        app.run.reset();
+        app.run = std::make_unique<EvolutionRun>(s, app.threads);
+        app.run->start();
+        app.watch_best = true;
+        app.say("evolution started: population " + std::to_string(s.population) + ", " +
+                std::to_string(s.generations) + " generations, seed " + std::to_string(s.seed));
+      },
+      [&] { app.run->pause(); }, [&] { app.run->resume(); },
+      [&] {
+        app.run->stop();
+        app.say("evolution stopped");
+      });
+  if (!problem.empty()) ImGui::TextColored(ImVec4(1, 0.5f, 0.4f, 1), "%s", problem.c_str());
+
+  if (app.run) progress_line(app.run->progress(), s.generations);
+  std::vector<PlotSeries> series = {{"best", IM_COL32(255, 140, 90, 255), {}},
+                                    {"mean", IM_COL32(255, 215, 110, 255), {}},
+                                    {"min", IM_COL32(90, 200, 220, 255), {}}};
+  if (app.snapshot)
+    for (const GenerationStats& g : app.snapshot->history) {
+      series[0].values.push_back(float(g.best));
+      series[1].values.push_back(float(g.mean));
+      series[2].values.push_back(float(g.min));
+    }
+  plot_lines("fitness1", series, std::max(120.0f, ImGui::GetContentRegionAvail().y - 26.0f),
+             "generation");
+  if (app.snapshot && !app.snapshot->history.empty()) {
+    const GenerationStats& g = app.snapshot->history.back();
+    ImGui::TextDisabled("best %.2f  mean %.2f  %.0f evals/s  %d blew up  %d cut", g.best, g.mean,
+                        g.evals_per_s, g.blowups, g.cutoffs);
+  } else {
+    ImGui::TextDisabled("fitness: distance swum (higher is better)");
+  }
+}
+
+void stage2(App& app) {
+  const RunStatus status = app.training ? app.training->status() : RunStatus::Idle;
+  TrainSettings& s = app.train_settings;
+  ImGui::BeginDisabled(active(status));
+  ImGui::PushItemWidth(96);
+  run_fields(&s.population, &app.threads, &s.generations, &s.seed, &s.steps);
+  ImGui::InputInt("hidden", &s.hidden, 1);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Hidden units; 0 = the body's degrees of freedom.");
+  ImGui::PopItemWidth();
+  ImGui::EndDisabled();
+  s.population = std::clamp(s.population, 2, 5000);
+  s.generations = std::clamp(s.generations, 1, 10000);
+  s.steps = std::clamp(s.steps, 10, 20000);
+  s.hidden = std::clamp(s.hidden, 0, kMaxHiddenUnits);
+
+  const bool has_path = current_path(app).has_value();
+  run_buttons(
+      app, status, app.has_creature && has_path && validate_train_settings(s).empty(), "Train",
+      [&] { start_training_run(app); }, [&] { app.training->pause(); },
+      [&] { app.training->resume(); },
+      [&] {
+        app.training->stop();
+        app.say("training stopped: the best brain so far is kept");
+      });
+  if (!app.has_creature || !has_path)
+    ImGui::TextColored(ImVec4(1, 0.7f, 0.4f, 1), "Needs a creature on stage and a path.");
+  if (app.training) progress_line(app.training->progress(), s.generations);
+
+  std::vector<PlotSeries> series = {{"best", IM_COL32(255, 140, 90, 255), {}},
+                                    {"mean", IM_COL32(255, 215, 110, 255), {}},
+                                    {"median", IM_COL32(90, 200, 220, 255), {}}};
+  if (app.training_snapshot)
+    for (const TrainGenerationStats& g : app.training_snapshot->history) {
+      // Failures score 1e4 or more: the mean would flatten the plot, so it is clipped there.
+      series[0].values.push_back(float(g.best));
+      series[1].values.push_back(float(std::min(g.mean, 1e4)));
+      series[2].values.push_back(float(std::min(g.median, 1e4)));
+    }
+  plot_lines("fitness2", series, std::max(120.0f, ImGui::GetContentRegionAvail().y - 26.0f),
+             "generation");
+  if (app.training_snapshot && !app.training_snapshot->history.empty()) {
+    const TrainGenerationStats& g = app.training_snapshot->history.back();
+    ImGui::TextDisabled("best %.2f  %.2f BL off the path  %.0f%% of it   %d lost  %d blew up",
+                        g.best, g.best_mean_distance_bl, 100.0 * g.best_progress,
+                        g.heading_failures, g.blowups);
+  } else {
+    ImGui::TextDisabled("fitness: distance to the path, minus speed along it (lower is better)");
+  }
+}
+
+}  // namespace
+
+void evolution_panel(App& app) {
+  ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(380, 400), ImGuiCond_FirstUseEver);
+  if (!ImGui::Begin("Evolution")) {
+    ImGui::End();
+    return;
+  }
+  ImGui::RadioButton("Stage 1: bodies", &app.stage, 1);
+  probe("Evolution/Stage 1");
+  ImGui::SameLine();
+  ImGui::RadioButton("Stage 2: path brain", &app.stage, 2);
+  probe("Evolution/Stage 2");
+  ImGui::Separator();
+  if (app.stage == 1) stage1(app);
+  else stage2(app);
+  ImGui::End();
+}
+
+void poll_evolution(App& app) {
+  if (!app.run) return;
+  std::shared_ptr<const EvolutionSnapshot> snap = app.run->snapshot();
+  if (!snap || snap == app.snapshot) return;
+  app.snapshot = snap;
+  if (snap->generation == app.snapshot_generation) return;
+  app.snapshot_generation = snap->generation;
+  app.rows = population_rows(*snap);
+  for (const PopulationRow& r : app.rows)
+    app.speed_meter->request(r.id, snap->population[size_t(r.slot)].genome);
+  if (app.watch_best && !app.rows.empty()) {
+    const PopulationRow& best = app.rows.front();
+    Creature c;
+    c.name = "gen" + std::to_string(snap->generation) + "_best";
+    c.genome = snap->population[size_t(best.slot)].genome;
+    c.fitness = best.fitness;
+    set_creature(app, c, best.id, "best of generation " + std::to_string(snap->generation));
+  }
+}
+
+}  // namespace evo::gui

@@ -1,0 +1,199 @@
+// The Stages panel: the creature on stage, its brains (several behaviours on one body), and
+// stage 2: train a new brain for it on the current path, then watch it follow.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+
+#include "core/error.h"
+#include "genome/creature_file.h"
+#include "genome/expand.h"
+#include "gui_app.h"
+#include "gui_plot.h"
+#include "gui_script.h"
+
+namespace evo::gui {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// A brain name not yet used on the creature: base, base-2, base-3, ...
+std::string unique_brain_name(const Creature& c, const std::string& base) {
+  auto taken = [&](const std::string& n) {
+    return std::any_of(c.brains.begin(), c.brains.end(),
+                       [&](const BrainRecord& b) { return b.name == n; });
+  };
+  if (!taken(base)) return base;
+  for (int i = 2;; ++i)
+    if (!taken(base + "-" + std::to_string(i))) return base + "-" + std::to_string(i);
+}
+
+void collect_brain(App& app) {
+  if (app.training_collected || !app.training_snapshot) return;
+  const TrainingSnapshot& t = *app.training_snapshot;
+  if (t.best_weights.empty()) return;
+  app.training_collected = true;
+  BrainRecord b;
+  b.name = unique_brain_name(app.training_creature, app.training_brain_name);
+  b.hidden = t.hidden;
+  b.weights = t.best_weights;
+  b.trained_on = app.training_path_name;
+  b.fitness = t.best_result.fitness;
+  app.training_creature.brains.push_back(b);
+  // The brain belongs to the body it was trained on; if that body is on stage, it gets it.
+  const bool on_stage = app.has_creature && app.creature_id == app.training_creature_id &&
+                        app.creature.name == app.training_creature.name;
+  if (on_stage) {
+    app.creature.brains = app.training_creature.brains;
+    app.brain_index = int(app.creature.brains.size()) - 1;
+    app.follow_path = true;
+    restart_live(app);
+  }
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "brain \"%s\" trained on %s: fitness %.2f, %.0f%% of the path",
+                b.name.c_str(), b.trained_on.c_str(), b.fitness,
+                100.0 * t.best_result.progress);
+  app.say(buf);
+}
+
+}  // namespace
+
+void start_training_run(App& app) {
+  std::optional<Path> path = current_path(app);
+  if (!app.has_creature || !path) return;
+  app.training.reset();
+  app.training_creature = app.creature;
+  app.training_creature_id = app.creature_id;
+  app.training_path_name = app.path_name;
+  app.training_snapshot.reset();
+  app.training_collected = false;
+  app.training = std::make_unique<TrainingRun>(app.train_settings, expand(app.creature.genome),
+                                               *path, app.threads);
+  app.training->start();
+  app.stage = 2;
+  app.say("training a brain for " + app.creature_label + " on path \"" + app.path_name + "\"");
+}
+
+void poll_stages(App& app) {
+  if (!app.training) return;
+  if (auto snap = app.training->snapshot()) app.training_snapshot = snap;
+  const RunStatus s = app.training->status();
+  if (s == RunStatus::Finished || s == RunStatus::Stopped) collect_brain(app);
+  if (s == RunStatus::Failed && !app.training_collected) {
+    app.training_collected = true;
+    app.say("training failed: " + app.training->progress().error, true);
+  }
+}
+
+void stages_panel(App& app) {
+  ImGui::SetNextWindowPos(ImVec2(920, 10), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(350, 330), ImGuiCond_FirstUseEver);
+  if (!ImGui::Begin("Stages")) {
+    ImGui::End();
+    return;
+  }
+  if (!app.has_creature) {
+    ImGui::TextWrapped("No creature on stage: pick one in Population.");
+    ImGui::End();
+    return;
+  }
+  const BodyPlan plan = expand(app.creature.genome);
+  ImGui::Text("On stage: %s", app.creature_label.c_str());
+  ImGui::TextDisabled("%zu links, %d DOF, stage-1 fitness %.3f", plan.parts.size(), plan.dof(),
+                      app.creature.fitness);
+
+  section("Creature");
+  static char file[256] = "";
+  if (!file[0])
+    std::snprintf(file, sizeof file, "%s",
+                  (fs::path(app.options.out_dir) / "kept.creature.json").string().c_str());
+  ImGui::SetNextItemWidth(-70);
+  ImGui::InputText("##creature_file", file, sizeof file);
+  ImGui::SameLine();
+  if (ImGui::Button("Save")) {
+    try {
+      Creature c = app.creature;
+      save_creature(file, c);
+      app.say(std::string("saved ") + file);
+    } catch (const InputError& e) {
+      app.say(e.what(), true);
+    }
+  }
+  probe("Stages/Save");
+  if (ImGui::Button("Open")) open_creature_file(app, file);
+  probe("Stages/Open");
+  for (const std::string& f : app.bundled) {
+    const std::string stem = fs::path(f).stem().stem().string();
+    ImGui::SameLine();
+    if (ImGui::Button(stem.c_str())) open_creature_file(app, f);
+    probe("Stages/bundled " + stem);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Bundled: %s", f.c_str());
+  }
+  section("Behaviour");
+  bool changed = false;
+  if (ImGui::RadioButton("Swim straight (stage 1)", !app.follow_path)) {
+    app.follow_path = false;
+    changed = true;
+  }
+  probe("Stages/Straight");
+  const bool has_path = current_path(app).has_value();
+  ImGui::BeginDisabled(!has_path);
+  if (ImGui::RadioButton("Follow the path", app.follow_path)) {
+    app.follow_path = true;
+    changed = true;
+  }
+  probe("Stages/Follow");
+  ImGui::EndDisabled();
+  if (!has_path) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("(draw one in Path editor)");
+  }
+  if (app.follow_path) {
+    ImGui::Indent();
+    if (ImGui::RadioButton("no brain: the stage-1 gait", app.brain_index < 0)) {
+      app.brain_index = -1;
+      changed = true;
+    }
+    for (int i = 0; i < int(app.creature.brains.size()); ++i) {
+      const BrainRecord& b = app.creature.brains[size_t(i)];
+      char label[160];
+      std::snprintf(label, sizeof label, "%s  (trained on %s, %.1f)##brain%d", b.name.c_str(),
+                    b.trained_on.empty() ? "?" : b.trained_on.c_str(), b.fitness, i);
+      if (ImGui::RadioButton(label, app.brain_index == i)) {
+        app.brain_index = i;
+        changed = true;
+      }
+      probe("Stages/brain" + std::to_string(i));
+    }
+    ImGui::Unindent();
+  }
+  if (changed) restart_live(app);
+  if (app.pending_live.active()) ImGui::TextDisabled("%s...", app.pending_live.what.c_str());
+  if (app.live && app.live->following())
+    ImGui::TextDisabled("%.2f m from the path, %.0f%% along", app.live->path_distance(),
+                        100.0 * app.live->path_progress());
+
+  section("Stage 2: a new brain");
+  static char name[64] = "follow";
+  ImGui::SetNextItemWidth(120);
+  ImGui::InputText("name", name, sizeof name);
+  app.training_brain_name = name[0] ? name : "follow";
+  ImGui::SameLine();
+  const bool training = app.training && (app.training->status() == RunStatus::Running ||
+                                         app.training->status() == RunStatus::Paused);
+  ImGui::BeginDisabled(training || !has_path);
+  if (ImGui::Button("Train on this path")) start_training_run(app);
+  probe("Stages/Train");
+  ImGui::EndDisabled();
+  if (training) {
+    const RunProgress p = app.training->progress();
+    ImGui::TextDisabled("training: generation %d / %d (see Evolution, stage 2)", p.generation,
+                        app.train_settings.generations);
+  }
+
+  ImGui::End();
+}
+
+}  // namespace evo::gui

@@ -1,0 +1,247 @@
+#include "gui_script.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "gui_app.h"
+#include "render/screenshot.h"
+
+namespace evo::gui {
+
+namespace {
+
+struct Rect {
+  ImVec2 min, max;
+  int frame = 0;
+};
+// Widgets probed this frame and the last; a script clicks what the user could see.
+std::map<std::string, Rect>& probes() {
+  static std::map<std::string, Rect> m;
+  return m;
+}
+int probe_frame = 0;
+
+bool compare(double a, const std::string& op, double b) {
+  if (op == "<") return a < b;
+  if (op == "<=") return a <= b;
+  if (op == "==") return a == b;
+  if (op == ">=") return a >= b;
+  if (op == ">") return a > b;
+  if (op == "!=") return a != b;
+  throw std::invalid_argument("unknown comparison " + op);
+}
+
+double number(const std::string& s) {
+  size_t used = 0;
+  const double v = std::stod(s, &used);
+  if (used != s.size() || !std::isfinite(v)) throw std::invalid_argument("not a number: " + s);
+  return v;
+}
+
+}  // namespace
+
+void probe(const std::string& name) {
+  // Only what a user could click: scrolled out of its window, a widget is not there.
+  if (ImGui::IsItemVisible())
+    probes()[name] = Rect{ImGui::GetItemRectMin(), ImGui::GetItemRectMax(), probe_frame};
+}
+
+double script_quantity(const App& app, const std::string& name) {
+  if (name == "frame") return app.frame;
+  if (name == "generations") return app.snapshot ? double(app.snapshot->history.size()) : 0.0;
+  if (name == "rows") return double(app.rows.size());
+  if (name == "path_points") return double(app.path.points().size());
+  if (name == "has_creature") return app.has_creature ? 1.0 : 0.0;
+  if (name == "creature_id") return double(app.creature_id);
+  if (name == "watch_best") return app.watch_best ? 1.0 : 0.0;
+  if (name == "links") return double(app.live ? app.live->plan().parts.size() : 0);
+  if (name == "following") return app.live && app.live->following() ? 1.0 : 0.0;
+  if (name == "brains") return double(app.creature.brains.size());
+  if (name == "training_generations")
+    return app.training_snapshot ? double(app.training_snapshot->history.size()) : 0.0;
+  if (name == "kept" || name == "removed") {
+    if (!app.snapshot) return 0.0;
+    int n = 0;
+    for (const Individual& i : app.snapshot->population)
+      n += name == "kept" ? i.pinned : i.removed;
+    return n;
+  }
+  if (name == "busy")  // jobs under way: a follower being placed, an export
+    return (app.pending_live.active() ? 1.0 : 0.0) + (app.pending_export.active() ? 1.0 : 0.0);
+  if (name == "exports") {
+    int n = 0;
+    for (const std::string& m : app.log) n += m.rfind("exported ", 0) == 0;
+    return n;
+  }
+  if (name == "errors") {
+    int n = 0;
+    for (const std::string& m : app.log) n += m.find("error") != std::string::npos;
+    return n;
+  }
+  if (name == "running") return app.run && app.run->status() == RunStatus::Running ? 1.0 : 0.0;
+  if (name == "paused") return app.run && app.run->status() == RunStatus::Paused ? 1.0 : 0.0;
+  throw std::invalid_argument("unknown quantity " + name);
+}
+
+Script::Script(const std::string& file) : file_(file) {
+  std::istringstream in(read_file(file, 1u << 20));
+  std::string line;
+  int line_no = 0;
+  static const std::map<std::string, std::pair<size_t, size_t>> arity = {
+      {"frames", {1, 1}},     {"click", {1, 1}},      {"wait_for", {1, 2}},
+      {"wait_until", {3, 4}}, {"drag_floor", {4, 400}}, {"expect", {3, 3}},
+      {"say", {0, 400}},      {"screenshot", {1, 1}},    {"set", {2, 2}}};
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (const auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
+    std::istringstream words(line);
+    Step s;
+    s.line = line_no;
+    if (!(words >> s.op)) continue;
+    for (std::string w; words >> w;) s.args.push_back(w);
+    // "click" names may contain spaces: everything after the command is the name.
+    if ((s.op == "click" || s.op == "wait_for") && s.args.size() > 1) {
+      std::string joined;
+      size_t n = s.op == "wait_for" && s.args.size() > 1 && std::isdigit(s.args.back()[0])
+                     ? s.args.size() - 1 : s.args.size();
+      for (size_t i = 0; i < n; ++i) joined += (i ? " " : "") + s.args[i];
+      std::vector<std::string> rest(s.args.begin() + long(n), s.args.end());
+      s.args = {joined};
+      s.args.insert(s.args.end(), rest.begin(), rest.end());
+    }
+    auto it = arity.find(s.op);
+    if (it == arity.end())
+      throw InputError(input_message(file, "line " + std::to_string(line_no), "unknown step " + s.op));
+    if (s.args.size() < it->second.first || s.args.size() > it->second.second ||
+        (s.op == "drag_floor" && s.args.size() % 2 != 0))
+      throw InputError(input_message(file, "line " + std::to_string(line_no),
+                                     "wrong number of arguments for " + s.op));
+    steps_.push_back(std::move(s));
+  }
+}
+
+void Script::fail(const Step& s, const std::string& why) {
+  failed_ = true;
+  error_ = input_message(file_, "line " + std::to_string(s.line), why);
+}
+
+void Script::next() {
+  ++pc_;
+  phase_ = 0;
+  step_start_ = -1.0;
+}
+
+void Script::inject(App& app, ImGuiIO& io) {
+  ++probe_frame;
+  if (done()) return;
+  const Step& s = steps_[pc_];
+  if (step_start_ < 0.0) step_start_ = app.clock;
+  const double waited = app.clock - step_start_;
+  try {
+    if (s.op == "frames") {
+      if (phase_++ >= int(number(s.args[0]))) next();
+    } else if (s.op == "click") {
+      auto it = probes().find(s.args[0]);
+      if (it == probes().end() || it->second.frame < probe_frame - 2) {
+        if (waited > 5.0) fail(s, "no widget \"" + s.args[0] + "\" on screen");
+        return;
+      }
+      const ImVec2 c(0.5f * (it->second.min.x + it->second.max.x),
+                     0.5f * (it->second.min.y + it->second.max.y));
+      io.MousePos = c;
+      // Three frames: hover, press, release (ImGui's Button fires on the release).
+      io.MouseDown[0] = phase_ == 1;
+      if (++phase_ > 2) next();
+    } else if (s.op == "wait_for") {
+      const double limit = s.args.size() > 1 ? number(s.args[1]) : 30.0;
+      auto it = probes().find(s.args[0]);
+      if (it != probes().end() && it->second.frame >= probe_frame - 2) next();
+      else if (waited > limit) fail(s, "timed out waiting for widget \"" + s.args[0] + "\"");
+    } else if (s.op == "wait_until") {
+      const double limit = s.args.size() > 3 ? number(s.args[3]) : 60.0;
+      if (compare(script_quantity(app, s.args[0]), s.args[1], number(s.args[2]))) next();
+      else if (waited > limit)
+        fail(s, "timed out: " + s.args[0] + " is " +
+                    std::to_string(script_quantity(app, s.args[0])));
+    } else if (s.op == "drag_floor") {
+      if (phase_ == 0) {
+        // World points on the drawing plane -> pixels, 4 frames per segment.
+        drag_points_.clear();
+        std::vector<ImVec2> corners;
+        for (size_t i = 0; i + 1 < s.args.size(); i += 2) {
+          glm::vec2 px;
+          // Relative to the point under the camera's target, so a script works wherever the
+          // creature has swum to.
+          const glm::vec3 w(app.camera.target.x + float(number(s.args[i])), app.path.height,
+                            app.camera.target.z + float(number(s.args[i + 1])));
+          if (!project_to_pixel(app.camera, w, io.DisplaySize.x, io.DisplaySize.y, &px)) {
+            fail(s, "a drag point is behind the camera");
+            return;
+          }
+          corners.emplace_back(px.x, px.y);
+        }
+        drag_points_.push_back(corners[0]);
+        for (size_t i = 1; i < corners.size(); ++i)
+          for (int k = 1; k <= 4; ++k) {
+            const float t = float(k) / 4.0f;
+            drag_points_.emplace_back(corners[i - 1].x + t * (corners[i].x - corners[i - 1].x),
+                                      corners[i - 1].y + t * (corners[i].y - corners[i - 1].y));
+          }
+      }
+      // Frame 0: hover at the start; 1..n: held down along the points; n+1: released.
+      const int n = int(drag_points_.size());
+      const int k = std::min(phase_, n - 1);
+      io.MousePos = drag_points_[size_t(std::max(k, 0))];
+      io.MouseDown[0] = phase_ >= 1 && phase_ <= n;
+      if (++phase_ > n + 1) next();
+    } else if (s.op == "expect") {
+      const double v = script_quantity(app, s.args[0]);
+      if (!compare(v, s.args[1], number(s.args[2])))
+        fail(s, "expected " + s.args[0] + " " + s.args[1] + " " + s.args[2] + ", got " +
+                    std::to_string(v));
+      else next();
+    } else if (s.op == "set") {
+      const int v = int(number(s.args[1]));
+      const std::string& k = s.args[0];
+      if (k == "population") app.settings.population = v;
+      else if (k == "generations") app.settings.generations = v;
+      else if (k == "steps") app.settings.trial.steps = v;
+      else if (k == "seed") app.settings.seed = uint64_t(v);
+      else if (k == "threads") app.threads = v;
+      else if (k == "train_population") app.train_settings.population = v;
+      else if (k == "train_generations") app.train_settings.generations = v;
+      else if (k == "train_steps") app.train_settings.steps = v;
+      else throw std::invalid_argument("unknown setting " + k);
+      next();
+    } else if (s.op == "say") {
+      std::string text;
+      for (const std::string& a : s.args) text += (text.empty() ? "" : " ") + a;
+      std::printf("script: %s\n", text.c_str());
+      next();
+    } else if (s.op == "screenshot") {
+      pending_screenshot_ = s.args[0];
+      next();
+    }
+  } catch (const std::invalid_argument& e) {
+    fail(s, e.what());
+  }
+}
+
+void Script::after_frame(App& app) {
+  (void)app;
+  if (pending_screenshot_.empty()) return;
+  ImGuiIO& io = ImGui::GetIO();
+  const ImVec2 fb = io.DisplayFramebufferScale;
+  save_png(pending_screenshot_, read_framebuffer(int(io.DisplaySize.x * fb.x),
+                                                 int(io.DisplaySize.y * fb.y)));
+  std::printf("screenshot: %s\n", pending_screenshot_.c_str());
+  pending_screenshot_.clear();
+}
+
+}  // namespace evo::gui

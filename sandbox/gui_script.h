@@ -1,0 +1,71 @@
+#pragma once
+// Scripted UI sessions for tests and demos: a small text file of steps that moves the mouse
+// and clicks through the real ImGui widgets (found by name, see probe()), drags on the tank,
+// waits for evolution, and checks the sandbox's state. Input is injected into ImGui's io
+// after the GLFW backend's NewFrame and before ImGui::NewFrame (ImGui 1.86, HEADLESS.md).
+//
+//   # comment
+//   frames N                       wait N frames
+//   click NAME                     hover, press, release the widget probed as NAME
+//   wait_for NAME [SECONDS]        until a widget NAME has been drawn
+//   wait_until QUANTITY OP NUMBER [SECONDS]   e.g. wait_until generations >= 2 120
+//   drag_floor X Z X Z ...         press on the path plane at the first point, drag through
+//                                  the others, release (metres from the camera's target)
+//   expect QUANTITY OP NUMBER      fail the run unless it holds (OP: < <= == >= > !=)
+//   set SETTING VALUE              population, generations, steps, seed, threads,
+//                                  train_population, train_generations, train_steps (the
+//                                  panels' number fields, without typing into them)
+//   say TEXT                       print a line
+//   screenshot FILE                save this frame
+// Quantities: see script_quantity() in gui_script.cpp.
+#include <string>
+#include <vector>
+
+#include <imgui.h>
+
+namespace evo::gui {
+
+struct App;
+
+// Records the last ImGui item's rectangle under `name` (panels call it after their widgets).
+void probe(const std::string& name);
+
+class Script {
+ public:
+  // Throws InputError "FILE: line N: problem" for a malformed script.
+  explicit Script(const std::string& file);
+
+  // Called every frame between the backend's NewFrame and ImGui::NewFrame.
+  void inject(App& app, ImGuiIO& io);
+  // Called after the frame is drawn, before the swap (screenshots, checks).
+  void after_frame(App& app);
+
+  bool done() const { return pc_ >= steps_.size() || failed_; }
+  bool failed() const { return failed_; }
+  const std::string& error() const { return error_; }
+
+ private:
+  struct Step {
+    std::string op;
+    std::vector<std::string> args;
+    int line = 0;
+  };
+  void fail(const Step& s, const std::string& why);
+  void next();
+
+  std::string file_;
+  std::vector<Step> steps_;
+  size_t pc_ = 0;
+  int phase_ = 0;             // progress inside the current step
+  double step_start_ = -1.0;  // wall time the current step began
+  std::vector<ImVec2> drag_points_;
+  bool failed_ = false;
+  std::string error_;
+  std::string pending_screenshot_;
+};
+
+// The value of a named quantity of the app's state for wait_until / expect; throws
+// std::invalid_argument for an unknown name.
+double script_quantity(const App& app, const std::string& name);
+
+}  // namespace evo::gui

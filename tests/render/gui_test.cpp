@@ -1,0 +1,203 @@
+// The windowed sandbox end to end, under a virtual X display (xvfb-run, Mesa's llvmpipe):
+// screenshots checked pixel by pixel, and a scripted session that clicks through the whole
+// workflow. Each test starts the real evoquarium binary; xvfb-run -a picks a free display, so
+// tests can run in parallel.
+#include <sys/wait.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <string>
+
+#include <stb_image.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code = -1;
+  std::string output;  // stdout and stderr
+};
+
+Result run(const std::string& command) {
+  Result r;
+  FILE* p = popen((command + " 2>&1").c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string under_xvfb(const std::string& args) {
+  return std::string("xvfb-run -a -s \"-screen 0 1280x720x24\" ") + EVQ_BINARY + " " + args;
+}
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() /
+                     ("evq_gui_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+struct Rgb {
+  double r, g, b;
+};
+
+struct Png {
+  int w = 0, h = 0;
+  std::vector<unsigned char> px;
+  Rgb at(int x, int y) const {
+    const unsigned char* p = &px[(size_t(y) * size_t(w) + size_t(x)) * 3];
+    return {double(p[0]), double(p[1]), double(p[2])};
+  }
+  Rgb mean(int x0, int y0, int x1, int y1) const {
+    Rgb s{0, 0, 0};
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x) {
+        const Rgb c = at(x, y);
+        s.r += c.r;
+        s.g += c.g;
+        s.b += c.b;
+      }
+    const double n = double(x1 - x0) * double(y1 - y0);
+    return {s.r / n, s.g / n, s.b / n};
+  }
+};
+
+Png load_png(const fs::path& file) {
+  Png img;
+  int channels = 0;
+  unsigned char* data = stbi_load(file.c_str(), &img.w, &img.h, &channels, 3);
+  if (data) {
+    img.px.assign(data, data + size_t(img.w) * size_t(img.h) * 3);
+    stbi_image_free(data);
+  }
+  return img;
+}
+
+// Hue (turns) and saturation of a colour.
+void hue_sat(const Rgb& c, double* hue, double* sat) {
+  const double mx = std::max({c.r, c.g, c.b}), mn = std::min({c.r, c.g, c.b}), d = mx - mn;
+  *sat = mx > 0 ? d / mx : 0;
+  double h = 0;
+  if (d > 1e-9) {
+    if (mx == c.r) h = std::fmod((c.g - c.b) / d + 6.0, 6.0);
+    else if (mx == c.g) h = (c.b - c.r) / d + 2.0;
+    else h = (c.r - c.g) / d + 4.0;
+  }
+  *hue = h / 6.0;
+}
+
+TEST(Gui, TheTankLooksLikeWaterWithSandAndACreatureInTheMiddle) {
+  const fs::path dir = temp_dir("shot");
+  const fs::path shot = dir / "tank.png";
+  // No --demo: the bundled creature swims straight, with no path (whose yellow would count
+  // as creature below). Its colour is creature_colour(0), a coral.
+  const Result r = run(under_xvfb("--frames 45 --out-dir " + dir.string() + " --screenshot " + shot.string()));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("frame time median"), std::string::npos) << r.output;
+  const Png img = load_png(shot);
+  ASSERT_EQ(img.w, 1280);
+  ASSERT_EQ(img.h, 720);
+
+  // Between the side panels: water above (blue over red), sand below (warm: red over blue).
+  const Rgb water = img.mean(440, 80, 840, 110);
+  EXPECT_GT(water.b, water.r + 25) << water.r << " " << water.g << " " << water.b;
+  const Rgb sand = img.mean(440, 600, 840, 660);
+  EXPECT_GT(sand.r, sand.b + 15) << sand.r << " " << sand.g << " " << sand.b;
+  EXPECT_GT(sand.r, 90);
+
+  // Not one flat colour: the tank has structure everywhere.
+  double sum = 0, sum2 = 0;
+  for (int y = 80; y < 660; y += 2)
+    for (int x = 440; x < 840; x += 2) {
+      const Rgb c = img.at(x, y);
+      const double l = 0.3 * c.r + 0.6 * c.g + 0.1 * c.b;
+      sum += l;
+      sum2 += l * l;
+    }
+  const double n = (580.0 / 2) * (400.0 / 2);
+  EXPECT_GT(std::sqrt(sum2 / n - (sum / n) * (sum / n)), 12.0);
+
+  // The creature: saturated coral pixels, which neither water nor sand nor scenery has,
+  // gathered near the middle where the camera follows it.
+  int count = 0;
+  double cx = 0, cy = 0;
+  for (int y = 80; y < 660; ++y)
+    for (int x = 400; x < 880; ++x) {
+      double h, s;
+      hue_sat(img.at(x, y), &h, &s);
+      if (s > 0.5 && (h < 0.08 || h > 0.93)) {
+        ++count;
+        cx += x;
+        cy += y;
+      }
+    }
+  ASSERT_GT(count, 400);
+  cx /= count;
+  cy /= count;
+  EXPECT_NEAR(cx, 640.0, 200.0);
+  EXPECT_NEAR(cy, 360.0, 160.0);
+  fs::remove_all(dir);
+}
+
+TEST(Gui, AScriptedSessionClicksThroughTheWholeWorkflow) {
+  const fs::path dir = temp_dir("workflow");
+  const fs::path shot = dir / "end.png";
+  const std::string script = std::string(EVQ_SOURCE_DIR) + "/tests/render/workflow.script";
+  // A quarter-resolution scene (the UI stays full size): the session is about the clicks, and
+  // the software renderer's time goes to evolution and training instead.
+  const Result r = run("EVQ_RENDER_SCALE=0.25 " +
+                       under_xvfb("--script " + script + " --out-dir " + dir.string() +
+                                  " --screenshot " + shot.string()));
+  ASSERT_EQ(r.code, 0) << r.output;
+  // What the clicks did, as the sandbox reported it.
+  EXPECT_NE(r.output.find("evolution started: population 16"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("kept rank 3"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("training a brain"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("brain \"follow\" trained on sketch"), std::string::npos) << r.output;
+  // The export holds both clips and is a real binary glTF.
+  EXPECT_NE(r.output.find("follow"), std::string::npos);
+  const fs::path glb = dir / "creature.glb";
+  ASSERT_TRUE(fs::exists(glb)) << r.output;
+  std::ifstream in(glb, std::ios::binary);
+  char magic[4] = {};
+  in.read(magic, 4);
+  EXPECT_EQ(std::string(magic, 4), "glTF");
+  EXPECT_TRUE(fs::exists(dir / "creature.path.json"));  // the sketch the follow clip used
+  const Png img = load_png(shot);
+  EXPECT_EQ(img.w, 1280);
+  fs::remove_all(dir);
+}
+
+TEST(Gui, ABrokenShaderIsAOneLineErrorNamingTheFile) {
+  const fs::path dir = temp_dir("shader");
+  for (const auto& e : fs::directory_iterator(std::string(EVQ_SOURCE_DIR) + "/shaders"))
+    fs::copy_file(e.path(), dir / e.path().filename());
+  std::ofstream(dir / "capsule_fs.glsl") << "#version 330 core\nvoid main() { this is not glsl }\n";
+  const Result r = run("EVQ_SHADER_DIR=" + dir.string() + " " + under_xvfb("--frames 2"));
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("capsule_fs.glsl: "), std::string::npos) << r.output;
+  fs::remove_all(dir);
+}
+
+TEST(Gui, WithoutADisplayItSaysSoInOneLineAndStartsTheHeadlessDemo) {
+  // The headless demo itself runs for minutes (cmd_demo.cpp, tested there): two seconds are
+  // enough to see which way main() went.
+  const Result r = run(std::string("timeout 2 env -u DISPLAY ") + EVQ_BINARY + " --frames 5");
+  const std::string first = r.output.substr(0, r.output.find('\n'));
+  EXPECT_NE(first.find("no display"), std::string::npos) << r.output;
+  EXPECT_NE(first.find("headless demo"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("frame time"), std::string::npos);  // no window ran
+}
+
+}  // namespace

@@ -1,0 +1,89 @@
+// The orbit camera's maths: picking rays, projection, limits, frame-rate independent follow.
+#include "scene/orbit_camera.h"
+
+#include <cmath>
+#include <gtest/gtest.h>
+#include <glm/geometric.hpp>
+
+namespace evo {
+namespace {
+
+TEST(OrbitCamera, CentrePixelRayPointsAtTheTarget) {
+  OrbitCamera cam;
+  cam.target = {1.0f, -0.5f, 2.0f};
+  cam.yaw = 0.9f;
+  cam.pitch = 0.4f;
+  cam.distance = 7.0f;
+  // Pixel centres: the middle of a 200 x 100 viewport lies between pixels 99 and 100.
+  const Ray r = cam.pixel_ray(99.5f, 49.5f, 200.0f, 100.0f);
+  const glm::vec3 to_target = glm::normalize(cam.target - cam.eye());
+  EXPECT_GT(glm::dot(r.direction, to_target), 0.99999f);
+  EXPECT_NEAR(glm::length(r.direction), 1.0f, 1e-5f);
+  EXPECT_NEAR(glm::distance(cam.eye(), cam.target), 7.0f, 1e-4f);
+}
+
+TEST(OrbitCamera, PickingAPlanePointAndProjectingItBackRoundTrips) {
+  OrbitCamera cam;
+  cam.pitch = 0.6f;
+  for (float px : {100.0f, 640.0f, 1100.0f})
+    for (float py : {420.0f, 600.0f}) {
+      glm::vec3 hit;
+      ASSERT_TRUE(intersect_plane_y(cam.pixel_ray(px, py, 1280, 720), -1.0f, &hit));
+      EXPECT_NEAR(hit.y, -1.0f, 1e-4f);
+      glm::vec2 back;
+      ASSERT_TRUE(project_to_pixel(cam, hit, 1280, 720, &back));
+      EXPECT_NEAR(back.x, px, 0.05f);
+      EXPECT_NEAR(back.y, py, 0.05f);
+    }
+}
+
+TEST(OrbitCamera, RaysAwayFromOrParallelToThePlaneMissIt) {
+  glm::vec3 hit;
+  EXPECT_FALSE(intersect_plane_y(Ray{{0, 0, 0}, {0, 1, 0}}, -1.0f, &hit));
+  EXPECT_FALSE(intersect_plane_y(Ray{{0, 0, 0}, {1, 0, 0}}, -1.0f, &hit));
+  ASSERT_TRUE(intersect_plane_y(Ray{{0, 0, 0}, glm::normalize(glm::vec3(1, -1, 0))}, -2.0f, &hit));
+  EXPECT_NEAR(hit.x, 2.0f, 1e-5f);
+}
+
+TEST(OrbitCamera, OrbitAndZoomStayInsideTheirLimits) {
+  OrbitCamera cam;
+  cam.orbit(0.0f, 1e6f, 720.0f);
+  EXPECT_FLOAT_EQ(cam.pitch, OrbitCamera::kMaxPitch);
+  cam.orbit(0.0f, -1e6f, 720.0f);
+  EXPECT_FLOAT_EQ(cam.pitch, OrbitCamera::kMinPitch);
+  // A drag over the viewport's height turns by half a turn, whatever its size.
+  OrbitCamera a, b;
+  a.orbit(720.0f, 0.0f, 720.0f);
+  b.orbit(1440.0f, 0.0f, 1440.0f);
+  EXPECT_NEAR(a.yaw, b.yaw, 1e-5f);
+  EXPECT_NEAR(std::fmod(a.yaw - 0.6f + 4.0f * 3.14159265f, 2.0f * 3.14159265f), 3.14159265f, 1e-4f);
+  for (int i = 0; i < 100; ++i) cam.zoom(1.0f);
+  EXPECT_FLOAT_EQ(cam.distance, OrbitCamera::kMinDistance);
+  for (int i = 0; i < 100; ++i) cam.zoom(-1.0f);
+  EXPECT_FLOAT_EQ(cam.distance, OrbitCamera::kMaxDistance);
+  OrbitCamera c;
+  c.zoom(1.0f);
+  EXPECT_NEAR(c.distance, 6.0f * 0.88f, 1e-5f);
+}
+
+TEST(OrbitCamera, FollowIsExponentialAndIndependentOfTheFrameRate) {
+  OrbitCamera fast, slow;
+  const glm::vec3 goal{10.0f, 0.0f, 0.0f};
+  for (int i = 0; i < 120; ++i) fast.follow(goal, 1.0f / 120.0f, 0.5f);  // 1 s at 120 Hz
+  for (int i = 0; i < 10; ++i) slow.follow(goal, 0.1f, 0.5f);             // 1 s at 10 Hz
+  const float expected = 10.0f * (1.0f - std::exp(-2.0f));                 // 1 s = 2 tau
+  EXPECT_NEAR(fast.target.x, expected, 1e-3f);
+  EXPECT_NEAR(slow.target.x, expected, 1e-3f);
+}
+
+TEST(OrbitCamera, FrameFitsTheSphereInTheFieldOfView) {
+  OrbitCamera cam;
+  cam.frame({1, 2, 3}, 2.0f);
+  EXPECT_EQ(cam.target, glm::vec3(1, 2, 3));
+  // The sphere's angular radius seen from the camera stays inside half the field of view.
+  EXPECT_LT(std::asin(2.0f / cam.distance), 0.5f * cam.fov_y);
+  EXPECT_GT(std::asin(2.0f / cam.distance), 0.5f * 0.5f * cam.fov_y);
+}
+
+}  // namespace
+}  // namespace evo

@@ -1,0 +1,91 @@
+// The Population table's rows and order; frame-time statistics.
+#include <gtest/gtest.h>
+
+#include "scene/frame_stats.h"
+#include "scene/population_table.h"
+
+namespace evo {
+namespace {
+
+PopulationRow row(int rank, double fitness, int links, std::optional<double> speed = {}) {
+  PopulationRow r;
+  r.id = uint64_t(100 + rank);
+  r.rank = rank;
+  r.fitness = fitness;
+  r.links = links;
+  r.dof = links - 1;
+  r.speed_bl = speed;
+  return r;
+}
+
+std::vector<int> ranks(const std::vector<PopulationRow>& rows) {
+  std::vector<int> out;
+  for (const PopulationRow& r : rows) out.push_back(r.rank);
+  return out;
+}
+
+TEST(PopulationTable, SortsByEachColumnWithRankBreakingTies) {
+  std::vector<PopulationRow> rows = {row(2, 1.0, 5), row(0, 3.0, 4), row(1, 2.0, 5), row(3, 0.5, 3)};
+  sort_rows(rows, PopulationColumn::Fitness, false);
+  EXPECT_EQ(ranks(rows), (std::vector<int>{0, 1, 2, 3}));
+  sort_rows(rows, PopulationColumn::Links, true);
+  EXPECT_EQ(ranks(rows), (std::vector<int>{3, 0, 1, 2}));  // 3, 4, then the two 5s by rank
+  sort_rows(rows, PopulationColumn::Links, false);
+  EXPECT_EQ(ranks(rows), (std::vector<int>{1, 2, 0, 3}));
+  sort_rows(rows, PopulationColumn::Rank, true);
+  EXPECT_EQ(ranks(rows), (std::vector<int>{0, 1, 2, 3}));
+  EXPECT_EQ(find_row(rows, 102), 2);
+  EXPECT_EQ(find_row(rows, 7), -1);
+}
+
+TEST(PopulationTable, UnmeasuredSpeedsGoLastInEitherDirection) {
+  std::vector<PopulationRow> rows = {row(0, 3, 3), row(1, 2, 3, 0.4), row(2, 1, 3, 1.2), row(3, 1, 3)};
+  sort_rows(rows, PopulationColumn::Speed, false);
+  EXPECT_EQ(ranks(rows), (std::vector<int>{2, 1, 0, 3}));
+  sort_rows(rows, PopulationColumn::Speed, true);
+  EXPECT_EQ(ranks(rows), (std::vector<int>{1, 2, 0, 3}));
+}
+
+TEST(PopulationTable, RowsLeaveOutRemovedIndividualsAndCountLinks) {
+  EvolutionSnapshot snap;
+  snap.generation = 0;
+  for (int i = 0; i < 3; ++i) {
+    Individual ind;
+    ind.id = uint64_t(i);
+    NodeGene n;
+    ind.genome.nodes.push_back(n);
+    EdgeGene e;
+    e.from = 0;
+    e.to = 0;
+    ind.genome.edges.push_back(e);
+    ind.genome.nodes[0].recursion_limit = 2 + i;  // a chain of 2 + i links
+    ind.score.fitness = double(i);
+    ind.removed = (i == 1);
+    snap.population.push_back(ind);
+  }
+  snap.rank = {1, -1, 0};
+  const std::vector<PopulationRow> rows = population_rows(snap);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].id, 2u);  // rank order
+  EXPECT_EQ(rows[0].links, 4);
+  EXPECT_EQ(rows[0].dof, 3);
+  EXPECT_EQ(rows[1].links, 2);
+}
+
+TEST(FrameStats, NearestRankQuantiles) {
+  std::vector<double> v;
+  for (int i = 100; i >= 1; --i) v.push_back(i);
+  EXPECT_EQ(quantile(v, 0.5), 50.0);
+  EXPECT_EQ(quantile(v, 0.99), 99.0);
+  EXPECT_EQ(quantile(v, 1.0), 100.0);
+  EXPECT_EQ(quantile(v, 0.0), 1.0);
+  EXPECT_EQ(quantile({}, 0.5), 0.0);
+  FrameTimes t(3);
+  for (double s : {1.0, 2.0, 3.0, 4.0}) t.add(s);
+  EXPECT_EQ(t.count(), 3u);  // keeps the last 3
+  EXPECT_EQ(t.median(), 3.0);
+  EXPECT_EQ(t.recent_mean(2), 3.5);
+}
+
+}  // namespace
+}  // namespace evo
