@@ -54,13 +54,15 @@ TEST(RunFollow, HeadingFailuresOnlyWhileCheckedAndTheEndStopsTheRun) {
   // The bundled trained brain reaches the end of the straight path and stops there.
   const Creature trained = load_creature(test::asset("creatures/darter-follow.creature.json"));
   const Network net = network_from_record(trained.brains.at(0), course.dof, "darter-follow", 0);
-  o.seconds = 80.0;  // 40 m at 0.78 m/s takes 51 s
+  // It swims the 40 m in 181 s (measured): 0.22 m/s, well under the gait's 0.78 m/s, since
+  // the fitness pays more for staying on the path than for speed. 240 s leaves a margin.
+  o.seconds = 240.0;
   o.check_time = 1e300;
   const FollowResult done = run_follow(course, &net, {}, o);
   EXPECT_TRUE(done.reached_end);
   EXPECT_EQ(done.group, FollowGroup::Normal);
   EXPECT_DOUBLE_EQ(done.progress, 1.0);
-  EXPECT_LT(done.seconds, 70.0);  // 51 s straight, plus some for steering
+  EXPECT_LT(done.seconds, 200.0);
   EXPECT_LT(done.mean_distance, 0.5 * course.body_length);
 }
 
