@@ -106,7 +106,13 @@ function(evq_tests name)
   target_link_libraries(evq_${name}_tests PRIVATE ${T_DEPS} GTest::gtest_main)
   target_compile_definitions(evq_${name}_tests PRIVATE
     EVQ_BINARY="$<TARGET_FILE:evoquarium>" EVQ_NODE_TOOLS="${CMAKE_SOURCE_DIR}/tools")
-  gtest_discover_tests(evq_${name}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # Window tests each start an X server (xvfb-run -a); started together they can race for
+  # one display number, so they run one at a time.
+  set(serial FALSE)
+  if(name STREQUAL "render")
+    set(serial TRUE)
+  endif()
+  gtest_discover_tests(evq_${name}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 RUN_SERIAL ${serial})
 endfunction()
 
 evq_tests(core    DEPS evq_core)

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <unistd.h>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -24,7 +25,7 @@ struct Result {
   std::string output;  // stdout and stderr
 };
 
-Result run(const std::string& command) {
+Result run_once(const std::string& command) {
   Result r;
   FILE* p = popen((command + " 2>&1").c_str(), "r");
   if (!p) return r;
@@ -33,6 +34,18 @@ Result run(const std::string& command) {
   while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
   const int status = pclose(p);
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+// Two xvfb-run -a started at the same moment can pick the same display, and one X server
+// then fails to start. ctest runs these tests serially (CMakeLists.txt, RUN_SERIAL), and a
+// run whose window could not open is tried once more after a pause.
+Result run(const std::string& command) {
+  Result r = run_once(command);
+  if (r.output.find("glfwInit failed") != std::string::npos) {
+    ::sleep(2);
+    r = run_once(command);
+  }
   return r;
 }
 
