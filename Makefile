@@ -24,8 +24,11 @@ run: build
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
+# The window tests are left out under the sanitizers (EVQ_GUI=OFF): Mesa and Xlib are not
+# instrumented and report allocations of their own as leaks. The sandbox's panel logic
+# (tests/sandbox) still runs.
 test-asan: deps
-	cmake -S . -B $(ASAN_BUILD) $(GEN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEVQ_SANITIZE=ON -DEVQ_BENCH=OFF
+	cmake -S . -B $(ASAN_BUILD) $(GEN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEVQ_SANITIZE=ON -DEVQ_BENCH=OFF -DEVQ_GUI=OFF
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
 	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS)
 
