@@ -139,26 +139,26 @@ TrainGenerationStats run_training_generation(TrainState& st, const FollowCourse&
       generation == 0 ? initial_brains(s, weight_count) : next_brain_generation(st.population, s, generation);
 
   // Unchanged elites keep their result while t_c holds: the run is deterministic.
-  std::vector<size_t> todo;
+  std::vector<size_t> pending;
   for (size_t i = 0; i < pop.size(); ++i)
-    if (!pop[i].evaluated || pop[i].evaluated_check_time != st.check_time) todo.push_back(i);
+    if (!pop[i].evaluated || pop[i].evaluated_check_time != st.check_time) pending.push_back(i);
   std::mutex progress_mutex;
   size_t done = 0;
-  pool.parallel_for(todo.size(), [&](size_t k) {
-    BrainIndividual& ind = pop[todo[k]];
+  pool.parallel_for(pending.size(), [&](size_t k) {
+    BrainIndividual& ind = pop[pending[k]];
     ind.result = evaluate_brain(ind.weights, st.hidden, course, s, st.check_time);
     ind.evaluated = true;
     ind.evaluated_check_time = st.check_time;
     if (on_progress) {
       std::lock_guard<std::mutex> lock(progress_mutex);
-      on_progress(++done, todo.size());
+      on_progress(++done, pending.size());
     }
   });
 
   TrainGenerationStats g;
   g.generation = generation;
   g.check_time = st.check_time;
-  g.evaluations = int(todo.size());
+  g.evaluations = int(pending.size());
   std::vector<double> f;
   for (const BrainIndividual& ind : pop) {
     f.push_back(ind.result.fitness);

@@ -76,13 +76,13 @@ GenerationStats run_generation(EvolutionState& state, Evaluator& evaluator,
   SwimTrial trial = s.trial;
   trial.cutoff_threshold = gen == 0 ? 0.0 : cutoff_threshold(state.population, s.cutoff_ratio);
 
-  std::vector<size_t> todo;
+  std::vector<size_t> pending;
   std::vector<const Genome*> genomes;
   for (size_t i = 0; i < next.size(); ++i) {
     // A carried elite that was cut off has only a partial score; it runs again in full
     // (under this generation's threshold) so its rank is not frozen by an old cut-off.
     if (next[i].evaluated && !next[i].score.cut_off) continue;
-    todo.push_back(i);
+    pending.push_back(i);
     genomes.push_back(&next[i].genome);
   }
   const auto te = std::chrono::steady_clock::now();
@@ -90,14 +90,14 @@ GenerationStats run_generation(EvolutionState& state, Evaluator& evaluator,
   if (on_progress) progress = [&](size_t done) { on_progress(done, genomes.size()); };
   const std::vector<SwimScore> scores = evaluator.evaluate(genomes, trial, progress);
   const double eval_seconds = seconds_since(te);
-  for (size_t k = 0; k < todo.size(); ++k) {
-    next[todo[k]].score = scores[k];
-    next[todo[k]].evaluated = true;
+  for (size_t k = 0; k < pending.size(); ++k) {
+    next[pending[k]].score = scores[k];
+    next[pending[k]].evaluated = true;
   }
 
   GenerationStats g = population_stats(next, gen);
-  g.evaluations = int(todo.size());
-  g.evals_per_s = eval_seconds > 0.0 ? double(todo.size()) / eval_seconds : 0.0;
+  g.evaluations = int(pending.size());
+  g.evals_per_s = eval_seconds > 0.0 ? double(pending.size()) / eval_seconds : 0.0;
   g.seconds = seconds_since(t0);
   state.population = std::move(next);
   state.generation = gen;

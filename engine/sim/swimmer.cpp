@@ -164,6 +164,7 @@ Swimmer::Swimmer(const BodyPlan& plan, const SimConfig& config)
     o.joints[i] = j;
     dof_ += dof_count(p.joint);
   }
+  targets_.resize(size_t(dof_));
 
   if (config_.self_collision) {
     // Parent and child overlap at their joint by construction; pairs that already touch in
@@ -195,13 +196,7 @@ void Swimmer::set_motor_targets(const double* omega) {
 }
 
 void Swimmer::drive_controllers() {
-  double targets[2 * 16];
-  std::vector<double> heap;
-  double* out = targets;
-  if (dof_ > 32) {
-    heap.resize(size_t(dof_));
-    out = heap.data();
-  }
+  double* out = targets_.data();
   const double s = time_ / plan_.period;
   const double rate = 2.0 * kPi / plan_.period;
   int k = 0;

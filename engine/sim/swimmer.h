@@ -104,6 +104,7 @@ class Swimmer {
   std::vector<double> masses_;
   std::vector<glm::dvec3> inertia_;  // principal moments (local x, y, z) per part
   std::vector<std::pair<int, int>> contact_pairs_;
+  std::vector<double> targets_;  // drive_controllers' scratch, one per DOF (no allocation per step)
   double total_mass_ = 0.0;
   int dof_ = 0;
   double time_ = 0.0;
