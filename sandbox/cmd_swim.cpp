@@ -18,6 +18,7 @@ Command add_swim(CLI::App& root) {
   struct Options {
     std::string creature;
     double seconds = 10.0;
+    double dt = SimConfig{}.dt;
     bool json = false;
   };
   auto o = std::make_shared<Options>();
@@ -26,14 +27,20 @@ Command add_swim(CLI::App& root) {
               "(distance of the centre of mass, in metres and in body lengths per second).");
   app->add_option("--creature", o->creature, "Creature file (.creature.json)")->required();
   app->add_option("--seconds", o->seconds, "Simulated time, s (default 10)")->check(CLI::Range(0.01, 3600.0));
+  app->add_option("--dt", o->dt, "Time step, s (default 0.01, the one evolution uses); a finer step\n"
+                                 "checks that the speed belongs to the swimmer, not to the integrator")
+      ->check(CLI::Range(1e-5, 0.02));
   app->add_flag("--json", o->json, "Print one JSON object instead of text");
   return {app, [o] {
             const Creature c = load_creature(o->creature);
             const BodyPlan plan = expand(c.genome);
-            const SwimReport r = measure_swim(plan, o->seconds);
+            SimConfig sim;
+            sim.dt = o->dt;
+            const SwimReport r = measure_swim(plan, o->seconds, sim);
             if (o->json) {
               const nlohmann::json j{{"creature", o->creature},
                                      {"seconds", r.seconds},
+                                     {"dt", o->dt},
                                      {"distance_m", r.distance_m},
                                      {"path_m", r.path_m},
                                      {"speed_m_per_s", r.speed_m_per_s},

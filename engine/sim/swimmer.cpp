@@ -110,6 +110,8 @@ Swimmer::Swimmer(const BodyPlan& plan, const SimConfig& config)
   o.joints.assign(parts.size(), nullptr);
   masses_.resize(parts.size());
   inertia_.resize(parts.size());
+  last_velocity_.assign(parts.size(), glm::dvec3(0.0));
+  last_spin_.assign(parts.size(), glm::dvec3(0.0));
   for (size_t i = 0; i < parts.size(); ++i) {
     const PartPlan& p = parts[i];
     dBodyID b = dBodyCreate(o.world);
@@ -183,14 +185,16 @@ Swimmer::Swimmer(const BodyPlan& plan, const SimConfig& config)
 Swimmer::~Swimmer() = default;
 
 void Swimmer::set_motor_targets(const double* omega) {
+  const double limit = config_.max_joint_speed;
+  auto clip = [limit](double w) { return std::clamp(w, -limit, limit); };
   int k = 0;
   for (size_t i = 1; i < plan_.parts.size(); ++i) {
     dJointID j = ode_->joints[i];
     if (plan_.parts[i].joint == JointType::Hinge) {
-      dJointSetHingeParam(j, dParamVel, omega[k++]);
+      dJointSetHingeParam(j, dParamVel, clip(omega[k++]));
     } else {
-      dJointSetUniversalParam(j, dParamVel, omega[k++]);
-      dJointSetUniversalParam(j, dParamVel2, omega[k++]);
+      dJointSetUniversalParam(j, dParamVel, clip(omega[k++]));
+      dJointSetUniversalParam(j, dParamVel2, clip(omega[k++]));
     }
   }
 }
@@ -210,14 +214,22 @@ void Swimmer::drive_controllers() {
   set_motor_targets(out);
 }
 
-// Drag is applied explicitly, from the velocities at the start of the step, as the paper's
-// first-order stepping does. A smooth "stable" scaling, F / (1 + c|v|dt), was tried and
-// dropped: motors drive limbs kinematically, so scaling their drag by their own mass
-// weakened fast strokes more than slow ones, and evolution turned that into thrust that
-// vanishes as dt -> 0 (1.67 m/s at dt = 0.01, 0.55 m/s converged). What is kept is a cap that
-// is inactive in resolved motion: drag may at most stop a body within one step
-// (|F| dt <= m|v|, |T_i| dt <= I_i|ω_i|), never fling it backwards.
-void Swimmer::apply_drag() {
+// Drag is explicit, but evaluated at the middle of the step rather than at its start.
+// ODE's stepper is semi-implicit Euler: the bodies move at v_{n+1} throughout the step, so a
+// force from v_n lags the motion by a whole step. For a limb beating at a 0.3 s period that
+// lag (12 degrees of phase at dt = 0.01) shifted where the large stroke forces point, and the
+// small net thrust left over from them depended on dt: the old bundled darter swam 0.78 m/s at
+// dt = 0.01, 0.51 at 0.0025 and 0.38 at 0.000625, and evolution selected for that error. The
+// velocity at mid-step is predicted from the last two steps (second order, as Adams-Bashforth):
+//   v_{n+1/2} = v_n + (v_n - v_{n-1}) / 2,
+// which made the same darter swim 0.400 / 0.383 / 0.386 / 0.386 m/s at dt = 0.01 / 0.005 /
+// 0.0025 / 0.00125 (tests/evolve TimeStep). The prediction restarts (v_{n-1} = v_n) on the
+// first step and after velocities are set from outside.
+// A cap keeps the explicit force from flinging a body backwards: drag may at most stop a
+// body within one step (|F| dt <= m|v_n|, |T_i| dt <= I_i|ω_i|). It is inactive in resolved
+// motion. (A smooth "stable" scaling, F / (1 + c|v|dt), was tried before and dropped:
+// evolution turned its weakening of fast strokes into thrust that vanished as dt -> 0.)
+void Swimmer::apply_drag(bool restart) {
   const double rho = config_.water_density;
   const double dt = config_.dt;
   for (size_t i = 0; i < plan_.parts.size(); ++i) {
@@ -226,13 +238,23 @@ void Swimmer::apply_drag() {
     const glm::dmat3 rot = to_glm_rotation(dBodyGetRotation(b));
     // Flow velocity on a capsule is minus its centre-of-mass velocity (SPEC §4).
     const glm::dvec3 v = to_glm(dBodyGetLinearVel(b));
-    glm::dvec3 f = config_.drag_model == DragModel::Paper ? drag_force(shape, rot[2], v, rho)
-                                                          : drag_force_crossflow(shape, rot[2], v, rho);
+    const glm::dvec3 w = to_glm(dBodyGetAngularVel(b));
+    if (restart) {
+      last_velocity_[i] = v;
+      last_spin_[i] = w;
+    }
+    const glm::dvec3 v_mid = v + 0.5 * (v - last_velocity_[i]);
+    const glm::dvec3 w_mid = w + 0.5 * (w - last_spin_[i]);
+    last_velocity_[i] = v;
+    last_spin_[i] = w;
+    glm::dvec3 f = config_.drag_model == DragModel::Paper ? drag_force(shape, rot[2], v_mid, rho)
+                                                          : drag_force_crossflow(shape, rot[2], v_mid, rho);
     const double fmag = glm::length(f), stop = masses_[i] * glm::length(v) / dt;
     if (fmag > stop) f *= stop / fmag;
     dBodyAddForce(b, f.x, f.y, f.z);
-    const glm::dvec3 w_local = glm::transpose(rot) * to_glm(dBodyGetAngularVel(b));
-    glm::dvec3 t = drag_torque_local(shape, w_local, rho);
+    const glm::dvec3 w_local = glm::transpose(rot) * w;
+    const glm::dvec3 w_mid_local = glm::transpose(rot) * w_mid;
+    glm::dvec3 t = drag_torque_local(shape, w_mid_local, rho);
     for (int a = 0; a < 3; ++a) {
       const double stop_t = inertia_[i][a] * std::abs(w_local[a]) / dt;
       if (std::abs(t[a]) > stop_t) t[a] = std::copysign(stop_t, t[a]);
@@ -302,12 +324,13 @@ bool Swimmer::step() {
   if (blown_up_) return false;
   // State set from outside (tests, the GUI) is checked before ODE sees it: ODE asserts on
   // a non-finite quaternion instead of returning.
-  if (steps_ == 0 || external_change_) {
+  const bool restart = steps_ == 0 || external_change_;
+  if (restart) {
     check_blowup();
     external_change_ = false;
     if (blown_up_) return false;
   }
-  apply_drag();
+  apply_drag(restart);
   if (!contact_pairs_.empty()) collide();
   try {
     if (config_.stepper == Stepper::Step)

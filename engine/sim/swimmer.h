@@ -37,6 +37,14 @@ struct SimConfig {
   // Capsules that are not parent and child (and do not already touch in the rest pose)
   // push each other apart, so limbs do not pass through each other in a render or a game.
   bool self_collision = true;
+  // Fastest a motor may turn its joint, rad/s: the controllers' targets are clipped to it.
+  // Like a muscle's maximum shortening speed it bounds how fast a stroke can be, and it is
+  // set where dt resolves the stroke (0.15 rad a step). Without it evolution found strokes
+  // of 25-30 rad/s that whipped the torso round at 24 rad/s, unresolved at dt = 0.01, and
+  // lived on the integration error: that champion swam 0.74 m/s at dt = 0.01 and 0.57 at
+  // dt = 0.000625. With the limit the champion of the same run swims 0.463 / 0.456 m/s
+  // (tests/evolve TimeStep). Peak tail rotation of metre-long fish is near 10 rad/s.
+  double max_joint_speed = 15.0;
   // Blow-up limits: beyond these the integration has failed (real swimmers are far slower).
   double max_speed = 50.0;          // m/s, any part
   double max_spin = 200.0;          // rad/s, any part
@@ -64,7 +72,8 @@ class Swimmer {
   int dof() const { return dof_; }
 
   // Motor target angular velocities, one per degree of freedom in part order (part 1's
-  // DOFs, then part 2's, ...), rad/s. They hold until set again.
+  // DOFs, then part 2's, ...), rad/s, clipped to ±SimConfig::max_joint_speed. They hold
+  // until set again.
   void set_motor_targets(const double* omega);
 
   // The paper's stage-1 drive: targets from each part's MotorProgram at the current time,
@@ -72,7 +81,8 @@ class Swimmer {
   // sinusoidal U sweep the joint through ± its range.
   void drive_controllers();
 
-  // Applies drag, resolves self-contacts and advances dt. Returns false once blown up (and
+  // Applies drag (at mid-step velocities, see apply_drag), resolves self-contacts and
+  // advances dt. Returns false once blown up (and
   // then does nothing more).
   bool step();
 
@@ -94,7 +104,7 @@ class Swimmer {
 
  private:
   struct Ode;
-  void apply_drag();
+  void apply_drag(bool restart);
   void collide();
   void check_blowup();
 
@@ -103,6 +113,8 @@ class Swimmer {
   std::unique_ptr<Ode> ode_;
   std::vector<double> masses_;
   std::vector<glm::dvec3> inertia_;  // principal moments (local x, y, z) per part
+  // Each part's velocities at the start of the previous step (world), for the mid-step drag.
+  std::vector<glm::dvec3> last_velocity_, last_spin_;
   std::vector<std::pair<int, int>> contact_pairs_;
   std::vector<double> targets_;  // drive_controllers' scratch, one per DOF (no allocation per step)
   double total_mass_ = 0.0;

@@ -23,6 +23,9 @@ EvolutionState run(const EvolutionSettings& s, int threads) {
   return st;
 }
 
+constexpr uint64_t kRecordedPopulationHash = 9031537297351062200ull;
+constexpr uint64_t kRecordedBestBits = 4602372957345342927ull;  // best fitness 0.48302125784865...
+
 uint64_t bits(double x) {
   uint64_t b;
   std::memcpy(&b, &x, sizeof b);
@@ -48,6 +51,15 @@ TEST(Determinism, SameResultOnOneTwoAndThreeThreads) {
   EvolutionSettings first = s;
   first.generations = 1;
   EXPECT_NE(population_hash(run(other, 2).population), population_hash(run(first, 2).population));
+}
+
+// A recorded run: the same seed must give these bits on every build and machine (the
+// physics, the operators and the random streams all feed it). When a change alters them on
+// purpose, run this test, record the new values and say why in the commit.
+TEST(Determinism, AFixedSeedGivesTheRecordedPopulation) {
+  const EvolutionState st = run(small_settings(12, 3, 150), 2);
+  EXPECT_EQ(population_hash(st.population), kRecordedPopulationHash);
+  EXPECT_EQ(bits(st.history.back().best), kRecordedBestBits) << st.history.back().best;
 }
 
 TEST(Evolution, StatsAndTheCutOffRule) {

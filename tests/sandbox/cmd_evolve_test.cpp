@@ -67,6 +67,15 @@ TEST(EvolveCommand, WritesTheRunAndResumesExactly) {
     EXPECT_TRUE(j.contains(k)) << k;
   EXPECT_NEAR(j["speed_m_per_s"].get<double>(), j["distance_m"].get<double>() / 2.0, 1e-9);
   EXPECT_NEAR(j["speed_bl_per_s"].get<double>(), j["speed_m_per_s"].get<double>() / j["body_length_m"].get<double>(), 1e-9);
+  EXPECT_EQ(j["dt"].get<double>(), 0.01);
+
+  // A finer step for checking convergence: the same simulated time in 4x the steps.
+  r = run("swim --seconds 2 --dt 0.0025 --json --creature " + a + "/best.creature.json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto fine = nlohmann::json::parse(r.out);
+  EXPECT_EQ(fine["dt"].get<double>(), 0.0025);
+  EXPECT_NEAR(fine["seconds"].get<double>(), 2.0, 1e-9);
+  EXPECT_NE(run("swim --dt 0.5 --creature " + a + "/best.creature.json").code, 0);
 }
 
 TEST(EvolveCommand, BadInputGivesOneLineAndNonZeroExit) {

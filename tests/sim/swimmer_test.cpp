@@ -82,12 +82,15 @@ TEST(Swimmer, SpinDecaysAsTheQuadraticDragLawOnEachAxis) {
     glm::dvec3 w0(0.0);
     w0[axis] = 4.0;
     s.set_part_velocity(0, glm::dvec3(0.0), w0);
-    // ODE integrates the torque explicitly: the same recurrence, step by step, must match to
-    // rounding, and the closed form to the integrator's first-order error.
-    double discrete = 4.0;
+    // The torque is explicit at the mid-step spin predicted from the last two steps
+    // (Swimmer::apply_drag): the same recurrence, step by step, must match to rounding, and
+    // the closed form to the integrator's error.
+    double discrete = 4.0, previous = 4.0;
     for (int i = 0; i < 200; ++i) {
       s.step();
-      discrete -= s.config().dt * k[axis] * discrete * std::abs(discrete) / inertia[axis];
+      const double mid = discrete + 0.5 * (discrete - previous);
+      previous = discrete;
+      discrete -= s.config().dt * k[axis] * mid * std::abs(mid) / inertia[axis];
     }
     const double t = s.time();
     const double expected = 4.0 / (1 + k[axis] * 4.0 * t / inertia[axis]);
@@ -158,6 +161,27 @@ TEST(Swimmer, HalvingTheTimeStepChangesTheSwimLittle) {
   };
   const double coarse = distance(0.01), fine = distance(0.005);
   EXPECT_NEAR(coarse, fine, 0.1 * fine);
+}
+
+TEST(Swimmer, MotorsTurnTheirJointsNoFasterThanTheSpeedLimit) {
+  const BodyPlan plan = test_fish();
+  Swimmer s(plan);
+  const double limit = s.config().max_joint_speed, dt = s.config().dt;
+  const std::vector<double> fast(size_t(s.dof()), 10.0 * limit);
+  std::vector<double> before = s.joint_angles();
+  double fastest = 0.0;
+  for (int i = 0; i < 5; ++i) {  // a few steps: far from the stops (ranges >= 0.3 rad)
+    s.set_motor_targets(fast.data());
+    ASSERT_TRUE(s.step());
+    const std::vector<double> after = s.joint_angles();
+    for (size_t k = 0; k < after.size(); ++k) {
+      const double rate = std::abs(after[k] - before[k]) / dt;
+      EXPECT_LE(rate, limit * (1.0 + 1e-6)) << "dof " << k << " step " << i;
+      fastest = std::max(fastest, rate);
+    }
+    before = after;
+  }
+  EXPECT_GT(fastest, 0.9 * limit);  // the limit binds: the motors are strong enough for it
 }
 
 TEST(Swimmer, JointsStayWithinTheirStops) {
