@@ -25,7 +25,10 @@ void FollowFitnessMeter::add(double d_min, double v_t, double a_t, double dt) {
 double FollowFitnessMeter::score(FollowGroup group, double run_time) const {
   const double m = std::clamp(mean(), -kFailureMeanClamp, kFailureMeanClamp);
   switch (group) {
-    case FollowGroup::HeadingFailure: return k_.heading_penalty + m;
+    case FollowGroup::HeadingFailure: {
+      const double early = run_time > 0.0 ? std::clamp(1.0 - time_ / run_time, 0.0, 1.0) : 0.0;
+      return k_.heading_penalty + m + k_.early_failure_weight * early;
+    }
     case FollowGroup::BlowUp: return k_.blowup_penalty + m;
     case FollowGroup::Normal: break;
   }

@@ -11,6 +11,14 @@
 //   (speeds of ~1 m/s, distances of metres) over runs of 10-20 s. The mean S of a failed run
 //   is clamped to ±kFailureMeanClamp so that the last, exploding step of a blow-up (a_T of
 //   thousands of m/s²) cannot move a failure into another group.
+// - A heading failure also pays for failing early: P + mean S + K (1 - t_a/T), K = 100.
+//   The paper's P + mean S does not say which failure lasted longer, and when a whole
+//   generation fails (t_c grown past a turn the gait cannot take yet) selection is then blind
+//   to the one thing that would help. Measured on train-turns with the bundled champion
+//   (1.68 m): t_c swung between 10.75 s (114-119 of 120 normal) and 12.75 s (all failed)
+//   for 40 generations and the brain never learned the first turn. K = 100 makes lasting 1 %
+//   of T longer worth one unit of mean S (|S| is a few units) and keeps the groups apart:
+//   normal << P - 1e3 <= heading failure <= P + 1e3 + K < Q - 1e3.
 // - A normal run that reaches the path's end before the run time T stops there and scores
 //   its integral scaled by T/t_a: as if it kept its average, so finishing early (being fast)
 //   is never worse than swimming on.
@@ -23,6 +31,7 @@ struct FollowFitnessParams {
   double k2 = 2.0;   // speed-along-the-path weight
   double k3 = 1.0;   // acceleration-towards-the-target weight
   double heading_penalty = 1.0e4;   // P
+  double early_failure_weight = 100.0;  // K: a heading failure adds K (1 - t_a/T)
   double blowup_penalty = 1.0e5;    // Q
 };
 

@@ -33,7 +33,8 @@ const BrainIndividual& TrainState::best() const { return population[size_t(rank_
 
 double grown_check_time(double current, double run_time, double alpha, int normal_count, int population) {
   const double formula = next_check_time(run_time, alpha, normal_count, population);
-  return std::max(current, std::min(current + kMaxCheckTimeGrowth * run_time, formula));
+  const double step = kMaxCheckTimeGrowth * run_time;
+  return std::clamp(formula, current - step, current + step);
 }
 
 TrainState start_training(const TrainSettings& s, int dof) {

@@ -12,17 +12,20 @@
 //   noise of deviation `mutation_sigma`.
 // - Generation 0: slot 0 is the all-zero chromosome, the unmodulated stage-1 gait (so the
 //   search starts from "swim straight" and never ranks below it), the rest N(0, init_sigma).
-// - Failures are checked while t <= t_c; t_c starts at α T and grows with the share of normal
-//   survivors N_g (brain/follow_fitness.h), α = 0.25, with two guards: t_c never shrinks, and
-//   it grows by at most kMaxCheckTimeGrowth T per generation:
-//     t_c(g+1) = max(t_c(g), min(t_c(g) + kMaxCheckTimeGrowth T, formula(N_g)))
+// - Failures are checked while t <= t_c; t_c starts at α T and follows the share of normal
+//   survivors N_g (brain/follow_fitness.h), α = 0.25, moving at most kMaxCheckTimeGrowth T
+//   per generation towards the formula, up or down:
+//     t_c(g+1) = clamp(formula(N_g), t_c(g) - kMaxCheckTimeGrowth T, t_c(g) + kMaxCheckTimeGrowth T)
 //   Why, measured on train-turns: the bare formula oscillates (most survive a short t_c, so
 //   the next is near T, where most fail, so the one after is short again: 4 s, 13 s, 4 s...);
-//   with the floor alone t_c jumped from 5 s to T = 20 s after generation 0 and every run
-//   then failed for 35 generations; counting as N_g only the runs that stayed within the
-//   threshold all run long (TrainGenerationStats::stayed) left t_c stuck at 5 s, since
-//   nothing selects for staying after t_c. Rate-limited, the population adapts to each
-//   longer check before the next.
+//   with a floor (t_c never shrinking) t_c jumped from 5 s to T = 20 s after generation 0 and
+//   every run then failed for 35 generations, and even rate-limited the floor trapped a
+//   run: the stage-1 champion (1.68 m) survived a 10 s check, t_c grew to 14 s, past the
+//   first turn, where all 120 failed, and for 38 generations nothing was normal, so nothing
+//   selected for turning. Rate-limited both ways, the population adapts to each check, and
+//   falls back to a shorter one it can survive. Counting as N_g only the runs that stayed
+//   within the threshold all run long (TrainGenerationStats::stayed) left t_c stuck at 5 s,
+//   since nothing selects for staying after t_c.
 // - Heading failure in training at `follow.heading_failure_bl` = kTrainHeadingFailureBl body
 //   lengths, tighter than the 2 BL at which `follow` reports a failure: the fitness weighs
 //   distance lightly (k1 = 0.1 against k2 = 2.0 for speed), so the threshold is what keeps the

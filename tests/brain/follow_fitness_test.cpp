@@ -17,7 +17,12 @@ TEST(FollowFitness, TermsAndGroups) {
   EXPECT_NEAR(m.mean(), -1.9, 1e-12);
   EXPECT_NEAR(m.score(FollowGroup::Normal, 1.0), -1.9, 1e-12);
   EXPECT_NEAR(m.score(FollowGroup::Normal, 4.0), -7.6, 1e-12);  // reached the end early: scaled to T
-  EXPECT_NEAR(m.score(FollowGroup::HeadingFailure, 4.0), 1e4 - 1.9, 1e-9);
+  // Failed after 1 s of a 4 s run: P + mean S + K (1 - 1/4); failing later scores better.
+  EXPECT_NEAR(m.score(FollowGroup::HeadingFailure, 4.0), 1e4 - 1.9 + 100.0 * 0.75, 1e-9);
+  EXPECT_NEAR(m.score(FollowGroup::HeadingFailure, 1.0), 1e4 - 1.9, 1e-9);
+  FollowFitnessMeter later(k);
+  for (int i = 0; i < 200; ++i) later.add(1.0, 1.0, 0.0, 0.01);  // the same swim, failing at 2 s
+  EXPECT_LT(later.score(FollowGroup::HeadingFailure, 4.0), m.score(FollowGroup::HeadingFailure, 4.0));
   EXPECT_NEAR(m.score(FollowGroup::BlowUp, 4.0), 1e5 - 1.9, 1e-9);
   // An exploding last step cannot lift a blow-up out of its group.
   FollowFitnessMeter b(k);

@@ -35,12 +35,12 @@ TEST(PathFollower, StartsOnThePathHeadingAlongIt) {
 TEST(RunFollow, HeadingFailuresOnlyWhileCheckedAndTheEndStopsTheRun) {
   const FollowCourse course = make_course(test::darter_plan(), test::preset("straight"));
   FollowRunOptions o;
-  // The stage-1 gait drifts off a straight line: the darter (1.27 m, 0.78 m/s) is 2 BL off
-  // after 16.9 s (measured), so 24 s leaves room both for the failure and for straying further.
-  o.seconds = 24.0;
+  // The stage-1 gait drifts off a straight line: the darter (1.68 m, 0.53 m/s) is 2 BL off
+  // after 36.9 s (measured), so 50 s leaves room both for the failure and for straying further.
+  o.seconds = 50.0;
   const FollowResult failed = run_follow(course, nullptr, {}, o);
   EXPECT_TRUE(failed.heading_failure());
-  EXPECT_LT(failed.seconds, 24.0);
+  EXPECT_LT(failed.seconds, 50.0);
   EXPECT_GT(failed.fitness, FollowFitnessParams{}.heading_penalty - kFailureMeanClamp);
   EXPECT_NEAR(failed.max_distance, 2.0 * course.body_length, 0.05 * course.body_length);
   o.check_time = 0.0;
@@ -49,20 +49,20 @@ TEST(RunFollow, HeadingFailuresOnlyWhileCheckedAndTheEndStopsTheRun) {
   EXPECT_FALSE(failed.strayed);
   EXPECT_TRUE(unchecked.strayed);  // it left the path unchecked: TrainGenerationStats::stayed
   EXPECT_GT(unchecked.max_distance, 2.0 * course.body_length);
-  EXPECT_NEAR(unchecked.seconds, 24.0, 1e-6);
+  EXPECT_NEAR(unchecked.seconds, 50.0, 1e-6);
   EXPECT_LT(unchecked.fitness, 0.0);
   // The bundled trained brain reaches the end of the straight path and stops there.
   const Creature trained = load_creature(test::asset("creatures/darter-follow.creature.json"));
   const Network net = network_from_record(trained.brains.at(0), course.dof, "darter-follow", 0);
-  // It swims the 40 m in 181 s (measured): 0.22 m/s, well under the gait's 0.78 m/s, since
-  // the fitness pays more for staying on the path than for speed. 240 s leaves a margin.
+  // It swims the 40 m in 93 s (measured): 0.43 m/s, four fifths of the gait's 0.53 m/s.
+  // 240 s leaves a margin for the run; finishing in under 120 s is the claim.
   o.seconds = 240.0;
   o.check_time = 1e300;
   const FollowResult done = run_follow(course, &net, {}, o);
   EXPECT_TRUE(done.reached_end);
   EXPECT_EQ(done.group, FollowGroup::Normal);
   EXPECT_DOUBLE_EQ(done.progress, 1.0);
-  EXPECT_LT(done.seconds, 200.0);
+  EXPECT_LT(done.seconds, 120.0);
   EXPECT_LT(done.mean_distance, 0.5 * course.body_length);
 }
 

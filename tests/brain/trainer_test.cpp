@@ -59,7 +59,7 @@ TEST(BrainOperators, GenerationsFromSeededStreams) {
   EXPECT_NE(next[5].weights, next_brain_generation(scored, s, 2)[5].weights);
 }
 
-TEST(Trainer, CheckTimeGrowsByTheFormulaRateLimitedAndNeverShrinks) {
+TEST(Trainer, CheckTimeFollowsTheFormulaRateLimitedBothWays) {
   const double T = 20.0, a = 0.25;
   // Everyone survived a 5 s check: the formula says T, the step allows 5 + 0.05 T = 6 s.
   EXPECT_DOUBLE_EQ(grown_check_time(5.0, T, a, 200, 200), 6.0);
@@ -67,8 +67,11 @@ TEST(Trainer, CheckTimeGrowsByTheFormulaRateLimitedAndNeverShrinks) {
   EXPECT_DOUBLE_EQ(grown_check_time(10.0, T, a, 100, 200), 11.0);
   // Within one step of the formula: the formula.
   EXPECT_DOUBLE_EQ(grown_check_time(12.0, T, a, 100, 200), 12.5);
-  // Few survived: the formula is below t_c, which stays.
-  EXPECT_DOUBLE_EQ(grown_check_time(12.0, T, a, 10, 200), 12.0);
+  // Few survived: the formula, 20 (0.75 * 10/200 + 0.25) = 5.75, is below t_c, which steps
+  // down by at most 0.05 T.
+  EXPECT_DOUBLE_EQ(grown_check_time(12.0, T, a, 10, 200), 11.0);
+  EXPECT_DOUBLE_EQ(grown_check_time(6.0, T, a, 10, 200), 5.75);
+  EXPECT_DOUBLE_EQ(grown_check_time(a * T, T, a, 0, 200), a * T);  // never below α T
   EXPECT_DOUBLE_EQ(grown_check_time(T, T, a, 200, 200), T);
   // From α T to T in (1 - α) / kMaxCheckTimeGrowth = 15 generations of full survival.
   double tc = a * T;
@@ -162,10 +165,13 @@ TEST(Trainer, BadCheckpointsNameTheField) {
 
 TEST(Trainer, ATinyBudgetBeatsAnUntrainedBrainOnUnseenPathsForEverySeed) {
   // Trained on the straight preset, tested on a path it never saw. The untrained gait's beat
-  // is not quite symmetric, so it drifts off even a gentle path within about 20 s; a tiny
-  // budget does not learn to turn (that takes minutes, see notes on issue 5), but it learns
-  // to correct the drift, which carries it further along the lane change. Training runs
-  // must outlast the drift (25 s), or there is nothing to learn. Every seed must show it.
+  // is not quite symmetric, so it drifts off even a straight line (2 BL after 37 s) and the
+  // lane change (after 31 s); a tiny budget does not learn to turn (that takes a minute, see
+  // notes on issue 5), but it learns to correct the drift, which carries it further along
+  // the lane change before it strays. Training runs must outlast the drift (45 s), or there is
+  // nothing to learn. Every seed must show it, in the stage-2 fitness on the unseen path
+  // (lower is better; both still fail, and a failure that comes later scores better) and in
+  // the share of the path reached.
   const BodyPlan plan = test::darter_plan();
   const CreatureProbe probe = probe_creature(plan);
   const FollowCourse train = make_course(plan, probe, test::preset("straight"));
@@ -180,20 +186,19 @@ TEST(Trainer, ATinyBudgetBeatsAnUntrainedBrainOnUnseenPathsForEverySeed) {
     ASSERT_TRUE(before.back().heading_failure()) << name;  // the gait alone strays
   }
   for (uint64_t seed : {1, 2, 3}) {
-    TrainSettings s = tiny(24, generations, 2500);
+    TrainSettings s = tiny(24, generations, 4500);
     s.seed = seed;
     TrainState st = start_training(s, train.dof);
     run_generations(st, train, 0);
     const Network trained({train.dof, st.hidden}, st.best().weights);
     for (size_t k = 0; k < unseen.size(); ++k) {
       const FollowResult after = run_follow(unseen[k], &trained, {}, o);
-      std::printf("seed %d path %zu: progress %.3f -> %.3f, mean distance %.3f -> %.3f m, failure %d -> %d\n",
-                  int(seed), k, before[k].progress, after.progress, before[k].mean_distance,
-                  after.mean_distance, before[k].heading_failure(), after.heading_failure());
-      // Measured (seeds 1-3, 6 generations): mean distance 0.91 m -> 0.53-0.67 m, progress
-      // 0.336 -> 0.357-0.420.
-      EXPECT_LT(after.mean_distance, 0.8 * before[k].mean_distance) << "seed " << seed << ", path " << k;
-      EXPECT_GT(after.progress, before[k].progress + 0.015) << "seed " << seed << ", path " << k;
+      std::printf("seed %d path %zu: fitness %.2f -> %.2f, progress %.3f -> %.3f, seconds %.1f -> %.1f\n",
+                  int(seed), k, before[k].fitness, after.fitness, before[k].progress, after.progress,
+                  before[k].seconds, after.seconds);
+      // Measured (seeds 1-3, 6 generations): progress 0.327 -> 0.379-0.409.
+      EXPECT_LT(after.fitness, before[k].fitness) << "seed " << seed << ", path " << k;
+      EXPECT_GT(after.progress, before[k].progress + 0.03) << "seed " << seed << ", path " << k;
     }
   }
 }
