@@ -15,6 +15,7 @@
 
 #include "commands.h"
 #include "core/atomic_file.h"
+#include "brain/trainer.h"
 #include "core/error.h"
 
 extern char** environ;
@@ -29,8 +30,8 @@ struct DemoOptions {
   // About a minute each on two cores: enough to watch fitness climb, not a finished run.
   int population = 80;
   int generations = 20;
-  int train_population = 80;
-  int train_generations = 25;
+  int train_population = TrainSettings{}.population;
+  int train_generations = TrainSettings{}.generations;
   int threads = 0;
 };
 

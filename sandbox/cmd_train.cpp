@@ -22,7 +22,8 @@ namespace {
 
 struct TrainOptions {
   std::string creature, path, out, brain_name = "follow";
-  int population = 200, generations = 100, steps = 1500, hidden = 0, threads = 0;
+  int population = TrainSettings{}.population, generations = TrainSettings{}.generations,
+      steps = TrainSettings{}.steps, hidden = 0, threads = 0;
   uint64_t seed = 1;
   double heading_failure = kTrainHeadingFailureBl;
   bool resume = false;
@@ -117,13 +118,14 @@ Command add_train(CLI::App& root) {
       "Train a path-following brain for a stage-1 creature (stage 2, Shim & Kim 2005 §7).\n"
       "Writes DIR/best.creature.json (the creature with the brain added, or replacing the brain\n"
       "of the same name), DIR/generations.csv and DIR/checkpoint.json (after every generation;\n"
-      "--resume continues from it exactly). Paper scale: population 200-300, 100-200 generations,\n"
-      "1000-2000 steps.");
+      "--resume continues from it exactly). The defaults take about a minute on two cores and give\n"
+      "a brain that follows paths it never saw; the paper's scale (population 200-300, 100-200\n"
+      "generations, 1000-2000 steps) takes longer and, at 1500 steps, learns fewer turns.");
   app->add_option("--creature", o->creature, "Stage-1 creature file (.creature.json)")->required();
   app->add_option("--path", o->path, "Training path (.path.json)")->required();
-  app->add_option("--population", o->population, "Networks per generation (default 200)")->check(CLI::Range(2, 100000));
-  app->add_option("--generations", o->generations, "Generations in total (default 100)")->check(CLI::Range(1, 1000000));
-  app->add_option("--steps", o->steps, "Simulation steps of 0.01 s per evaluation (default 1500)")
+  app->add_option("--population", o->population, "Networks per generation (default 120)")->check(CLI::Range(2, 100000));
+  app->add_option("--generations", o->generations, "Generations in total (default 40)")->check(CLI::Range(1, 1000000));
+  app->add_option("--steps", o->steps, "Simulation steps of 0.01 s per evaluation (default 4000)")
       ->check(CLI::Range(1, 10000000));
   app->add_option("--hidden", o->hidden, "Hidden units (default 0: one per motor)")->check(CLI::Range(0, 128));
   app->add_option("--heading-failure", o->heading_failure,

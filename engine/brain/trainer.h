@@ -59,9 +59,14 @@ inline FollowParams training_follow_params() {
 }
 
 struct TrainSettings {
-  int population = 200;          // paper: 200-300
-  int generations = 100;         // paper: 100-200
-  int steps = 1500;              // paper: 1000-2000 steps (15 s at dt = 0.01 s)
+  // Defaults: a run of about a minute here that follows every unseen preset (notes on issue
+  // 5). Paper: 200-300 networks, 100-200 generations, 1000-2000 steps; measured with the
+  // bundled darter on train-turns, 200 x 100 x 1500 (123 s) ends 0.47-0.64 BL from unseen
+  // paths, 120 x 40 x 4000 (58 s) 0.36-0.40 BL: 15 s runs end before the training path's
+  // second turn, so the turns the brain learns from are few.
+  int population = 120;
+  int generations = 40;
+  int steps = 4000;              // 40 s at dt = 0.01 s
   uint64_t seed = 1;
   int hidden = 0;                // H; 0 means N (the body's degrees of freedom)
   double alpha = 0.25;           // t_c(0) = α T
