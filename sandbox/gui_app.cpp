@@ -5,8 +5,16 @@
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
 
+#ifdef __linux__
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+#endif
+
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <exception>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
@@ -37,6 +45,26 @@ void App::say(const std::string& text, bool error) {
 std::atomic<int>& running_jobs() {
   static std::atomic<int> count{0};
   return count;
+}
+
+void start_in_background(const std::function<void()>& f, int nice) {
+  std::exception_ptr failure;
+  std::thread([&] {
+#ifdef __linux__
+    const id_t self = id_t(syscall(SYS_gettid));
+    errno = 0;
+    const int now = getpriority(PRIO_PROCESS, self);
+    if (errno == 0) setpriority(PRIO_PROCESS, self, now + nice);
+#else
+    (void)nice;
+#endif
+    try {
+      f();
+    } catch (...) {
+      failure = std::current_exception();
+    }
+  }).join();
+  if (failure) std::rethrow_exception(failure);
 }
 
 void wait_for_jobs() {
@@ -128,6 +156,31 @@ void open_first_creature(App& app) {
   set_creature(app, c, 0, "random creature");
 }
 
+// Where the panel layout lives: $XDG_CONFIG_HOME/evoquarium/imgui.ini, else
+// $HOME/.config/evoquarium/imgui.ini (the directory is made). Empty, after a one-line
+// warning, when there is no such place: the sandbox then runs without saving a layout.
+std::string layout_file() {
+  fs::path base;
+  // The XDG spec says to ignore a relative XDG_CONFIG_HOME.
+  if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg && fs::path(xdg).is_absolute())
+    base = xdg;
+  else if (const char* home = std::getenv("HOME"); home && *home)
+    base = fs::path(home) / ".config";
+  if (base.empty()) {
+    std::fprintf(stderr, "evoquarium: no XDG_CONFIG_HOME or HOME: the panel layout will not be saved\n");
+    return {};
+  }
+  const fs::path dir = base / "evoquarium";
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir, ec)) {
+    std::fprintf(stderr, "evoquarium: cannot create %s: the panel layout will not be saved\n",
+                 dir.c_str());
+    return {};
+  }
+  return (dir / "imgui.ini").string();
+}
+
 void load_fonts(float scale) {
   ImGuiIO& io = ImGui::GetIO();
   const char* candidates[] = {"/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"};
@@ -164,11 +217,13 @@ int run(const Options& options) {
   const bool automated = options.frames > 0 || !options.script.empty();
   glfwSwapInterval(automated ? 0 : 1);
 
+  // Automated runs start from the default layout and leave the user's imgui.ini alone.
+  // (Outlives the ImGui context, which saves the layout when it is destroyed.)
+  const std::string ini = automated ? std::string() : layout_file();
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
-  // Automated runs start from the default layout and leave the user's imgui.ini alone.
-  io.IniFilename = automated ? nullptr : "imgui.ini";
+  io.IniFilename = ini.empty() ? nullptr : ini.c_str();
   float xscale = 1.0f, yscale = 1.0f;
   glfwGetWindowContentScale(window, &xscale, &yscale);
   const float ui_scale = std::max(1.0f, yscale);
@@ -184,7 +239,7 @@ int run(const Options& options) {
     app->window = window;
     app->threads = std::max(1, ThreadPool::default_threads() - 1);  // a core for the frames
     app->export_file = (fs::path(options.out_dir) / "creature.glb").string();
-    app->speed_meter = std::make_unique<SpeedMeter>();
+    start_in_background([&] { app->speed_meter = std::make_unique<SpeedMeter>(); }, kMeasureNice);
     std::unique_ptr<Script> script;
     try {
       app->renderer = std::make_unique<Renderer>(find_shader_dir());

@@ -4,6 +4,7 @@
 // export and speed measurement run elsewhere and are only ever polled, never waited for.
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <future>
 #include <memory>
 #include <optional>
@@ -33,6 +34,16 @@ namespace evo::gui {
 // render loop; the count lets the app wait for the stragglers when it closes.
 std::atomic<int>& running_jobs();
 void wait_for_jobs();
+
+// Runs `f` on a short-lived thread `nice` steps lower in CPU priority and waits for it (its
+// exceptions come through). Threads that `f` starts inherit the priority (Linux keeps it per
+// thread), so evolution, training and speed measurement yield to the render loop when cores
+// are short, and still use every idle cycle. Elsewhere `f` runs at normal priority.
+void start_in_background(const std::function<void()>& f, int nice);
+// Measured under Mesa's llvmpipe on 2 busy cores (population 60): frames 100 -> 55 ms median
+// at nice 5, evolution ~45 % slower; at nice 10 it nearly stopped (5 evaluations/s).
+inline constexpr int kEvolutionNice = 5;   // evolution and training runs
+inline constexpr int kMeasureNice = 10;    // the Population table's speed column
 
 template <class F>
 auto start_job(F f) -> std::future<decltype(f())> {
@@ -77,7 +88,8 @@ struct App {
   EvolutionSettings settings;
   int threads = 1;
   std::unique_ptr<EvolutionRun> run;
-  std::shared_ptr<const EvolutionSnapshot> snapshot;
+  std::shared_ptr<const EvolutionSnapshot> snapshot;      // shown (edited after a run ends)
+  std::shared_ptr<const EvolutionSnapshot> run_snapshot;  // the run's, as last polled
   int snapshot_generation = -2;          // of the rows below
   std::vector<PopulationRow> rows;
   int sort_column = 0;

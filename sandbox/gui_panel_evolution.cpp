@@ -86,7 +86,7 @@ void stage1(App& app) {
       [&] {
         app.run.reset();
         app.run = std::make_unique<EvolutionRun>(s, app.threads);
-        app.run->start();
+        start_in_background([&] { app.run->start(); }, kEvolutionNice);
         app.watch_best = true;
         app.say("evolution started: population " + std::to_string(s.population) + ", " +
                 std::to_string(s.generations) + " generations, seed " + std::to_string(s.seed));
@@ -192,11 +192,14 @@ void evolution_panel(App& app) {
 void poll_evolution(App& app) {
   if (!app.run) return;
   std::shared_ptr<const EvolutionSnapshot> snap = app.run->snapshot();
-  if (!snap || snap == app.snapshot) return;
+  // Only a change on the run's side replaces what is shown: edits made after it ended stay.
+  if (!snap || snap == app.run_snapshot) return;
+  app.run_snapshot = snap;
   app.snapshot = snap;
+  // Keep/discard requests publish a new snapshot of the same generation: new rows at once.
+  app.rows = population_rows(*snap);
   if (snap->generation == app.snapshot_generation) return;
   app.snapshot_generation = snap->generation;
-  app.rows = population_rows(*snap);
   for (const PopulationRow& r : app.rows)
     app.speed_meter->request(r.id, snap->population[size_t(r.slot)].genome);
   if (app.watch_best && !app.rows.empty()) {

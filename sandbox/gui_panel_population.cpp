@@ -1,9 +1,13 @@
 // The Population panel: the current generation as a sortable table; a click puts a creature
-// on stage; keep (pin) or discard individuals while evolution runs.
+// on stage. Keep (pin) or discard individuals: while evolution runs, as requests to the run;
+// once it has stopped or ended, on the population shown, whose kept creatures can be saved.
 #include <imgui.h>
 
 #include <cstdio>
+#include <filesystem>
 
+#include "core/error.h"
+#include "genome/creature_file.h"
 #include "gui_app.h"
 #include "gui_script.h"
 
@@ -21,6 +25,48 @@ void select_row(App& app, const PopulationRow& r) {
   set_creature(app, c, r.id, "rank " + std::to_string(r.rank + 1) + " of generation " +
                                  std::to_string(app.snapshot->generation));
   app.speed_meter->request(r.id, c.genome, true);
+}
+
+// Keep, unkeep or discard the creature on stage: a request to the run while it runs (applied
+// before the next generation), else an edit of the population shown.
+void edit_selected(App& app, PopulationEdit edit, bool running) {
+  bool done = false;
+  if (running) {
+    done = edit == PopulationEdit::Discard ? app.run->remove(app.creature_id)
+                                           : app.run->keep(app.creature_id, edit == PopulationEdit::Keep);
+  } else if (auto edited = edit_population(*app.snapshot, app.creature_id, edit)) {
+    app.snapshot = edited;
+    app.rows = population_rows(*edited);
+    done = true;
+  }
+  if (!done) return;
+  switch (edit) {
+    case PopulationEdit::Keep:
+      app.say("kept " + app.creature_label +
+              (running ? "" : ": \"Save kept\" writes it to " + app.options.out_dir));
+      break;
+    case PopulationEdit::Unkeep: app.say("unkept " + app.creature_label); break;
+    case PopulationEdit::Discard:
+      app.say("discarded " + app.creature_label +
+              (running ? ": replaced in the next generation" : ""));
+      break;
+  }
+}
+
+// Writes every kept creature of the population shown to <out-dir>/kept/.
+void save_kept(App& app) {
+  const std::vector<Creature> kept = kept_creatures(*app.snapshot);
+  const std::filesystem::path dir = std::filesystem::path(app.options.out_dir) / "kept";
+  try {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw InputError(input_message(dir.string(), "", "cannot create: " + ec.message()));
+    for (const Creature& c : kept) save_creature((dir / (c.name + ".creature.json")).string(), c);
+    app.say("saved " + std::to_string(kept.size()) + " kept creature" +
+            (kept.size() == 1 ? "" : "s") + " to " + dir.string());
+  } catch (const InputError& e) {
+    app.say(e.what(), true);
+  }
 }
 
 }  // namespace
@@ -43,21 +89,29 @@ void population_panel(App& app) {
   const int selected = find_row(app.rows, app.creature_id);
   const bool running = app.run && (app.run->status() == RunStatus::Running ||
                                    app.run->status() == RunStatus::Paused);
-  ImGui::BeginDisabled(selected < 0 || !running);
+  ImGui::BeginDisabled(selected < 0 || !app.snapshot);
   const bool pinned = selected >= 0 && app.rows[size_t(selected)].pinned;
-  if (ImGui::Button(pinned ? "Unkeep" : "Keep", ImVec2(70, 0)) && selected >= 0) {
-    if (app.run->keep(app.creature_id, !pinned))
-      app.say(std::string(pinned ? "unkept " : "kept ") + app.creature_label);
-  }
+  if (ImGui::Button(pinned ? "Unkeep" : "Keep", ImVec2(70, 0)) && selected >= 0)
+    edit_selected(app, pinned ? PopulationEdit::Unkeep : PopulationEdit::Keep, running);
   probe("Population/Keep");
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-    ImGui::SetTooltip("Kept: an elite in every generation, never mutated.");
+    ImGui::SetTooltip(running ? "Kept: an elite in every generation, never mutated."
+                              : "Kept: marked *, for \"Save kept\".");
   ImGui::SameLine();
-  if (ImGui::Button("Discard", ImVec2(70, 0)) && selected >= 0) {
-    if (app.run->remove(app.creature_id))
-      app.say("discarded " + app.creature_label + ": replaced in the next generation");
-  }
+  if (ImGui::Button("Discard", ImVec2(70, 0)) && selected >= 0)
+    edit_selected(app, PopulationEdit::Discard, running);
   probe("Population/Discard");
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip(running ? "Replaced in the next generation." : "Off the table.");
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  int kept = 0;
+  for (const PopulationRow& r : app.rows) kept += r.pinned;
+  ImGui::BeginDisabled(kept == 0);
+  if (ImGui::Button("Save kept")) save_kept(app);
+  probe("Population/Save kept");
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("Writes the kept creatures to %s/kept/.", app.options.out_dir.c_str());
   ImGui::EndDisabled();
   ImGui::SameLine();
   ImGui::BeginDisabled(app.watch_best);

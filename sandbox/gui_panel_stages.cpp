@@ -71,7 +71,7 @@ void start_training_run(App& app) {
   app.training_collected = false;
   app.training = std::make_unique<TrainingRun>(app.train_settings, expand(app.creature.genome),
                                                *path, app.threads);
-  app.training->start();
+  start_in_background([&] { app.training->start(); }, kEvolutionNice);
   app.stage = 2;
   app.say("training a brain for " + app.creature_label + " on path \"" + app.path_name + "\"");
 }

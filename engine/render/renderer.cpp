@@ -67,6 +67,7 @@ Renderer::~Renderer() {
 void Renderer::load_programs(const std::string& dir, Programs* p) {
   p->water.load(dir, "water_vs.glsl", "water_fs.glsl");
   p->sand.load(dir, "sand_vs.glsl", "sand_fs.glsl");
+  p->sand_near.load(dir, "sand_vs.glsl", "sand_near_fs.glsl");
   p->capsule.load(dir, "capsule_vs.glsl", "capsule_fs.glsl");
   p->particles.load(dir, "particles_vs.glsl", "particles_fs.glsl");
   p->present.load(dir, "present_vs.glsl", "present_fs.glsl");
@@ -79,6 +80,7 @@ std::string Renderer::reload() {
     // All compiled: swap them in (the old ones go with `fresh`).
     programs_.water.swap(fresh.water);
     programs_.sand.swap(fresh.sand);
+    programs_.sand_near.swap(fresh.sand_near);
     programs_.capsule.swap(fresh.capsule);
     programs_.particles.swap(fresh.particles);
     programs_.present.swap(fresh.present);
@@ -126,6 +128,40 @@ void upload_grid(const std::vector<float>& v, const std::vector<uint32_t>& idx, 
                GL_STATIC_DRAW);
   glBindVertexArray(0);
 }
+
+// The pixel rectangle of a width x height viewport that holds the circles (xz centre,
+// radius) on the plane y = floor_y as view_proj sees them; false if it is empty. Each circle
+// is taken as a 16-gon around it, whose projection holds the circle's; one reaching behind
+// the camera gives the whole viewport.
+bool screen_rect(const std::vector<glm::vec3>& circles, float floor_y, const glm::mat4& view_proj,
+                 int width, int height, glm::ivec4* rect) {
+  constexpr int kSides = 16;
+  const float out = 1.0f / std::cos(3.14159265f / kSides);  // the 16-gon's corner radius
+  glm::vec2 lo(1e30f), hi(-1e30f);
+  for (const glm::vec3& c : circles)
+    for (int k = 0; k < kSides; ++k) {
+      const float a = 6.2831853f * float(k) / kSides;
+      const glm::vec4 clip = view_proj * glm::vec4(c.x + out * c.z * std::cos(a), floor_y,
+                                                   c.y + out * c.z * std::sin(a), 1.0f);
+      if (clip.w < 1e-3f) {
+        *rect = glm::ivec4(0, 0, width, height);
+        return true;
+      }
+      const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+      lo = glm::min(lo, ndc);
+      hi = glm::max(hi, ndc);
+    }
+  const glm::vec2 size{float(width), float(height)};
+  // A pixel of margin on each side for the rasteriser's rounding.
+  const glm::vec2 a = glm::clamp((lo * 0.5f + 0.5f) * size - 1.0f, glm::vec2(0.0f), size);
+  const glm::vec2 b = glm::clamp((hi * 0.5f + 0.5f) * size + 1.0f, glm::vec2(0.0f), size);
+  const int x0 = int(std::floor(a.x)), y0 = int(std::floor(a.y));
+  const int x1 = int(std::ceil(b.x)), y1 = int(std::ceil(b.y));
+  if (x1 <= x0 || y1 <= y0) return false;
+  *rect = glm::ivec4(x0, y0, x1 - x0, y1 - y0);
+  return true;
+}
+
 }  // namespace
 
 void Renderer::make_grids() {
@@ -249,8 +285,9 @@ void Renderer::bind_common(const ShaderProgram& p, const glm::mat4& view_proj,
   glUniform1i(p.uniform("u_sand"), 2);
 }
 
-void Renderer::set_shadow_casters(const RenderScene& scene, const OrbitCamera& camera) {
-  const ShaderProgram& p = programs_.sand;
+std::vector<glm::vec3> Renderer::set_near_sand(const RenderScene& scene, const OrbitCamera& camera) {
+  const ShaderProgram& p = programs_.sand_near;
+  std::vector<glm::vec3> circles;
   // The creatures' capsules nearest the camera's target cast (scenery does not).
   std::vector<const SceneCapsule*> casters;
   for (const SceneCapsule& c : scene.capsules)
@@ -260,7 +297,7 @@ void Renderer::set_shadow_casters(const RenderScene& scene, const OrbitCamera& c
   });
   const int n = std::min(int(casters.size()), kMaxCasters);
   std::vector<float> ca(size_t(4 * kMaxCasters), 0.0f), cb(size_t(4 * kMaxCasters), 0.0f);
-  // One circle on the sand around every shadow lets most pixels skip the loop.
+  // One circle on the sand around every shadow: the near patch must cover it.
   glm::vec2 lo(1e30f), hi(-1e30f);
   float reach = 0.0f;
   const glm::vec2 lean = glm::vec2(kSunDirection.x, kSunDirection.z) / kSunDirection.y;
@@ -282,8 +319,7 @@ void Renderer::set_shadow_casters(const RenderScene& scene, const OrbitCamera& c
     }
   }
   const glm::vec2 mid = 0.5f * (lo + hi);
-  const glm::vec4 bounds(mid.x, mid.y, n ? 0.5f * glm::length(hi - lo) + reach : 0.0f, 0.0f);
-  glUniform4fv(p.uniform("u_caster_bounds"), 1, glm::value_ptr(bounds));
+  if (n > 0) circles.emplace_back(mid.x, mid.y, 0.5f * glm::length(hi - lo) + reach);
   glUniform1i(p.uniform("u_caster_count"), n);
   glUniform4fv(p.uniform("u_caster_a"), kMaxCasters, ca.data());
   glUniform4fv(p.uniform("u_caster_b"), kMaxCasters, cb.data());
@@ -293,11 +329,14 @@ void Renderer::set_shadow_casters(const RenderScene& scene, const OrbitCamera& c
     if (sc.selected) {
       ring = glm::vec4(sc.centre_of_mass.x, scene.floor_y, sc.centre_of_mass.z,
                        std::max(0.6f * sc.extent, 0.3f));
+      // Its glow, exp(-5 d) * 0.05, is under one 8-bit step 0.8 m off the line.
+      circles.emplace_back(ring.x, ring.z, ring.w + 0.8f);
       break;
     }
   glUniform4fv(p.uniform("u_ring"), 1, glm::value_ptr(ring));
   const glm::vec3 ring_colour(0.45f, 0.95f, 1.0f);
   glUniform3fv(p.uniform("u_ring_colour"), 1, glm::value_ptr(ring_colour));
+  return circles;
 }
 
 void Renderer::draw_capsules(const Lod& lod, const std::vector<SceneCapsule>& capsules) {
@@ -362,27 +401,16 @@ void Renderer::draw(const RenderScene& scene, const OrbitCamera& camera, int wid
 
   glViewport(0, 0, width, height);
   glDepthMask(GL_TRUE);
-  glClear(GL_DEPTH_BUFFER_BIT);  // every colour pixel is covered by the water grid
+  glClear(GL_DEPTH_BUFFER_BIT);  // every colour pixel is covered, at the latest by the water
 
   const glm::mat4 view_proj = camera.projection(float(width) / float(height)) * camera.view();
   const glm::vec3 eye = camera.eye();
   const float surface_y = scene.floor_y + settings.surface_height;
 
-  // 1. Open water, behind everything; no depth.
-  glDisable(GL_DEPTH_TEST);
-  glDisable(GL_BLEND);
-  glDisable(GL_CULL_FACE);
-  bind_common(programs_.water, view_proj, eye, scene.time, surface_y);
-  const glm::mat4 inv_view_proj = glm::inverse(view_proj);
-  glUniformMatrix4fv(programs_.water.uniform("u_inv_view_proj"), 1, GL_FALSE,
-                     glm::value_ptr(inv_view_proj));
-  glBindVertexArray(water_vao_);
-  glDrawElements(GL_TRIANGLES, water_indices_, GL_UNSIGNED_INT, nullptr);
-  lap(kWater);
-
-  // 2. Creatures first (nearest), so the sand behind them fails the depth test early.
+  // 1. Creatures first (nearest), so the sand behind them fails the depth test early.
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
+  glDisable(GL_BLEND);
   glEnable(GL_CULL_FACE);
   glCullFace(GL_BACK);
   creatures_.clear();
@@ -395,16 +423,43 @@ void Renderer::draw(const RenderScene& scene, const OrbitCamera& camera, int wid
   draw_capsules(simple_, scenery_);
   lap(kCapsules);
 
-  // 3. The sand: a disc around the point under the camera's target.
+  // 2. The sand: a disc around the point under the camera. First the patch around the
+  // creatures, with their shadows and the selection ring, scissored to the rectangle it
+  // covers on screen; then the whole disc without that code, whose depth test (the same
+  // vertices, GL_LESS) rejects the patch's pixels before they are shaded.
   glDisable(GL_CULL_FACE);
-  bind_common(programs_.sand, view_proj, eye, scene.time, surface_y);
-  glUniform2f(programs_.sand.uniform("u_centre"), eye.x, eye.z);
-  glUniform1f(programs_.sand.uniform("u_floor_y"), scene.floor_y);
-  glUniform1f(programs_.sand.uniform("u_radius"), kSandRadius);
-  set_shadow_casters(scene, camera);
+  auto bind_sand = [&](const ShaderProgram& p) {
+    bind_common(p, view_proj, eye, scene.time, surface_y);
+    glUniform2f(p.uniform("u_centre"), eye.x, eye.z);
+    glUniform1f(p.uniform("u_floor_y"), scene.floor_y);
+    glUniform1f(p.uniform("u_radius"), kSandRadius);
+  };
   glBindVertexArray(sand_vao_);
+  bind_sand(programs_.sand_near);
+  glm::ivec4 rect;
+  if (screen_rect(set_near_sand(scene, camera), scene.floor_y, view_proj, width, height, &rect)) {
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(rect.x, rect.y, rect.z, rect.w);
+    glDrawElements(GL_TRIANGLES, sand_indices_, GL_UNSIGNED_INT, nullptr);
+    glDisable(GL_SCISSOR_TEST);
+  }
+  bind_sand(programs_.sand);
   glDrawElements(GL_TRIANGLES, sand_indices_, GL_UNSIGNED_INT, nullptr);
   lap(kSand);
+
+  // 3. Open water wherever nothing else is: its grid sits at the far plane (depth 1, the
+  // cleared value), so GL_LEQUAL passes only the pixels nothing has covered.
+  glDepthFunc(GL_LEQUAL);
+  glDepthMask(GL_FALSE);
+  bind_common(programs_.water, view_proj, eye, scene.time, surface_y);
+  const glm::mat4 inv_view_proj = glm::inverse(view_proj);
+  glUniformMatrix4fv(programs_.water.uniform("u_inv_view_proj"), 1, GL_FALSE,
+                     glm::value_ptr(inv_view_proj));
+  glBindVertexArray(water_vao_);
+  glDrawElements(GL_TRIANGLES, water_indices_, GL_UNSIGNED_INT, nullptr);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
+  lap(kWater);
 
   // 4. Drifting specks, additive, never writing depth.
   if (settings.particles && settings.particle_count > 0) {

@@ -55,7 +55,7 @@ class Renderer {
 
  private:
   struct Programs {
-    ShaderProgram water, sand, capsule, particles, present;
+    ShaderProgram water, sand, sand_near, capsule, particles, present;
   };
   struct Lod {
     GLuint vao = 0, vbo = 0, ibo = 0;
@@ -67,7 +67,9 @@ class Renderer {
   void bake_textures();
   void bind_common(const ShaderProgram& p, const glm::mat4& view_proj, const glm::vec3& eye,
                    float time, float surface_y) const;
-  void set_shadow_casters(const RenderScene& scene, const OrbitCamera& camera);
+  // Sets the near-sand program's casters and ring (that program in use); returns the circles
+  // on the sand (xz centre, radius) outside which they change nothing.
+  std::vector<glm::vec3> set_near_sand(const RenderScene& scene, const OrbitCamera& camera);
   void draw_capsules(const Lod& lod, const std::vector<SceneCapsule>& capsules);
   void ensure_target(int width, int height);
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "evolve/selection.h"
 #include "genome/expand.h"
 
 namespace evo {
@@ -56,6 +57,34 @@ int find_row(const std::vector<PopulationRow>& rows, uint64_t id) {
   for (size_t i = 0; i < rows.size(); ++i)
     if (rows[i].id == id) return int(i);
   return -1;
+}
+
+std::shared_ptr<const EvolutionSnapshot> edit_population(const EvolutionSnapshot& shown,
+                                                         uint64_t id, PopulationEdit edit) {
+  auto found = std::find_if(shown.population.begin(), shown.population.end(),
+                            [&](const Individual& i) { return i.id == id && !i.removed; });
+  if (found == shown.population.end()) return nullptr;
+  auto edited = std::make_shared<EvolutionSnapshot>(shown);
+  Individual& ind = edited->population[size_t(found - shown.population.begin())];
+  ind.pinned = edit == PopulationEdit::Keep;
+  ind.removed = edit == PopulationEdit::Discard;
+  edited->rank.assign(edited->population.size(), -1);
+  const std::vector<int> ranked = rank_population(edited->population);
+  for (size_t r = 0; r < ranked.size(); ++r) edited->rank[size_t(ranked[r])] = int(r);
+  return edited;
+}
+
+std::vector<Creature> kept_creatures(const EvolutionSnapshot& shown) {
+  std::vector<Creature> out;
+  for (const PopulationRow& r : population_rows(shown)) {
+    if (!r.pinned) continue;
+    Creature c;
+    c.name = "gen" + std::to_string(shown.generation) + "_rank" + std::to_string(r.rank + 1);
+    c.genome = shown.population[size_t(r.slot)].genome;
+    c.fitness = r.fitness;
+    out.push_back(std::move(c));
+  }
+  return out;
 }
 
 }  // namespace evo

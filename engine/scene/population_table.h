@@ -2,10 +2,12 @@
 // The rows of the sandbox's Population table and their sorting, apart from ImGui so the
 // order can be tested: rank, fitness, links, degrees of freedom and speed per individual.
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "evolve/evolution_run.h"
+#include "genome/creature.h"
 
 namespace evo {
 
@@ -31,5 +33,18 @@ void sort_rows(std::vector<PopulationRow>& rows, PopulationColumn column, bool a
 
 // Index of the row with `id`, or -1.
 int find_row(const std::vector<PopulationRow>& rows, uint64_t id);
+
+enum class PopulationEdit { Keep, Unkeep, Discard };
+
+// The shown population edited when no run takes requests (after Stop, or once the run has
+// ended): Discard takes the individual off the table (and unkeeps it), Keep marks it kept
+// (`*`; kept_creatures() gives them for saving), Unkeep clears the mark. A new snapshot,
+// ranked again as EvolutionRun ranks; nullptr when no individual shown has `id` (a discarded
+// one is no longer shown).
+std::shared_ptr<const EvolutionSnapshot> edit_population(const EvolutionSnapshot& shown,
+                                                         uint64_t id, PopulationEdit edit);
+
+// The kept individuals as creatures, best first, named gen<G>_rank<R> (R from 1).
+std::vector<Creature> kept_creatures(const EvolutionSnapshot& shown);
 
 }  // namespace evo

@@ -176,6 +176,13 @@ TEST(Gui, AScriptedSessionClicksThroughTheWholeWorkflow) {
   // What the clicks did, as the sandbox reported it.
   EXPECT_NE(r.output.find("evolution started: population 16"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("kept rank 3"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("unkept rank 3"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("saved 1 kept creature to"), std::string::npos) << r.output;
+  int saved = 0;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir / "kept", ec))
+    saved += e.path().string().find(".creature.json") != std::string::npos;
+  EXPECT_EQ(saved, 1);
   EXPECT_NE(r.output.find("training a brain"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("brain \"follow\" trained on sketch"), std::string::npos) << r.output;
   // The export holds both clips and is a real binary glTF.

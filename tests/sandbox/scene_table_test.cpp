@@ -1,4 +1,4 @@
-// The Population table's rows and order; frame-time statistics.
+// The Population table's rows, order and edits after a run; frame-time statistics.
 #include <gtest/gtest.h>
 
 #include "scene/frame_stats.h"
@@ -70,6 +70,75 @@ TEST(PopulationTable, RowsLeaveOutRemovedIndividualsAndCountLinks) {
   EXPECT_EQ(rows[0].links, 4);
   EXPECT_EQ(rows[0].dof, 3);
   EXPECT_EQ(rows[1].links, 2);
+}
+
+// Three individuals with fitness 1, 3, 2 (ids 10, 11, 12), each a 2-link chain.
+EvolutionSnapshot three_individuals() {
+  EvolutionSnapshot snap;
+  snap.generation = 7;
+  const double fitness[] = {1.0, 3.0, 2.0};
+  for (int i = 0; i < 3; ++i) {
+    Individual ind;
+    ind.id = uint64_t(10 + i);
+    ind.genome.nodes.push_back(NodeGene{});
+    EdgeGene e;
+    e.from = 0;
+    e.to = 0;
+    ind.genome.edges.push_back(e);
+    ind.genome.nodes[0].recursion_limit = 2;
+    ind.score.fitness = fitness[i];
+    snap.population.push_back(ind);
+  }
+  snap.rank = {2, 0, 1};
+  return snap;
+}
+
+TEST(PopulationTable, AfterARunDiscardTakesARowOffAndRanksTheRestAgain) {
+  const EvolutionSnapshot snap = three_individuals();
+  const auto edited = edit_population(snap, 11, PopulationEdit::Discard);  // the best
+  ASSERT_NE(edited, nullptr);
+  EXPECT_FALSE(snap.population[1].removed);  // the shown snapshot is not touched
+  EXPECT_TRUE(edited->population[1].removed);
+  EXPECT_EQ(edited->rank, (std::vector<int>{1, -1, 0}));
+  const std::vector<PopulationRow> rows = population_rows(*edited);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].id, 12u);
+  EXPECT_EQ(rows[0].rank, 0);
+  EXPECT_EQ(rows[1].id, 10u);
+  // Gone from the table: neither a second discard nor a keep finds it.
+  EXPECT_EQ(edit_population(*edited, 11, PopulationEdit::Discard), nullptr);
+  EXPECT_EQ(edit_population(*edited, 11, PopulationEdit::Keep), nullptr);
+  EXPECT_EQ(edit_population(snap, 99, PopulationEdit::Keep), nullptr);
+}
+
+TEST(PopulationTable, AfterARunKeepMarksCreaturesForSavingBestFirst) {
+  const EvolutionSnapshot snap = three_individuals();
+  EXPECT_TRUE(kept_creatures(snap).empty());
+  auto edited = edit_population(snap, 10, PopulationEdit::Keep);
+  ASSERT_NE(edited, nullptr);
+  edited = edit_population(*edited, 11, PopulationEdit::Keep);
+  ASSERT_NE(edited, nullptr);
+  EXPECT_EQ(edited->rank, snap.rank);  // keeping changes no rank
+  const std::vector<PopulationRow> rows = population_rows(*edited);
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_TRUE(rows[0].pinned);   // id 11
+  EXPECT_FALSE(rows[1].pinned);  // id 12
+  EXPECT_TRUE(rows[2].pinned);   // id 10
+  std::vector<Creature> kept = kept_creatures(*edited);
+  ASSERT_EQ(kept.size(), 2u);
+  EXPECT_EQ(kept[0].name, "gen7_rank1");
+  EXPECT_EQ(kept[0].fitness, 3.0);
+  EXPECT_EQ(kept[1].name, "gen7_rank3");
+  EXPECT_EQ(kept[1].fitness, 1.0);
+  EXPECT_EQ(kept[1].genome.nodes.size(), 1u);
+  // Unkeep clears the mark; discarding a kept one drops it from the kept list too.
+  edited = edit_population(*edited, 10, PopulationEdit::Unkeep);
+  ASSERT_NE(edited, nullptr);
+  EXPECT_EQ(kept_creatures(*edited).size(), 1u);
+  edited = edit_population(*edited, 11, PopulationEdit::Discard);
+  ASSERT_NE(edited, nullptr);
+  EXPECT_TRUE(kept_creatures(*edited).empty());
+  EXPECT_FALSE(edited->population[1].pinned);
 }
 
 TEST(FrameStats, NearestRankQuantiles) {
