@@ -1,6 +1,5 @@
 #include "brain/train_files.h"
 
-#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -10,6 +9,7 @@
 #include "brain/network.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/json_fields.h"
 #include "genome/creature_file.h"
 #include "genome/json_dom.h"
 
@@ -20,64 +20,7 @@ namespace {
 using Json = nlohmann::ordered_json;
 constexpr const char* kFormat = "evoquarium-brain-checkpoint";
 
-// A JSON value together with where it is ("population[3].weights"), so every read can fail
-// with a one-line message naming the field.
-class Field {
- public:
-  Field(const Json& v, std::string where, const std::string& source) : v_(v), where_(std::move(where)), source_(source) {}
-
-  [[noreturn]] void fail(const std::string& problem) const { throw InputError(input_message(source_, where_, problem)); }
-
-  Field operator[](const char* key) const {
-    if (!v_.is_object()) fail("expected an object");
-    const auto it = v_.find(key);
-    const std::string where = where_.empty() ? key : where_ + "." + key;
-    if (it == v_.end()) throw InputError(input_message(source_, where, "missing"));
-    return Field(*it, where, source_);
-  }
-  Field operator[](size_t i) const { return Field(v_[i], where_ + "[" + std::to_string(i) + "]", source_); }
-  size_t size(size_t max) const {
-    if (!v_.is_array()) fail("expected an array");
-    if (v_.size() > max) fail(std::to_string(v_.size()) + " entries, at most " + std::to_string(max));
-    return v_.size();
-  }
-  double number() const {
-    if (!v_.is_number()) fail("expected a number");
-    const double x = v_.get<double>();
-    if (!std::isfinite(x)) fail("not finite");
-    return x;
-  }
-  double number(double lo, double hi) const {
-    const double x = number();
-    if (x < lo || x > hi) fail(std::to_string(x) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    return x;
-  }
-  int integer(int lo, int hi) const {
-    if (!v_.is_number_integer()) fail("expected an integer");
-    const int64_t x = v_.is_number_unsigned() && v_.get<uint64_t>() > uint64_t(INT64_MAX) ? INT64_MAX : v_.get<int64_t>();
-    if (x < lo || x > hi)
-      fail(std::to_string(x) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    return int(x);
-  }
-  uint64_t unsigned_integer() const {
-    if (!v_.is_number_unsigned() && !(v_.is_number_integer() && v_.get<int64_t>() >= 0))
-      fail("expected a non-negative integer");
-    return v_.get<uint64_t>();
-  }
-  bool boolean() const {
-    if (!v_.is_boolean()) fail("expected true or false");
-    return v_.get<bool>();
-  }
-  std::string string() const {
-    if (!v_.is_string()) fail("expected a string");
-    return v_.get<std::string>();
-  }
-
- private:
-  const Json& v_;
-  std::string where_;
-  const std::string& source_;
-};
+using Field = JsonField<Json>;
 
 void fnv(uint64_t& h, const void* data, size_t n) {
   const auto* p = static_cast<const unsigned char*>(data);
@@ -260,14 +203,14 @@ std::string train_checkpoint_to_json_text(const TrainState& st, uint64_t hash) {
 TrainState train_checkpoint_from_json_text(const std::string& text, const std::string& source, uint64_t* hash) {
   JsonParseResult parsed = parse_json_guarded(text);
   if (!parsed.ok) throw InputError(input_message(source, parsed.field, parsed.problem));
-  const Field doc(parsed.value, "", source);
+  const Field doc(parsed.value, source);
   if (doc["format"].string() != kFormat) doc["format"].fail("not a brain training checkpoint");
   doc["version"].integer(kBrainCheckpointVersion, kBrainCheckpointVersion);
   TrainState st;
   st.settings = settings_from(doc["settings"]);
   const std::string problem = validate_train_settings(st.settings);
   // problem is "FIELD: what": the message reads "SOURCE: settings.FIELD: what".
-  if (!problem.empty()) throw InputError(input_message(source, "", "settings." + problem));
+  if (!problem.empty()) doc["settings"].fail_member(problem);
   if (hash) *hash = doc["course_hash"].unsigned_integer();
   st.dof = doc["dof"].integer(1, 10000);
   st.hidden = doc["hidden"].integer(1, kMaxHiddenUnits);
@@ -275,14 +218,14 @@ TrainState train_checkpoint_from_json_text(const std::string& text, const std::s
   st.check_time = doc["check_time"].number(0.0, 1e12);
   const size_t weights = NetworkShape{st.dof, st.hidden}.weight_count();
   const Field pop = doc["population"];
-  const size_t n = pop.size(size_t(st.settings.population));
+  const size_t n = pop.array_size(size_t(st.settings.population));
   if (st.generation >= 0 && n != size_t(st.settings.population))
     pop.fail(std::to_string(n) + " individuals, settings.population is " + std::to_string(st.settings.population));
   for (size_t i = 0; i < n; ++i) {
     const Field e = pop[i];
     BrainIndividual ind;
     const Field w = e["weights"];
-    if (w.size(weights) != weights) w.fail("expected " + std::to_string(weights) + " weights");
+    if (w.array_size(weights) != weights) w.fail("expected " + std::to_string(weights) + " weights");
     ind.weights.resize(weights);
     for (size_t k = 0; k < weights; ++k) ind.weights[k] = w[k].number(-kMaxBrainWeight, kMaxBrainWeight);
     ind.evaluated = e["evaluated"].boolean();
@@ -291,7 +234,7 @@ TrainState train_checkpoint_from_json_text(const std::string& text, const std::s
     st.population.push_back(std::move(ind));
   }
   const Field history = doc["history"];
-  const size_t h = history.size(1000000);
+  const size_t h = history.array_size(1000000);
   if (h != size_t(st.generation + 1))
     history.fail(std::to_string(h) + " rows for " + std::to_string(st.generation + 1) + " completed generations");
   for (size_t i = 0; i < h; ++i) st.history.push_back(stats_from(history[i]));

@@ -1,7 +1,6 @@
 #include "evolve/checkpoint.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -10,6 +9,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/json_fields.h"
 #include "genome/creature_file.h"
 
 namespace evo {
@@ -20,54 +20,7 @@ namespace {
 
 constexpr const char* kFormat = "evoquarium-evolution-checkpoint";
 
-// Reads fields of a JSON object with one-line errors naming the field.
-struct Reader {
-  const std::string& source;
-  [[noreturn]] void fail(const std::string& field, const std::string& problem) const {
-    throw InputError(input_message(source, field, problem));
-  }
-  const json& at(const json& obj, const std::string& key, const std::string& field) const {
-    if (!obj.is_object()) fail(field, "expected an object");
-    auto it = obj.find(key);
-    if (it == obj.end()) fail(field.empty() ? key : field + "." + key, "missing");
-    return *it;
-  }
-  static std::string join(const std::string& field, const std::string& key) {
-    return field.empty() ? key : field + "." + key;
-  }
-  double number(const json& obj, const std::string& key, const std::string& field) const {
-    const json& v = at(obj, key, field);
-    if (!v.is_number()) fail(join(field, key), "expected a number");
-    const double x = v.get<double>();
-    if (!std::isfinite(x)) fail(join(field, key), "not finite");
-    return x;
-  }
-  int64_t integer(const json& obj, const std::string& key, const std::string& field, int64_t lo, int64_t hi) const {
-    const json& v = at(obj, key, field);
-    if (!v.is_number_integer()) fail(join(field, key), "expected an integer");
-    if (v.is_number_unsigned() && v.get<uint64_t>() > uint64_t(INT64_MAX)) fail(join(field, key), "too large");
-    const int64_t x = v.get<int64_t>();
-    if (x < lo || x > hi)
-      fail(join(field, key), std::to_string(x) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    return x;
-  }
-  uint64_t unsigned_integer(const json& obj, const std::string& key, const std::string& field) const {
-    const json& v = at(obj, key, field);
-    if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<int64_t>() >= 0))
-      fail(join(field, key), "expected a non-negative integer");
-    return v.get<uint64_t>();
-  }
-  bool boolean(const json& obj, const std::string& key, const std::string& field) const {
-    const json& v = at(obj, key, field);
-    if (!v.is_boolean()) fail(join(field, key), "expected true or false");
-    return v.get<bool>();
-  }
-  std::string string(const json& obj, const std::string& key, const std::string& field) const {
-    const json& v = at(obj, key, field);
-    if (!v.is_string()) fail(join(field, key), "expected a string");
-    return v.get<std::string>();
-  }
-};
+using Field = JsonField<json>;
 
 json settings_json(const EvolutionSettings& s) {
   const SimConfig& c = s.trial.sim;
@@ -99,40 +52,39 @@ json settings_json(const EvolutionSettings& s) {
   };
 }
 
-EvolutionSettings settings_from_json(const json& j, const Reader& r) {
-  const std::string f = "settings";
+EvolutionSettings settings_from(const Field& j) {
   EvolutionSettings s;
-  s.population = int(r.integer(j, "population", f, 2, 100000));
-  s.generations = int(r.integer(j, "generations", f, 1, 1000000));
-  s.seed = r.unsigned_integer(j, "seed", f);
-  s.phase_offsets = r.boolean(j, "phase_offsets", f);
-  s.trial.steps = int(r.integer(j, "steps", f, 1, 10000000));
-  s.trial.params.k_a = r.number(j, "k_a", f);
-  s.trial.params.k_b = r.number(j, "k_b", f);
-  s.trial.cutoff_fraction = r.number(j, "cutoff_fraction", f);
-  s.cutoff_ratio = r.number(j, "cutoff_ratio", f);
-  s.selection.elite_fraction = r.number(j, "elite_fraction", f);
-  s.selection.tournament_win = r.number(j, "tournament_win", f);
-  s.selection.reproduction = r.number(j, "reproduction", f);
-  s.selection.crossover = r.number(j, "crossover", f);
-  s.selection.mutation_strength = r.number(j, "mutation_strength", f);
-  const json& sim = r.at(j, "sim", f);
-  const std::string fs = "settings.sim";
+  s.population = j["population"].integer(2, 100000);
+  s.generations = j["generations"].integer(1, 1000000);
+  s.seed = j["seed"].unsigned_integer();
+  s.phase_offsets = j["phase_offsets"].boolean();
+  s.trial.steps = j["steps"].integer(1, 10000000);
+  s.trial.params.k_a = j["k_a"].number();
+  s.trial.params.k_b = j["k_b"].number();
+  s.trial.cutoff_fraction = j["cutoff_fraction"].number();
+  s.cutoff_ratio = j["cutoff_ratio"].number();
+  s.selection.elite_fraction = j["elite_fraction"].number();
+  s.selection.tournament_win = j["tournament_win"].number();
+  s.selection.reproduction = j["reproduction"].number();
+  s.selection.crossover = j["crossover"].number();
+  s.selection.mutation_strength = j["mutation_strength"].number();
+  const Field sim = j["sim"];
   SimConfig& c = s.trial.sim;
-  c.dt = r.number(sim, "dt", fs);
-  c.water_density = r.number(sim, "water_density", fs);
-  const std::string stepper = r.string(sim, "stepper", fs);
-  if (stepper == "step") c.stepper = Stepper::Step;
-  else if (stepper == "quickstep") c.stepper = Stepper::QuickStep;
-  else r.fail(fs + ".stepper", "\"" + stepper + "\" is not \"step\" or \"quickstep\"");
-  c.quick_iterations = int(r.integer(sim, "quick_iterations", fs, 1, 10000));
-  c.self_collision = r.boolean(sim, "self_collision", fs);
-  c.max_speed = r.number(sim, "max_speed", fs);
-  c.max_spin = r.number(sim, "max_spin", fs);
-  c.max_distance = r.number(sim, "max_distance", fs);
-  c.max_joint_separation = r.number(sim, "max_joint_separation", fs);
-  const std::string problem = validate_settings(s);
-  if (!problem.empty()) r.fail("settings." + problem.substr(0, problem.find(':')), problem.substr(problem.find(':') + 2));
+  c.dt = sim["dt"].number();
+  c.water_density = sim["water_density"].number();
+  const Field stepper = sim["stepper"];
+  const std::string name = stepper.string();
+  if (name == "step") c.stepper = Stepper::Step;
+  else if (name == "quickstep") c.stepper = Stepper::QuickStep;
+  else stepper.fail("\"" + name + "\" is not \"step\" or \"quickstep\"");
+  c.quick_iterations = sim["quick_iterations"].integer(1, 10000);
+  c.self_collision = sim["self_collision"].boolean();
+  c.max_speed = sim["max_speed"].number();
+  c.max_spin = sim["max_spin"].number();
+  c.max_distance = sim["max_distance"].number();
+  c.max_joint_separation = sim["max_joint_separation"].number();
+  const std::string problem = validate_settings(s);  // "FIELD: what"
+  if (!problem.empty()) j.fail_member(problem);
   return s;
 }
 
@@ -142,24 +94,25 @@ json stats_json(const GenerationStats& g) {
               {"evaluations", g.evaluations}, {"evals_per_s", g.evals_per_s}, {"seconds", g.seconds}};
 }
 
-GenerationStats stats_from_json(const json& j, const Reader& r, const std::string& f) {
+GenerationStats stats_from(const Field& j) {
   GenerationStats g;
-  g.generation = int(r.integer(j, "generation", f, 0, 1000000));
-  g.best = r.number(j, "best", f);
-  g.mean = r.number(j, "mean", f);
-  g.min = r.number(j, "min", f);
-  g.blowups = int(r.integer(j, "blowups", f, 0, 100000));
-  g.cutoffs = int(r.integer(j, "cutoffs", f, 0, 100000));
-  g.evaluations = int(r.integer(j, "evaluations", f, 0, 100000));
-  g.evals_per_s = r.number(j, "evals_per_s", f);
-  g.seconds = r.number(j, "seconds", f);
+  g.generation = j["generation"].integer(0, 1000000);
+  g.best = j["best"].number();
+  g.mean = j["mean"].number();
+  g.min = j["min"].number();
+  g.blowups = j["blowups"].integer(0, 100000);
+  g.cutoffs = j["cutoffs"].integer(0, 100000);
+  g.evaluations = j["evaluations"].integer(0, 100000);
+  g.evals_per_s = j["evals_per_s"].number();
+  g.seconds = j["seconds"].number();
   return g;
 }
 
-Origin origin_from_name(const std::string& name, const Reader& r, const std::string& f) {
+Origin origin_from(const Field& f) {
+  const std::string name = f.string();
   for (Origin o : {Origin::Random, Origin::Elite, Origin::Reproduction, Origin::Crossover, Origin::Graft})
     if (name == origin_name(o)) return o;
-  r.fail(f, "unknown origin \"" + name + "\"");
+  f.fail("unknown origin \"" + name + "\"");
 }
 
 }  // namespace
@@ -198,50 +151,47 @@ std::string checkpoint_to_json_text(const EvolutionState& st) {
 }
 
 EvolutionState checkpoint_from_json_text(const std::string& text, const std::string& source) {
-  const Reader r{source};
   json j;
   try {
     j = json::parse(text);
   } catch (const json::exception& e) {
-    r.fail("", std::string("not valid JSON (") + e.what() + ")");
+    throw InputError(input_message(source, "", std::string("not valid JSON (") + e.what() + ")"));
   }
-  if (!j.is_object()) r.fail("", "expected a JSON object");
-  if (r.string(j, "format", "") != kFormat) r.fail("format", std::string("expected \"") + kFormat + "\"");
-  const int64_t version = r.integer(j, "version", "", 0, 1000000);
-  if (version != kCheckpointVersion) r.fail("version", "unsupported version " + std::to_string(version));
+  if (!j.is_object()) throw InputError(input_message(source, "", "expected a JSON object"));
+  const Field doc(j, source);
+  if (doc["format"].string() != kFormat) doc["format"].fail(std::string("expected \"") + kFormat + "\"");
+  const int version = doc["version"].integer(0, 1000000);
+  if (version != kCheckpointVersion) doc["version"].fail("unsupported version " + std::to_string(version));
   EvolutionState st;
-  st.settings = settings_from_json(r.at(j, "settings", ""), r);
-  st.generation = int(r.integer(j, "generation", "", -1, st.settings.generations - 1));
-  const json& pop = r.at(j, "population", "");
-  if (!pop.is_array()) r.fail("population", "expected an array");
-  if (st.generation >= 0 && pop.size() != size_t(st.settings.population))
-    r.fail("population", std::to_string(pop.size()) + " individuals, settings.population is " +
-                             std::to_string(st.settings.population));
-  for (size_t i = 0; i < pop.size(); ++i) {
-    const std::string f = "population[" + std::to_string(i) + "]";
-    const json& e = pop[i];
+  st.settings = settings_from(doc["settings"]);
+  st.generation = doc["generation"].integer(-1, st.settings.generations - 1);
+  const Field pop = doc["population"];
+  const size_t n = pop.array_size();
+  if (st.generation >= 0 && n != size_t(st.settings.population))
+    pop.fail(std::to_string(n) + " individuals, settings.population is " + std::to_string(st.settings.population));
+  for (size_t i = 0; i < n; ++i) {
+    const Field e = pop[i];
     Individual ind;
-    ind.id = r.unsigned_integer(e, "id", f);
-    ind.pinned = r.boolean(e, "pinned", f);
-    ind.removed = r.boolean(e, "removed", f);
-    ind.origin = origin_from_name(r.string(e, "origin", f), r, f + ".origin");
-    ind.parent_a = r.unsigned_integer(e, "parent_a", f);
-    ind.parent_b = r.unsigned_integer(e, "parent_b", f);
-    ind.evaluated = r.boolean(e, "evaluated", f);
-    ind.score.fitness = r.number(e, "fitness", f);
-    ind.score.blew_up = r.boolean(e, "blew_up", f);
-    ind.score.cut_off = r.boolean(e, "cut_off", f);
-    ind.score.steps = int(r.integer(e, "steps", f, 0, 10000000));
-    const json& c = r.at(e, "creature", f);
-    ind.genome = creature_from_json_text(c.dump(), source + ": " + f + ".creature").genome;
+    ind.id = e["id"].unsigned_integer();
+    ind.pinned = e["pinned"].boolean();
+    ind.removed = e["removed"].boolean();
+    ind.origin = origin_from(e["origin"]);
+    ind.parent_a = e["parent_a"].unsigned_integer();
+    ind.parent_b = e["parent_b"].unsigned_integer();
+    ind.evaluated = e["evaluated"].boolean();
+    ind.score.fitness = e["fitness"].number();
+    ind.score.blew_up = e["blew_up"].boolean();
+    ind.score.cut_off = e["cut_off"].boolean();
+    ind.score.steps = e["steps"].integer(0, 10000000);
+    const Field c = e["creature"];
+    ind.genome = creature_from_json_text(c.value().dump(), source + ": " + c.path()).genome;
     st.population.push_back(std::move(ind));
   }
-  const json& hist = r.at(j, "history", "");
-  if (!hist.is_array()) r.fail("history", "expected an array");
-  if (hist.size() != size_t(st.generation + 1))
-    r.fail("history", std::to_string(hist.size()) + " entries for " + std::to_string(st.generation + 1) + " generations");
-  for (size_t i = 0; i < hist.size(); ++i)
-    st.history.push_back(stats_from_json(hist[i], r, "history[" + std::to_string(i) + "]"));
+  const Field hist = doc["history"];
+  const size_t h = hist.array_size();
+  if (h != size_t(st.generation + 1))
+    hist.fail(std::to_string(h) + " entries for " + std::to_string(st.generation + 1) + " generations");
+  for (size_t i = 0; i < h; ++i) st.history.push_back(stats_from(hist[i]));
   return st;
 }
 

@@ -93,7 +93,9 @@ TEST(Drag, TorqueOpposesSpinOnEveryAxisAndIsQuadratic) {
       EXPECT_LT(t[axis] * w, 0.0);
       EXPECT_NEAR(t[axis], -k[axis] * w * std::abs(w), 1e-12);
       for (int other = 0; other < 3; ++other) {
-        if (other != axis) EXPECT_EQ(t[other], 0.0);
+        if (other != axis) {
+          EXPECT_EQ(t[other], 0.0);
+        }
       }
     }
   EXPECT_GT(k.x, k.z);  // a long capsule resists tumbling more than spinning about its axis
