@@ -42,6 +42,20 @@ void App::say(const std::string& text, bool error) {
   std::fflush(error ? stderr : stdout);
 }
 
+void adapt_resolution(App& app, bool on) {
+  Renderer& r = *app.renderer;
+  if (r.scale_pinned()) {
+    if (on) app.say("EVQ_RENDER_SCALE pins the render scale at " + std::to_string(r.settings.render_scale));
+    return;
+  }
+  app.governor.reset();
+  r.settings.render_scale = r.default_scale();
+  if (!on) return;
+  GovernorSettings g;
+  g.ceiling = r.default_scale();
+  app.governor.emplace(g);
+}
+
 std::atomic<int>& running_jobs() {
   static std::atomic<int> count{0};
   return count;
@@ -244,6 +258,9 @@ int run(const Options& options) {
     try {
       app->renderer = std::make_unique<Renderer>(find_shader_dir());
       app->renderer->settings.profile = std::getenv("EVQ_PROFILE") != nullptr;
+      // Automated runs and screenshots keep the default scale, so they do not depend on the
+      // machine's speed (a script can ask: set adaptive_resolution 1).
+      adapt_resolution(*app, !automated && options.screenshot.empty());
       if (!options.script.empty()) script = std::make_unique<Script>(options.script);
       open_first_creature(*app);
     } catch (const InputError& e) {
@@ -260,7 +277,10 @@ int run(const Options& options) {
       app->frame_dt = std::chrono::duration<double>(now - last).count();
       last = now;
       app->clock = std::chrono::duration<double>(now - start).count();
-      if (app->frame > 0) app->frame_times.add(app->frame_dt);
+      if (app->frame > 0) {
+        app->frame_times.add(app->frame_dt);
+        if (app->governor) app->renderer->settings.render_scale = app->governor->add_frame(app->frame_dt);
+      }
 
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();
@@ -319,9 +339,21 @@ int run(const Options& options) {
                     app->renderer->pass_ms[p] / app->renderer->profiled_frames);
       std::printf("\n");
     }
-    if (app->frame_times.count() > 0)
-      std::printf("frames: %d, frame time median %.2f ms, p99 %.2f ms\n", app->frame,
-                  1e3 * app->frame_times.median(), 1e3 * app->frame_times.p99());
+    if (app->frame_times.count() > 0) {
+      std::printf("frames: %d, frame time median %.2f ms, p99 %.2f ms, render scale %.2f%s\n",
+                  app->frame, 1e3 * app->frame_times.median(), 1e3 * app->frame_times.p99(),
+                  app->renderer->settings.render_scale, app->governor ? " (adaptive)" : "");
+      if (app->governor && app->governor->changes() > 0) {
+        // The frames at the scale it ended on, which the total above mixes with the others.
+        const std::vector<double>& all = app->frame_times.samples();
+        const size_t n = std::min(all.size(), size_t(app->governor->frames_since_change()));
+        const std::vector<double> settled(all.end() - long(n), all.end());
+        std::printf("render scale changed %d times; the last %zu frames at %.2f: median %.2f ms, "
+                    "p99 %.2f ms\n", app->governor->changes(), n,
+                    app->renderer->settings.render_scale, 1e3 * quantile(settled, 0.5),
+                    1e3 * quantile(settled, 0.99));
+      }
+    }
     if (app->run) app->run->stop();
     // The App's jobs (evolution, speed meter, pending futures) end with it, before GL goes.
     app.reset();

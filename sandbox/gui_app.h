@@ -22,6 +22,7 @@
 #include "scene/orbit_camera.h"
 #include "scene/path_editor.h"
 #include "scene/population_table.h"
+#include "scene/resolution_governor.h"
 #include "scene/scene.h"
 #include "scene/speed_meter.h"
 #include "scene/training_run.h"
@@ -81,6 +82,9 @@ struct App {
   double frame_dt = 0.0;
   int frame = 0;
   FrameTimes frame_times;
+  // Sets renderer->settings.render_scale from the frame times; empty: the scale is pinned
+  // (EVQ_RENDER_SCALE, or an automated run that did not ask for it: see adapt_resolution).
+  std::optional<ResolutionGovernor> governor;
   float sim_speed = 1.0f;      // playback rate of the live creature
   bool hide_ui = false;        // H: only the tank and the overlay (for the stage)
 
@@ -138,6 +142,11 @@ struct App {
 
   void say(const std::string& text, bool error = false);
 };
+
+// Lets the scene's render scale follow the frame times, from the renderer's default down to
+// a third of the window (on), or puts it back to the default and keeps it there (off).
+// EVQ_RENDER_SCALE wins: with it set, this only says so.
+void adapt_resolution(App& app, bool on);
 
 // gui_tank.cpp
 void update_tank(App& app);               // live creature, camera follow, scene

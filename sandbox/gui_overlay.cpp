@@ -57,10 +57,11 @@ void status_overlay(App& app) {
                          "%s", app.message.c_str());
     }
     const double mean = app.frame_times.recent_mean(60);
+    // The scene's resolution beside the frame rate: the governor trades one for the other.
     ImGui::TextColored(ImVec4(0.6f, 0.78f, 0.85f, 0.8f),
-                       "%.0f fps   drag: orbit   wheel: zoom   F: follow %s   space: %s",
-                       mean > 0 ? 1.0 / mean : 0.0, app.follow_camera ? "on" : "off",
-                       app.sim_speed > 0 ? "pause" : "play");
+                       "%.0f fps (scene at %.0f%%)   drag: orbit   wheel: zoom   F: follow %s   space: %s",
+                       mean > 0 ? 1.0 / mean : 0.0, 100.0 * app.renderer->settings.render_scale,
+                       app.follow_camera ? "on" : "off", app.sim_speed > 0 ? "pause" : "play");
   }
   ImGui::End();
 }

@@ -54,6 +54,7 @@ void probe(const std::string& name) {
 
 double script_quantity(const App& app, const std::string& name) {
   if (name == "frame") return app.frame;
+  if (name == "render_scale") return app.renderer ? app.renderer->settings.render_scale : 0.0;
   if (name == "generations") return app.snapshot ? double(app.snapshot->history.size()) : 0.0;
   if (name == "rows") return double(app.rows.size());
   if (name == "path_points") return double(app.path.points().size());
@@ -217,6 +218,7 @@ void Script::inject(App& app, ImGuiIO& io) {
       else if (k == "train_population") app.train_settings.population = v;
       else if (k == "train_generations") app.train_settings.generations = v;
       else if (k == "train_steps") app.train_settings.steps = v;
+      else if (k == "adaptive_resolution") adapt_resolution(app, v != 0);
       else throw std::invalid_argument("unknown setting " + k);
       next();
     } else if (s.op == "say") {

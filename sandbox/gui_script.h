@@ -14,7 +14,9 @@
 //   expect QUANTITY OP NUMBER      fail the run unless it holds (OP: < <= == >= > !=)
 //   set SETTING VALUE              population, generations, steps, seed, threads,
 //                                  train_population, train_generations, train_steps (the
-//                                  panels' number fields, without typing into them)
+//                                  panels' number fields, without typing into them);
+//                                  adaptive_resolution 1 lets the render scale follow the
+//                                  frame times (automated runs pin it by default)
 //   say TEXT                       print a line
 //   screenshot FILE                save this frame
 // Quantities: see script_quantity() in gui_script.cpp.

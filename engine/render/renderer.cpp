@@ -35,8 +35,12 @@ Renderer::Renderer(const std::string& shader_dir) : dir_(shader_dir) {
     settings.render_scale = 0.5f;
   if (const char* env = std::getenv("EVQ_RENDER_SCALE")) {
     const float v = std::strtof(env, nullptr);
-    if (v >= 0.1f && v <= 2.0f) settings.render_scale = v;
+    if (v >= 0.1f && v <= 2.0f) {
+      settings.render_scale = v;
+      scale_pinned_ = true;
+    }
   }
+  default_scale_ = settings.render_scale;
   load_programs(dir_, &programs_);
   bake_textures();
   glGenVertexArrays(1, &empty_vao_);

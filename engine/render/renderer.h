@@ -21,7 +21,8 @@ inline const glm::vec3 kSunDirection{0.30519f, 0.94419f, 0.12398f};  // normaliz
 struct RenderSettings {
   // The 3D scene is drawn at this fraction of the window's resolution, then scaled up (the
   // UI stays sharp). 1 on a GPU; Mesa's software renderer pays per pixel, and at 0.5 shades a
-  // quarter of them. Renderer() picks the default from GL_RENDERER; EVQ_RENDER_SCALE overrides.
+  // quarter of them. Renderer() picks the default from GL_RENDERER; EVQ_RENDER_SCALE overrides
+  // it. The sandbox lowers it under load (scene/resolution_governor.h) unless the variable is set.
   float render_scale = 1.0f;
   bool particles = true;
   int particle_count = 1200;
@@ -45,6 +46,10 @@ class Renderer {
   RenderSettings settings;
   const std::string& shader_dir() const { return dir_; }
   const std::string& gl_renderer() const { return gl_renderer_; }
+  // This GL's default render scale (before any change to settings), and whether
+  // EVQ_RENDER_SCALE set it: then it stays put.
+  float default_scale() const { return default_scale_; }
+  bool scale_pinned() const { return scale_pinned_; }
   int last_instance_count() const { return last_instances_; }
 
   // With settings.profile: wall ms spent per pass, summed over profiled_frames.
@@ -75,6 +80,8 @@ class Renderer {
 
   std::string dir_;
   std::string gl_renderer_;
+  float default_scale_ = 1.0f;
+  bool scale_pinned_ = false;
   Programs programs_;
   Lod detailed_, simple_;
   GLuint instance_vbo_ = 0;
