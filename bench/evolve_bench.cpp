@@ -12,7 +12,10 @@
 
 namespace {
 
-constexpr int kBatch = 24;
+// A generation-sized batch: with a few dozen bodies of 3-10 links the last, longest evaluation
+// leaves one thread idle and understates the scaling (24 bodies: 1.7x; a real generation of 300:
+// 1.98x, from `evoquarium evolve --threads 1|2`).
+constexpr int kBatch = 120;
 constexpr int kSteps = 300;
 
 // The same random bodies for every benchmark (generation 0 of seed 7).
