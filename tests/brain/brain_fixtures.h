@@ -11,9 +11,9 @@ namespace evo::test {
 
 inline std::string asset(const std::string& rel) { return std::string(EVQ_SOURCE_DIR) + "/assets/" + rel; }
 
-// assets/creatures/darter.creature.json: a stage-1 result (3 capsules, two of them a mirrored
-// pair, 2 motors, period 0.305 s, 1.27 m, 0.78 m/s), re-evolved on the final physics (joint
-// strength from the thinner part, explicit capped drag, joint stop fudge 0.1).
+// assets/creatures/darter.creature.json: the stage-1 champion at the paper's scale (3 capsules,
+// 2 motors, period 0.608 s, 1.68 m, 0.533 m/s), evolved with mid-step drag and the joint speed
+// limit, so its speed holds at finer time steps (tests/evolve TimeStep).
 inline BodyPlan darter_plan() { return expand(load_creature(asset("creatures/darter.creature.json")).genome); }
 
 inline Path preset(const std::string& name) { return load_path(asset("paths/" + name + ".path.json")); }

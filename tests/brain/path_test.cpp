@@ -140,9 +140,8 @@ TEST(PathPresets, UnseenPathsBendNoTighterThanTheDarterTurns) {
   // A bend tighter than a creature's turning circle cannot be followed by steering, only by
   // leaving the path. The paths a brain is tested on bend no tighter than 10 m (the heart's
   // tip is rounded to 10 m for that reason, the other bends are 12 m): several body lengths
-  // for the 1.27 m darter, which turns on a 3.5-4 m circle at 0.45 m/s with one fin at full
-  // amplitude and the other still (measured). The training path has tighter bends (4-8 m) so that
-  // a short run meets turns both ways.
+  // for the bundled darters (1.27 m and, now, 1.68 m). The training path has tighter bends
+  // (4-8 m) so that a short run meets turns both ways.
   EXPECT_NEAR(circumradius({0, 0, 0}, {1, 1, 0}, {2, 0, 0}), 1.0, 1e-12);
   for (const char* name : {"s-curve", "spiral", "heart", "circle", "lane-change", "zigzag"})
     EXPECT_GE(tightest_bend(test::preset(name)), 9.9) << name;
