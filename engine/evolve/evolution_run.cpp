@@ -32,12 +32,13 @@ void EvolutionRun::apply_request(const Request& r, std::vector<Individual>& pop)
   }
 }
 
-namespace {
-void rerank(EvolutionSnapshot& s) {
+void rank_snapshot(EvolutionSnapshot& s) {
   s.rank.assign(s.population.size(), -1);
   const std::vector<int> ranked = rank_population(s.population);
   for (size_t r = 0; r < ranked.size(); ++r) s.rank[size_t(ranked[r])] = int(r);
 }
+
+namespace {
 
 std::shared_ptr<EvolutionSnapshot> make_snapshot(const EvolutionState& st) {
   auto s = std::make_shared<EvolutionSnapshot>();
@@ -45,7 +46,7 @@ std::shared_ptr<EvolutionSnapshot> make_snapshot(const EvolutionState& st) {
   s->generations = st.settings.generations;
   s->population = st.population;
   s->history = st.history;
-  rerank(*s);
+  rank_snapshot(*s);
   return s;
 }
 
@@ -108,7 +109,7 @@ bool EvolutionRun::request(const Request& r) {
   if (std::none_of(pop.begin(), pop.end(), [&](const Individual& i) { return i.id == r.id; })) return false;
   auto copy = std::make_shared<EvolutionSnapshot>(*snapshot_);
   apply_request(r, copy->population);
-  rerank(*copy);
+  rank_snapshot(*copy);
   snapshot_ = std::move(copy);
   requests_.push_back(r);
   return true;
@@ -200,7 +201,7 @@ void EvolutionRun::publish() {
   // Requests made since apply_requests() stay visible until they are applied.
   if (!requests_.empty()) {
     for (const Request& r : requests_) apply_request(r, s->population);
-    rerank(*s);
+    rank_snapshot(*s);
   }
   snapshot_ = std::move(s);
   evaluated_ = to_evaluate_ = 0;

@@ -28,6 +28,9 @@ struct EvolutionSnapshot {
   std::vector<GenerationStats> history;
 };
 
+// Fills s.rank from s.population (selection's order; removed individuals get -1).
+void rank_snapshot(EvolutionSnapshot& s);
+
 // Progress inside the generation under way (changes with every evaluation).
 struct RunProgress {
   RunStatus status = RunStatus::Idle;

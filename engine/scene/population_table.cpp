@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-#include "evolve/selection.h"
 #include "genome/expand.h"
 
 namespace evo {
@@ -68,9 +67,7 @@ std::shared_ptr<const EvolutionSnapshot> edit_population(const EvolutionSnapshot
   Individual& ind = edited->population[size_t(found - shown.population.begin())];
   ind.pinned = edit == PopulationEdit::Keep;
   ind.removed = edit == PopulationEdit::Discard;
-  edited->rank.assign(edited->population.size(), -1);
-  const std::vector<int> ranked = rank_population(edited->population);
-  for (size_t r = 0; r < ranked.size(); ++r) edited->rank[size_t(ranked[r])] = int(r);
+  rank_snapshot(*edited);
   return edited;
 }
 

@@ -39,7 +39,7 @@ enum class PopulationEdit { Keep, Unkeep, Discard };
 // The shown population edited when no run takes requests (after Stop, or once the run has
 // ended): Discard takes the individual off the table (and unkeeps it), Keep marks it kept
 // (`*`; kept_creatures() gives them for saving), Unkeep clears the mark. A new snapshot,
-// ranked again as EvolutionRun ranks; nullptr when no individual shown has `id` (a discarded
+// ranked again (rank_snapshot); nullptr when no individual shown has `id` (a discarded
 // one is no longer shown).
 std::shared_ptr<const EvolutionSnapshot> edit_population(const EvolutionSnapshot& shown,
                                                          uint64_t id, PopulationEdit edit);
