@@ -25,6 +25,7 @@ struct EvolveOptions {
   uint64_t seed = 1;
   int threads = 0;
   bool phase_offsets = false;
+  DragModel drag = SimConfig{}.drag_model;
   std::string out;
   bool resume = false;
 };
@@ -49,6 +50,10 @@ int run_evolve(const EvolveOptions& o, const CLI::App* app) {
     check_same(app, "--steps", checkpoint, "steps", o.steps, s.trial.steps);
     check_same(app, "--seed", checkpoint, "seed", (long long)o.seed, (long long)s.seed);
     check_same(app, "--phase-offsets", checkpoint, "phase_offsets", o.phase_offsets, s.phase_offsets);
+    if (app->count("--drag") && o.drag != s.trial.sim.drag_model)
+      throw InputError(input_message(checkpoint, "settings.sim.drag",
+                                     std::string(drag_model_name(s.trial.sim.drag_model)) + " in the checkpoint, --drag " +
+                                         drag_model_name(o.drag) + " given (omit it to resume)"));
     if (app->count("--generations")) state.settings.generations = o.generations;
     if (state.generation + 1 > state.settings.generations)
       throw InputError(input_message(checkpoint, "generation",
@@ -61,6 +66,7 @@ int run_evolve(const EvolveOptions& o, const CLI::App* app) {
     s.trial.steps = o.steps;
     s.seed = o.seed;
     s.phase_offsets = o.phase_offsets;
+    s.trial.sim.drag_model = o.drag;
     const std::string problem = validate_settings(s);
     if (!problem.empty()) throw InputError(input_message("", "", problem));
     state = start_evolution(s);
@@ -73,8 +79,9 @@ int run_evolve(const EvolveOptions& o, const CLI::App* app) {
 
   ThreadEvaluator evaluator(o.threads);
   const EvolutionSettings& s = state.settings;
-  std::fprintf(stderr, "evolve: population %d, generations %d, %d steps of %.3g s, seed %llu, %d threads%s -> %s\n",
-               s.population, s.generations, s.trial.steps, s.trial.sim.dt, (unsigned long long)s.seed,
+  std::fprintf(stderr, "evolve: population %d, generations %d, %d steps of %.3g s, %s drag, seed %llu, %d threads%s -> %s\n",
+               s.population, s.generations, s.trial.steps, s.trial.sim.dt, drag_model_name(s.trial.sim.drag_model),
+               (unsigned long long)s.seed,
                evaluator.concurrency(), o.resume ? " (resumed)" : "", o.out.c_str());
   ProgressBar bar("evolve", s.generations, state.generation + 1);
   std::string status;
@@ -121,6 +128,7 @@ Command add_evolve(CLI::App& root) {
   app->add_option("--seed", o->seed, "Run seed: the same seed gives the same run on any thread count (default 1)");
   app->add_option("--threads", o->threads, "Evaluation threads (default 0: every core)")->check(CLI::Range(0, 1024));
   app->add_flag("--phase-offsets", o->phase_offsets, "Evolve a phase shift per motor (paper §9; default off)");
+  add_drag_option(app, o->drag);
   app->add_option("--out", o->out, "Output directory")->required();
   app->add_flag("--resume", o->resume, "Continue the run saved in DIR/checkpoint.json");
   return {app, [o, app] { return run_evolve(*o, app); }};

@@ -19,6 +19,7 @@ Command add_swim(CLI::App& root) {
     std::string creature;
     double seconds = 10.0;
     double dt = SimConfig{}.dt;
+    DragModel drag = SimConfig{}.drag_model;
     bool json = false;
   };
   auto o = std::make_shared<Options>();
@@ -30,17 +31,20 @@ Command add_swim(CLI::App& root) {
   app->add_option("--dt", o->dt, "Time step, s (default 0.01, the one evolution uses); a finer step\n"
                                  "checks that the speed belongs to the swimmer, not to the integrator")
       ->check(CLI::Range(1e-5, 0.02));
+  add_drag_option(app, o->drag);
   app->add_flag("--json", o->json, "Print one JSON object instead of text");
   return {app, [o] {
             const Creature c = load_creature(o->creature);
             const BodyPlan plan = expand(c.genome);
             SimConfig sim;
             sim.dt = o->dt;
+            sim.drag_model = o->drag;
             const SwimReport r = measure_swim(plan, o->seconds, sim);
             if (o->json) {
               const nlohmann::json j{{"creature", o->creature},
                                      {"seconds", r.seconds},
                                      {"dt", o->dt},
+                                     {"drag", drag_model_name(o->drag)},
                                      {"distance_m", r.distance_m},
                                      {"path_m", r.path_m},
                                      {"speed_m_per_s", r.speed_m_per_s},

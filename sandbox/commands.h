@@ -2,6 +2,9 @@
 // The command line: each subcommand lives in its own cmd_*.cpp and registers itself here.
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <string>
+
+#include "sim/swimmer.h"
 
 namespace evo::cli {
 
@@ -19,5 +22,15 @@ Command add_swim(CLI::App& root);      // cmd_swim.cpp: swim a creature straight
 Command add_export(CLI::App& root);    // cmd_export.cpp: glTF 2.0 export of an animated creature
 Command add_train(CLI::App& root);     // cmd_train.cpp: stage-2 training of a path-following brain
 Command add_follow(CLI::App& root);    // cmd_follow.cpp: follow a path with a brain, report how well
+
+// --drag paper|crossflow|open-ends: the water model a stage-1 swim runs in (SimConfig).
+inline void add_drag_option(CLI::App* app, DragModel& drag) {
+  app->add_option_function<std::string>(
+         "--drag", [&drag](const std::string& name) { parse_drag_model(name, &drag); },
+         "Water model (default crossflow; open-ends: only ends that meet the water are blunt,\n"
+         "which breeds faster, longer swimmers; paper: Shim & Kim's force, always opposite v)")
+      ->check(CLI::IsMember({std::string(drag_model_name(DragModel::Paper)), std::string(drag_model_name(DragModel::CrossFlow)),
+                             std::string(drag_model_name(DragModel::OpenEnds))}));
+}
 
 }  // namespace evo::cli

@@ -42,6 +42,7 @@ json settings_json(const EvolutionSettings& s) {
       {"sim",
        {{"dt", c.dt},
         {"water_density", c.water_density},
+        {"drag", drag_model_name(c.drag_model)},
         {"stepper", c.stepper == Stepper::Step ? "step" : "quickstep"},
         {"quick_iterations", c.quick_iterations},
         {"self_collision", c.self_collision},
@@ -72,6 +73,12 @@ EvolutionSettings settings_from(const Field& j) {
   SimConfig& c = s.trial.sim;
   c.dt = sim["dt"].number();
   c.water_density = sim["water_density"].number();
+  // Absent in checkpoints written before the choice existed: those ran the cross-flow model.
+  if (const auto drag = sim.find("drag")) {
+    const std::string name = drag->string();
+    if (!parse_drag_model(name, &c.drag_model))
+      drag->fail("\"" + name + "\" is not \"paper\", \"crossflow\" or \"open-ends\"");
+  }
   const Field stepper = sim["stepper"];
   const std::string name = stepper.string();
   if (name == "step") c.stepper = Stepper::Step;

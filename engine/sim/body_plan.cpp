@@ -24,6 +24,30 @@ void assign_motor_strength(BodyPlan& plan) {
   }
 }
 
+std::vector<std::array<double, 2>> open_end_fractions(const BodyPlan& plan) {
+  const auto& ps = plan.parts;
+  std::vector<std::array<double, 2>> covered(ps.size(), {0.0, 0.0});  // covering radius per end
+  for (size_t i = 1; i < ps.size(); ++i) {
+    const PartPlan& c = ps[i];
+    const PartPlan& p = ps[size_t(c.parent)];
+    covered[i][0] = std::max(covered[i][0], std::min(c.radius, p.radius));
+    const double s = glm::dot(c.start - p.start, p.axis());  // where along the parent it starts
+    const double gap[2] = {s, p.length - s};                 // to the parent's start and end
+    for (int e = 0; e < 2; ++e)
+      if (gap[e] < c.radius) {
+        const double r = std::sqrt(c.radius * c.radius - gap[e] * gap[e]);
+        covered[size_t(c.parent)][e] = std::max(covered[size_t(c.parent)][e], std::min(r, p.radius));
+      }
+  }
+  std::vector<std::array<double, 2>> open(ps.size());
+  for (size_t i = 0; i < ps.size(); ++i)
+    for (int e = 0; e < 2; ++e) {
+      const double f = covered[i][e] / ps[i].radius;
+      open[i][e] = std::clamp(1.0 - f * f, 0.0, 1.0);
+    }
+  return open;
+}
+
 double body_length(const BodyPlan& plan) {
   // The longest distance between two points of the body: the farthest pair among the
   // capsules' end points, each pushed out by its radius (a capsule's extreme points lie on

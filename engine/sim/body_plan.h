@@ -81,6 +81,14 @@ double capsule_mass(double radius, double length);
 // Fills max_torque from the strength rule for every non-root part.
 void assign_motor_strength(BodyPlan& plan);
 
+// For every part, the share of its start (z = 0) and end (z = L) hemispheres' cross-section
+// that meets the water, [0, 1] (DragModel::OpenEnds: CapsuleShape::start_open, end_open).
+// A part's start lies on its parent's axis, so the parent's capsule covers it out to the
+// smaller radius r; a child starting within R of a part's end (or start) covers that end with
+// the slice of the child's start sphere in the end's plane. Open share = 1 - (r/R)².
+// Joints do not move far from the rest pose relative to these sizes, so it is computed once.
+std::vector<std::array<double, 2>> open_end_fractions(const BodyPlan& plan);
+
 // Longest extent of the rest pose, caps included, m: the body length used for BL/s.
 double body_length(const BodyPlan& plan);
 

@@ -29,6 +29,19 @@ glm::dvec3 drag_force_crossflow(const CapsuleShape& c, const glm::dvec3& axis, c
   return -rho * (side_area * glm::length(vn) * vn + end_area * glm::length(vt) * vt);
 }
 
+glm::dvec3 drag_force_open_ends(const CapsuleShape& c, const glm::dvec3& axis, const glm::dvec3& v, double rho) {
+  const double along = glm::dot(v, axis);
+  const glm::dvec3 vt = along * axis;
+  const glm::dvec3 vn = v - vt;
+  const double disc = kPi * c.radius * c.radius;
+  const double open = c.start_open + c.end_open;
+  const double normal_area = 2.0 * c.radius * c.length + 0.5 * disc * open;
+  const double leading_open = along > 0.0 ? c.end_open : c.start_open;
+  const double wetted = 2.0 * kPi * c.radius * c.length + 2.0 * disc * open;
+  const double axial_area = kNosePressure * disc * leading_open + kSkinFriction * wetted;
+  return -rho * (normal_area * glm::length(vn) * vn + axial_area * glm::length(vt) * vt);
+}
+
 double drag_torque_body_transverse(const CapsuleShape& c, double rho) {
   const double L = c.length;
   return rho * c.radius * L * L * L * L / 16.0;
@@ -36,7 +49,7 @@ double drag_torque_body_transverse(const CapsuleShape& c, double rho) {
 
 double drag_torque_caps_transverse(const CapsuleShape& c, double rho) {
   const double d = 0.5 * c.length + 4.0 * c.radius / (3.0 * kPi);
-  return rho * kPi * c.radius * c.radius * d * d * d;
+  return rho * kPi * c.radius * c.radius * d * d * d * 0.5 * (c.start_open + c.end_open);
 }
 
 double drag_torque_axial(const CapsuleShape& c, double rho) {

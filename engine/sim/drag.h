@@ -12,7 +12,8 @@
 //   The paper's ∫_0^L z³ dz is this with L read as the half-length.
 // - Each hemispherical cap, transverse: its projected half-disc (area πR²/2) at its centroid,
 //   d = L/2 + 4R/(3π) from the centre, moves at ω d: force ρ (πR²/2)(ωd)², torque × d, so
-//     T_caps = 2 · ρ (πR²/2) d³ ω|ω| = ρ π R² d³ ω|ω|.
+//     T_caps = 2 · ρ (πR²/2) d³ ω|ω| = ρ π R² d³ ω|ω|,
+//   each end counted by its open share (CapsuleShape; both open in the paper's model).
 //   (The printed ρπR²ω²(4R/3π + L/2)² is a force; the arm gives the cube.)
 // - About the axis z: strips of the axial section (length L + 2R, caps included) at radius r
 //   move at ω r:  T = 2 ρ (L + 2R) ω|ω| ∫_0^R r³ dr = ρ (L + 2R) R⁴ / 2 · ω|ω|.
@@ -23,7 +24,21 @@ namespace evo {
 struct CapsuleShape {
   double radius = 0.1;  // R, m
   double length = 0.2;  // L, cylinder without caps, m
+  // Share of each hemispherical end's cross-section that meets the water, [0, 1]. An end
+  // inside a neighbouring capsule (at a joint) is part of the body's interior, not its skin
+  // (open_end_fractions in sim/body_plan.h). Only DragModel::OpenEnds sets them below 1.
+  double start_open = 1.0;  // the z = 0 end
+  double end_open = 1.0;    // the z = L end
 };
+
+// Axial drag of the open-ends model, in the paper's ρ·A·|v|·v convention (a drag
+// coefficient C_D there is C_D/2 here):
+// - pressure on the leading end, a hemisphere: C_D ≈ 0.4 on its frontal disc (Hoerner,
+//   Fluid-Dynamic Drag, 1965, ch. 3: convex hemisphere 0.38-0.42, flat disc 1.17);
+// - skin friction on the wetted surface: turbulent flat-plate C_f = 0.074 Re^-1/5 ≈ 0.005
+//   at Re ≈ 10⁶ (a metre-long body at a metre a second; Schlichting, Boundary-Layer Theory).
+inline constexpr double kNosePressure = 0.2;
+inline constexpr double kSkinFriction = 0.0025;
 
 // Projected area the flow sees: 2RL sinθ + πR², θ between the velocity and the axis.
 double drag_area(const CapsuleShape& c, double sin_theta);
@@ -38,8 +53,19 @@ glm::dvec3 drag_force(const CapsuleShape& c, const glm::dvec3& axis, const glm::
 // It equals the paper's formula when the flow is along or across the axis, but in between the
 // force is not parallel to v. The paper's force always is, so a body sliding obliquely gets
 // no sideways push; that sideways push is what lets eels and fish turn a sideways tail beat
-// into forward thrust (resistive-force theory). See SimConfig::drag_model.
+// into forward thrust (resistive-force theory, Taylor 1952). See SimConfig::drag_model.
 glm::dvec3 drag_force_crossflow(const CapsuleShape& c, const glm::dvec3& axis, const glm::dvec3& v, double rho);
+
+// Cross-flow drag where only open ends are blunt (DragModel::OpenEnds). Along the axis the
+// paper charges every capsule a flat disc, ρπR²v², so a chain of five capsules is as blunt as
+// five separate ones, and no undulating body beats about 0.4 BL/s (notes on issue 4). Here
+// an end inside a neighbour meets no water, and an open end is rounded; s and e are the open
+// shares of the two ends (CapsuleShape):
+//   F = -ρ [ A_n |v_n| v_n + A_t |v_t| v_t ]
+//   A_n = 2RL + (πR²/2)(s + e)                        the paper's side-on area, open caps only
+//   A_t = kNosePressure πR² open(leading end) + kSkinFriction (2πRL + 2πR²(s + e))
+// For a lone capsule the normal part is the paper's and crossflow's.
+glm::dvec3 drag_force_open_ends(const CapsuleShape& c, const glm::dvec3& axis, const glm::dvec3& v, double rho);
 
 // Coefficients c with T_i = -c_i ω_i|ω_i| about the local axes (x, y transverse; z axial).
 glm::dvec3 drag_torque_coefficients(const CapsuleShape& c, double rho);
@@ -49,7 +75,7 @@ glm::dvec3 drag_torque_local(const CapsuleShape& c, const glm::dvec3& omega_loca
 
 // Parts of the transverse coefficient, exposed for the tests.
 double drag_torque_body_transverse(const CapsuleShape& c, double rho);  // ρ R L⁴/16
-double drag_torque_caps_transverse(const CapsuleShape& c, double rho);  // ρ π R² d³
+double drag_torque_caps_transverse(const CapsuleShape& c, double rho);  // ρ π R² d³ (s+e)/2
 double drag_torque_axial(const CapsuleShape& c, double rho);            // ρ (L+2R) R⁴/2
 
 }  // namespace evo

@@ -92,6 +92,24 @@ double segment_distance(const glm::dvec3& p0, const glm::dvec3& p1, const glm::d
   return glm::length(ca - cb);
 }
 
+const char* drag_model_name(DragModel m) {
+  switch (m) {
+    case DragModel::Paper: return "paper";
+    case DragModel::CrossFlow: return "crossflow";
+    case DragModel::OpenEnds: return "open-ends";
+  }
+  return "crossflow";
+}
+
+bool parse_drag_model(const std::string& name, DragModel* m) {
+  for (DragModel d : {DragModel::Paper, DragModel::CrossFlow, DragModel::OpenEnds})
+    if (name == drag_model_name(d)) {
+      *m = d;
+      return true;
+    }
+  return false;
+}
+
 Swimmer::Swimmer(const BodyPlan& plan, const SimConfig& config)
     : plan_(plan), config_(config), ode_(std::make_unique<Ode>()) {
   ensure_ode_thread();
@@ -112,6 +130,15 @@ Swimmer::Swimmer(const BodyPlan& plan, const SimConfig& config)
   inertia_.resize(parts.size());
   last_velocity_.assign(parts.size(), glm::dvec3(0.0));
   last_spin_.assign(parts.size(), glm::dvec3(0.0));
+  shapes_.resize(parts.size());
+  const auto open = open_end_fractions(plan_);
+  for (size_t i = 0; i < parts.size(); ++i) {
+    shapes_[i] = CapsuleShape{parts[i].radius, parts[i].length};
+    if (config_.drag_model == DragModel::OpenEnds) {
+      shapes_[i].start_open = open[i][0];
+      shapes_[i].end_open = open[i][1];
+    }
+  }
   for (size_t i = 0; i < parts.size(); ++i) {
     const PartPlan& p = parts[i];
     dBodyID b = dBodyCreate(o.world);
@@ -234,7 +261,7 @@ void Swimmer::apply_drag(bool restart) {
   const double dt = config_.dt;
   for (size_t i = 0; i < plan_.parts.size(); ++i) {
     dBodyID b = ode_->bodies[i];
-    const CapsuleShape shape{plan_.parts[i].radius, plan_.parts[i].length};
+    const CapsuleShape& shape = shapes_[i];
     const glm::dmat3 rot = to_glm_rotation(dBodyGetRotation(b));
     // Flow velocity on a capsule is minus its centre-of-mass velocity (SPEC §4).
     const glm::dvec3 v = to_glm(dBodyGetLinearVel(b));
@@ -247,8 +274,9 @@ void Swimmer::apply_drag(bool restart) {
     const glm::dvec3 w_mid = w + 0.5 * (w - last_spin_[i]);
     last_velocity_[i] = v;
     last_spin_[i] = w;
-    glm::dvec3 f = config_.drag_model == DragModel::Paper ? drag_force(shape, rot[2], v_mid, rho)
-                                                          : drag_force_crossflow(shape, rot[2], v_mid, rho);
+    glm::dvec3 f = config_.drag_model == DragModel::Paper       ? drag_force(shape, rot[2], v_mid, rho)
+                   : config_.drag_model == DragModel::CrossFlow ? drag_force_crossflow(shape, rot[2], v_mid, rho)
+                                                                : drag_force_open_ends(shape, rot[2], v_mid, rho);
     const double fmag = glm::length(f), stop = masses_[i] * glm::length(v) / dt;
     if (fmag > stop) f *= stop / fmag;
     dBodyAddForce(b, f.x, f.y, f.z);

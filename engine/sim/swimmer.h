@@ -11,6 +11,7 @@
 #include <glm/vec3.hpp>
 
 #include "sim/body_plan.h"
+#include "sim/drag.h"
 
 namespace evo {
 
@@ -22,7 +23,13 @@ enum class Stepper : uint8_t {
 enum class DragModel : uint8_t {
   Paper,      // F = -ρ (2RL sinθ + πR²)|v| v, always opposite v (Shim & Kim §5)
   CrossFlow,  // normal and axial parts dragged separately (drag.h): lets undulation thrust
+  OpenEnds,   // cross-flow, but ends inside a neighbour meet no water; open ends rounded
 };
+
+// Names used on the command line and in checkpoints: "paper", "crossflow", "open-ends".
+const char* drag_model_name(DragModel m);
+// The model called `name`; false (and *m unchanged) for an unknown name.
+bool parse_drag_model(const std::string& name, DragModel* m);
 
 struct SimConfig {
   // Fixed time step. 100 Hz resolves the fastest controller (D = 0.3 s, 6 pieces) with 5
@@ -31,6 +38,10 @@ struct SimConfig {
   // swimming. tests/sim checks halving it changes a swim by only a few per cent.
   double dt = 0.01;
   double water_density = kWaterDensity;
+  // CrossFlow stays the default: the bundled creatures and brains were made with it. OpenEnds
+  // (evoquarium evolve --drag open-ends) is the better physics for chains and breeds swimmers
+  // three times faster in body lengths, but ten-link bodies that cost three times as much to
+  // simulate; it becomes the default once stage 2 is retuned for it (notes on issue 4).
   DragModel drag_model = DragModel::CrossFlow;
   Stepper stepper = Stepper::Step;
   int quick_iterations = 20;
@@ -112,6 +123,7 @@ class Swimmer {
   SimConfig config_;
   std::unique_ptr<Ode> ode_;
   std::vector<double> masses_;
+  std::vector<CapsuleShape> shapes_;  // per part, with its open ends for the drag model
   std::vector<glm::dvec3> inertia_;  // principal moments (local x, y, z) per part
   // Each part's velocities at the start of the previous step (world), for the mid-step drag.
   std::vector<glm::dvec3> last_velocity_, last_spin_;

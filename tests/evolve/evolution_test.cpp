@@ -133,6 +133,7 @@ TEST(Evolution, CheckpointRoundTripsExactly) {
   EvolutionSettings s = small_settings(12, 2, 100);
   s.phase_offsets = true;
   s.trial.sim.stepper = Stepper::QuickStep;
+  s.trial.sim.drag_model = DragModel::OpenEnds;
   EvolutionState st = run(s, 2);
   st.population[3].pinned = true;
   st.population[5].removed = true;
@@ -143,6 +144,13 @@ TEST(Evolution, CheckpointRoundTripsExactly) {
   EXPECT_TRUE(back.population[3].pinned);
   EXPECT_TRUE(back.population[5].removed);
   EXPECT_EQ(back.settings.trial.sim.stepper, Stepper::QuickStep);
+  EXPECT_EQ(back.settings.trial.sim.drag_model, DragModel::OpenEnds);
+  // Checkpoints from before the drag choice ran the cross-flow model.
+  std::string old = text;
+  const size_t at = old.find("\"drag\": \"open-ends\",");
+  ASSERT_NE(at, std::string::npos);
+  old.erase(at, std::string("\"drag\": \"open-ends\",").size());
+  EXPECT_EQ(checkpoint_from_json_text(old, "old.json").settings.trial.sim.drag_model, DragModel::CrossFlow);
   EXPECT_TRUE(back.settings.phase_offsets);
   EXPECT_EQ(back.settings.seed, s.seed);
   EXPECT_EQ(back.history.size(), 2u);
@@ -177,6 +185,7 @@ TEST(Evolution, BadCheckpointsGiveOneLineErrors) {
   expect_error(replace("\n  \"steps\": 50", "\n  \"steps\": \"many\""), "settings.steps: expected an integer");
   expect_error(replace("\"id\": 0", "\"id\": -4"), "population[0].id: expected a non-negative integer");
   expect_error(replace("\"stepper\": \"step\"", "\"stepper\": \"rk4\""), "settings.sim.stepper");
+  expect_error(replace("\"drag\": \"crossflow\"", "\"drag\": \"syrup\""), "settings.sim.drag: \"syrup\" is not");
   expect_error(replace("\"generation\": 0,", "\"generation\": 5,"), "generation: 5 is outside");
   expect_error(replace("\"pinned\": false", "\"pinned\": 3"), "population[0].pinned: expected true or false");
   expect_error(replace("\"origin\": \"random\"", "\"origin\": \"magic\""), "population[0].origin");

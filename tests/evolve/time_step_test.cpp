@@ -11,10 +11,12 @@
 namespace evo {
 namespace {
 
-double speed_at(const BodyPlan& plan, double dt, double max_joint_speed = SimConfig{}.max_joint_speed) {
+double speed_at(const BodyPlan& plan, double dt, double max_joint_speed = SimConfig{}.max_joint_speed,
+                DragModel drag = SimConfig{}.drag_model) {
   SimConfig sim;
   sim.dt = dt;
   sim.max_joint_speed = max_joint_speed;
+  sim.drag_model = drag;
   const SwimReport r = measure_swim(plan, 20.0, sim);
   EXPECT_FALSE(r.blew_up) << "dt " << dt;
   return r.speed_m_per_s;
@@ -42,6 +44,19 @@ TEST(TimeStep, TheBundledChampionSwimsTheSameAtAFinerStep) {
   const BodyPlan plan = expand(c.genome);
   const double coarse = speed_at(plan, 0.01), fine = speed_at(plan, 0.00125);
   EXPECT_GT(fine, 0.5);
+  EXPECT_NEAR(coarse, fine, 0.03 * fine);
+}
+
+// The champion of the paper's scale under the open-end drag (`evolve --drag open-ends`,
+// 300 x 100 x 1500, seed 1, phase genes): 10 links, 2.87 m, 3.417 m/s at dt = 0.01 and
+// 3.438 m/s at 0.00125 over 20 s (1.2 BL/s).
+TEST(TimeStep, TheOpenEndsChampionSwimsTheSameAtAFinerStep) {
+  const Creature c = load_creature(std::string(EVQ_SOURCE_DIR) + "/tests/evolve/data/cruiser.creature.json");
+  const BodyPlan plan = expand(c.genome);
+  const double unchanged = SimConfig{}.max_joint_speed;
+  const double coarse = speed_at(plan, 0.01, unchanged, DragModel::OpenEnds);
+  const double fine = speed_at(plan, 0.00125, unchanged, DragModel::OpenEnds);
+  EXPECT_GT(fine, 3.0);
   EXPECT_NEAR(coarse, fine, 0.03 * fine);
 }
 

@@ -78,6 +78,33 @@ TEST(EvolveCommand, WritesTheRunAndResumesExactly) {
   EXPECT_NE(run("swim --dt 0.5 --creature " + a + "/best.creature.json").code, 0);
 }
 
+TEST(EvolveCommand, TheDragModelIsChosenOnceAndKeptOnResume) {
+  if (!std::filesystem::exists(EVQ_BINARY)) GTEST_SKIP() << "evoquarium not built";
+  // The open-ends champion (tests/evolve/data) swims three times as far in its own water.
+  const std::string cruiser = std::string(EVQ_SOURCE_DIR) + "/tests/evolve/data/cruiser.creature.json";
+  Result r = run("swim --seconds 5 --json --drag open-ends --creature " + cruiser);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto open = nlohmann::json::parse(r.out);
+  EXPECT_EQ(open["drag"].get<std::string>(), "open-ends");
+  r = run("swim --seconds 5 --json --creature " + cruiser);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto cross = nlohmann::json::parse(r.out);
+  EXPECT_EQ(cross["drag"].get<std::string>(), "crossflow");
+  EXPECT_GT(open["distance_m"].get<double>(), 2.5 * cross["distance_m"].get<double>());
+  r = run("swim --drag syrup --creature " + cruiser);
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find("--drag: syrup not in"), std::string::npos) << r.out;
+
+  Dir d;
+  const std::string c = (d.path / "c").string();
+  ASSERT_EQ(run("evolve --population 6 --generations 1 --steps 20 --drag open-ends --out " + c).code, 0);
+  EXPECT_NE(evo::read_file(c + "/checkpoint.json").find("\"drag\": \"open-ends\""), std::string::npos);
+  r = run("evolve --generations 2 --drag crossflow --resume --out " + c);
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find("settings.sim.drag: open-ends in the checkpoint"), std::string::npos) << r.out;
+  EXPECT_EQ(run("evolve --generations 2 --drag open-ends --resume --out " + c).code, 0);
+}
+
 TEST(EvolveCommand, BadInputGivesOneLineAndNonZeroExit) {
   if (!std::filesystem::exists(EVQ_BINARY)) GTEST_SKIP() << "evoquarium not built";
   Dir d;

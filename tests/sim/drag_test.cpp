@@ -53,6 +53,38 @@ TEST(Drag, CrossFlowMatchesPaperAlongAndAcrossAndPushesSideways) {
   EXPECT_GT(std::abs(glm::dot(f, across)), 5.0 * std::abs(glm::dot(f, axis)));
 }
 
+TEST(Drag, OpenEndsAlongTheAxisIsRoundedNosePlusSkinFriction) {
+  const double R = 0.15, L = 0.6, u = 1.3;
+  const CapsuleShape c{R, L};
+  const glm::dvec3 axis(0, 0, 1);
+  // A lone capsule: its leading hemisphere's pressure and friction on all its skin (side and
+  // two hemispheres, 2πRL + 4πR²), in the paper's ρ A |v| v convention.
+  const double lone = kRho * (kNosePressure * kPi * R * R + kSkinFriction * (2 * kPi * R * L + 4 * kPi * R * R)) * u * u;
+  for (double dir : {1.0, -1.0}) {
+    const glm::dvec3 f = drag_force_open_ends(c, axis, dir * u * axis, kRho);
+    EXPECT_NEAR(f.z, -dir * lone, 1e-12 * lone);
+    EXPECT_EQ(f.x, 0.0);
+  }
+  // Far blunter end-on in the paper's and the cross-flow model, which charge a flat disc.
+  EXPECT_GT(glm::length(drag_force_crossflow(c, axis, u * axis, kRho)), 3.0 * lone);
+  // Across the axis a lone capsule feels what the other models give.
+  const glm::dvec3 side_on(0, -u, 0);
+  EXPECT_NEAR(glm::length(drag_force_open_ends(c, axis, side_on, kRho) - drag_force(c, axis, side_on, kRho)), 0.0, 1e-9);
+  // A middle link of a chain, both ends inside its neighbours: friction on its side only,
+  // either way, and across the axis just the rectangle 2RL.
+  const CapsuleShape inner{R, L, 0.0, 0.0};
+  const double side = kRho * kSkinFriction * 2 * kPi * R * L * u * u;
+  EXPECT_NEAR(drag_force_open_ends(inner, axis, u * axis, kRho).z, -side, 1e-12 * side);
+  EXPECT_NEAR(drag_force_open_ends(inner, axis, -u * axis, kRho).z, side, 1e-12 * side);
+  EXPECT_NEAR(drag_force_open_ends(inner, axis, glm::dvec3(u, 0, 0), kRho).x, -kRho * 2 * R * L * u * u, 1e-9);
+  // A head (end at z = L open, start inside the next link) feels the nose only when the open
+  // end leads.
+  const CapsuleShape head{R, L, 0.0, 1.0};
+  const double skin = kSkinFriction * (2 * kPi * R * L + 2 * kPi * R * R);
+  EXPECT_NEAR(drag_force_open_ends(head, axis, u * axis, kRho).z, -kRho * (kNosePressure * kPi * R * R + skin) * u * u, 1e-9);
+  EXPECT_NEAR(drag_force_open_ends(head, axis, -u * axis, kRho).z, kRho * skin * u * u, 1e-9);
+}
+
 TEST(Drag, TransverseTorqueIsTheSliceIntegral) {
   const CapsuleShape c{0.12, 0.7};
   const double w = 1.0;
@@ -74,6 +106,9 @@ TEST(Drag, CapTorqueIsHalfDiscAtItsCentroid) {
   const double d = c.length / 2 + centroid;
   const double one_cap = d * kRho * (kPi * c.radius * c.radius / 2) * d * d;  // arm × force
   EXPECT_NEAR(drag_torque_caps_transverse(c, kRho), 2 * one_cap, 1e-5 * one_cap);
+  // A cap inside a neighbour moves no water: each end counts by its open share.
+  const CapsuleShape half{c.radius, c.length, 0.0, 0.5};
+  EXPECT_NEAR(drag_torque_caps_transverse(half, kRho), 0.5 * one_cap, 1e-5 * one_cap);
 }
 
 TEST(Drag, AxialTorqueIsTheStripIntegral) {

@@ -32,6 +32,30 @@ inline BodyPlan test_fish() {
   return plan;
 }
 
+// An eel: five equal links (L 0.2 m, R 0.1 m) in a row, every hinge beating ±0.7 rad at
+// 0.3 s with a fifth of a period between neighbours, a travelling wave one body long.
+inline BodyPlan test_eel() {
+  BodyPlan plan;
+  plan.period = 0.3;
+  plan.phase_offsets = true;
+  for (int i = 0; i < 5; ++i) {
+    PartPlan p;
+    p.parent = i - 1;
+    p.depth = i;
+    p.length = 0.2;
+    p.radius = 0.1;
+    p.start = i == 0 ? glm::dvec3(0.0) : plan.parts[size_t(i - 1)].end();
+    p.range = {0.7, 0.7};
+    p.motor[0].curve.count = 2;
+    p.motor[0].curve.points[0] = 1.0;
+    p.motor[0].curve.points[1] = -1.0;
+    p.motor[0].phase = 0.2 * i;
+    plan.parts.push_back(p);
+  }
+  assign_motor_strength(plan);
+  return plan;
+}
+
 // Body along z with two paddles along ±y (the second a mirror image) rowing about ∓x.
 inline BodyPlan test_rower() {
   BodyPlan plan;
