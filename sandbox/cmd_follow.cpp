@@ -40,7 +40,9 @@ int run_follow_command(const FollowOptions& o) {
   const Creature creature = load_creature(o.creature);
   const BodyPlan plan = expand(creature.genome);
   const Path path = load_path(o.path);
-  const CreatureProbe probe = probe_creature(plan);
+  FollowParams params;
+  params.sim.drag_model = creature.drag;  // the water it was evolved (and trained) in
+  const CreatureProbe probe = probe_creature(plan, params.sim);
   const FollowCourse course = make_course(plan, probe, path);
 
   std::optional<Network> net;
@@ -61,7 +63,6 @@ int run_follow_command(const FollowOptions& o) {
     }
   }
 
-  FollowParams params;
   FollowRunOptions run;
   run.seconds = o.seconds > 0.0 ? o.seconds : automatic_seconds(path.length(), probe.speed);
   const FollowResult r = run_follow(course, net ? &*net : nullptr, params, run);

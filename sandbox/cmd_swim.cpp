@@ -33,8 +33,9 @@ Command add_swim(CLI::App& root) {
       ->check(CLI::Range(1e-5, 0.02));
   add_drag_option(app, o->drag);
   app->add_flag("--json", o->json, "Print one JSON object instead of text");
-  return {app, [o] {
+  return {app, [o, app] {
             const Creature c = load_creature(o->creature);
+            if (!app->count("--drag")) o->drag = c.drag;  // the water the creature was evolved in
             const BodyPlan plan = expand(c.genome);
             SimConfig sim;
             sim.dt = o->dt;

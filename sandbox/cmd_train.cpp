@@ -43,7 +43,9 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
   const BodyPlan plan = expand(creature.genome);
   if (plan.dof() < 1) throw InputError(input_message(o.creature, "genome", "the body has no joint to steer with"));
   const Path path = load_path(o.path);
-  const FollowCourse course = make_course(plan, path);
+  SimConfig sim;
+  sim.drag_model = creature.drag;  // train in the water the creature was evolved in
+  const FollowCourse course = make_course(plan, path, sim);
   const uint64_t hash = course_hash(course);
   const std::string checkpoint = o.out + "/checkpoint.json";
 
@@ -81,6 +83,8 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
     if (!problem.empty()) throw InputError(problem);
     st = start_training(s, course.dof);
   }
+  // The creature file says which water it swims in (a checkpoint stores only the step).
+  st.settings.follow.sim.drag_model = creature.drag;
 
   const TrainSettings& s = st.settings;
   std::fprintf(stderr,

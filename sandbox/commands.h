@@ -27,8 +27,9 @@ Command add_follow(CLI::App& root);    // cmd_follow.cpp: follow a path with a b
 inline void add_drag_option(CLI::App* app, DragModel& drag) {
   app->add_option_function<std::string>(
          "--drag", [&drag](const std::string& name) { parse_drag_model(name, &drag); },
-         "Water model (default crossflow; open-ends: only ends that meet the water are blunt,\n"
-         "which breeds faster, longer swimmers; paper: Shim & Kim's force, always opposite v)")
+         "Water model: crossflow (the default), open-ends (only ends that meet the water are\n"
+         "blunt: faster, longer swimmers) or paper (Shim & Kim's force, always opposite v).\n"
+         "Creatures remember theirs; swim uses the creature's unless this is given")
       ->check(CLI::IsMember({std::string(drag_model_name(DragModel::Paper)), std::string(drag_model_name(DragModel::CrossFlow)),
                              std::string(drag_model_name(DragModel::OpenEnds))}));
 }

@@ -69,8 +69,9 @@ void start_training_run(App& app) {
   app.training_path_name = app.path_name;
   app.training_snapshot.reset();
   app.training_collected = false;
-  app.training = std::make_unique<TrainingRun>(app.train_settings, expand(app.creature.genome),
-                                               *path, app.threads);
+  TrainSettings settings = app.train_settings;
+  settings.follow.sim.drag_model = app.creature.drag;  // train in the creature's own water
+  app.training = std::make_unique<TrainingRun>(settings, expand(app.creature.genome), *path, app.threads);
   start_in_background([&] { app.training->start(); }, kEvolutionNice);
   app.stage = 2;
   app.say("training a brain for " + app.creature_label + " on path \"" + app.path_name + "\"");

@@ -35,7 +35,9 @@ void restart_live(App& app) {
   if (!path) {
     // Stage 1 is cheap to set up: build it here, at once.
     app.pending_live = {};
-    app.live = std::make_shared<LiveCreature>(plan, colour);
+    SimConfig sim;
+    sim.drag_model = app.creature.drag;  // the water it was evolved in
+    app.live = std::make_shared<LiveCreature>(plan, colour, sim);
     return;
   }
   std::optional<Network> brain;
@@ -49,8 +51,10 @@ void restart_live(App& app) {
   }
   // Following needs a probe swim of the body first: off the render thread.
   app.pending_live.what = "placing the creature on the path";
-  app.pending_live.future = start_job([plan, p = *path, brain, colour] {
-    return std::make_shared<LiveCreature>(plan, p, brain, colour);
+  FollowParams params;
+  params.sim.drag_model = app.creature.drag;
+  app.pending_live.future = start_job([plan, p = *path, brain, colour, params] {
+    return std::make_shared<LiveCreature>(plan, p, brain, colour, params);
   });
 }
 

@@ -234,8 +234,11 @@ void write_generation_files(const std::string& dir, const EvolutionState& st) {
   save_checkpoint(dir + "/checkpoint.json", st);
   write_file_atomic(dir + "/generations.csv", generations_csv(st.history));
   const std::vector<int> ranked = rank_population(st.population);
-  if (!ranked.empty())
-    save_creature(dir + "/best.creature.json", individual_creature(st.population[size_t(ranked[0])], st.generation));
+  if (!ranked.empty()) {
+    Creature best = individual_creature(st.population[size_t(ranked[0])], st.generation);
+    best.drag = st.settings.trial.sim.drag_model;
+    save_creature(dir + "/best.creature.json", best);
+  }
 }
 
 void write_population_files(const std::string& dir, const EvolutionState& st, int count) {
@@ -246,7 +249,9 @@ void write_population_files(const std::string& dir, const EvolutionState& st, in
   for (int k = 0; k < n; ++k) {
     char name[32];
     std::snprintf(name, sizeof name, "/%03d.creature.json", k);
-    save_creature(pdir + name, individual_creature(st.population[size_t(ranked[size_t(k)])], st.generation));
+    Creature c = individual_creature(st.population[size_t(ranked[size_t(k)])], st.generation);
+    c.drag = st.settings.trial.sim.drag_model;
+    save_creature(pdir + name, c);
   }
 }
 

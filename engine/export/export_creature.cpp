@@ -54,6 +54,7 @@ CreatureExportReport export_creature(const Creature& creature, const std::string
 
   SwimSampling sampling;
   sampling.fps = options.fps;
+  sampling.drag = creature.drag;
   const SwimSample swim = sample_swim(plan, sampling);
   const Rig rig = make_rig(plan, swim.torso, creature.name.empty() ? "creature" : creature.name);
   std::vector<Clip> clips{swim.clip};
@@ -65,14 +66,16 @@ CreatureExportReport export_creature(const Creature& creature, const std::string
   report.loop_error_rad = swim.loop_error_rad;
 
   if (path) {
-    const CreatureProbe probe = probe_creature(plan);
+    FollowParams params;
+    params.sim.drag_model = creature.drag;
+    const CreatureProbe probe = probe_creature(plan, params.sim);
     const FollowCourse course = make_course(plan, probe, *path);
     FollowSampling fs;
     fs.fps = options.fps;
     fs.seconds = options.follow_seconds > 0.0
                      ? options.follow_seconds
                      : std::clamp(3.0 * path->length() / std::max(probe.speed, 0.05), 20.0, 600.0);
-    const FollowSample follow = sample_follow(course, &*brain, FollowParams{}, fs);
+    const FollowSample follow = sample_follow(course, &*brain, params, fs);
     clips.push_back(follow.clip);
     report.follow_keys = int(follow.clip.times.size());
     report.follow_seconds = follow.clip.duration();

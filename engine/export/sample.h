@@ -15,6 +15,7 @@ struct SwimSampling {
   int settle_periods = 4;      // simulated before sampling, so the gait has settled
   double max_dt = 0.01;        // the simulation's usual step (SimConfig::dt)
   int cycles = 0;              // periods in the loop; 0 = the shortest that closes (see below)
+  DragModel drag = SimConfig{}.drag_model;  // the creature's water (Creature::drag)
 };
 
 // Most controller periods one swim loop may span. A settled gait usually repeats every

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "genome/genome.h"
+#include "sim/swimmer.h"
 
 namespace evo {
 
@@ -22,6 +23,9 @@ struct Creature {
   Genome genome;
   std::vector<BrainRecord> brains;
   double fitness = 0.0;          // stage-1 fitness when saved (higher is better)
+  // The water it was evolved in: a gait tuned to one drag model swims differently in another,
+  // so every simulation of this creature (swim, train, follow, export, the sandbox) uses it.
+  DragModel drag = DragModel::CrossFlow;
 };
 
 }  // namespace evo

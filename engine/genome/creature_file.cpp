@@ -270,11 +270,17 @@ Creature creature_from_json_text(const std::string& text, const std::string& sou
   if (version != kCreatureFormatVersion)
     r.fail("version", std::to_string(version) + " is not supported (this program reads version " +
                           std::to_string(kCreatureFormatVersion) + ")");
-  r.only_fields(doc, "", {"format", "version", "name", "fitness", "genome", "brains"});
+  r.only_fields(doc, "", {"format", "version", "name", "fitness", "drag", "genome", "brains"});
 
   Creature c;
   c.name = r.string(doc, "name", "");
   c.fitness = r.number(doc, "fitness", "");
+  // Optional: files from before the choice, and creatures of the default water, leave it out.
+  if (doc.contains("drag")) {
+    const std::string drag = r.string(doc, "drag", "");
+    if (!parse_drag_model(drag, &c.drag))
+      r.fail("drag", in_quotes(drag) + " is not \"crossflow\", \"open-ends\" or \"paper\"");
+  }
   c.genome = read_genome(r, r.field(doc, "genome", ""));
   // Brains are optional: a stage-1 creature has none yet.
   if (doc.contains("brains")) {
@@ -323,16 +329,14 @@ std::string creature_to_json_text(const Creature& c) {
                           {"weights", b.weights},
                           {"trained_on", b.trained_on},
                           {"fitness", b.fitness}});
-  Json doc{{"format", kFormat},
-           {"version", kCreatureFormatVersion},
-           {"name", c.name},
-           {"fitness", c.fitness},
-           {"genome", Json{{"root", g.root},
-                           {"period", g.period},
-                           {"phase_offsets", g.phase_offsets},
-                           {"nodes", nodes},
-                           {"edges", edges}}},
-           {"brains", brains}};
+  Json doc{{"format", kFormat}, {"version", kCreatureFormatVersion}, {"name", c.name}, {"fitness", c.fitness}};
+  if (c.drag != DragModel::CrossFlow) doc["drag"] = drag_model_name(c.drag);
+  doc["genome"] = Json{{"root", g.root},
+                       {"period", g.period},
+                       {"phase_offsets", g.phase_offsets},
+                       {"nodes", nodes},
+                       {"edges", edges}};
+  doc["brains"] = brains;
   std::string text;
   write_pretty(doc, 0, text);
   text += '\n';

@@ -1,6 +1,6 @@
 #pragma once
 // The creature file: versioned JSON (see README "File formats").
-//   {"format": "evoquarium-creature", "version": 1, "name": ..., "fitness": ...,
+//   {"format": "evoquarium-creature", "version": 1, "name": ..., "fitness": ..., ["drag": ...,]
 //    "genome": {"root", "period", "phase_offsets", "nodes": [...], "edges": [...]},
 //    "brains": [{"name", "hidden", "weights": [...], "trained_on", "fitness"}]}
 // Saving then loading gives back exactly the same values (doubles round-trip).

@@ -47,16 +47,19 @@ TEST(TimeStep, TheBundledChampionSwimsTheSameAtAFinerStep) {
   EXPECT_NEAR(coarse, fine, 0.03 * fine);
 }
 
-// The champion of the paper's scale under the open-end drag (`evolve --drag open-ends`,
-// 300 x 100 x 1500, seed 1, phase genes): 10 links, 2.87 m, 3.417 m/s at dt = 0.01 and
-// 3.438 m/s at 0.00125 over 20 s (1.2 BL/s).
-TEST(TimeStep, TheOpenEndsChampionSwimsTheSameAtAFinerStep) {
-  const Creature c = load_creature(std::string(EVQ_SOURCE_DIR) + "/tests/evolve/data/cruiser.creature.json");
+// The bundled open-ends champion (assets/creatures/streak: `evolve --drag open-ends`,
+// 300 x 300 x 1500, seed 1, phase genes; 10 links, 2.75 m), in the water its file names:
+// 4.661 m/s at dt = 0.01 and 4.626 m/s at 0.00125 over 20 s, 1.70 and 1.68 BL/s. Finer
+// steps scatter by 2-4 % either way (4.45 at 0.005, 4.44 at 0.000625) without a trend.
+TEST(TimeStep, TheOpenEndsChampionSwimsOverOneAndAHalfBodyLengthsASecondAtAnyStep) {
+  const Creature c = load_creature(std::string(EVQ_SOURCE_DIR) + "/assets/creatures/streak.creature.json");
+  ASSERT_EQ(c.drag, DragModel::OpenEnds);
   const BodyPlan plan = expand(c.genome);
   const double unchanged = SimConfig{}.max_joint_speed;
-  const double coarse = speed_at(plan, 0.01, unchanged, DragModel::OpenEnds);
-  const double fine = speed_at(plan, 0.00125, unchanged, DragModel::OpenEnds);
-  EXPECT_GT(fine, 3.0);
+  const double coarse = speed_at(plan, 0.01, unchanged, c.drag);
+  const double fine = speed_at(plan, 0.00125, unchanged, c.drag);
+  EXPECT_GT(fine / body_length(plan), 1.5);
+  EXPECT_GT(coarse / body_length(plan), 1.5);
   EXPECT_NEAR(coarse, fine, 0.03 * fine);
 }
 

@@ -112,6 +112,19 @@ TEST(CreatureFile, BrainsAreOptional) {
   EXPECT_TRUE(creature_from_json_text(doc.dump(), kFile).brains.empty());
 }
 
+TEST(CreatureFile, TheWaterItWasEvolvedInIsKept) {
+  Creature c = sample_creature();
+  EXPECT_EQ(c.drag, DragModel::CrossFlow);
+  // The default water is left out, so files from before the field read the same.
+  EXPECT_EQ(Json::parse(creature_to_json_text(c)).count("drag"), 0u);
+  c.drag = DragModel::OpenEnds;
+  const std::string text = creature_to_json_text(c);
+  EXPECT_EQ(Json::parse(text)["drag"], "open-ends");
+  EXPECT_EQ(creature_from_json_text(text, kFile).drag, DragModel::OpenEnds);
+  c.drag = DragModel::Paper;
+  EXPECT_EQ(creature_from_json_text(creature_to_json_text(c), kFile).drag, DragModel::Paper);
+}
+
 TEST(CreatureFile, TheReferenceFish) {
   // The hand-made creature of issue 2 (its numbers are tuned elsewhere): it loads, has three
   // links, and survives a save and load unchanged.
@@ -261,6 +274,11 @@ TEST(CreatureFileErrors, Brains) {
   expect_error([](Json& d) { d["brains"][0]["name"] = ""; }, "brains[0].name: must not be empty");
   expect_error([](Json& d) { d["brains"][0]["hidden"] = -3; }, "brains[0].hidden: -3 is outside [0, 4096]");
   expect_error([](Json& d) { d["brains"] = Json::object(); }, "brains: must be an array, not object");
+}
+
+TEST(CreatureFileErrors, UnknownWater) {
+  expect_error([](Json& d) { d["drag"] = "honey"; }, "drag: \"honey\" is not \"crossflow\", \"open-ends\" or \"paper\"");
+  expect_error([](Json& d) { d["drag"] = 2; }, "drag: must be a string");
 }
 
 TEST(CreatureFileErrors, MissingFileNamesIt) {

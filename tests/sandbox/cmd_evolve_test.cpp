@@ -80,18 +80,19 @@ TEST(EvolveCommand, WritesTheRunAndResumesExactly) {
 
 TEST(EvolveCommand, TheDragModelIsChosenOnceAndKeptOnResume) {
   if (!std::filesystem::exists(EVQ_BINARY)) GTEST_SKIP() << "evoquarium not built";
-  // The open-ends champion (tests/evolve/data) swims three times as far in its own water.
-  const std::string cruiser = std::string(EVQ_SOURCE_DIR) + "/tests/evolve/data/cruiser.creature.json";
-  Result r = run("swim --seconds 5 --json --drag open-ends --creature " + cruiser);
+  // The bundled open-ends champion swims three times as far in its own water, which its
+  // file names, as in the default one.
+  const std::string streak = std::string(EVQ_SOURCE_DIR) + "/assets/creatures/streak.creature.json";
+  Result r = run("swim --seconds 5 --json --creature " + streak);
   ASSERT_EQ(r.code, 0) << r.out;
   const auto open = nlohmann::json::parse(r.out);
   EXPECT_EQ(open["drag"].get<std::string>(), "open-ends");
-  r = run("swim --seconds 5 --json --creature " + cruiser);
+  r = run("swim --seconds 5 --json --drag crossflow --creature " + streak);
   ASSERT_EQ(r.code, 0) << r.out;
   const auto cross = nlohmann::json::parse(r.out);
   EXPECT_EQ(cross["drag"].get<std::string>(), "crossflow");
   EXPECT_GT(open["distance_m"].get<double>(), 2.5 * cross["distance_m"].get<double>());
-  r = run("swim --drag syrup --creature " + cruiser);
+  r = run("swim --drag syrup --creature " + streak);
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.out.find("--drag: syrup not in"), std::string::npos) << r.out;
 
@@ -99,6 +100,11 @@ TEST(EvolveCommand, TheDragModelIsChosenOnceAndKeptOnResume) {
   const std::string c = (d.path / "c").string();
   ASSERT_EQ(run("evolve --population 6 --generations 1 --steps 20 --drag open-ends --out " + c).code, 0);
   EXPECT_NE(evo::read_file(c + "/checkpoint.json").find("\"drag\": \"open-ends\""), std::string::npos);
+  // The creatures it writes remember their water, and swim in it unless told otherwise.
+  EXPECT_NE(evo::read_file(c + "/best.creature.json").find("\"drag\": \"open-ends\""), std::string::npos);
+  r = run("swim --seconds 1 --json --creature " + c + "/best.creature.json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["drag"].get<std::string>(), "open-ends");
   r = run("evolve --generations 2 --drag crossflow --resume --out " + c);
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.out.find("settings.sim.drag: open-ends in the checkpoint"), std::string::npos) << r.out;
