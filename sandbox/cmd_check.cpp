@@ -34,7 +34,8 @@ Command add_check(CLI::App& root) {
                                              {"edges", c.genome.edges.size()},
                                              {"brains", c.brains.size()},
                                              {"period_s", c.genome.period},
-                                             {"phase_offsets", c.genome.phase_offsets}};
+                                             {"phase_offsets", c.genome.phase_offsets},
+                                             {"drag", drag_model_name(c.drag)}};
               std::printf("%s\n", j.dump().c_str());
             } else {
               std::printf("%s: valid creature \"%s\"\n", opt->file.c_str(), c.name.c_str());
@@ -42,6 +43,7 @@ Command add_check(CLI::App& root) {
                           plan.dof(), length);
               std::printf("  genome: %zu nodes, %zu edges, period %.3f s, phase offsets %s\n", c.genome.nodes.size(),
                           c.genome.edges.size(), c.genome.period, c.genome.phase_offsets ? "on" : "off");
+              std::printf("  water: %s drag\n", drag_model_name(c.drag));
               std::printf("  brains: %zu", c.brains.size());
               for (const BrainRecord& b : c.brains) std::printf(" \"%s\"", b.name.c_str());
               std::printf("\n");

@@ -104,6 +104,8 @@ void stages_panel(App& app) {
   ImGui::Text("On stage: %s", app.creature_label.c_str());
   ImGui::TextDisabled("%zu links, %d DOF, stage-1 fitness %.3f", plan.parts.size(), plan.dof(),
                       app.creature.fitness);
+  if (app.creature.drag != SimConfig{}.drag_model)  // it swims here in the water it was evolved in
+    ImGui::TextDisabled("evolved in %s water", drag_model_name(app.creature.drag));
 
   section("Creature");
   static char file[256] = "";

@@ -71,6 +71,7 @@ TEST(Cli, CheckTheFish) {
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j.at("links").get<int>(), 3);
   EXPECT_EQ(j.at("dof").get<int>(), 2);
+  EXPECT_EQ(j.at("drag").get<std::string>(), "crossflow");  // a file without the field
 }
 
 TEST(Cli, BadFileGivesOneLineNamingTheFieldAndANonZeroExit) {
