@@ -41,7 +41,7 @@ int run_follow_command(const FollowOptions& o) {
   const BodyPlan plan = expand(creature.genome);
   const Path path = load_path(o.path);
   FollowParams params;
-  params.sim.drag_model = creature.drag;  // the water it was evolved (and trained) in
+  params.sim = creature_sim(creature);  // the water it was evolved (and trained) in
   const CreatureProbe probe = probe_creature(plan, params.sim);
   const FollowCourse course = make_course(plan, probe, path);
 

@@ -37,7 +37,7 @@ Command add_swim(CLI::App& root) {
             const Creature c = load_creature(o->creature);
             if (!app->count("--drag")) o->drag = c.drag;  // the water the creature was evolved in
             const BodyPlan plan = expand(c.genome);
-            SimConfig sim;
+            SimConfig sim = creature_sim(c);
             sim.dt = o->dt;
             sim.drag_model = o->drag;
             const SwimReport r = measure_swim(plan, o->seconds, sim);

@@ -43,9 +43,7 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
   const BodyPlan plan = expand(creature.genome);
   if (plan.dof() < 1) throw InputError(input_message(o.creature, "genome", "the body has no joint to steer with"));
   const Path path = load_path(o.path);
-  SimConfig sim;
-  sim.drag_model = creature.drag;  // train in the water the creature was evolved in
-  const FollowCourse course = make_course(plan, path, sim);
+  const FollowCourse course = make_course(plan, path, creature_sim(creature));  // in its own water
   const uint64_t hash = course_hash(course);
   const std::string checkpoint = o.out + "/checkpoint.json";
 

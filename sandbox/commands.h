@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "sim/swimmer.h"
 
@@ -23,15 +24,18 @@ Command add_export(CLI::App& root);    // cmd_export.cpp: glTF 2.0 export of an 
 Command add_train(CLI::App& root);     // cmd_train.cpp: stage-2 training of a path-following brain
 Command add_follow(CLI::App& root);    // cmd_follow.cpp: follow a path with a brain, report how well
 
-// --drag paper|crossflow|open-ends: the water model a stage-1 swim runs in (SimConfig).
+// --drag crossflow|open-ends|paper: the water model a stage-1 swim runs in (SimConfig).
 inline void add_drag_option(CLI::App* app, DragModel& drag) {
   app->add_option_function<std::string>(
          "--drag", [&drag](const std::string& name) { parse_drag_model(name, &drag); },
          "Water model: crossflow (the default), open-ends (only ends that meet the water are\n"
          "blunt: faster, longer swimmers) or paper (Shim & Kim's force, always opposite v).\n"
          "Creatures remember theirs; swim uses the creature's unless this is given")
-      ->check(CLI::IsMember({std::string(drag_model_name(DragModel::Paper)), std::string(drag_model_name(DragModel::CrossFlow)),
-                             std::string(drag_model_name(DragModel::OpenEnds))}));
+      ->check(CLI::IsMember([] {
+        std::vector<std::string> names;
+        for (DragModel d : kDragModels) names.push_back(drag_model_name(d));
+        return names;
+      }()));
 }
 
 }  // namespace evo::cli

@@ -35,9 +35,7 @@ void restart_live(App& app) {
   if (!path) {
     // Stage 1 is cheap to set up: build it here, at once.
     app.pending_live = {};
-    SimConfig sim;
-    sim.drag_model = app.creature.drag;  // the water it was evolved in
-    app.live = std::make_shared<LiveCreature>(plan, colour, sim);
+    app.live = std::make_shared<LiveCreature>(plan, colour, creature_sim(app.creature));
     return;
   }
   std::optional<Network> brain;
@@ -52,7 +50,7 @@ void restart_live(App& app) {
   // Following needs a probe swim of the body first: off the render thread.
   app.pending_live.what = "placing the creature on the path";
   FollowParams params;
-  params.sim.drag_model = app.creature.drag;
+  params.sim = creature_sim(app.creature);  // the water it was evolved in
   app.pending_live.future = start_job([plan, p = *path, brain, colour, params] {
     return std::make_shared<LiveCreature>(plan, p, brain, colour, params);
   });

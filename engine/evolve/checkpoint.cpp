@@ -77,7 +77,7 @@ EvolutionSettings settings_from(const Field& j) {
   if (const auto drag = sim.find("drag")) {
     const std::string name = drag->string();
     if (!parse_drag_model(name, &c.drag_model))
-      drag->fail("\"" + name + "\" is not \"paper\", \"crossflow\" or \"open-ends\"");
+      drag->fail("\"" + name + "\" is not " + drag_model_choices());
   }
   const Field stepper = sim["stepper"];
   const std::string name = stepper.string();

@@ -67,7 +67,7 @@ CreatureExportReport export_creature(const Creature& creature, const std::string
 
   if (path) {
     FollowParams params;
-    params.sim.drag_model = creature.drag;
+    params.sim = creature_sim(creature);
     const CreatureProbe probe = probe_creature(plan, params.sim);
     const FollowCourse course = make_course(plan, probe, *path);
     FollowSampling fs;

@@ -28,4 +28,11 @@ struct Creature {
   DragModel drag = DragModel::CrossFlow;
 };
 
+// The simulation settings a creature swims in: the defaults, in the water it was evolved in.
+inline SimConfig creature_sim(const Creature& c) {
+  SimConfig sim;
+  sim.drag_model = c.drag;
+  return sim;
+}
+
 }  // namespace evo

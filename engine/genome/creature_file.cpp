@@ -279,7 +279,7 @@ Creature creature_from_json_text(const std::string& text, const std::string& sou
   if (doc.contains("drag")) {
     const std::string drag = r.string(doc, "drag", "");
     if (!parse_drag_model(drag, &c.drag))
-      r.fail("drag", in_quotes(drag) + " is not \"crossflow\", \"open-ends\" or \"paper\"");
+      r.fail("drag", in_quotes(drag) + " is not " + drag_model_choices());
   }
   c.genome = read_genome(r, r.field(doc, "genome", ""));
   // Brains are optional: a stage-1 creature has none yet.

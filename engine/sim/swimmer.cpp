@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <glm/geometric.hpp>
 #include <ode/ode.h>
 
@@ -102,12 +103,20 @@ const char* drag_model_name(DragModel m) {
 }
 
 bool parse_drag_model(const std::string& name, DragModel* m) {
-  for (DragModel d : {DragModel::Paper, DragModel::CrossFlow, DragModel::OpenEnds})
+  for (DragModel d : kDragModels)
     if (name == drag_model_name(d)) {
       *m = d;
       return true;
     }
   return false;
+}
+
+std::string drag_model_choices() {
+  std::string out;
+  const size_t n = std::size(kDragModels);
+  for (size_t i = 0; i < n; ++i)
+    out += (i == 0 ? "" : i + 1 == n ? " or " : ", ") + std::string("\"") + drag_model_name(kDragModels[i]) + "\"";
+  return out;
 }
 
 Swimmer::Swimmer(const BodyPlan& plan, const SimConfig& config)
@@ -131,10 +140,10 @@ Swimmer::Swimmer(const BodyPlan& plan, const SimConfig& config)
   last_velocity_.assign(parts.size(), glm::dvec3(0.0));
   last_spin_.assign(parts.size(), glm::dvec3(0.0));
   shapes_.resize(parts.size());
-  const auto open = open_end_fractions(plan_);
-  for (size_t i = 0; i < parts.size(); ++i) {
-    shapes_[i] = CapsuleShape{parts[i].radius, parts[i].length};
-    if (config_.drag_model == DragModel::OpenEnds) {
+  for (size_t i = 0; i < parts.size(); ++i) shapes_[i] = CapsuleShape{parts[i].radius, parts[i].length};
+  if (config_.drag_model == DragModel::OpenEnds) {  // the other models count every end open
+    const auto open = open_end_fractions(plan_);
+    for (size_t i = 0; i < parts.size(); ++i) {
       shapes_[i].start_open = open[i][0];
       shapes_[i].end_open = open[i][1];
     }

@@ -26,10 +26,15 @@ enum class DragModel : uint8_t {
   OpenEnds,   // cross-flow, but ends inside a neighbour meet no water; open ends rounded
 };
 
-// Names used on the command line and in checkpoints: "paper", "crossflow", "open-ends".
+// Every model, the default first: the order of drag_model_choices() and the --drag help.
+inline constexpr DragModel kDragModels[] = {DragModel::CrossFlow, DragModel::OpenEnds, DragModel::Paper};
+
+// Names used on the command line and in files: "crossflow", "open-ends", "paper".
 const char* drag_model_name(DragModel m);
 // The model called `name`; false (and *m unchanged) for an unknown name.
 bool parse_drag_model(const std::string& name, DragModel* m);
+// The names for an error message: "crossflow", "open-ends" or "paper".
+std::string drag_model_choices();
 
 struct SimConfig {
   // Fixed time step. 100 Hz resolves the fastest controller (D = 0.3 s, 6 pieces) with 5
