@@ -53,6 +53,23 @@ void run_fields(int* population, int* threads, int* generations, uint64_t* seed,
   ImGui::SameLine(kColumn);
 }
 
+// The water a run evolves in (sim/swimmer.h DragModel); its creatures keep it.
+void water_combo(DragModel* water) {
+  ImGui::SetNextItemWidth(118);
+  if (ImGui::BeginCombo("water", drag_model_name(*water))) {
+    for (DragModel d : kDragModels)
+      if (ImGui::Selectable(drag_model_name(d), d == *water)) *water = d;
+    ImGui::EndCombo();
+  }
+  probe("Evolution/water");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("crossflow: the default; the bundled brains were trained in it.\n"
+                      "open-ends: only the ends that meet the water are blunt. Swimmers reach\n"
+                      "1.6 body lengths/s (crossflow: about 0.3), but evolve longer bodies\n"
+                      "that take about three times as long to simulate.\n"
+                      "paper: Shim & Kim's drag, always straight against the motion.");
+}
+
 void progress_line(const RunProgress& p, int generations) {
   const bool done = p.status == RunStatus::Finished;
   const int generation = done ? generations : p.generation;
@@ -73,6 +90,7 @@ void stage1(App& app) {
   ImGui::Checkbox("phase genes", &s.phase_offsets);
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("Per-motor phase offsets (paper section 9); off is paper-faithful.");
+  water_combo(&s.trial.sim.drag_model);
   ImGui::PopItemWidth();
   ImGui::EndDisabled();
   s.population = std::clamp(s.population, 2, 5000);
@@ -85,11 +103,13 @@ void stage1(App& app) {
       app, status, problem.empty(), "Start",
       [&] {
         app.run.reset();
+        app.speed_meter->forget();  // the new run's ids are the old run's, for other creatures
         app.run = std::make_unique<EvolutionRun>(s, app.threads);
         start_in_background([&] { app.run->start(); }, kEvolutionNice);
         app.watch_best = true;
         app.say("evolution started: population " + std::to_string(s.population) + ", " +
-                std::to_string(s.generations) + " generations, seed " + std::to_string(s.seed));
+                std::to_string(s.generations) + " generations, seed " + std::to_string(s.seed) + ", " +
+                drag_model_name(s.trial.sim.drag_model) + " water");
       },
       [&] { app.run->pause(); }, [&] { app.run->resume(); },
       [&] {
@@ -201,13 +221,10 @@ void poll_evolution(App& app) {
   if (snap->generation == app.snapshot_generation) return;
   app.snapshot_generation = snap->generation;
   for (const PopulationRow& r : app.rows)
-    app.speed_meter->request(r.id, snap->population[size_t(r.slot)].genome);
+    app.speed_meter->request(r.id, snap->population[size_t(r.slot)].genome, snap->drag);
   if (app.watch_best && !app.rows.empty()) {
     const PopulationRow& best = app.rows.front();
-    Creature c;
-    c.name = "gen" + std::to_string(snap->generation) + "_best";
-    c.genome = snap->population[size_t(best.slot)].genome;
-    c.fitness = best.fitness;
+    const Creature c = snapshot_creature(*snap, best.slot, "gen" + std::to_string(snap->generation) + "_best");
     set_creature(app, c, best.id, "best of generation " + std::to_string(snap->generation));
   }
 }

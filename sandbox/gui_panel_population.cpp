@@ -17,14 +17,12 @@ namespace {
 
 void select_row(App& app, const PopulationRow& r) {
   if (!app.snapshot) return;
-  Creature c;
-  c.name = "gen" + std::to_string(app.snapshot->generation) + "_rank" + std::to_string(r.rank + 1);
-  c.genome = app.snapshot->population[size_t(r.slot)].genome;
-  c.fitness = r.fitness;
+  const Creature c = snapshot_creature(*app.snapshot, r.slot, "gen" + std::to_string(app.snapshot->generation) +
+                                                                  "_rank" + std::to_string(r.rank + 1));
   app.watch_best = false;
   set_creature(app, c, r.id, "rank " + std::to_string(r.rank + 1) + " of generation " +
                                  std::to_string(app.snapshot->generation));
-  app.speed_meter->request(r.id, c.genome, true);
+  app.speed_meter->request(r.id, c.genome, c.drag, true);
 }
 
 // Keep, unkeep or discard the creature on stage: a request to the run while it runs (applied

@@ -1,6 +1,7 @@
 #include "evolve/checkpoint.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -98,7 +99,8 @@ EvolutionSettings settings_from(const Field& j) {
 json stats_json(const GenerationStats& g) {
   return json{{"generation", g.generation}, {"best", g.best},   {"mean", g.mean},
               {"min", g.min},               {"blowups", g.blowups}, {"cutoffs", g.cutoffs},
-              {"evaluations", g.evaluations}, {"evals_per_s", g.evals_per_s}, {"seconds", g.seconds}};
+              {"evaluations", g.evaluations}, {"reused", g.reused}, {"evals_per_s", g.evals_per_s},
+              {"seconds", g.seconds}};
 }
 
 GenerationStats stats_from(const Field& j) {
@@ -110,6 +112,7 @@ GenerationStats stats_from(const Field& j) {
   g.blowups = j["blowups"].integer(0, 100000);
   g.cutoffs = j["cutoffs"].integer(0, 100000);
   g.evaluations = j["evaluations"].integer(0, 100000);
+  if (j.find("reused")) g.reused = j["reused"].integer(0, 100000);  // absent before score reuse
   g.evals_per_s = j["evals_per_s"].number();
   g.seconds = j["seconds"].number();
   return g;
@@ -134,6 +137,13 @@ Creature individual_creature(const Individual& ind, int generation) {
   return c;
 }
 
+namespace {
+// JSON has no NaN: a score without a check value is written as null.
+json check_fitness_json(const SwimScore& s) {
+  return std::isnan(s.check_fitness) ? json(nullptr) : json(s.check_fitness);
+}
+}  // namespace
+
 std::string checkpoint_to_json_text(const EvolutionState& st) {
   json pop = json::array();
   for (const Individual& ind : st.population) {
@@ -148,6 +158,7 @@ std::string checkpoint_to_json_text(const EvolutionState& st) {
                        {"blew_up", ind.score.blew_up},
                        {"cut_off", ind.score.cut_off},
                        {"steps", ind.score.steps},
+                       {"check_fitness", check_fitness_json(ind.score)},
                        {"creature", json::parse(creature_to_json_text(individual_creature(ind, st.generation)))}});
   }
   json hist = json::array();
@@ -190,6 +201,8 @@ EvolutionState checkpoint_from_json_text(const std::string& text, const std::str
     ind.score.blew_up = e["blew_up"].boolean();
     ind.score.cut_off = e["cut_off"].boolean();
     ind.score.steps = e["steps"].integer(0, 10000000);
+    // null (or absent, in checkpoints older than score reuse): the run never reached the check.
+    if (const auto f = e.find("check_fitness"); f && !f->value().is_null()) ind.score.check_fitness = f->number();
     const Field c = e["creature"];
     ind.genome = creature_from_json_text(c.value().dump(), source + ": " + c.path()).genome;
     st.population.push_back(std::move(ind));
@@ -214,8 +227,8 @@ std::string generations_csv(const std::vector<GenerationStats>& history) {
   std::string out = std::string(kGenerationsCsvHeader) + "\n";
   char row[256];
   for (const GenerationStats& g : history) {
-    std::snprintf(row, sizeof row, "%d,%.9g,%.9g,%.9g,%d,%d,%.4g,%.4g\n", g.generation, g.best, g.mean, g.min,
-                  g.blowups, g.cutoffs, g.evals_per_s, g.seconds);
+    std::snprintf(row, sizeof row, "%d,%.9g,%.9g,%.9g,%d,%d,%.4g,%.4g,%d,%d\n", g.generation, g.best, g.mean,
+                  g.min, g.blowups, g.cutoffs, g.evals_per_s, g.seconds, g.evaluations, g.reused);
     out += row;
   }
   return out;

@@ -26,9 +26,10 @@ EvolutionState checkpoint_from_json_text(const std::string& text, const std::str
 void save_checkpoint(const std::string& path, const EvolutionState& st);  // atomic
 EvolutionState load_checkpoint(const std::string& path);
 
-// generations.csv: the header line, then one row per completed generation.
+// generations.csv: the header line, then one row per completed generation. `evaluations` are
+// the simulations run, `reused` the offspring scored from an identical body (score_reuse.h).
 inline constexpr const char* kGenerationsCsvHeader =
-    "generation,best,mean,min,blowups,cutoffs,evals_per_s,seconds";
+    "generation,best,mean,min,blowups,cutoffs,evals_per_s,seconds,evaluations,reused";
 std::string generations_csv(const std::vector<GenerationStats>& history);
 
 // The population's best creature as a Creature (name "gen<G>-<id>", fitness set).

@@ -5,6 +5,10 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <unordered_map>
+
+#include "evolve/score_reuse.h"
+#include "genome/expand.h"
 
 namespace evo {
 
@@ -76,12 +80,29 @@ GenerationStats run_generation(EvolutionState& state, Evaluator& evaluator,
   SwimTrial trial = s.trial;
   trial.cutoff_threshold = gen == 0 ? 0.0 : cutoff_threshold(state.population, s.cutoff_ratio);
 
+  // Bodies simulated for the previous generation, by phenotype (score_reuse.h).
+  std::unordered_map<std::string, const SwimScore*> known;
+  for (const Individual& ind : state.population) {
+    if (!ind.evaluated) continue;
+    const auto [it, fresh] = known.emplace(phenotype_key(expand(ind.genome)), &ind.score);
+    if (!fresh && it->second->cut_off && !ind.score.cut_off) it->second = &ind.score;  // the fuller record
+  }
+
   std::vector<size_t> pending;
   std::vector<const Genome*> genomes;
+  int reused = 0;
   for (size_t i = 0; i < next.size(); ++i) {
     // A carried elite that was cut off has only a partial score; it runs again in full
     // (under this generation's threshold) so its rank is not frozen by an old cut-off.
     if (next[i].evaluated && !next[i].score.cut_off) continue;
+    if (!known.empty()) {
+      const auto hit = known.find(phenotype_key(expand(next[i].genome)));
+      if (hit != known.end() && rescore(*hit->second, trial, &next[i].score)) {
+        next[i].evaluated = true;
+        ++reused;
+        continue;
+      }
+    }
     pending.push_back(i);
     genomes.push_back(&next[i].genome);
   }
@@ -97,6 +118,7 @@ GenerationStats run_generation(EvolutionState& state, Evaluator& evaluator,
 
   GenerationStats g = population_stats(next, gen);
   g.evaluations = int(pending.size());
+  g.reused = reused;
   g.evals_per_s = eval_seconds > 0.0 ? double(pending.size()) / eval_seconds : 0.0;
   g.seconds = seconds_since(t0);
   state.population = std::move(next);

@@ -33,6 +33,7 @@ struct GenerationStats {
   double best = 0.0, mean = 0.0, min = 0.0;  // fitness over the whole population
   int blowups = 0, cutoffs = 0;              // in the population of this generation
   int evaluations = 0;                       // simulations run (unchanged elites are not re-run)
+  int reused = 0;                            // offspring scored from an identical earlier body
   double evals_per_s = 0.0;                  // evaluations / evaluation wall time
   double seconds = 0.0;                      // wall time of the generation
 };
@@ -62,7 +63,8 @@ struct EvaluationCancelled {};
 // Makes and evaluates the next generation (generation 0: random genomes; later: selection
 // and variation of the current one), appends its statistics and returns them. Elites whose
 // score is complete keep it (the simulation is deterministic, re-running it would give the
-// same bits); the rest are evaluated with the cut-off of cutoff_threshold(). Strong
+// same bits), and so do offspring whose body is that of an individual of the previous
+// generation (score_reuse.h); the rest are evaluated with the cut-off of cutoff_threshold(). Strong
 // exception guarantee: if evaluation throws (e.g. EvaluationCancelled) the state is unchanged.
 GenerationStats run_generation(EvolutionState& state, Evaluator& evaluator,
                                const std::function<void(size_t done, size_t total)>& on_progress = {});

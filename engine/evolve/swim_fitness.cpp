@@ -34,7 +34,8 @@ SwimScore swim_trial(const BodyPlan& plan, const SwimTrial& trial) {
   Swimmer swimmer(plan, trial.sim);
   SwimFitnessMeter meter(swimmer.centre_of_mass(), trial.params);
   SwimScore score;
-  const int check_at = trial.cutoff_threshold > 0.0 ? cutoff_step(trial) : -1;
+  const int check_at = cutoff_step(trial);
+  const bool cutting = trial.cutoff_threshold > 0.0;
   for (int i = 0; i < trial.steps; ++i) {
     swimmer.drive_controllers();
     if (!swimmer.step()) {
@@ -45,7 +46,9 @@ SwimScore swim_trial(const BodyPlan& plan, const SwimTrial& trial) {
       return score;
     }
     meter.add(swimmer.centre_of_mass());
-    if (i + 1 == check_at && meter.value() < trial.cutoff_threshold) {
+    if (i + 1 != check_at) continue;
+    score.check_fitness = meter.value();
+    if (cutting && meter.value() < trial.cutoff_threshold) {
       score.cut_off = true;
       score.fitness = meter.value();
       score.steps = i + 1;

@@ -2,6 +2,7 @@
 // Stage-1 fitness (SPEC §5, paper §6): how far and how straight a creature swims.
 //   f = k_a Σ_i |p_i - p_{i-1}| + k_b |p_end - p_start|,  p_i the centre of mass after step i
 // The first term rewards any motion, the second moving away from the start (straightness).
+#include <limits>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -50,6 +51,9 @@ struct SwimScore {
   bool blew_up = false;
   bool cut_off = false;
   int steps = 0;          // steps actually simulated
+  // f after cutoff_step() steps, the value the cut-off compares (NaN if the run ended before);
+  // recorded whatever the threshold, so a later generation can replay the cut-off (score_reuse.h).
+  double check_fitness = std::numeric_limits<double>::quiet_NaN();
   // A "normal" result ran the whole trial; only those set the next generation's cut-off.
   bool completed() const { return !blew_up && !cut_off; }
 };

@@ -71,16 +71,22 @@ std::shared_ptr<const EvolutionSnapshot> edit_population(const EvolutionSnapshot
   return edited;
 }
 
+Creature snapshot_creature(const EvolutionSnapshot& shown, int slot, const std::string& name) {
+  const Individual& ind = shown.population[size_t(slot)];
+  Creature c;
+  c.name = name;
+  c.genome = ind.genome;
+  c.fitness = ind.fitness();
+  c.drag = shown.drag;
+  return c;
+}
+
 std::vector<Creature> kept_creatures(const EvolutionSnapshot& shown) {
   std::vector<Creature> out;
-  for (const PopulationRow& r : population_rows(shown)) {
-    if (!r.pinned) continue;
-    Creature c;
-    c.name = "gen" + std::to_string(shown.generation) + "_rank" + std::to_string(r.rank + 1);
-    c.genome = shown.population[size_t(r.slot)].genome;
-    c.fitness = r.fitness;
-    out.push_back(std::move(c));
-  }
+  for (const PopulationRow& r : population_rows(shown))
+    if (r.pinned)
+      out.push_back(snapshot_creature(shown, r.slot, "gen" + std::to_string(shown.generation) + "_rank" +
+                                                         std::to_string(r.rank + 1)));
   return out;
 }
 

@@ -44,6 +44,9 @@ enum class PopulationEdit { Keep, Unkeep, Discard };
 std::shared_ptr<const EvolutionSnapshot> edit_population(const EvolutionSnapshot& shown,
                                                          uint64_t id, PopulationEdit edit);
 
+// Individual `slot` as a creature named `name`: its genome, fitness and the run's water.
+Creature snapshot_creature(const EvolutionSnapshot& shown, int slot, const std::string& name);
+
 // The kept individuals as creatures, best first, named gen<G>_rank<R> (R from 1).
 std::vector<Creature> kept_creatures(const EvolutionSnapshot& shown);
 

@@ -18,15 +18,24 @@ SpeedMeter::~SpeedMeter() {
   thread_.join();
 }
 
-void SpeedMeter::request(uint64_t id, const Genome& genome, bool urgent) {
+void SpeedMeter::request(uint64_t id, const Genome& genome, DragModel water, bool urgent) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (done_.count(id) || pending_.count(id)) return;
     pending_[id] = true;
-    if (urgent) queue_.emplace_front(id, genome);
-    else queue_.emplace_back(id, genome);
+    if (urgent) queue_.push_front(Request{id, genome, water});
+    else queue_.push_back(Request{id, genome, water});
   }
   wake_.notify_one();
+}
+
+void SpeedMeter::forget() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  queue_.clear();
+  done_.clear();
+  pending_.clear();
+  ++epoch_;
+  if (!busy_) idle_.notify_all();
 }
 
 std::optional<SpeedResult> SpeedMeter::get(uint64_t id) const {
@@ -52,18 +61,23 @@ void SpeedMeter::worker() {
   for (;;) {
     wake_.wait(lock, [&] { return quit_ || !queue_.empty(); });
     if (quit_) return;
-    auto [id, genome] = std::move(queue_.front());
+    Request q = std::move(queue_.front());
     queue_.pop_front();
+    const uint64_t epoch = epoch_;
     busy_ = true;
     lock.unlock();
-    const CreatureProbe probe = probe_creature(expand(genome), sim_, seconds_);
+    SimConfig sim = sim_;
+    sim.drag_model = q.water;
+    const CreatureProbe probe = probe_creature(expand(q.genome), sim, seconds_);
     SpeedResult r;
     r.speed = probe.speed;
     r.body_length = probe.body_length;
     r.blew_up = probe.blew_up;
     lock.lock();
-    done_[id] = r;
-    pending_.erase(id);
+    if (epoch == epoch_) {
+      done_[q.id] = r;
+      pending_.erase(q.id);
+    }
     busy_ = false;
     if (queue_.empty()) idle_.notify_all();
   }

@@ -24,6 +24,8 @@ struct SpeedResult {
 
 class SpeedMeter {
  public:
+  // `sim` is the simulation every measurement uses, but for the water, which comes with each
+  // request (a run's creatures swim in the run's water).
   explicit SpeedMeter(SimConfig sim = {}, double seconds = 4.0);
   ~SpeedMeter();
   SpeedMeter(const SpeedMeter&) = delete;
@@ -31,8 +33,11 @@ class SpeedMeter {
 
   // Queues `genome` under `id` unless it is measured or queued already. Newer requests go
   // first when `urgent` (the row the user just selected).
-  void request(uint64_t id, const Genome& genome, bool urgent = false);
+  void request(uint64_t id, const Genome& genome, DragModel water, bool urgent = false);
   std::optional<SpeedResult> get(uint64_t id) const;
+  // Drops every result and request, and the result of the measurement under way: ids are
+  // generation and slot, so a new run reuses the ids of the last one for other creatures.
+  void forget();
   size_t queued() const;
   // Blocks until the queue is empty (tests).
   void drain();
@@ -44,7 +49,13 @@ class SpeedMeter {
   double seconds_;
   mutable std::mutex mutex_;
   std::condition_variable wake_, idle_;
-  std::deque<std::pair<uint64_t, Genome>> queue_;
+  struct Request {
+    uint64_t id;
+    Genome genome;
+    DragModel water;
+  };
+  std::deque<Request> queue_;
+  uint64_t epoch_ = 0;  // counts forget(): a result measured before the last one is dropped
   std::unordered_map<uint64_t, SpeedResult> done_;
   std::unordered_map<uint64_t, bool> pending_;
   bool busy_ = false;

@@ -139,6 +139,17 @@ TEST(BackgroundEvolution, StopAbandonsTheGenerationUnderWay) {
   EXPECT_EQ(population_hash(saved.population), population_hash(st.population));
 }
 
+TEST(BackgroundEvolution, SnapshotsNameTheRunsWater) {
+  EvolutionSettings s = small_settings(12, 1, 60);
+  s.trial.sim.drag_model = DragModel::OpenEnds;
+  EvolutionRun run(s, 2);
+  EXPECT_EQ(run.snapshot()->drag, DragModel::OpenEnds);  // before the first generation too
+  run.start();
+  run.wait();
+  EXPECT_EQ(run.snapshot()->generation, 0);
+  EXPECT_EQ(run.snapshot()->drag, DragModel::OpenEnds);
+}
+
 TEST(BackgroundEvolution, StopWhilePausedAndBeforeStart) {
   {
     EvolutionRun run(small_settings(12, 50, 120), 2);

@@ -1,6 +1,7 @@
 #include "evolve/evolution.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -154,6 +155,19 @@ TEST(Evolution, CheckpointRoundTripsExactly) {
   EXPECT_TRUE(back.settings.phase_offsets);
   EXPECT_EQ(back.settings.seed, s.seed);
   EXPECT_EQ(back.history.size(), 2u);
+  // The cut-off check value (what a later generation replays, score_reuse.h) survives too.
+  for (size_t i = 0; i < st.population.size(); ++i) {
+    const double a = st.population[i].score.check_fitness, b = back.population[i].score.check_fitness;
+    EXPECT_EQ(std::isnan(a), std::isnan(b)) << "slot " << i;
+    if (!std::isnan(a)) EXPECT_EQ(bits(a), bits(b)) << "slot " << i;
+  }
+  EXPECT_EQ(back.history[1].reused, st.history[1].reused);
+  // Older checkpoints have no check values: read as unknown, which only costs a reuse.
+  std::string before_reuse = text;
+  for (size_t at; (at = before_reuse.find("\"check_fitness\"")) != std::string::npos;)
+    before_reuse.erase(at, before_reuse.find('\n', at) + 1 - at);
+  for (const Individual& ind : checkpoint_from_json_text(before_reuse, "old.json").population)
+    EXPECT_TRUE(std::isnan(ind.score.check_fitness));
 }
 
 void expect_error(const std::string& text, const std::string& want) {
@@ -200,11 +214,11 @@ TEST(Evolution, GenerationFilesHaveTheHeaderAndOneRowPerGeneration) {
   std::istringstream csv(read_file(dir.str() + "/generations.csv"));
   std::string line;
   std::getline(csv, line);
-  EXPECT_EQ(line, "generation,best,mean,min,blowups,cutoffs,evals_per_s,seconds");
+  EXPECT_EQ(line, "generation,best,mean,min,blowups,cutoffs,evals_per_s,seconds,evaluations,reused");
   int rows = 0;
   while (std::getline(csv, line)) {
     EXPECT_EQ(line.rfind(std::to_string(rows) + ",", 0), 0u) << line;
-    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 7);
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 9);
     ++rows;
   }
   EXPECT_EQ(rows, 3);

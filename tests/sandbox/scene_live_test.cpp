@@ -67,8 +67,8 @@ TEST(SpeedMeter, MeasuresInTheBackgroundOnceAnId) {
   g.nodes.resize(1);
   g.nodes[0].recursion_limit = 3;
   g.edges.push_back(EdgeGene{});
-  meter.request(7, g);
-  meter.request(7, g);  // already queued: ignored
+  meter.request(7, g, DragModel::CrossFlow);
+  meter.request(7, g, DragModel::CrossFlow);  // already queued: ignored
   meter.drain();
   const std::optional<SpeedResult> r = meter.get(7);
   ASSERT_TRUE(r.has_value());
@@ -79,6 +79,32 @@ TEST(SpeedMeter, MeasuresInTheBackgroundOnceAnId) {
   const CreatureProbe p = probe_creature(expand(g), {}, 2.0);
   EXPECT_EQ(r->speed, p.speed);
   EXPECT_EQ(r->bl_per_s(), p.speed / p.body_length);
+}
+
+TEST(SpeedMeter, EachRequestSwimsInItsOwnWaterAndForgetStartsAfresh) {
+  SpeedMeter meter({}, 2.0);
+  Genome g;
+  g.nodes.resize(1);
+  g.nodes[0].recursion_limit = 4;
+  g.nodes[0].motor[0].curve.points = {1.0, -1.0};  // a full-range beat: a chain that swims
+  g.edges.push_back(EdgeGene{});
+  meter.request(1, g, DragModel::CrossFlow);
+  meter.request(2, g, DragModel::OpenEnds);
+  meter.drain();
+  SimConfig open;
+  open.drag_model = DragModel::OpenEnds;
+  ASSERT_TRUE(meter.get(1) && meter.get(2));
+  EXPECT_EQ(meter.get(1)->speed, probe_creature(expand(g), {}, 2.0).speed);
+  EXPECT_EQ(meter.get(2)->speed, probe_creature(expand(g), open, 2.0).speed);
+  EXPECT_NE(meter.get(1)->speed, meter.get(2)->speed);
+  // A new run reuses ids for other creatures: forget() drops the old results, and id 1 is
+  // measured again, now in open-ends water.
+  meter.forget();
+  EXPECT_FALSE(meter.get(1).has_value());
+  meter.request(1, g, DragModel::OpenEnds);
+  meter.drain();
+  ASSERT_TRUE(meter.get(1).has_value());
+  EXPECT_EQ(meter.get(1)->speed, probe_creature(expand(g), open, 2.0).speed);
 }
 
 TEST(TrainingRun, RunsToTheEndInTheBackgroundAndPublishesTheBest) {

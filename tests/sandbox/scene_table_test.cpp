@@ -131,6 +131,7 @@ TEST(PopulationTable, AfterARunKeepMarksCreaturesForSavingBestFirst) {
   EXPECT_EQ(kept[1].name, "gen7_rank3");
   EXPECT_EQ(kept[1].fitness, 1.0);
   EXPECT_EQ(kept[1].genome.nodes.size(), 1u);
+  EXPECT_EQ(kept[1].drag, DragModel::CrossFlow);
   // Unkeep clears the mark; discarding a kept one drops it from the kept list too.
   edited = edit_population(*edited, 10, PopulationEdit::Unkeep);
   ASSERT_NE(edited, nullptr);
@@ -139,6 +140,22 @@ TEST(PopulationTable, AfterARunKeepMarksCreaturesForSavingBestFirst) {
   ASSERT_NE(edited, nullptr);
   EXPECT_TRUE(kept_creatures(*edited).empty());
   EXPECT_FALSE(edited->population[1].pinned);
+}
+
+// A run's creatures swim in the run's water wherever the sandbox shows or saves them.
+TEST(PopulationTable, CreaturesFromARunKeepItsWater) {
+  EvolutionSnapshot snap = three_individuals();
+  snap.drag = DragModel::OpenEnds;
+  const Creature c = snapshot_creature(snap, 1, "gen7_best");
+  EXPECT_EQ(c.name, "gen7_best");
+  EXPECT_EQ(c.fitness, snap.population[1].fitness());
+  EXPECT_EQ(c.drag, DragModel::OpenEnds);
+  EXPECT_EQ(c.genome.nodes.size(), snap.population[1].genome.nodes.size());
+  auto edited = edit_population(snap, 12, PopulationEdit::Keep);
+  ASSERT_NE(edited, nullptr);
+  const std::vector<Creature> kept = kept_creatures(*edited);
+  ASSERT_EQ(kept.size(), 1u);
+  EXPECT_EQ(kept[0].drag, DragModel::OpenEnds);
 }
 
 TEST(FrameStats, NearestRankQuantiles) {
