@@ -35,7 +35,7 @@ test-asan: deps
 test-tsan: deps
 	cmake -S . -B $(TSAN_BUILD) $(GEN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEVQ_TSAN=ON -DEVQ_BENCH=OFF -DEVQ_GUI=OFF
 	cmake --build $(TSAN_BUILD) -j $(JOBS)
-	cd $(TSAN_BUILD) && TSAN_OPTIONS=halt_on_error=1 ctest --output-on-failure -j $(JOBS) -R 'Thread|Parallel|Background|Determin'
+	cd $(TSAN_BUILD) && TSAN_OPTIONS=halt_on_error=1 ctest --output-on-failure -j $(JOBS) -R 'Thread|Parallel|Background|Determin|SpeedMeter|TrainingRun|Rescore'
 
 bench: build
 	@for b in $(BUILD)/*_bench; do echo "== $$b"; $$b; done
