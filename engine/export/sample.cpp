@@ -75,9 +75,12 @@ SwimSample sample_swim(const BodyPlan& plan, const SwimSampling& options) {
   advance(out.first_step);
 
   const size_t n = plan.parts.size();
+  // Candidate loops start at any key of the first search_periods periods after settling (or
+  // at the first key only) and last 1..kMaxSwimCycles periods.
+  const int starts = options.search_periods > 0 ? options.search_periods * keys : 1;
   std::vector<std::vector<PartPose>> world;
   std::vector<glm::dvec3> com;
-  for (int k = 0; k <= kMaxSwimCycles * keys; ++k) {
+  for (int k = 0; k < starts + kMaxSwimCycles * keys; ++k) {
     if (k > 0) advance(out.stride);
     world.push_back(part_poses(sim));
     com.push_back(sim.centre_of_mass());
@@ -93,22 +96,50 @@ SwimSample sample_swim(const BodyPlan& plan, const SwimSampling& options) {
     const double half = 0.5 * plan.parts[size_t(out.torso)].length;
     return Rigid{p.rotation, p.translation + (p.rotation * glm::dvec3(0, 0, half))};
   };
-  const Rigid b0 = torso_frame(0);
-  // How far the body's shape at the end of m periods is from its shape at the start, once
+  // How far the body's shape m periods after key `from` is from its shape at `from`, once
   // the net displacement is undone: metres (largest pivot gap) and radians (largest turn).
+  auto gap = [&](int from, int m, double* metres, double* radians) {
+    const Rigid undo = torso_frame(from) * torso_frame(from + m * keys).inverse();
+    *metres = *radians = 0.0;
+    for (size_t i = 0; i < n; ++i) {
+      const PartPose end = undo * world[size_t(from + m * keys)][i];
+      *metres = std::max(*metres, glm::length(end.translation - world[size_t(from)][i].translation));
+      *radians = std::max(*radians, rotation_angle(end.rotation, world[size_t(from)][i].rotation));
+    }
+  };
+  const double length = body_length(plan);
+  // Each start's best loop (choose_swim_cycles), then the first start that closes within 10 %
+  // of the best of all: a gait that repeats closes from any start and keeps the first; an
+  // irregular one (motors saturated against the water) gets the start where it jumps least.
+  struct Candidate {
+    int cycles = 1;
+    double score = 0.0;
+    std::array<double, kMaxSwimCycles + 1> gap_m{}, gap_rad{};
+  };
+  std::vector<Candidate> candidates(static_cast<size_t>(starts));
+  double best = std::numeric_limits<double>::infinity();
+  for (int from = 0; from < starts; ++from) {
+    Candidate& c = candidates[size_t(from)];
+    std::vector<double> score(kMaxSwimCycles + 1, 0.0);
+    for (int m = 1; m <= kMaxSwimCycles; ++m) {
+      gap(from, m, &c.gap_m[size_t(m)], &c.gap_rad[size_t(m)]);
+      score[size_t(m)] = c.gap_m[size_t(m)] / length + c.gap_rad[size_t(m)];
+    }
+    c.cycles = options.cycles > 0 ? std::min(options.cycles, kMaxSwimCycles) : choose_swim_cycles(score);
+    c.score = score[size_t(c.cycles)];
+    best = std::min(best, c.score);
+  }
+  int start = 0;
+  while (candidates[size_t(start)].score > 1.1 * best + kSwimClosureSlack) ++start;
+  out.cycles = candidates[size_t(start)].cycles;
+  out.gap_m = candidates[size_t(start)].gap_m;
+  out.gap_rad = candidates[size_t(start)].gap_rad;
   auto& gap_m = out.gap_m;
   auto& gap_rad = out.gap_rad;
-  std::vector<double> score(kMaxSwimCycles + 1, 0.0);
-  for (int m = 1; m <= kMaxSwimCycles; ++m) {
-    const Rigid undo = b0 * torso_frame(m * keys).inverse();
-    for (size_t i = 0; i < n; ++i) {
-      const PartPose end = undo * world[size_t(m * keys)][i];
-      gap_m[size_t(m)] = std::max(gap_m[size_t(m)], glm::length(end.translation - world[0][i].translation));
-      gap_rad[size_t(m)] = std::max(gap_rad[size_t(m)], rotation_angle(end.rotation, world[0][i].rotation));
-    }
-    score[size_t(m)] = gap_m[size_t(m)] / body_length(plan) + gap_rad[size_t(m)];
-  }
-  out.cycles = options.cycles > 0 ? std::min(options.cycles, kMaxSwimCycles) : choose_swim_cycles(score);
+  out.first_step += start * out.stride;
+  world.erase(world.begin(), world.begin() + start);
+  com.erase(com.begin(), com.begin() + start);
+  const Rigid b0 = torso_frame(0);
   const int last = out.cycles * keys;
   out.loop_error_m = gap_m[size_t(out.cycles)];
   out.loop_error_rad = gap_rad[size_t(out.cycles)];

@@ -15,6 +15,9 @@ struct SwimSampling {
   int settle_periods = 4;      // simulated before sampling, so the gait has settled
   double max_dt = 0.01;        // the simulation's usual step (SimConfig::dt)
   int cycles = 0;              // periods in the loop; 0 = the shortest that closes (see below)
+  // The loop may start at any key of this many periods after settling (0: at the first): an
+  // irregular gait (motors saturated against the water) closes far better from some starts.
+  int search_periods = 12;
   DragModel drag = SimConfig{}.drag_model;  // the creature's water (Creature::drag)
 };
 

@@ -179,5 +179,43 @@ TEST(SwimCycles, LoopOverSeveralPeriods) {
     EXPECT_LT(pose_gap(s.clip.to_clip[last - 1] * world[i], s.clip.poses[last - 1][i]), 1e-12);
 }
 
+// A gait that repeats keeps the first start after settling; the loop error is that start's.
+TEST(SwimStart, ARepeatingGaitLoopsFromTheFirstSettledKey) {
+  const BodyPlan plan = expand(creature_from_json_text(test::darter_json(), "darter").genome);
+  const SwimSampling opt;
+  const SwimSample s = sample_swim(plan, opt);
+  EXPECT_EQ(s.first_step, opt.settle_periods * s.stride * (int(s.clip.times.size()) - 1));
+}
+
+// The bundled open-ends champion never quite repeats (motors saturated against the water):
+// from the first settled key its loop jumped 410 mm and 53 degrees. Among the starts of 12
+// periods one closes about eight times better, and its keys are still the simulation's states.
+TEST(SwimStart, AnIrregularGaitLoopsFromItsBestClosingStart) {
+  const Creature streak = load_creature(std::string(EVQ_SOURCE_DIR) + "/assets/creatures/streak.creature.json");
+  const BodyPlan plan = expand(streak.genome);
+  SwimSampling first;
+  first.drag = streak.drag;
+  first.search_periods = 0;
+  const SwimSample from_first = sample_swim(plan, first);
+  SwimSampling best = first;
+  best.search_periods = 12;
+  const SwimSample s = sample_swim(plan, best);
+  EXPECT_GT(from_first.loop_error_m, 0.3);
+  EXPECT_LT(s.loop_error_m, 0.15 * from_first.loop_error_m);
+  EXPECT_LT(s.loop_error_rad, 0.15 * from_first.loop_error_rad);
+  EXPECT_LT(s.loop_error_m, 0.02 * body_length(plan));
+  EXPECT_GT(s.first_step, from_first.first_step);
+  EXPECT_LT(s.first_step, from_first.first_step + 12 * s.stride * (int(s.clip.times.size()) - 1) * s.cycles);
+  const size_t k = s.clip.times.size() / 2;
+  Swimmer sim(plan, s.config);
+  for (int i = 0; i < s.first_step + int(k) * s.stride; ++i) {
+    sim.drive_controllers();
+    ASSERT_TRUE(sim.step());
+  }
+  const std::vector<PartPose> world = part_poses(sim);
+  for (size_t i = 0; i < world.size(); ++i)
+    EXPECT_LT(pose_gap(s.clip.to_clip[k] * world[i], s.clip.poses[k][i]), 1e-12) << "part " << i;
+}
+
 }  // namespace
 }  // namespace evo::exporter
