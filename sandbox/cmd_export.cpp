@@ -5,6 +5,7 @@
 
 #include "commands.h"
 #include "export/export_creature.h"
+#include "export/sample.h"
 #include "genome/creature_file.h"
 
 namespace evo::cli {
@@ -37,9 +38,11 @@ Command add_export(CLI::App& root) {
             const Creature c = load_creature(o->creature);
             o->opt.source = o->creature;
             const exporter::CreatureExportReport r = exporter::export_creature(c, o->out, o->opt);
-            std::printf("%s: %d parts (torso: part %d), swim %.3f s in %d keys (loop closure %.2g mm, %.2g deg)",
-                        o->out.c_str(), r.parts, r.torso, r.swim_seconds, r.swim_keys, r.loop_error_m * 1e3,
-                        r.loop_error_rad * 57.29577951308232);
+            const bool spread = r.loop_error_m > exporter::kSpreadLoopGapAbove;
+            std::printf("%s: %d parts (torso: part %d), swim %.3f s in %d keys (%s %.2g mm, %.2g deg%s)",
+                        o->out.c_str(), r.parts, r.torso, r.swim_seconds, r.swim_keys,
+                        spread ? "the gait misses its start by" : "loop closure", r.loop_error_m * 1e3,
+                        r.loop_error_rad * 57.29577951308232, spread ? ", spread over the loop" : "");
             if (r.follow_keys > 0)
               std::printf(", follow (brain \"%s\") %.2f s in %d keys, %.0f%% of the path%s", r.brain.c_str(),
                           r.follow_seconds, r.follow_keys, 100.0 * r.follow_progress,

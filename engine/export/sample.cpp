@@ -185,8 +185,40 @@ SwimSample sample_swim(const BodyPlan& plan, const SwimSampling& options) {
     clip.poses.push_back(std::move(key));
     clip.to_clip.push_back(to_clip);
   }
+  if (out.loop_error_m > kSpreadLoopGapAbove) spread_loop_gap(plan, &clip);
   clip.poses.back() = clip.poses.front();
   return out;
+}
+
+void spread_loop_gap(const BodyPlan& plan, Clip* clip) {
+  const size_t last = clip->poses.size() - 1, n = plan.parts.size();
+  if (last < 1) return;
+  // Joint-space poses: each part relative to its parent (the root in the clip's frame).
+  auto local = [&](const std::vector<PartPose>& key, size_t i) {
+    const int p = plan.parts[i].parent;
+    return p < 0 ? key[i] : key[size_t(p)].inverse() * key[i];
+  };
+  // What turns each part's last local pose into its first, about the part's own pivot; a
+  // child's pivot sits on its parent's axis in both, so the translation is only the joint's
+  // tiny give and connections stay closed at every key.
+  std::vector<Rigid> gap(n);
+  for (size_t i = 0; i < n; ++i) {
+    gap[i] = local(clip->poses[last], i).inverse() * local(clip->poses[0], i);
+    if (gap[i].rotation.w < 0.0) gap[i].rotation = -gap[i].rotation;  // the short way round
+  }
+  const double span = clip->times[last] - clip->times[0];
+  for (size_t k = 1; k <= last; ++k) {
+    const double s = (clip->times[k] - clip->times[0]) / span;
+    std::vector<PartPose>& key = clip->poses[k];
+    std::vector<PartPose> locals(n);
+    for (size_t i = 0; i < n; ++i) locals[i] = local(key, i);
+    for (size_t i = 0; i < n; ++i) {
+      const Rigid part_of_gap{glm::slerp(glm::dquat(1, 0, 0, 0), gap[i].rotation, s), gap[i].translation * s};
+      const Rigid moved = locals[i] * part_of_gap;
+      const int p = plan.parts[i].parent;
+      key[i] = p < 0 ? moved : key[size_t(p)] * moved;  // parents come first: already moved
+    }
+  }
 }
 
 }  // namespace evo::exporter

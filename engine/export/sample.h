@@ -38,7 +38,8 @@ struct SwimSample {
   int first_step = 0;
   int stride = 1;
   // The gait's own mismatch between the sampled shapes at t = cycles·D and t = 0 after
-  // removing the net motion; the last key is then set to the first, hiding this much.
+  // removing the net motion; above kSpreadLoopGapAbove it is spread over the loop, below
+  // the last key is simply set to the first.
   double loop_error_m = 0.0;    // largest pivot distance
   double loop_error_rad = 0.0;  // largest rotation angle
   // The same mismatch for a loop of m periods, m = 1..kMaxSwimCycles ([0] unused).
@@ -58,6 +59,16 @@ void swim_timing(double period, double fps, double max_dt, double* dt, int* stri
 // turned so the mean swimming direction is +Z and translated so the mean centre of mass is
 // the origin. Throws std::runtime_error if the simulation blows up.
 SwimSample sample_swim(const BodyPlan& plan, const SwimSampling& options = {});
+
+// A loop that misses its start by more than this (largest pivot gap, m) has the miss spread
+// over the loop (spread_loop_gap) instead of hidden in a jump at the last key. Below it the
+// keys stay exactly the simulation's states.
+inline constexpr double kSpreadLoopGapAbove = 1e-3;
+
+// Turns each part, relative to its parent, by a growing share of what separates its pose at
+// the last key from the first (none at key 0, all of it at the last), so the loop closes
+// without a jump and every joint stays connected. The clip's to_clip is left as sampled.
+void spread_loop_gap(const BodyPlan& plan, Clip* clip);
 
 // score[m] (m = 1..size-1; score[0] unused): how badly the shape after m periods misses the
 // start. Returns the smallest m within twice the best score (plus kSwimClosureSlack).

@@ -188,8 +188,8 @@ TEST(SwimStart, ARepeatingGaitLoopsFromTheFirstSettledKey) {
 }
 
 // The bundled open-ends champion never quite repeats (motors saturated against the water):
-// from the first settled key its loop jumped 410 mm and 53 degrees. Among the starts of 12
-// periods one closes about eight times better, and its keys are still the simulation's states.
+// from the first settled key its loop missed by 410 mm and 53 degrees. Among the starts of 12
+// periods one closes about eight times better; the rest of the miss is spread over the loop.
 TEST(SwimStart, AnIrregularGaitLoopsFromItsBestClosingStart) {
   const Creature streak = load_creature(std::string(EVQ_SOURCE_DIR) + "/assets/creatures/streak.creature.json");
   const BodyPlan plan = expand(streak.genome);
@@ -206,15 +206,68 @@ TEST(SwimStart, AnIrregularGaitLoopsFromItsBestClosingStart) {
   EXPECT_LT(s.loop_error_m, 0.02 * body_length(plan));
   EXPECT_GT(s.first_step, from_first.first_step);
   EXPECT_LT(s.first_step, from_first.first_step + 12 * s.stride * (int(s.clip.times.size()) - 1) * s.cycles);
-  const size_t k = s.clip.times.size() / 2;
+  // Key 0 is the simulation's state at first_step, exactly (the spread starts from nothing).
   Swimmer sim(plan, s.config);
-  for (int i = 0; i < s.first_step + int(k) * s.stride; ++i) {
+  for (int i = 0; i < s.first_step; ++i) {
     sim.drive_controllers();
     ASSERT_TRUE(sim.step());
   }
   const std::vector<PartPose> world = part_poses(sim);
   for (size_t i = 0; i < world.size(); ++i)
-    EXPECT_LT(pose_gap(s.clip.to_clip[k] * world[i], s.clip.poses[k][i]), 1e-12) << "part " << i;
+    EXPECT_LT(pose_gap(s.clip.to_clip[0] * world[i], s.clip.poses[0][i]), 1e-12) << "part " << i;
+  // No jump where the loop wraps: the last step is no bigger than the loop's other steps.
+  auto step_size = [&](size_t k) {  // largest pivot move from key k to key k + 1
+    double d = 0.0;
+    for (size_t i = 0; i < plan.parts.size(); ++i)
+      d = std::max(d, glm::length(s.clip.poses[k + 1][i].translation - s.clip.poses[k][i].translation));
+    return d;
+  };
+  const size_t last = s.clip.times.size() - 1;
+  double largest_inside = 0.0;
+  for (size_t k = 0; k + 1 < last; ++k) largest_inside = std::max(largest_inside, step_size(k));
+  EXPECT_LE(step_size(last - 1), 1.05 * largest_inside);
+}
+
+// A two-part chain whose child ends the loop turned 0.4 rad further about its hinge than it
+// began: spread, the child turns by s * 0.4 rad more at loop fraction s, about its own pivot,
+// and the last key equals the first.
+TEST(SpreadLoopGap, TurnsEachJointByItsShareOfTheMissAboutItsPivot) {
+  BodyPlan plan;
+  plan.parts.resize(2);
+  plan.parts[0].length = 1.0;
+  plan.parts[1].parent = 0;
+  plan.parts[1].length = 0.5;
+  Clip clip;
+  const glm::dvec3 x(1, 0, 0);
+  const int keys = 8;
+  for (int k = 0; k <= keys; ++k) {
+    const double a = 0.3 * std::sin(2.0 * M_PI * k / keys) + 0.4 * k / keys;  // drifts 0.4 rad
+    const PartPose root{glm::angleAxis(0.1 * k, glm::dvec3(0, 1, 0)), glm::dvec3(0.0, 0.0, 0.01 * k)};
+    const PartPose child = root * PartPose{glm::angleAxis(a, x), glm::dvec3(0, 0, 1.0)};
+    clip.times.push_back(0.1 * k);
+    clip.poses.push_back({root, child});
+  }
+  // The root ends turned 0.8 rad and 8 cm on: that is its miss, spread the same way.
+  const Clip before = clip;
+  spread_loop_gap(plan, &clip);
+  for (int k = 0; k <= keys; ++k) {
+    const double s = double(k) / keys;
+    const PartPose& root = clip.poses[size_t(k)][0];
+    const PartPose& child = clip.poses[size_t(k)][1];
+    // The child's pivot stays at the end of the root's axis.
+    EXPECT_LT(glm::length(child.translation - root.apply(glm::dvec3(0, 0, 1.0))), 1e-12) << k;
+    // Its hinge angle: the sampled one less s times the 0.4 rad drift.
+    const PartPose rel = root.inverse() * child;
+    const double want = 0.3 * std::sin(2.0 * M_PI * k / keys) + 0.4 * k / keys - 0.4 * s;
+    EXPECT_NEAR(glm::angle(rel.rotation) * glm::sign(glm::axis(rel.rotation).x + 1e-300), want, 1e-9) << k;
+    // The root: its sampled pose less s times its own drift.
+    const PartPose want_root = before.poses[size_t(k)][0] *
+                               PartPose{glm::angleAxis(-0.8 * s, glm::dvec3(0, 1, 0)),
+                                        glm::angleAxis(-0.8, glm::dvec3(0, 1, 0)) * glm::dvec3(0.0, 0.0, -0.08) * s};
+    EXPECT_LT(pose_gap(root, want_root), 1e-9) << k;
+  }
+  EXPECT_LT(pose_gap(clip.poses[keys][0], clip.poses[0][0]), 1e-12);
+  EXPECT_LT(pose_gap(clip.poses[keys][1], clip.poses[0][1]), 1e-12);
 }
 
 }  // namespace
