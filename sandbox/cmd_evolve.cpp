@@ -11,6 +11,9 @@
 #include "evolve/checkpoint.h"
 #include "evolve/evaluator.h"
 #include "evolve/evolution.h"
+#include "evolve/selection.h"
+#include "evolve/swim_fitness.h"
+#include "genome/expand.h"
 
 namespace evo::cli {
 
@@ -105,6 +108,16 @@ int run_evolve(const EvolveOptions& o, const CLI::App* app) {
   for (const GenerationStats& g : state.history) total += g.seconds;
   std::fprintf(stderr, "evolve: best fitness %.4f after %d generations (%.1f s of evolution) -> %s/best.creature.json\n",
                last.best, state.generation + 1, total, o.out.c_str());
+  // Fitness is distance; what a viewer sees is speed for the size. The same measurement as
+  // `evoquarium swim` (10 s from rest, the run's water), so the numbers can be compared.
+  const std::vector<int> ranked = rank_population(state.population);
+  if (!ranked.empty()) {
+    const BodyPlan plan = expand(state.population[size_t(ranked[0])].genome);
+    const SwimReport r = measure_swim(plan, kSwimSeconds, s.trial.sim);
+    std::fprintf(stderr, "evolve: the best swims %.3f m/s = %.3f body lengths/s (%zu links, %.2f m) over %.0f s from rest%s\n",
+                 r.speed_m_per_s, r.speed_bl_per_s, plan.parts.size(), r.body_length_m, kSwimSeconds,
+                 r.blew_up ? " (the simulation blew up)" : "");
+  }
   return 0;
 }
 

@@ -47,6 +47,7 @@ TEST(EvolveCommand, WritesTheRunAndResumesExactly) {
   const std::string common = " --population 12 --steps 120 --seed 5";
   Result r = run("evolve" + common + " --generations 3 --threads 2 --out " + a);
   ASSERT_EQ(r.code, 0) << r.out;
+  const std::string evolve_out = r.out;
   for (const char* f : {"best.creature.json", "checkpoint.json", "generations.csv", "population/000.creature.json",
                         "population/001.creature.json"})
     EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(a) / f)) << f;
@@ -59,6 +60,13 @@ TEST(EvolveCommand, WritesTheRunAndResumesExactly) {
   r = run("evolve --generations 3 --threads 1 --resume --out " + b);
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_EQ(evo::read_file(a + "/best.creature.json"), evo::read_file(b + "/best.creature.json"));
+
+  // The run ends by saying how fast its best swims: what `swim` measures (10 s from rest).
+  r = run("swim --json --creature " + a + "/best.creature.json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  char said[64];
+  std::snprintf(said, sizeof said, "= %.3f body lengths/s", nlohmann::json::parse(r.out)["speed_bl_per_s"].get<double>());
+  EXPECT_NE(evolve_out.find(said), std::string::npos) << said << "\n" << evolve_out;
 
   r = run("swim --seconds 2 --json --creature " + a + "/best.creature.json");
   ASSERT_EQ(r.code, 0) << r.out;
