@@ -95,8 +95,8 @@ int run_evolve(const EvolveOptions& o, const CLI::App* app) {
       bar.update(gen + 0.999 * (total ? double(done) / double(total) : 1.0), status);
     });
     char line[160];
-    std::snprintf(line, sizeof line, "gen %d best %.3f mean %.3f min %.3f | blowups %d cutoffs %d | %.0f evals/s",
-                  g.generation, g.best, g.mean, g.min, g.blowups, g.cutoffs, g.evals_per_s);
+    std::snprintf(line, sizeof line, "gen %d best %.3f mean %.3f min %.3f | blowups %d cutoffs %d | %.0f evals/s, %d reused",
+                  g.generation, g.best, g.mean, g.min, g.blowups, g.cutoffs, g.evals_per_s, g.reused);
     status = line;
     write_generation_files(o.out, state);
     bar.update(gen + 1, status);

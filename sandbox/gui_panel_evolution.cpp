@@ -134,6 +134,10 @@ void stage1(App& app) {
     const GenerationStats& g = app.snapshot->history.back();
     ImGui::TextDisabled("best %.2f  mean %.2f  %.0f evals/s  %d blew up  %d cut", g.best, g.mean,
                         g.evals_per_s, g.blowups, g.cutoffs);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("%d simulated, %d reused: offspring that grew a body already simulated\n"
+                        "last generation take its score (the same bits) instead of swimming again.",
+                        g.evaluations, g.reused);
   } else {
     ImGui::TextDisabled("fitness: distance swum (higher is better)");
   }
