@@ -1,9 +1,9 @@
 #pragma once
 // Scores carried over to an offspring whose body is one already simulated. Variation often
 // changes only genes the body does not express (a node past the recursion limit, a control
-// point beyond N, a phase gene with phase offsets off), so in a paper-scale run about a third
-// of each generation's offspring grow exactly the body of an individual of the previous
-// generation (measured, notes on issue 4). The simulation is deterministic, so the earlier
+// point beyond N, a phase gene with phase offsets off), so in paper-scale runs a tenth (open
+// ends) to a third (the default water) of the offspring grow exactly the body of an
+// individual of the previous generation (measured, notes on issue 4). The simulation is deterministic, so the earlier
 // score is the score; only the quarter-time cut-off, whose threshold changes from generation
 // to generation, has to be replayed. Reusing changes no result, bit for bit.
 #include <string>
