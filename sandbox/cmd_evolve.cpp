@@ -94,9 +94,10 @@ int run_evolve(const EvolveOptions& o, const CLI::App* app) {
       // Stay short of the next whole unit: the generation counts as done once its files are written.
       bar.update(gen + 0.999 * (total ? double(done) / double(total) : 1.0), status);
     });
-    char line[160];
-    std::snprintf(line, sizeof line, "gen %d best %.3f mean %.3f min %.3f | blowups %d cutoffs %d | %.0f evals/s, %d reused",
-                  g.generation, g.best, g.mean, g.min, g.blowups, g.cutoffs, g.evals_per_s, g.reused);
+    char line[192];
+    std::snprintf(line, sizeof line,
+                  "gen %d best %.3f (%.2f BL/s) mean %.3f min %.3f | blowups %d cutoffs %d | %.0f evals/s, %d reused",
+                  g.generation, g.best, g.best_bl_per_s, g.mean, g.min, g.blowups, g.cutoffs, g.evals_per_s, g.reused);
     status = line;
     write_generation_files(o.out, state);
     bar.update(gen + 1, status);
@@ -113,9 +114,9 @@ int run_evolve(const EvolveOptions& o, const CLI::App* app) {
   const std::vector<int> ranked = rank_population(state.population);
   if (!ranked.empty()) {
     const BodyPlan plan = expand(state.population[size_t(ranked[0])].genome);
-    const SwimReport r = measure_swim(plan, kSwimSeconds, s.trial.sim);
+    const SwimReport r = measure_swim(plan, kSpeedReportSeconds, s.trial.sim);
     std::fprintf(stderr, "evolve: the best swims %.3f m/s = %.3f body lengths/s (%zu links, %.2f m) over %.0f s from rest%s\n",
-                 r.speed_m_per_s, r.speed_bl_per_s, plan.parts.size(), r.body_length_m, kSwimSeconds,
+                 r.speed_m_per_s, r.speed_bl_per_s, plan.parts.size(), r.body_length_m, kSpeedReportSeconds,
                  r.blew_up ? " (the simulation blew up)" : "");
   }
   return 0;

@@ -17,7 +17,7 @@ namespace evo::cli {
 Command add_swim(CLI::App& root) {
   struct Options {
     std::string creature;
-    double seconds = kSwimSeconds;
+    double seconds = kSpeedReportSeconds;
     double dt = SimConfig{}.dt;
     DragModel drag = SimConfig{}.drag_model;
     bool json = false;

@@ -24,10 +24,6 @@ Command add_export(CLI::App& root);    // cmd_export.cpp: glTF 2.0 export of an 
 Command add_train(CLI::App& root);     // cmd_train.cpp: stage-2 training of a path-following brain
 Command add_follow(CLI::App& root);    // cmd_follow.cpp: follow a path with a brain, report how well
 
-// How long `swim` swims a creature by default, and `evolve` its best at the end: one
-// measurement, so the two report the same speed.
-inline constexpr double kSwimSeconds = 10.0;
-
 // --drag crossflow|open-ends|paper: the water model a stage-1 swim runs in (SimConfig).
 inline void add_drag_option(CLI::App* app, DragModel& drag) {
   app->add_option_function<std::string>(

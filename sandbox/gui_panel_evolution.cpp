@@ -132,12 +132,14 @@ void stage1(App& app) {
              "generation");
   if (app.snapshot && !app.snapshot->history.empty()) {
     const GenerationStats& g = app.snapshot->history.back();
-    ImGui::TextDisabled("best %.2f  mean %.2f  %.0f evals/s  %d blew up  %d cut", g.best, g.mean,
-                        g.evals_per_s, g.blowups, g.cutoffs);
+    ImGui::TextDisabled("best %.2f (%.2f BL/s)  mean %.2f  %.0f evals/s", g.best, g.best_bl_per_s, g.mean,
+                        g.evals_per_s);
     if (ImGui::IsItemHovered())
-      ImGui::SetTooltip("%d simulated, %d reused: offspring that grew a body already simulated\n"
+      ImGui::SetTooltip("The best swims %.3f body lengths/s (10 s from rest, as evoquarium swim).\n"
+                        "%d blew up, %d cut off at a quarter of the trial.\n"
+                        "%d simulated, %d reused: offspring that grew a body already simulated\n"
                         "last generation take its score (the same bits) instead of swimming again.",
-                        g.evaluations, g.reused);
+                        g.best_bl_per_s, g.blowups, g.cutoffs, g.evaluations, g.reused);
   } else {
     ImGui::TextDisabled("fitness: distance swum (higher is better)");
   }

@@ -99,7 +99,8 @@ EvolutionSettings settings_from(const Field& j) {
 json stats_json(const GenerationStats& g) {
   return json{{"generation", g.generation}, {"best", g.best},   {"mean", g.mean},
               {"min", g.min},               {"blowups", g.blowups}, {"cutoffs", g.cutoffs},
-              {"evaluations", g.evaluations}, {"reused", g.reused}, {"evals_per_s", g.evals_per_s},
+              {"evaluations", g.evaluations}, {"reused", g.reused}, {"best_bl_per_s", g.best_bl_per_s},
+              {"evals_per_s", g.evals_per_s},
               {"seconds", g.seconds}};
 }
 
@@ -113,6 +114,7 @@ GenerationStats stats_from(const Field& j) {
   g.cutoffs = j["cutoffs"].integer(0, 100000);
   g.evaluations = j["evaluations"].integer(0, 100000);
   if (j.find("reused")) g.reused = j["reused"].integer(0, 100000);  // absent before score reuse
+  if (j.find("best_bl_per_s")) g.best_bl_per_s = j["best_bl_per_s"].number();
   g.evals_per_s = j["evals_per_s"].number();
   g.seconds = j["seconds"].number();
   return g;
@@ -227,8 +229,9 @@ std::string generations_csv(const std::vector<GenerationStats>& history) {
   std::string out = std::string(kGenerationsCsvHeader) + "\n";
   char row[256];
   for (const GenerationStats& g : history) {
-    std::snprintf(row, sizeof row, "%d,%.9g,%.9g,%.9g,%d,%d,%.4g,%.4g,%d,%d\n", g.generation, g.best, g.mean,
-                  g.min, g.blowups, g.cutoffs, g.evals_per_s, g.seconds, g.evaluations, g.reused);
+    std::snprintf(row, sizeof row, "%d,%.9g,%.9g,%.9g,%d,%d,%.4g,%.4g,%d,%d,%.6g\n", g.generation, g.best,
+                  g.mean, g.min, g.blowups, g.cutoffs, g.evals_per_s, g.seconds, g.evaluations, g.reused,
+                  g.best_bl_per_s);
     out += row;
   }
   return out;

@@ -27,9 +27,10 @@ void save_checkpoint(const std::string& path, const EvolutionState& st);  // ato
 EvolutionState load_checkpoint(const std::string& path);
 
 // generations.csv: the header line, then one row per completed generation. `evaluations` are
-// the simulations run, `reused` the offspring scored from an identical body (score_reuse.h).
+// the simulations run, `reused` the offspring scored from an identical body (score_reuse.h),
+// `best_bl_per_s` the best's speed in body lengths per second (GenerationStats).
 inline constexpr const char* kGenerationsCsvHeader =
-    "generation,best,mean,min,blowups,cutoffs,evals_per_s,seconds,evaluations,reused";
+    "generation,best,mean,min,blowups,cutoffs,evals_per_s,seconds,evaluations,reused,best_bl_per_s";
 std::string generations_csv(const std::vector<GenerationStats>& history);
 
 // The population's best creature as a Creature (name "gen<G>-<id>", fitness set).

@@ -68,6 +68,12 @@ GenerationStats population_stats(const std::vector<Individual>& pop, int generat
   return g;
 }
 
+double best_speed_bl_per_s(const std::vector<Individual>& pop, const SimConfig& sim) {
+  const std::vector<int> ranked = rank_population(pop);
+  if (ranked.empty()) return 0.0;
+  return measure_swim(expand(pop[size_t(ranked[0])].genome), kSpeedReportSeconds, sim).speed_bl_per_s;
+}
+
 GenerationStats run_generation(EvolutionState& state, Evaluator& evaluator,
                                const std::function<void(size_t, size_t)>& on_progress) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -120,6 +126,15 @@ GenerationStats run_generation(EvolutionState& state, Evaluator& evaluator,
   g.evaluations = int(pending.size());
   g.reused = reused;
   g.evals_per_s = eval_seconds > 0.0 ? double(pending.size()) / eval_seconds : 0.0;
+  // An elite best (the usual case) swims as it did: its speed is carried, not measured again.
+  const std::vector<int> ranked = rank_population(next);
+  const uint64_t best_id = ranked.empty() ? 0 : next[size_t(ranked[0])].id;
+  const std::vector<int> was = rank_population(state.population);
+  if (!state.history.empty() && !was.empty() && state.population[size_t(was[0])].id == best_id &&
+      next[size_t(ranked[0])].origin == Origin::Elite)
+    g.best_bl_per_s = state.history.back().best_bl_per_s;
+  else
+    g.best_bl_per_s = best_speed_bl_per_s(next, s.trial.sim);
   g.seconds = seconds_since(t0);
   state.population = std::move(next);
   state.generation = gen;

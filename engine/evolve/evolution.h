@@ -34,6 +34,9 @@ struct GenerationStats {
   int blowups = 0, cutoffs = 0;              // in the population of this generation
   int evaluations = 0;                       // simulations run (unchanged elites are not re-run)
   int reused = 0;                            // offspring scored from an identical earlier body
+  // The best's speed as `evoquarium swim` measures it (kSpeedReportSeconds from rest, the
+  // run's water), body lengths/s: fitness is distance, this is what a viewer sees.
+  double best_bl_per_s = 0.0;
   double evals_per_s = 0.0;                  // evaluations / evaluation wall time
   double seconds = 0.0;                      // wall time of the generation
 };
@@ -70,5 +73,8 @@ GenerationStats run_generation(EvolutionState& state, Evaluator& evaluator,
                                const std::function<void(size_t done, size_t total)>& on_progress = {});
 
 GenerationStats population_stats(const std::vector<Individual>& pop, int generation);
+
+// GenerationStats::best_bl_per_s of `pop` (its best by rank_population), swum in `sim`.
+double best_speed_bl_per_s(const std::vector<Individual>& pop, const SimConfig& sim);
 
 }  // namespace evo

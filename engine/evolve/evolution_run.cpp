@@ -193,6 +193,7 @@ void EvolutionRun::apply_requests(const std::vector<Individual>* previous) {
     g.min = fresh.min;
     g.blowups = fresh.blowups;
     g.cutoffs = fresh.cutoffs;
+    g.best_bl_per_s = best_speed_bl_per_s(state_.population, state_.settings.trial.sim);
   }
 }
 

@@ -64,6 +64,10 @@ int cutoff_step(const SwimTrial& trial);
 // Swims `plan` straight from rest in still water, driven by its motor programs.
 SwimScore swim_trial(const BodyPlan& plan, const SwimTrial& trial);
 
+// How long a speed report swims a creature from rest: `evoquarium swim` by default, and each
+// generation's best in the evolution's statistics, so the two give the same number.
+inline constexpr double kSpeedReportSeconds = 10.0;
+
 // How fast a creature swims (evoquarium swim): net displacement of the centre of mass over
 // `seconds` from rest (start-up included, as a viewer sees it), and that in body lengths.
 struct SwimReport {

@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "evolve/checkpoint.h"
 #include "genome/creature_file.h"
+#include "genome/expand.h"
 #include "evolve_fixtures.h"
 
 namespace evo {
@@ -96,6 +97,21 @@ TEST(Evolution, StatsAndTheCutOffRule) {
     } else if (!i.score.blew_up) {
       EXPECT_EQ(i.score.steps, 200);
     }
+}
+
+// Each generation reports how fast its best swims, as `evoquarium swim` would measure it.
+TEST(Evolution, EachGenerationSaysHowFastItsBestSwims) {
+  EvolutionSettings s = small_settings(16, 4, 150);
+  s.trial.sim.drag_model = DragModel::OpenEnds;  // measured in the run's water
+  ThreadEvaluator ev(2);
+  EvolutionState st = start_evolution(s);
+  while (!st.finished()) {
+    run_generation(st, ev);
+    const Individual& best = st.population[size_t(rank_population(st.population)[0])];
+    const SwimReport r = measure_swim(expand(best.genome), kSpeedReportSeconds, s.trial.sim);
+    EXPECT_EQ(bits(st.history.back().best_bl_per_s), bits(r.speed_bl_per_s)) << "generation " << st.generation;
+    EXPECT_GT(r.speed_bl_per_s, 0.0);
+  }
 }
 
 TEST(Determinism, ResumedRunEqualsUnbrokenRun) {
@@ -214,11 +230,11 @@ TEST(Evolution, GenerationFilesHaveTheHeaderAndOneRowPerGeneration) {
   std::istringstream csv(read_file(dir.str() + "/generations.csv"));
   std::string line;
   std::getline(csv, line);
-  EXPECT_EQ(line, "generation,best,mean,min,blowups,cutoffs,evals_per_s,seconds,evaluations,reused");
+  EXPECT_EQ(line, "generation,best,mean,min,blowups,cutoffs,evals_per_s,seconds,evaluations,reused,best_bl_per_s");
   int rows = 0;
   while (std::getline(csv, line)) {
     EXPECT_EQ(line.rfind(std::to_string(rows) + ",", 0), 0u) << line;
-    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 9);
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 10);
     ++rows;
   }
   EXPECT_EQ(rows, 3);

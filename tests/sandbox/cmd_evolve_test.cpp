@@ -52,7 +52,7 @@ TEST(EvolveCommand, WritesTheRunAndResumesExactly) {
                         "population/001.creature.json"})
     EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(a) / f)) << f;
   const std::string csv = evo::read_file(a + "/generations.csv");
-  EXPECT_EQ(csv.rfind("generation,best,mean,min,blowups,cutoffs,evals_per_s,seconds,evaluations,reused\n", 0), 0u);
+  EXPECT_EQ(csv.rfind("generation,best,mean,min,blowups,cutoffs,evals_per_s,seconds,evaluations,reused,best_bl_per_s\n", 0), 0u);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
 
   // Two generations, then resumed to three on one thread: the same best creature, bit for bit.
