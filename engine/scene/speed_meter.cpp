@@ -1,6 +1,5 @@
 #include "scene/speed_meter.h"
 
-#include "brain/torso.h"
 #include "genome/expand.h"
 #include "sim/ode_context.h"
 
@@ -68,11 +67,11 @@ void SpeedMeter::worker() {
     lock.unlock();
     SimConfig sim = sim_;
     sim.drag_model = q.water;
-    const CreatureProbe probe = probe_creature(expand(q.genome), sim, seconds_);
+    const SwimReport swum = measure_swim(expand(q.genome), seconds_, sim);
     SpeedResult r;
-    r.speed = probe.speed;
-    r.body_length = probe.body_length;
-    r.blew_up = probe.blew_up;
+    r.speed = swum.speed_m_per_s;
+    r.body_length = swum.body_length_m;
+    r.blew_up = swum.blew_up;
     lock.lock();
     if (epoch == epoch_) {
       done_[q.id] = r;

@@ -10,13 +10,17 @@
 #include <thread>
 #include <unordered_map>
 
+#include "evolve/swim_fitness.h"
 #include "genome/genome.h"
 #include "sim/swimmer.h"
 
 namespace evo {
 
+// Measured as `evoquarium swim` measures (evolve/swim_fitness.h measure_swim: the centre of
+// mass's net displacement from rest), so the table agrees with the command line, the
+// generation's "best ... BL/s" and generations.csv.
 struct SpeedResult {
-  double speed = 0.0;        // m/s along the measured forward direction (brain/torso.h)
+  double speed = 0.0;        // m/s, net displacement over the time swum
   double body_length = 0.0;  // m
   bool blew_up = false;
   double bl_per_s() const { return body_length > 0.0 ? speed / body_length : 0.0; }
@@ -26,7 +30,7 @@ class SpeedMeter {
  public:
   // `sim` is the simulation every measurement uses, but for the water, which comes with each
   // request (a run's creatures swim in the run's water).
-  explicit SpeedMeter(SimConfig sim = {}, double seconds = 4.0);
+  explicit SpeedMeter(SimConfig sim = {}, double seconds = kSpeedReportSeconds);
   ~SpeedMeter();
   SpeedMeter(const SpeedMeter&) = delete;
   SpeedMeter& operator=(const SpeedMeter&) = delete;

@@ -75,10 +75,10 @@ TEST(SpeedMeter, MeasuresInTheBackgroundOnceAnId) {
   EXPECT_GT(r->body_length, 0.0);
   EXPECT_FALSE(meter.get(8).has_value());
   EXPECT_EQ(meter.queued(), 0u);
-  // The same measurement as brain/torso.h's probe.
-  const CreatureProbe p = probe_creature(expand(g), {}, 2.0);
-  EXPECT_EQ(r->speed, p.speed);
-  EXPECT_EQ(r->bl_per_s(), p.speed / p.body_length);
+  // The same measurement as `evoquarium swim`.
+  const SwimReport p = measure_swim(expand(g), 2.0);
+  EXPECT_EQ(r->speed, p.speed_m_per_s);
+  EXPECT_EQ(r->bl_per_s(), p.speed_bl_per_s);
 }
 
 TEST(SpeedMeter, EachRequestSwimsInItsOwnWaterAndForgetStartsAfresh) {
@@ -94,8 +94,8 @@ TEST(SpeedMeter, EachRequestSwimsInItsOwnWaterAndForgetStartsAfresh) {
   SimConfig open;
   open.drag_model = DragModel::OpenEnds;
   ASSERT_TRUE(meter.get(1) && meter.get(2));
-  EXPECT_EQ(meter.get(1)->speed, probe_creature(expand(g), {}, 2.0).speed);
-  EXPECT_EQ(meter.get(2)->speed, probe_creature(expand(g), open, 2.0).speed);
+  EXPECT_EQ(meter.get(1)->speed, measure_swim(expand(g), 2.0).speed_m_per_s);
+  EXPECT_EQ(meter.get(2)->speed, measure_swim(expand(g), 2.0, open).speed_m_per_s);
   EXPECT_NE(meter.get(1)->speed, meter.get(2)->speed);
   // A new run reuses ids for other creatures: forget() drops the old results, and id 1 is
   // measured again, now in open-ends water.
@@ -104,7 +104,7 @@ TEST(SpeedMeter, EachRequestSwimsInItsOwnWaterAndForgetStartsAfresh) {
   meter.request(1, g, DragModel::OpenEnds);
   meter.drain();
   ASSERT_TRUE(meter.get(1).has_value());
-  EXPECT_EQ(meter.get(1)->speed, probe_creature(expand(g), open, 2.0).speed);
+  EXPECT_EQ(meter.get(1)->speed, measure_swim(expand(g), 2.0, open).speed_m_per_s);
 }
 
 TEST(TrainingRun, RunsToTheEndInTheBackgroundAndPublishesTheBest) {
