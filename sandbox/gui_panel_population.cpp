@@ -82,7 +82,7 @@ void population_panel(App& app) {
     return;
   }
   for (PopulationRow& r : app.rows)
-    if (std::optional<SpeedResult> s = app.speed_meter->get(r.id)) r.speed_bl = s->bl_per_s();
+    if (std::optional<SwimReport> s = app.speed_meter->get(r.id)) r.speed_bl = s->speed_bl_per_s;
 
   const int selected = find_row(app.rows, app.creature_id);
   const bool running = app.run && (app.run->status() == RunStatus::Running ||

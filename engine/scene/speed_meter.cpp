@@ -37,7 +37,7 @@ void SpeedMeter::forget() {
   if (!busy_) idle_.notify_all();
 }
 
-std::optional<SpeedResult> SpeedMeter::get(uint64_t id) const {
+std::optional<SwimReport> SpeedMeter::get(uint64_t id) const {
   std::lock_guard<std::mutex> lock(mutex_);
   auto it = done_.find(id);
   if (it == done_.end()) return std::nullopt;
@@ -67,11 +67,7 @@ void SpeedMeter::worker() {
     lock.unlock();
     SimConfig sim = sim_;
     sim.drag_model = q.water;
-    const SwimReport swum = measure_swim(expand(q.genome), seconds_, sim);
-    SpeedResult r;
-    r.speed = swum.speed_m_per_s;
-    r.body_length = swum.body_length_m;
-    r.blew_up = swum.blew_up;
+    const SwimReport r = measure_swim(expand(q.genome), seconds_, sim);
     lock.lock();
     if (epoch == epoch_) {
       done_[q.id] = r;

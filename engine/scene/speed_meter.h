@@ -16,16 +16,6 @@
 
 namespace evo {
 
-// Measured as `evoquarium swim` measures (evolve/swim_fitness.h measure_swim: the centre of
-// mass's net displacement from rest), so the table agrees with the command line, the
-// generation's "best ... BL/s" and generations.csv.
-struct SpeedResult {
-  double speed = 0.0;        // m/s, net displacement over the time swum
-  double body_length = 0.0;  // m
-  bool blew_up = false;
-  double bl_per_s() const { return body_length > 0.0 ? speed / body_length : 0.0; }
-};
-
 class SpeedMeter {
  public:
   // `sim` is the simulation every measurement uses, but for the water, which comes with each
@@ -38,7 +28,9 @@ class SpeedMeter {
   // Queues `genome` under `id` unless it is measured or queued already. Newer requests go
   // first when `urgent` (the row the user just selected).
   void request(uint64_t id, const Genome& genome, DragModel water, bool urgent = false);
-  std::optional<SpeedResult> get(uint64_t id) const;
+  // Measured as `evoquarium swim` measures (measure_swim), so the table agrees with the
+  // command line, the generation's "best ... BL/s" and generations.csv.
+  std::optional<SwimReport> get(uint64_t id) const;
   // Drops every result and request, and the result of the measurement under way: ids are
   // generation and slot, so a new run reuses the ids of the last one for other creatures.
   void forget();
@@ -60,7 +52,7 @@ class SpeedMeter {
   };
   std::deque<Request> queue_;
   uint64_t epoch_ = 0;  // counts forget(): a result measured before the last one is dropped
-  std::unordered_map<uint64_t, SpeedResult> done_;
+  std::unordered_map<uint64_t, SwimReport> done_;
   std::unordered_map<uint64_t, bool> pending_;
   bool busy_ = false;
   bool quit_ = false;

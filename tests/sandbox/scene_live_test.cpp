@@ -70,15 +70,15 @@ TEST(SpeedMeter, MeasuresInTheBackgroundOnceAnId) {
   meter.request(7, g, DragModel::CrossFlow);
   meter.request(7, g, DragModel::CrossFlow);  // already queued: ignored
   meter.drain();
-  const std::optional<SpeedResult> r = meter.get(7);
+  const std::optional<SwimReport> r = meter.get(7);
   ASSERT_TRUE(r.has_value());
-  EXPECT_GT(r->body_length, 0.0);
+  EXPECT_GT(r->body_length_m, 0.0);
   EXPECT_FALSE(meter.get(8).has_value());
   EXPECT_EQ(meter.queued(), 0u);
   // The same measurement as `evoquarium swim`.
   const SwimReport p = measure_swim(expand(g), 2.0);
-  EXPECT_EQ(r->speed, p.speed_m_per_s);
-  EXPECT_EQ(r->bl_per_s(), p.speed_bl_per_s);
+  EXPECT_EQ(r->speed_m_per_s, p.speed_m_per_s);
+  EXPECT_EQ(r->speed_bl_per_s, p.speed_bl_per_s);
 }
 
 TEST(SpeedMeter, EachRequestSwimsInItsOwnWaterAndForgetStartsAfresh) {
@@ -94,9 +94,9 @@ TEST(SpeedMeter, EachRequestSwimsInItsOwnWaterAndForgetStartsAfresh) {
   SimConfig open;
   open.drag_model = DragModel::OpenEnds;
   ASSERT_TRUE(meter.get(1) && meter.get(2));
-  EXPECT_EQ(meter.get(1)->speed, measure_swim(expand(g), 2.0).speed_m_per_s);
-  EXPECT_EQ(meter.get(2)->speed, measure_swim(expand(g), 2.0, open).speed_m_per_s);
-  EXPECT_NE(meter.get(1)->speed, meter.get(2)->speed);
+  EXPECT_EQ(meter.get(1)->speed_m_per_s, measure_swim(expand(g), 2.0).speed_m_per_s);
+  EXPECT_EQ(meter.get(2)->speed_m_per_s, measure_swim(expand(g), 2.0, open).speed_m_per_s);
+  EXPECT_NE(meter.get(1)->speed_m_per_s, meter.get(2)->speed_m_per_s);
   // A new run reuses ids for other creatures: forget() drops the old results, and id 1 is
   // measured again, now in open-ends water.
   meter.forget();
@@ -104,7 +104,7 @@ TEST(SpeedMeter, EachRequestSwimsInItsOwnWaterAndForgetStartsAfresh) {
   meter.request(1, g, DragModel::OpenEnds);
   meter.drain();
   ASSERT_TRUE(meter.get(1).has_value());
-  EXPECT_EQ(meter.get(1)->speed, measure_swim(expand(g), 2.0, open).speed_m_per_s);
+  EXPECT_EQ(meter.get(1)->speed_m_per_s, measure_swim(expand(g), 2.0, open).speed_m_per_s);
 }
 
 TEST(TrainingRun, RunsToTheEndInTheBackgroundAndPublishesTheBest) {
