@@ -35,17 +35,16 @@ Command add_swim(CLI::App& root) {
   app->add_flag("--json", o->json, "Print one JSON object instead of text");
   return {app, [o, app] {
             const Creature c = load_creature(o->creature);
-            if (!app->count("--drag")) o->drag = c.drag;  // the water the creature was evolved in
             const BodyPlan plan = expand(c.genome);
-            SimConfig sim = creature_sim(c);
+            SimConfig sim = creature_sim(c);  // the water the creature was evolved in...
             sim.dt = o->dt;
-            sim.drag_model = o->drag;
+            if (app->count("--drag")) sim.drag_model = o->drag;  // ...unless another is asked for
             const SwimReport r = measure_swim(plan, o->seconds, sim);
             if (o->json) {
               const nlohmann::json j{{"creature", o->creature},
                                      {"seconds", r.seconds},
                                      {"dt", o->dt},
-                                     {"drag", drag_model_name(o->drag)},
+                                     {"drag", drag_model_name(sim.drag_model)},
                                      {"distance_m", r.distance_m},
                                      {"path_m", r.path_m},
                                      {"speed_m_per_s", r.speed_m_per_s},

@@ -126,12 +126,11 @@ GenerationStats run_generation(EvolutionState& state, Evaluator& evaluator,
   g.evaluations = int(pending.size());
   g.reused = reused;
   g.evals_per_s = eval_seconds > 0.0 ? double(pending.size()) / eval_seconds : 0.0;
-  // An elite best (the usual case) swims as it did: its speed is carried, not measured again.
-  const std::vector<int> ranked = rank_population(next);
-  const uint64_t best_id = ranked.empty() ? 0 : next[size_t(ranked[0])].id;
-  const std::vector<int> was = rank_population(state.population);
-  if (!state.history.empty() && !was.empty() && state.population[size_t(was[0])].id == best_id &&
-      next[size_t(ranked[0])].origin == Origin::Elite)
+  // A best that was the best last generation (an elite keeps its id; offspring get new ones)
+  // swims as it did: its speed is carried, not measured again.
+  const std::vector<int> ranked = rank_population(next), was = rank_population(state.population);
+  if (!state.history.empty() && !ranked.empty() && !was.empty() &&
+      next[size_t(ranked[0])].id == state.population[size_t(was[0])].id)
     g.best_bl_per_s = state.history.back().best_bl_per_s;
   else
     g.best_bl_per_s = best_speed_bl_per_s(next, s.trial.sim);

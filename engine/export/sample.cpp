@@ -134,15 +134,13 @@ SwimSample sample_swim(const BodyPlan& plan, const SwimSampling& options) {
   out.cycles = candidates[size_t(start)].cycles;
   out.gap_m = candidates[size_t(start)].gap_m;
   out.gap_rad = candidates[size_t(start)].gap_rad;
-  auto& gap_m = out.gap_m;
-  auto& gap_rad = out.gap_rad;
   out.first_step += start * out.stride;
   world.erase(world.begin(), world.begin() + start);
   com.erase(com.begin(), com.begin() + start);
   const Rigid b0 = torso_frame(0);
   const int last = out.cycles * keys;
-  out.loop_error_m = gap_m[size_t(out.cycles)];
-  out.loop_error_rad = gap_rad[size_t(out.cycles)];
+  out.loop_error_m = out.gap_m[size_t(out.cycles)];
+  out.loop_error_rad = out.gap_rad[size_t(out.cycles)];
   world.resize(size_t(last) + 1);
   com.resize(size_t(last) + 1);
 
