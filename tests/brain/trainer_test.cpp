@@ -11,6 +11,7 @@
 #include "core/thread_pool.h"
 #include "evolve/evolve_fixtures.h"
 #include "sim/ode_context.h"
+#include "scratch_dir.h"
 
 namespace evo {
 namespace {
@@ -117,7 +118,7 @@ TEST(Trainer, DeterministicForAnyThreadCountAndResumable) {
 
 TEST(Trainer, RunFilesAndSeveralBrainsOnOneBody) {
   const FollowCourse course = make_course(test::darter_plan(), test::preset("train-wave"));
-  TempDir dir("evq-train");
+  test::ScratchDir dir("train");
   TrainState st = start_training(tiny(6, 2, 200), course.dof);
   Creature base = load_creature(test::asset("creatures/darter-follow.creature.json"));
   TrainRunOptions o;

@@ -9,6 +9,7 @@
 
 #include "evolve/checkpoint.h"
 #include "evolve_fixtures.h"
+#include "scratch_dir.h"
 
 namespace evo {
 namespace {
@@ -123,7 +124,7 @@ TEST(BackgroundEvolution, SnapshotsPauseResumeKeepAndRemove) {
 }
 
 TEST(BackgroundEvolution, StopAbandonsTheGenerationUnderWay) {
-  TempDir dir("evq-bg");
+  test::ScratchDir dir("bg");
   EvolutionRun run(small_settings(12, 1000, 120), 2, dir.str());
   run.start();
   ASSERT_TRUE(wait_for([&] { return run.snapshot()->generation >= 0; }));

@@ -14,6 +14,7 @@
 #include "genome/creature_file.h"
 #include "genome/expand.h"
 #include "evolve_fixtures.h"
+#include "scratch_dir.h"
 
 namespace evo {
 namespace {
@@ -118,7 +119,7 @@ TEST(Determinism, ResumedRunEqualsUnbrokenRun) {
   const EvolutionSettings s = small_settings(12, 4, 150);
   const EvolutionState straight = run(s, 2);
 
-  TempDir dir("evq-resume");
+  test::ScratchDir dir("resume");
   {
     EvolutionSettings first = s;
     ThreadEvaluator ev(2);
@@ -175,13 +176,15 @@ TEST(Evolution, CheckpointRoundTripsExactly) {
   for (size_t i = 0; i < st.population.size(); ++i) {
     const double a = st.population[i].score.check_fitness, b = back.population[i].score.check_fitness;
     EXPECT_EQ(std::isnan(a), std::isnan(b)) << "slot " << i;
-    if (!std::isnan(a)) EXPECT_EQ(bits(a), bits(b)) << "slot " << i;
+    if (!std::isnan(a)) {
+      EXPECT_EQ(bits(a), bits(b)) << "slot " << i;
+    }
   }
   EXPECT_EQ(back.history[1].reused, st.history[1].reused);
   // Older checkpoints have no check values: read as unknown, which only costs a reuse.
   std::string before_reuse = text;
-  for (size_t at; (at = before_reuse.find("\"check_fitness\"")) != std::string::npos;)
-    before_reuse.erase(at, before_reuse.find('\n', at) + 1 - at);
+  for (size_t line; (line = before_reuse.find("\"check_fitness\"")) != std::string::npos;)
+    before_reuse.erase(line, before_reuse.find('\n', line) + 1 - line);
   for (const Individual& ind : checkpoint_from_json_text(before_reuse, "old.json").population)
     EXPECT_TRUE(std::isnan(ind.score.check_fitness));
 }
@@ -224,7 +227,7 @@ TEST(Evolution, BadCheckpointsGiveOneLineErrors) {
 
 TEST(Evolution, GenerationFilesHaveTheHeaderAndOneRowPerGeneration) {
   const EvolutionState st = run(small_settings(12, 3, 80), 2);
-  TempDir dir("evq-files");
+  test::ScratchDir dir("files");
   write_generation_files(dir.str(), st);
   write_population_files(dir.str(), st, 3);
   std::istringstream csv(read_file(dir.str() + "/generations.csv"));
@@ -242,9 +245,9 @@ TEST(Evolution, GenerationFilesHaveTheHeaderAndOneRowPerGeneration) {
   EXPECT_EQ(best.fitness, st.history.back().best);
   EXPECT_EQ(load_creature(dir.str() + "/population/000.creature.json").fitness, best.fitness);
   EXPECT_GE(best.fitness, load_creature(dir.str() + "/population/001.creature.json").fitness);
-  EXPECT_TRUE(std::filesystem::exists(dir.path / "population/002.creature.json"));
-  EXPECT_FALSE(std::filesystem::exists(dir.path / "population/003.creature.json"));
-  EXPECT_TRUE(std::filesystem::exists(dir.path / "checkpoint.json"));
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "population/002.creature.json"));
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "population/003.creature.json"));
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "checkpoint.json"));
 }
 
 TEST(Evolution, SettingsAreValidated) {

@@ -26,7 +26,9 @@ void expect_same_score(const SwimScore& a, const SwimScore& b) {
   EXPECT_EQ(a.cut_off, b.cut_off);
   EXPECT_EQ(a.steps, b.steps);
   EXPECT_EQ(std::isnan(a.check_fitness), std::isnan(b.check_fitness));
-  if (!std::isnan(a.check_fitness)) EXPECT_EQ(bits(a.check_fitness), bits(b.check_fitness));
+  if (!std::isnan(a.check_fitness)) {
+    EXPECT_EQ(bits(a.check_fitness), bits(b.check_fitness));
+  }
 }
 
 TEST(PhenotypeKey, GenesTheBodyDoesNotExpressDoNotChangeIt) {

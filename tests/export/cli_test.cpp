@@ -12,6 +12,7 @@
 #include "core/atomic_file.h"
 #include "export_fixtures.h"
 #include "genome/creature_file.h"
+#include "scratch_dir.h"
 #include <tiny_gltf.h>
 
 namespace evo {
@@ -24,7 +25,7 @@ struct Proc {
 
 std::string quote(const std::string& s) { return "'" + s + "'"; }
 
-Proc run(const std::string& command, const test::TempDir& dir) {
+Proc run(const std::string& command, const test::ScratchDir& dir) {
   const std::string out = dir.file(".stdout"), err = dir.file(".stderr");
   const int rc = std::system((command + " >" + quote(out) + " 2>" + quote(err)).c_str());
   Proc r;
@@ -60,7 +61,7 @@ class ExportCli : public ::testing::Test {
     EXPECT_EQ(report["warnings"], 0) << report.dump(1);
   }
 
-  test::TempDir dir_{"cli"};
+  test::ScratchDir dir_{"cli"};
   std::string creature_ = dir_.file("fish.creature.json");
 };
 

@@ -1,10 +1,6 @@
 #pragma once
-// A hand-made fish genome and temporary directories for the export tests.
-#include <atomic>
-#include <filesystem>
+// A hand-made fish genome for the export tests.
 #include <string>
-
-#include <unistd.h>
 
 #include "brain/network.h"
 #include "genome/creature.h"
@@ -79,32 +75,5 @@ inline Creature fish_with_brain() {
   return c;
 }
 
-// A fresh directory under the system's temporary directory, removed with the object.
-class TempDir {
- public:
-  explicit TempDir(const std::string& tag) {
-    static std::atomic<int> counter{0};
-    path_ = std::filesystem::temp_directory_path() /
-            ("evq_export_" + tag + "_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-  const std::filesystem::path& path() const { return path_; }
-  int entries() const {
-    int n = 0;
-    for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(path_)) ++n;
-    return n;
-  }
-
- private:
-  std::filesystem::path path_;
-};
 
 }  // namespace evo::test

@@ -15,6 +15,7 @@
 #include "export/sample_follow.h"
 #include "export_fixtures.h"
 #include "genome/expand.h"
+#include "scratch_dir.h"
 
 namespace evo::exporter {
 namespace {
@@ -136,7 +137,7 @@ void expect_names_and_materials(const tinygltf::Model& m, const Fixture& f) {
 
 TEST(GltfRoundTrip, RigidGlb) {
   const Fixture& f = fixture();
-  test::TempDir dir("rigid");
+  test::ScratchDir dir("rigid");
   const std::string file = dir.file("fish.glb");
   write_model(build_model(f.rig, {f.swim.clip}), file);
   EXPECT_EQ(dir.entries(), 1);  // no temporary left behind
@@ -174,7 +175,7 @@ TEST(GltfRoundTrip, RigidGlb) {
 
 TEST(GltfRoundTrip, EmbeddedAndSideBufferGltf) {
   const Fixture& f = fixture();
-  test::TempDir dir("json");
+  test::ScratchDir dir("json");
   const tinygltf::Model built = build_model(f.rig, {f.swim.clip});
   write_model(built, dir.file("embedded.gltf"));
   EXPECT_EQ(dir.entries(), 1);
@@ -192,7 +193,7 @@ TEST(GltfRoundTrip, EmbeddedAndSideBufferGltf) {
 
 TEST(GltfRoundTrip, SkinnedGlb) {
   const Fixture& f = fixture();
-  test::TempDir dir("skinned");
+  test::ScratchDir dir("skinned");
   const std::string file = dir.file("fish.glb");
   ExportOptions opt;
   opt.skinned = true;
@@ -238,7 +239,7 @@ TEST(GltfRoundTrip, SwimAndFollowClips) {
   FollowSampling opt;
   opt.seconds = 2.0;
   const FollowSample follow = sample_follow(course, &brain, FollowParams{}, opt);
-  test::TempDir dir("follow");
+  test::ScratchDir dir("follow");
   for (bool skinned : {false, true}) {
     const std::string file = dir.file(skinned ? "skinned.glb" : "rigid.gltf");
     ExportOptions eo;
@@ -256,7 +257,7 @@ TEST(GltfRoundTrip, SwimAndFollowClips) {
 
 TEST(GltfWrite, FailuresLeaveNoFile) {
   const Fixture& f = fixture();
-  test::TempDir dir("fail");
+  test::ScratchDir dir("fail");
   const tinygltf::Model built = build_model(f.rig, {f.swim.clip});
   EXPECT_THROW(write_model(built, dir.file("missing_dir/fish.glb")), InputError);
   EXPECT_THROW(write_model(built, dir.file("fish.obj")), InputError);

@@ -6,11 +6,11 @@
 #include <nlohmann/json.hpp>
 #include <string>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include "core/atomic_file.h"
 #include "genome/creature_file.h"
 #include "genome/expand.h"
+#include "scratch_dir.h"
 
 namespace evo {
 namespace {
@@ -20,24 +20,28 @@ struct Outcome {
   std::string out, err;
 };
 
-// ctest runs tests as separate processes, possibly at once: names carry the process id.
-std::string temp(const std::string& name) {
-  return testing::TempDir() + "/evq_cli_" + std::to_string(::getpid()) + "_" + name;
-}
+// Each test writes into its own scratch directory, removed when the test ends.
+class Cli : public testing::Test {
+ protected:
+  std::string temp(const std::string& name) const { return dir_.file(name); }
 
-// Runs the built binary with `args` (already shell-quoted where needed).
-Outcome run(const std::string& args) {
-  const std::string out = temp("stdout.txt"), err = temp("stderr.txt");
-  const std::string cmd = std::string("'") + EVQ_BINARY + "' " + args + " >'" + out + "' 2>'" + err + "'";
-  const int status = std::system(cmd.c_str());
-  Outcome r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = read_file(out);
-  r.err = read_file(err);
-  return r;
-}
+  // Runs the built binary with `args` (already shell-quoted where needed).
+  Outcome run(const std::string& args) const {
+    const std::string out = temp("stdout.txt"), err = temp("stderr.txt");
+    const std::string cmd = std::string("'") + EVQ_BINARY + "' " + args + " >'" + out + "' 2>'" + err + "'";
+    const int status = std::system(cmd.c_str());
+    Outcome r;
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = read_file(out);
+    r.err = read_file(err);
+    return r;
+  }
 
-TEST(Cli, RandomIsDeterministicAndCheckDescribesIt) {
+ private:
+  test::ScratchDir dir_{"genome_cli"};
+};
+
+TEST_F(Cli, RandomIsDeterministicAndCheckDescribesIt) {
   const std::string a = temp("a.creature.json"), b = temp("b.creature.json"), c = temp("c.creature.json");
   ASSERT_EQ(run("random --seed 42 --out '" + a + "'").exit_code, 0);
   ASSERT_EQ(run("random --seed 42 --out '" + b + "'").exit_code, 0);
@@ -65,7 +69,7 @@ TEST(Cli, RandomIsDeterministicAndCheckDescribesIt) {
   EXPECT_NE(text.out.find("links: " + std::to_string(plan.parts.size())), std::string::npos) << text.out;
 }
 
-TEST(Cli, CheckTheFish) {
+TEST_F(Cli, CheckTheFish) {
   const Outcome r = run(std::string("check --json '") + EVQ_SOURCE_DIR + "/assets/creatures/fish.creature.json'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
@@ -74,7 +78,7 @@ TEST(Cli, CheckTheFish) {
   EXPECT_EQ(j.at("drag").get<std::string>(), "crossflow");  // a file without the field
 }
 
-TEST(Cli, BadFileGivesOneLineNamingTheFieldAndANonZeroExit) {
+TEST_F(Cli, BadFileGivesOneLineNamingTheFieldAndANonZeroExit) {
   const std::string good = temp("good.creature.json"), bad = temp("bad.creature.json");
   ASSERT_EQ(run("random --seed 7 --out '" + good + "'").exit_code, 0);
   auto doc = nlohmann::ordered_json::parse(read_file(good));
@@ -97,7 +101,7 @@ TEST(Cli, BadFileGivesOneLineNamingTheFieldAndANonZeroExit) {
   EXPECT_NE(missing.err.find("does-not-exist.json"), std::string::npos);
 }
 
-TEST(Cli, RandomRefusesAnUnwritablePathAndNeedsItsOptions) {
+TEST_F(Cli, RandomRefusesAnUnwritablePathAndNeedsItsOptions) {
   const Outcome r = run("random --seed 1 --out /nonexistent-dir/x.creature.json");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.err.find("/nonexistent-dir/x.creature.json"), std::string::npos) << r.err;

@@ -7,13 +7,13 @@
 #include <functional>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <unistd.h>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "genome/expand.h"
 #include "genome/operators.h"
 #include "genome_test_util.h"
+#include "scratch_dir.h"
 
 namespace evo {
 namespace {
@@ -77,7 +77,8 @@ TEST(CreatureFile, RoundTripIsExact) {
 }
 
 TEST(CreatureFile, SaveAndLoadThroughAFile) {
-  const std::string path = testing::TempDir() + "/evq_roundtrip_" + std::to_string(::getpid()) + ".creature.json";
+  const test::ScratchDir dir("roundtrip");
+  const std::string path = dir.file("x.creature.json");
   const Creature c = sample_creature();
   save_creature(path, c);
   expect_same_creature(c, load_creature(path));

@@ -5,7 +5,6 @@
 #include <sys/wait.h>
 
 #include <array>
-#include <unistd.h>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -15,6 +14,8 @@
 #include <string>
 
 #include <stb_image.h>
+
+#include "scratch_dir.h"
 
 namespace {
 
@@ -51,14 +52,6 @@ Result run(const std::string& command) {
 
 std::string under_xvfb(const std::string& args) {
   return std::string("xvfb-run -a -s \"-screen 0 1280x720x24\" ") + EVQ_BINARY + " " + args;
-}
-
-fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() /
-                     ("evq_gui_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
 }
 
 struct Rgb {
@@ -111,7 +104,8 @@ void hue_sat(const Rgb& c, double* hue, double* sat) {
 }
 
 TEST(Gui, TheTankLooksLikeWaterWithSandAndACreatureInTheMiddle) {
-  const fs::path dir = temp_dir("shot");
+  const evo::test::ScratchDir scratch("gui_shot");
+  const fs::path& dir = scratch.path();
   const fs::path shot = dir / "tank.png";
   // No --demo: the bundled creature swims straight, with no path (whose yellow would count
   // as creature below). Its colour is creature_colour(0), a coral.
@@ -160,11 +154,11 @@ TEST(Gui, TheTankLooksLikeWaterWithSandAndACreatureInTheMiddle) {
   cy /= count;
   EXPECT_NEAR(cx, 640.0, 200.0);
   EXPECT_NEAR(cy, 360.0, 160.0);
-  fs::remove_all(dir);
 }
 
 TEST(Gui, AScriptedSessionClicksThroughTheWholeWorkflow) {
-  const fs::path dir = temp_dir("workflow");
+  const evo::test::ScratchDir scratch("gui_workflow");
+  const fs::path& dir = scratch.path();
   const fs::path shot = dir / "end.png";
   const std::string script = std::string(EVQ_SOURCE_DIR) + "/tests/render/workflow.script";
   // A quarter-resolution scene (the UI stays full size): the session is about the clicks, and
@@ -196,18 +190,17 @@ TEST(Gui, AScriptedSessionClicksThroughTheWholeWorkflow) {
   EXPECT_TRUE(fs::exists(dir / "creature.path.json"));  // the sketch the follow clip used
   const Png img = load_png(shot);
   EXPECT_EQ(img.w, 1280);
-  fs::remove_all(dir);
 }
 
 TEST(Gui, ABrokenShaderIsAOneLineErrorNamingTheFile) {
-  const fs::path dir = temp_dir("shader");
+  const evo::test::ScratchDir scratch("gui_shader");
+  const fs::path& dir = scratch.path();
   for (const auto& e : fs::directory_iterator(std::string(EVQ_SOURCE_DIR) + "/shaders"))
     fs::copy_file(e.path(), dir / e.path().filename());
   std::ofstream(dir / "capsule_fs.glsl") << "#version 330 core\nvoid main() { this is not glsl }\n";
   const Result r = run("EVQ_SHADER_DIR=" + dir.string() + " " + under_xvfb("--frames 2"));
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("capsule_fs.glsl: "), std::string::npos) << r.output;
-  fs::remove_all(dir);
 }
 
 TEST(Gui, WithoutADisplayItSaysSoInOneLineAndStartsTheHeadlessDemo) {

@@ -6,18 +6,19 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <unistd.h>
+
+#include "scratch_dir.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
 TEST(DemoCommand, RunsStageOneStageTwoFollowAndExport) {
-  const fs::path dir = fs::temp_directory_path() / ("evq_demo_test_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const evo::test::ScratchDir scratch("demo");
+  const fs::path dir = scratch.path() / "out", log_file = scratch.path() / "demo.log";
   const std::string cmd = std::string(EVQ_BINARY) + " demo --out " + dir.string() +
                           " --population 8 --generations 2 --train-population 8 --train-generations 2 > " +
-                          (dir.string() + ".log") + " 2>&1";
+                          log_file.string() + " 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   for (const char* f : {"stage1/best.creature.json", "stage1/generations.csv", "stage1/checkpoint.json",
                         "stage2/best.creature.json", "stage2/generations.csv", "follow-s-curve.json", "creature.glb"})
@@ -33,11 +34,9 @@ TEST(DemoCommand, RunsStageOneStageTwoFollowAndExport) {
   char magic[4] = {};
   glb.read(magic, 4);
   EXPECT_EQ(std::string(magic, 4), "glTF");
-  std::ifstream log(dir.string() + ".log");
+  std::ifstream log(log_file);
   const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("Everything is in"), std::string::npos) << text;
-  fs::remove_all(dir);
-  fs::remove(dir.string() + ".log");
 }
 
 }  // namespace

@@ -8,9 +8,9 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <unistd.h>
 
 #include "core/atomic_file.h"
+#include "scratch_dir.h"
 
 namespace {
 
@@ -32,18 +32,11 @@ Result run(const std::string& args) {
   return r;
 }
 
-struct Dir {
-  std::filesystem::path path;
-  Dir() : path(std::filesystem::temp_directory_path() / ("evq-cmd-evolve-" + std::to_string(::getpid()))) {
-    std::filesystem::remove_all(path);
-  }
-  ~Dir() { std::filesystem::remove_all(path); }
-};
 
 TEST(EvolveCommand, WritesTheRunAndResumesExactly) {
   if (!std::filesystem::exists(EVQ_BINARY)) GTEST_SKIP() << "evoquarium not built";
-  Dir d;
-  const std::string a = (d.path / "a").string(), b = (d.path / "b").string();
+  const evo::test::ScratchDir d("cmd_evolve");
+  const std::string a = (d.path() / "a").string(), b = (d.path() / "b").string();
   const std::string common = " --population 12 --steps 120 --seed 5";
   Result r = run("evolve" + common + " --generations 3 --threads 2 --out " + a);
   ASSERT_EQ(r.code, 0) << r.out;
@@ -104,8 +97,8 @@ TEST(EvolveCommand, TheDragModelIsChosenOnceAndKeptOnResume) {
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.out.find("--drag: syrup not in"), std::string::npos) << r.out;
 
-  Dir d;
-  const std::string c = (d.path / "c").string();
+  const evo::test::ScratchDir d("cmd_evolve");
+  const std::string c = (d.path() / "c").string();
   ASSERT_EQ(run("evolve --population 6 --generations 1 --steps 20 --drag open-ends --out " + c).code, 0);
   EXPECT_NE(evo::read_file(c + "/checkpoint.json").find("\"drag\": \"open-ends\""), std::string::npos);
   // The creatures it writes remember their water, and swim in it unless told otherwise.
@@ -121,17 +114,17 @@ TEST(EvolveCommand, TheDragModelIsChosenOnceAndKeptOnResume) {
 
 TEST(EvolveCommand, BadInputGivesOneLineAndNonZeroExit) {
   if (!std::filesystem::exists(EVQ_BINARY)) GTEST_SKIP() << "evoquarium not built";
-  Dir d;
-  Result r = run("evolve --resume --out " + (d.path / "none").string());
+  const evo::test::ScratchDir d("cmd_evolve");
+  Result r = run("evolve --resume --out " + (d.path() / "none").string());
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.out.find("checkpoint.json: cannot read"), std::string::npos) << r.out;
   EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
 
-  r = run("swim --creature " + (d.path / "missing.creature.json").string());
+  r = run("swim --creature " + (d.path() / "missing.creature.json").string());
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.out.find("missing.creature.json"), std::string::npos) << r.out;
 
-  const std::string c = (d.path / "c").string();
+  const std::string c = (d.path() / "c").string();
   ASSERT_EQ(run("evolve --population 6 --generations 1 --steps 20 --out " + c).code, 0);
   r = run("evolve --population 7 --generations 2 --resume --out " + c);
   EXPECT_NE(r.code, 0);
