@@ -161,7 +161,7 @@ std::string checkpoint_to_json_text(const EvolutionState& st) {
                        {"cut_off", ind.score.cut_off},
                        {"steps", ind.score.steps},
                        {"check_fitness", check_fitness_json(ind.score)},
-                       {"creature", json::parse(creature_to_json_text(individual_creature(ind, st.generation)))}});
+                       {"creature", json(creature_to_json(individual_creature(ind, st.generation)))}});
   }
   json hist = json::array();
   for (const GenerationStats& g : st.history) hist.push_back(stats_json(g));

@@ -300,7 +300,7 @@ Creature load_creature(const std::string& path) {
   return creature_from_json_text(read_file(path, kMaxFileBytes), path);
 }
 
-std::string creature_to_json_text(const Creature& c) {
+nlohmann::ordered_json creature_to_json(const Creature& c) {
   const Genome& g = c.genome;
   Json nodes = Json::array();
   for (const NodeGene& n : g.nodes)
@@ -337,8 +337,12 @@ std::string creature_to_json_text(const Creature& c) {
                        {"nodes", nodes},
                        {"edges", edges}};
   doc["brains"] = brains;
+  return doc;
+}
+
+std::string creature_to_json_text(const Creature& c) {
   std::string text;
-  write_pretty(doc, 0, text);
+  write_pretty(creature_to_json(c), 0, text);
   text += '\n';
   return text;
 }

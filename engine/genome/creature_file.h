@@ -23,5 +23,8 @@ Creature creature_from_json_text(const std::string& text, const std::string& sou
 // Atomic write (temporary file, then rename). Throws InputError on an unwritable path.
 void save_creature(const std::string& path, const Creature& c);
 std::string creature_to_json_text(const Creature& c);
+// The document creature_to_json_text prints, for files that embed creatures (checkpoints):
+// they take it as it is instead of printing and parsing a text per creature.
+nlohmann::ordered_json creature_to_json(const Creature& c);
 
 }  // namespace evo
