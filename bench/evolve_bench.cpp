@@ -1,11 +1,18 @@
-// Stage-1 evaluation speed: evaluations per second, thread scaling, and the evaluator's
-// cost over bare ODE stepping of the same bodies.
+// Stage-1 evaluation speed: evaluations per second, thread scaling, the evaluator's cost
+// over bare ODE stepping of the same bodies, and the pause between generations.
 //   build/release/evolve_bench                      (all)
 #include <benchmark/benchmark.h>
 
+#include <filesystem>
+#include <string>
+#include <system_error>
 #include <vector>
 
+#include <unistd.h>
+
+#include "evolve/checkpoint.h"
 #include "evolve/evaluator.h"
+#include "evolve/evolution.h"
 #include "evolve/selection.h"
 #include "genome/expand.h"
 #include "sim/swimmer.h"
@@ -62,6 +69,25 @@ void BM_BareSwimmerStepping(benchmark::State& state) {
   state.counters["evals_per_s"] = benchmark::Counter(double(state.iterations() * kBatch), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_BareSwimmerStepping)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+// What the evaluation threads wait for after every generation of `evoquarium evolve`: its files
+// (the checkpoint of all 300 creatures, generations.csv, best.creature.json), each written
+// atomically. A 100-generation paper-scale run pays it 100 times.
+void BM_GenerationFiles(benchmark::State& state) {
+  evo::EvolutionSettings s;
+  s.population = 300;
+  s.generations = 1;
+  s.trial.steps = 20;  // a real population to save; how far it swam does not matter here
+  evo::EvolutionState st = evo::start_evolution(s);
+  evo::ThreadEvaluator ev(0);
+  evo::run_generation(st, ev);
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("evq_bench_files_" + std::to_string(::getpid()));
+  for (auto _ : state) evo::write_generation_files(dir.string(), st);
+  std::error_code ec;
+  std::filesystem::remove_all(dir, ec);
+}
+BENCHMARK(BM_GenerationFiles)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -29,8 +29,8 @@ Command add_export(CLI::App& root) {
   app->add_option("--seconds", o->opt.follow_seconds,
                   "Longest \"follow\" run, s (default: 3x what the stage-1 gait needs for the path's\n"
                   "length, within 20-600 s; it ends early at the path's end)")
-      ->check(CLI::Range(0.1, 3600.0));
-  app->add_option("--fps", o->opt.fps, "Key frames per second (default 30)")->check(CLI::Range(1.0, 240.0));
+      ->check(finite_range(0.1, 3600.0));
+  app->add_option("--fps", o->opt.fps, "Key frames per second (default 30)")->check(finite_range(1.0, 240.0));
   app->add_flag("--skinned", o->opt.skinned, "One smooth skinned mesh over the skeleton instead of rigid capsules");
   app->add_flag("--side-buffer", o->opt.side_buffer, ".gltf only: write the buffer to FILE.bin beside it");
   app->add_option("--out", o->out, "Output FILE.glb or FILE.gltf")->required();

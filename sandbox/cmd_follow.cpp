@@ -105,7 +105,7 @@ Command add_follow(CLI::App& root) {
   app->add_flag("--stage1", o->stage1, "Ignore the brains: the stage-1 gait alone (a baseline)");
   app->add_option("--seconds", o->seconds,
                   "Longest run in simulated seconds (default: 3x the stage-1 time for the path, 20-600 s)")
-      ->check(CLI::Range(0.0, 100000.0));
+      ->check(finite_range(0.0, 100000.0));
   app->add_option("--report", o->report, "Report file (.json)")->required();
   return {app, [o] { return run_follow_command(*o); }};
 }

@@ -27,10 +27,10 @@ Command add_swim(CLI::App& root) {
       "swim", "Swim a creature straight from rest in still water and report its speed\n"
               "(distance of the centre of mass, in metres and in body lengths per second).");
   app->add_option("--creature", o->creature, "Creature file (.creature.json)")->required();
-  app->add_option("--seconds", o->seconds, "Simulated time, s (default 10)")->check(CLI::Range(0.01, 3600.0));
+  app->add_option("--seconds", o->seconds, "Simulated time, s (default 10)")->check(finite_range(0.01, 3600.0));
   app->add_option("--dt", o->dt, "Time step, s (default 0.01, the one evolution uses); a finer step\n"
                                  "checks that the speed belongs to the swimmer, not to the integrator")
-      ->check(CLI::Range(1e-5, 0.02));
+      ->check(finite_range(1e-5, 0.02));
   add_drag_option(app, o->drag);
   app->add_flag("--json", o->json, "Print one JSON object instead of text");
   return {app, [o, app] {

@@ -1,7 +1,10 @@
 #pragma once
 // The command line: each subcommand lives in its own cmd_*.cpp and registers itself here.
 #include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdlib>
 #include <functional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -23,6 +26,25 @@ Command add_swim(CLI::App& root);      // cmd_swim.cpp: swim a creature straight
 Command add_export(CLI::App& root);    // cmd_export.cpp: glTF 2.0 export of an animated creature
 Command add_train(CLI::App& root);     // cmd_train.cpp: stage-2 training of a path-following brain
 Command add_follow(CLI::App& root);    // cmd_follow.cpp: follow a path with a brain, report how well
+
+// CLI::Range(lo, hi) for a real number that also refuses NaN: Range only compares, and NaN
+// fails every comparison, so `--seconds nan` passed it and ran with NaN. Text that is not a
+// number is left to CLI11's conversion, which names the option and the text.
+inline CLI::Validator finite_range(double lo, double hi) {
+  std::ostringstream description;
+  description << "FLOAT in [" << lo << " - " << hi << "]";  // as CLI::Range prints it in --help
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (end == text.c_str() || *end != '\0') return {};
+        if (std::isfinite(v) && v >= lo && v <= hi) return {};
+        std::ostringstream why;
+        why << "Value " << text << " not in range " << lo << " to " << hi;
+        return why.str();
+      },
+      description.str());
+}
 
 // --drag crossflow|open-ends|paper: the water model a stage-1 swim runs in (SimConfig).
 inline void add_drag_option(CLI::App* app, DragModel& drag) {

@@ -29,7 +29,9 @@ void path_panel(App& app) {
                       "Right-drag: orbit the camera.");
   ImGui::SameLine();
   ImGui::SetNextItemWidth(90);
-  ImGui::DragFloat("depth", &app.path.height, 0.05f, -20.0f, 20.0f, "%.2f m");
+  float depth = app.path.height;  // Ctrl-click lets the user type any text here
+  if (ImGui::DragFloat("depth", &depth, 0.05f, PathEditor::kMinHeight, PathEditor::kMaxHeight, "%.2f m"))
+    app.path.set_height(depth);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Height of the plane new points are drawn on.");
 
   if (ImGui::Button("Clear")) app.path.clear();

@@ -13,6 +13,10 @@ float horizontal_distance(const glm::vec3& a, const glm::vec3& b) {
 }
 }  // namespace
 
+void PathEditor::set_height(float h) {
+  if (std::isfinite(h)) height = std::clamp(h, kMinHeight, kMaxHeight);
+}
+
 void PathEditor::set_points(const std::vector<glm::vec3>& p) {
   points_ = p;
   hovered_ = dragged_ = -1;

@@ -1,5 +1,5 @@
 // The evolve and swim commands end to end: files written, resume equal to an unbroken run,
-// one-line errors with a non-zero exit.
+// one-line errors with a non-zero exit; and every command's real-valued options refuse NaN.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -129,6 +129,33 @@ TEST(EvolveCommand, BadInputGivesOneLineAndNonZeroExit) {
   r = run("evolve --population 7 --generations 2 --resume --out " + c);
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.out.find("settings.population"), std::string::npos) << r.out;
+}
+
+// A range check alone lets NaN through (it fails every comparison): `swim --seconds nan` used
+// to swim for NaN seconds and exit 0, `export --fps nan` wrote a clip.
+TEST(Commands, EveryRealValuedOptionRefusesNotANumber) {
+  if (!std::filesystem::exists(EVQ_BINARY)) GTEST_SKIP() << "evoquarium not built";
+  const evo::test::ScratchDir d("cmd_nan");
+  const std::string assets = std::string(EVQ_SOURCE_DIR) + "/assets/";
+  const std::string creature = " --creature " + assets + "creatures/darter-follow.creature.json";
+  const std::string path = " --path " + assets + "paths/train-wave.path.json";
+  const struct {
+    std::string command, option;
+  } cases[] = {
+      {"swim" + creature, "--seconds"},
+      {"swim" + creature, "--dt"},
+      {"export" + creature + " --out " + d.file("x.glb"), "--seconds"},
+      {"export" + creature + " --out " + d.file("x.glb"), "--fps"},
+      {"train" + creature + path + " --out " + d.file("train"), "--heading-failure"},
+      {"follow" + creature + path + " --report " + d.file("r.json"), "--seconds"},
+  };
+  for (const auto& c : cases)
+    for (const char* value : {"nan", "NaN", "-nan", "inf"}) {
+      const Result r = run(c.command + " " + c.option + " " + value);
+      EXPECT_NE(r.code, 0) << c.command << " " << c.option << " " << value;
+      EXPECT_EQ(r.out.find(c.option + ": Value " + value + " not in range"), 0u) << r.out;
+    }
+  EXPECT_EQ(d.entries(), 0);  // nothing written, not even in part
 }
 
 }  // namespace

@@ -1,7 +1,9 @@
 // Sketching and editing paths with mouse events, without a window.
 #include "scene/path_editor.h"
 
+#include <cmath>
 #include <gtest/gtest.h>
+#include <limits>
 
 namespace evo {
 namespace {
@@ -19,6 +21,25 @@ TEST(PathEditor, ASketchAddsPointsAtTheSpacingAndEndsWhereTheButtonCameUp) {
   EXPECT_NEAR(e.points().back().x, 4.5f, 1e-5f);
   for (const glm::vec3& p : e.points()) EXPECT_FLOAT_EQ(p.y, 0.5f);  // on the drawing plane
   EXPECT_NEAR(PathEditor::length(e.points()), 4.5f, 1e-4f);
+}
+
+TEST(PathEditor, ATypedDepthIsClampedAndNotANumberIsRefused) {
+  PathEditor e;
+  e.set_height(-3.5f);
+  EXPECT_EQ(e.height, -3.5f);
+  e.set_height(std::nanf(""));
+  EXPECT_EQ(e.height, -3.5f);
+  e.set_height(1e9f);
+  EXPECT_EQ(e.height, PathEditor::kMaxHeight);
+  e.set_height(-std::numeric_limits<float>::infinity());
+  EXPECT_EQ(e.height, PathEditor::kMaxHeight);
+  e.set_height(-1e9f);
+  EXPECT_EQ(e.height, PathEditor::kMinHeight);
+  e.press({1.0f, 7.0f, 2.0f}, false);  // new points lie on the drawing plane
+  e.drag({2.0f, 7.0f, 2.0f});
+  e.release();
+  ASSERT_FALSE(e.points().empty());
+  EXPECT_EQ(e.points()[0].y, PathEditor::kMinHeight);
 }
 
 TEST(PathEditor, AStrayClickKeepsTheOldPath) {
