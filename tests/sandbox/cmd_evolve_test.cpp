@@ -146,7 +146,9 @@ TEST(Commands, EveryRealValuedOptionRefusesNotANumber) {
       {"swim" + creature, "--dt"},
       {"export" + creature + " --out " + d.file("x.glb"), "--seconds"},
       {"export" + creature + " --out " + d.file("x.glb"), "--fps"},
-      {"train" + creature + path + " --out " + d.file("train"), "--heading-failure"},
+      // Small enough that a run let through by mistake ends in a moment.
+      {"train" + creature + path + " --population 2 --generations 1 --steps 10 --out " + d.file("train"),
+       "--heading-failure"},
       {"follow" + creature + path + " --report " + d.file("r.json"), "--seconds"},
   };
   for (const auto& c : cases)
