@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "core/progress.h"
 #include "evolve/evolution.h"
 #include "gui_app.h"
 #include "gui_plot.h"
@@ -75,9 +76,12 @@ void progress_line(const RunProgress& p, int generations) {
   const int generation = done ? generations : p.generation;
   const float within = !done && p.to_evaluate > 0 ? float(p.evaluated) / float(p.to_evaluate) : 0.0f;
   const float overall = generations > 0 ? (float(generation) + within) / float(generations) : 0.0f;
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "%s  generation %d / %d  (%zu / %zu)", run_status_name(p.status),
-                std::min(generation, generations), generations, p.evaluated, p.to_evaluate);
+  // The time left, at this run's pace so far, while there is work to wait for.
+  const double eta = remaining_seconds(p, generations);
+  const std::string left = active(p.status) && eta >= 0.0 ? "  ETA " + format_duration(eta) : "";
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "%s  generation %d / %d  (%zu / %zu)%s", run_status_name(p.status),
+                std::min(generation, generations), generations, p.evaluated, p.to_evaluate, left.c_str());
   ImGui::ProgressBar(std::clamp(overall, 0.0f, 1.0f), ImVec2(-1, 0), buf);
 }
 

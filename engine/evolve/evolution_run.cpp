@@ -1,8 +1,10 @@
 #include "evolve/evolution_run.h"
 
 #include <algorithm>
+#include <chrono>
 #include <exception>
 
+#include "core/progress.h"
 #include "evolve/checkpoint.h"
 
 namespace evo {
@@ -17,6 +19,12 @@ const char* run_status_name(RunStatus s) {
     case RunStatus::Failed: return "failed";
   }
   return "?";
+}
+
+double remaining_seconds(const RunProgress& p, int generations) {
+  if (p.status == RunStatus::Finished) return 0.0;
+  const double within = p.to_evaluate > 0 ? double(p.evaluated) / double(p.to_evaluate) : 0.0;
+  return estimate_remaining(p.running_seconds, p.first_generation, p.generation + within, generations);
 }
 
 void EvolutionRun::apply_request(const Request& r, std::vector<Individual>& pop) {
@@ -55,7 +63,7 @@ std::shared_ptr<EvolutionSnapshot> make_snapshot(const EvolutionState& st) {
 
 EvolutionRun::EvolutionRun(EvolutionState state, int threads, std::string out_dir)
     : state_(std::move(state)), threads_(threads), out_dir_(std::move(out_dir)),
-      snapshot_(make_snapshot(state_)) {}
+      snapshot_(make_snapshot(state_)), first_generation_(state_.generation + 1) {}
 
 EvolutionRun::~EvolutionRun() {
   stop();
@@ -66,21 +74,21 @@ void EvolutionRun::start() {
   std::lock_guard<std::mutex> lock(mutex_);
   if (started_) return;
   started_ = true;
-  status_ = pause_requested_ ? RunStatus::Paused : RunStatus::Running;
+  enter(pause_requested_ ? RunStatus::Paused : RunStatus::Running);
   thread_ = std::thread([this] { worker(); });
 }
 
 void EvolutionRun::pause() {
   std::lock_guard<std::mutex> lock(mutex_);
   pause_requested_ = true;
-  if (status_ == RunStatus::Running) status_ = RunStatus::Paused;
+  if (status_ == RunStatus::Running) enter(RunStatus::Paused);
 }
 
 void EvolutionRun::resume() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     pause_requested_ = false;
-    if (status_ == RunStatus::Paused) status_ = RunStatus::Running;
+    if (status_ == RunStatus::Paused) enter(RunStatus::Running);
   }
   changed_.notify_all();
 }
@@ -92,7 +100,7 @@ void EvolutionRun::stop() {
     if (!started_) {
       // Never started: nothing runs, nothing to wait for.
       started_ = ended_ = true;
-      status_ = RunStatus::Stopped;
+      enter(RunStatus::Stopped);
     }
   }
   changed_.notify_all();
@@ -144,6 +152,8 @@ RunProgress EvolutionRun::progress() const {
   p.evaluated = evaluated_;
   p.to_evaluate = to_evaluate_;
   p.error = error_;
+  p.running_seconds = clock_.seconds(std::chrono::steady_clock::now());
+  p.first_generation = first_generation_;
   return p;
 }
 
@@ -228,11 +238,16 @@ void EvolutionRun::on_evaluated(size_t done, size_t total) {
 void EvolutionRun::set_status(RunStatus s, std::string error) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    status_ = s;
+    enter(s);
     error_ = std::move(error);
     ended_ = true;
   }
   changed_.notify_all();
+}
+
+void EvolutionRun::enter(RunStatus s) {
+  status_ = s;
+  clock_.set_running(s == RunStatus::Running, std::chrono::steady_clock::now());
 }
 
 void EvolutionRun::worker() {

@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "core/run_clock.h"
 #include "evolve/evolution.h"
 
 namespace evo {
@@ -39,7 +40,15 @@ struct RunProgress {
   int generation = 0;        // the generation being made
   size_t evaluated = 0, to_evaluate = 0;
   std::string error;         // set when status is Failed
+  // For the time left: seconds spent running (pauses excluded), and the generations already
+  // done when the run started (a resumed run), which were not made at this run's pace.
+  double running_seconds = 0.0;
+  int first_generation = 0;
 };
+
+// Estimated seconds until `generations` are done, at the pace of this run so far; negative
+// (unknown) before the run has made progress, 0 once finished.
+double remaining_seconds(const RunProgress& p, int generations);
 
 class EvolutionRun {
  public:
@@ -86,6 +95,7 @@ class EvolutionRun {
   static void apply_request(const Request& r, std::vector<Individual>& pop);
   void on_evaluated(size_t done, size_t total);  // progress, pause point, cancel point
   void set_status(RunStatus s, std::string error = {});
+  void enter(RunStatus s);   // status_ = s, and the run clock follows it (mutex_ held)
   bool wait_while_paused();  // false if stopped
 
   EvolutionState state_;  // worker-only while running
@@ -101,6 +111,8 @@ class EvolutionRun {
   bool started_ = false, pause_requested_ = false, stop_requested_ = false, ended_ = false;
   size_t evaluated_ = 0, to_evaluate_ = 0;
   std::string error_;
+  RunClock clock_;           // runs while status_ is Running
+  int first_generation_ = 0;
 };
 
 }  // namespace evo

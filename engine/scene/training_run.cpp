@@ -1,5 +1,7 @@
 #include "scene/training_run.h"
 
+#include <chrono>
+
 #include "brain/follow.h"
 #include "core/thread_pool.h"
 #include "sim/ode_context.h"
@@ -15,11 +17,16 @@ TrainingRun::~TrainingRun() {
   wait();
 }
 
+void TrainingRun::enter(RunStatus s) {
+  status_ = s;
+  clock_.set_running(s == RunStatus::Running, std::chrono::steady_clock::now());
+}
+
 void TrainingRun::start() {
   std::lock_guard<std::mutex> lock(mutex_);
   if (started_) return;
   started_ = true;
-  status_ = RunStatus::Running;
+  enter(RunStatus::Running);
   thread_ = std::thread([this] { worker(); });
 }
 
@@ -27,7 +34,7 @@ void TrainingRun::pause() {
   std::lock_guard<std::mutex> lock(mutex_);
   if (status_ == RunStatus::Running) {
     pause_requested_ = true;
-    status_ = RunStatus::Paused;
+    enter(RunStatus::Paused);
   }
 }
 
@@ -36,7 +43,7 @@ void TrainingRun::resume() {
     std::lock_guard<std::mutex> lock(mutex_);
     if (status_ != RunStatus::Paused) return;
     pause_requested_ = false;
-    status_ = RunStatus::Running;
+    enter(RunStatus::Running);
   }
   changed_.notify_all();
 }
@@ -72,6 +79,7 @@ RunProgress TrainingRun::progress() const {
   p.evaluated = evaluated_;
   p.to_evaluate = to_evaluate_;
   p.error = error_;
+  p.running_seconds = clock_.seconds(std::chrono::steady_clock::now());
   return p;
 }
 
@@ -113,13 +121,13 @@ void TrainingRun::worker() {
       snapshot_ = std::move(snap);
     }
     std::lock_guard<std::mutex> lock(mutex_);
-    status_ = stop_requested_ ? RunStatus::Stopped : RunStatus::Finished;
+    enter(stop_requested_ ? RunStatus::Stopped : RunStatus::Finished);
   } catch (const Cancelled&) {
     std::lock_guard<std::mutex> lock(mutex_);
-    status_ = RunStatus::Stopped;
+    enter(RunStatus::Stopped);
   } catch (const std::exception& e) {
     std::lock_guard<std::mutex> lock(mutex_);
-    status_ = RunStatus::Failed;
+    enter(RunStatus::Failed);
     error_ = e.what();
   }
 }

@@ -48,6 +48,7 @@ class TrainingRun {
   struct Cancelled {};
   void worker();
   void on_evaluated(size_t done, size_t total);
+  void enter(RunStatus s);  // status_ = s, and the run clock follows it (mutex_ held)
 
   TrainSettings settings_;
   BodyPlan plan_;
@@ -63,6 +64,7 @@ class TrainingRun {
   int generation_ = 0;
   size_t evaluated_ = 0, to_evaluate_ = 0;
   std::string error_;
+  RunClock clock_;  // runs while status_ is Running
 };
 
 }  // namespace evo

@@ -138,6 +138,10 @@ TEST(TrainingRun, StopEndsAPausedRunAndKeepsTheLastSnapshot) {
   ASSERT_TRUE(run.snapshot());
   run.pause();
   EXPECT_EQ(run.status(), RunStatus::Paused);
+  const double ran = run.progress().running_seconds;  // what the ETA divides by
+  EXPECT_GT(ran, 0.0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  EXPECT_EQ(run.progress().running_seconds, ran);
   run.stop();
   run.wait();
   EXPECT_EQ(run.status(), RunStatus::Stopped);
