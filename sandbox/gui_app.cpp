@@ -38,6 +38,7 @@ void App::say(const std::string& text, bool error) {
   message_error = error;
   message_time = clock;
   log.push_back(text);
+  errors += error;
   std::fprintf(error ? stderr : stdout, "%s%s\n", error ? "evoquarium: " : "", text.c_str());
   std::fflush(error ? stderr : stdout);
 }

@@ -100,6 +100,10 @@ struct App {
   bool sort_ascending = true;
   std::unique_ptr<SpeedMeter> speed_meter;
   bool watch_best = true;                // the best of each generation swims, until one is picked
+  // Where stage-1 runs are saved: each Start makes <out-dir>/evolution-NNN and the run writes its
+  // checkpoint there after every generation (nothing is lost when the sandbox closes);
+  // Continue reads the folder named here.
+  char run_dir[512] = "";
   int stage = 1;                         // which stage the Evolution panel shows and runs
 
   // Stage 2 (Stages panel; its run shows in the Evolution panel as stage 2).
@@ -139,6 +143,7 @@ struct App {
   bool message_error = false;
   double message_time = -1e9;
   std::vector<std::string> log;           // every message, for scripts and tests
+  int errors = 0;                         // how many of them were errors
 
   void say(const std::string& text, bool error = false);
 };

@@ -4,8 +4,13 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
+#include <string>
 
+#include "core/error.h"
+#include "core/numbered_dir.h"
 #include "core/progress.h"
+#include "evolve/checkpoint.h"
 #include "evolve/evolution.h"
 #include "gui_app.h"
 #include "gui_plot.h"
@@ -85,6 +90,49 @@ void progress_line(const RunProgress& p, int generations) {
   ImGui::ProgressBar(std::clamp(overall, 0.0f, 1.0f), ImVec2(-1, 0), buf);
 }
 
+// Carries on a saved run (its folder's checkpoint.json, from a Start here or from `evoquarium
+// evolve --out`) up to the generations field or the run's own target, whichever is more, and
+// keeps saving into the same folder.
+void continue_saved_run(App& app) {
+  const std::string dir = app.run_dir;
+  EvolutionState st;
+  try {
+    st = load_checkpoint((std::filesystem::path(dir) / "checkpoint.json").string());
+  } catch (const InputError& e) {
+    app.say(e.what(), true);
+    return;
+  }
+  const int done = st.generation + 1;
+  st.settings.generations = std::max(st.settings.generations, app.settings.generations);
+  if (done >= st.settings.generations) {
+    app.say(dir + ": " + std::to_string(done) + " generations already done; raise generations to go on", true);
+    return;
+  }
+  app.settings = st.settings;  // the panel shows the run's own settings
+  app.run.reset();
+  app.speed_meter->forget();
+  app.run = std::make_unique<EvolutionRun>(std::move(st), app.threads, dir);
+  start_in_background([&] { app.run->start(); }, kEvolutionNice);
+  app.watch_best = true;
+  app.say("evolution continued after generation " + std::to_string(done - 1) + " of " + dir + ", up to " +
+          std::to_string(app.settings.generations));
+}
+
+void saved_run_fields(App& app, RunStatus status) {
+  ImGui::BeginDisabled(active(status));
+  ImGui::SetNextItemWidth(-92);
+  ImGui::InputText("##run_dir", app.run_dir, sizeof app.run_dir);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("The folder this run saves to after every generation (checkpoint.json,\n"
+                      "generations.csv, best.creature.json). Continue carries on the run saved there.");
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!app.run_dir[0]);
+  if (ImGui::Button("Continue", ImVec2(84, 0))) continue_saved_run(app);
+  probe("Evolution/Continue");
+  ImGui::EndDisabled();
+  ImGui::EndDisabled();
+}
+
 void stage1(App& app) {
   const RunStatus status = app.run ? app.run->status() : RunStatus::Idle;
   EvolutionSettings& s = app.settings;
@@ -108,12 +156,21 @@ void stage1(App& app) {
       [&] {
         app.run.reset();
         app.speed_meter->forget();  // the new run's ids are the old run's, for other creatures
-        app.run = std::make_unique<EvolutionRun>(s, app.threads);
+        std::string dir, not_saved;
+        try {
+          dir = make_numbered_dir(app.options.out_dir, "evolution");
+          std::snprintf(app.run_dir, sizeof app.run_dir, "%s", dir.c_str());
+        } catch (const InputError& e) {
+          not_saved = e.what();  // evolving still works; only saving it does not
+        }
+        app.run = std::make_unique<EvolutionRun>(s, app.threads, dir);
         start_in_background([&] { app.run->start(); }, kEvolutionNice);
         app.watch_best = true;
-        app.say("evolution started: population " + std::to_string(s.population) + ", " +
-                std::to_string(s.generations) + " generations, seed " + std::to_string(s.seed) + ", " +
-                drag_model_name(s.trial.sim.drag_model) + " water");
+        const std::string what = "evolution started: population " + std::to_string(s.population) + ", " +
+                                 std::to_string(s.generations) + " generations, seed " + std::to_string(s.seed) +
+                                 ", " + drag_model_name(s.trial.sim.drag_model) + " water";
+        if (not_saved.empty()) app.say(what + ", saved to " + dir);
+        else app.say(what + "; not saved: " + not_saved, true);
       },
       [&] { app.run->pause(); }, [&] { app.run->resume(); },
       [&] {
@@ -121,6 +178,7 @@ void stage1(App& app) {
         app.say("evolution stopped");
       });
   if (!problem.empty()) ImGui::TextColored(ImVec4(1, 0.5f, 0.4f, 1), "%s", problem.c_str());
+  saved_run_fields(app, status);
 
   if (app.run) progress_line(app.run->progress(), s.generations);
   std::vector<PlotSeries> series = {{"best", IM_COL32(255, 140, 90, 255), {}},

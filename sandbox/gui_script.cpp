@@ -81,11 +81,7 @@ double script_quantity(const App& app, const std::string& name) {
     for (const std::string& m : app.log) n += m.rfind("exported ", 0) == 0;
     return n;
   }
-  if (name == "errors") {
-    int n = 0;
-    for (const std::string& m : app.log) n += m.find("error") != std::string::npos;
-    return n;
-  }
+  if (name == "errors") return app.errors;  // messages said as errors
   if (name == "running") return app.run && app.run->status() == RunStatus::Running ? 1.0 : 0.0;
   if (name == "paused") return app.run && app.run->status() == RunStatus::Paused ? 1.0 : 0.0;
   throw std::invalid_argument("unknown quantity " + name);
@@ -211,6 +207,9 @@ void Script::inject(App& app, ImGuiIO& io) {
     } else if (s.op == "set" && s.args[0] == "water") {  // a name: crossflow, open-ends, paper
       if (!parse_drag_model(s.args[1], &app.settings.trial.sim.drag_model))
         throw std::invalid_argument("unknown water " + s.args[1] + " (" + drag_model_choices() + ")");
+      next();
+    } else if (s.op == "set" && s.args[0] == "run_dir") {  // the folder Continue reads
+      std::snprintf(app.run_dir, sizeof app.run_dir, "%s", s.args[1].c_str());
       next();
     } else if (s.op == "set") {
       const int v = int(number(s.args[1]));

@@ -271,6 +271,13 @@ void EvolutionRun::worker() {
       std::lock_guard<std::mutex> lock(mutex_);
       stopped = stop_requested_ && !state_.finished();
     }
+    if (stopped) {
+      // Keeps and removals the user made since the last generation's files (applied at the
+      // top of the abandoned generation, or still queued) are what the snapshot shows: the
+      // final state and the saved run hold them too.
+      apply_requests(nullptr);
+      if (!out_dir_.empty() && state_.generation >= 0) write_generation_files(out_dir_, state_);
+    }
     set_status(stopped ? RunStatus::Stopped : RunStatus::Finished);
   } catch (const std::exception& e) {
     set_status(RunStatus::Failed, e.what());

@@ -140,6 +140,26 @@ TEST(BackgroundEvolution, StopAbandonsTheGenerationUnderWay) {
   EXPECT_EQ(population_hash(saved.population), population_hash(st.population));
 }
 
+TEST(BackgroundEvolution, AKeepJustBeforeAStopIsInTheFinalStateAndTheSavedRun) {
+  test::ScratchDir dir("bg_keep");
+  EvolutionRun run(small_settings(12, 1000, 120), 2, dir.str());
+  run.start();
+  ASSERT_TRUE(wait_for([&] { return run.snapshot()->generation >= 0; }));
+  const auto snap = run.snapshot();
+  const uint64_t id = snap->population[size_t(std::find(snap->rank.begin(), snap->rank.end(), 11) - snap->rank.begin())].id;
+  ASSERT_TRUE(run.keep(id));  // the worst, so no elite copy carries the pin by chance
+  run.stop();
+  run.wait();
+  auto pinned = [&](const EvolutionState& st) {
+    return std::any_of(st.population.begin(), st.population.end(), [&](const Individual& i) { return i.id == id && i.pinned; });
+  };
+  const EvolutionState st = run.final_state();
+  EXPECT_TRUE(pinned(st));
+  const EvolutionState saved = load_checkpoint(dir.str() + "/checkpoint.json");
+  EXPECT_TRUE(pinned(saved));
+  EXPECT_EQ(saved.generation, st.generation);
+}
+
 TEST(BackgroundEvolution, SnapshotsNameTheRunsWater) {
   EvolutionSettings s = small_settings(12, 1, 60);
   s.trial.sim.drag_model = DragModel::OpenEnds;

@@ -4,6 +4,7 @@
 // tests can run in parallel.
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -15,6 +16,9 @@
 
 #include <stb_image.h>
 
+#include "evolve/checkpoint.h"
+#include "evolve/evaluator.h"
+#include "evolve/evolution.h"
 #include "scratch_dir.h"
 
 namespace {
@@ -177,6 +181,11 @@ TEST(Gui, AScriptedSessionClicksThroughTheWholeWorkflow) {
   for (const auto& e : fs::directory_iterator(dir / "kept", ec))
     saved += e.path().string().find(".creature.json") != std::string::npos;
   EXPECT_EQ(saved, 1);
+  // The stopped run is on disk up to its last whole generation, the kept creature pinned.
+  const evo::EvolutionState run = evo::load_checkpoint((dir / "evolution-001" / "checkpoint.json").string());
+  EXPECT_GE(run.generation, 1);
+  EXPECT_EQ(run.settings.trial.sim.drag_model, evo::DragModel::OpenEnds);
+  EXPECT_EQ(std::count_if(run.population.begin(), run.population.end(), [](const evo::Individual& i) { return i.pinned; }), 1);
   EXPECT_NE(r.output.find("training a brain"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("brain \"follow\" trained on sketch"), std::string::npos) << r.output;
   // The export holds both clips and is a real binary glTF.
@@ -190,6 +199,33 @@ TEST(Gui, AScriptedSessionClicksThroughTheWholeWorkflow) {
   EXPECT_TRUE(fs::exists(dir / "creature.path.json"));  // the sketch the follow clip used
   const Png img = load_png(shot);
   EXPECT_EQ(img.w, 1280);
+}
+
+TEST(Gui, AnEvolutionIsSavedAsItGoesAndContinuesWhereItStopped) {
+  const evo::test::ScratchDir scratch("gui_continue");
+  const fs::path& dir = scratch.path();
+  const std::string script = std::string(EVQ_SOURCE_DIR) + "/tests/render/continue.script";
+  const Result r = run("EVQ_RENDER_SCALE=0.25 " + under_xvfb("--script " + script + " --out-dir " + dir.string()));
+  ASSERT_EQ(r.code, 0) << r.output;
+  const fs::path run_dir = dir / "evolution-001";
+  EXPECT_NE(r.output.find("saved to " + run_dir.string()), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("evolution continued after generation 2 of " + run_dir.string() + ", up to 5"),
+            std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("no-such-run/checkpoint.json: cannot read"), std::string::npos) << r.output;
+  // The saved run is the five generations: three, then two more on the same state.
+  const evo::EvolutionState st = evo::load_checkpoint((run_dir / "checkpoint.json").string());
+  EXPECT_EQ(st.generation, 4);
+  EXPECT_EQ(st.history.size(), 5u);
+  EXPECT_EQ(st.settings.population, 10);
+  EXPECT_TRUE(fs::exists(run_dir / "best.creature.json"));
+  EXPECT_TRUE(fs::exists(run_dir / "generations.csv"));
+  // The same five generations as an unbroken run of the command line's engine.
+  evo::EvolutionSettings s = st.settings;
+  evo::EvolutionState unbroken = evo::start_evolution(s);
+  evo::ThreadEvaluator ev(2);
+  while (!unbroken.finished()) evo::run_generation(unbroken, ev);
+  EXPECT_EQ(evo::population_hash(unbroken.population), evo::population_hash(st.population));
+  EXPECT_FALSE(fs::exists(dir / "evolution-002"));
 }
 
 TEST(Gui, ABrokenShaderIsAOneLineErrorNamingTheFile) {
