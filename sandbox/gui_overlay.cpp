@@ -52,9 +52,12 @@ void status_overlay(App& app) {
     const double age = app.clock - app.message_time;
     if (!app.message.empty() && age < 8.0) {
       const float a = float(std::clamp(8.0 - age, 0.0, 1.0));
+      // A long message wraps inside the gap between the side panels instead of running under them.
+      ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + std::max(360.0f, w - 820.0f));
       ImGui::TextColored(app.message_error ? ImVec4(1.0f, 0.55f, 0.45f, a)
                                            : ImVec4(0.80f, 0.95f, 1.0f, a),
                          "%s", app.message.c_str());
+      ImGui::PopTextWrapPos();
     }
     const double mean = app.frame_times.recent_mean(60);
     // The scene's resolution beside the frame rate: the governor trades one for the other.

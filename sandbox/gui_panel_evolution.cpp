@@ -21,6 +21,9 @@ namespace evo::gui {
 namespace {
 
 constexpr float kColumn = 206.0f;  // x of the second column of settings
+// The plot fills the panel down to the summary line under it; in the default layout at 720 p
+// that leaves it about 95 px for stage 1, so a larger minimum would push the summary out.
+constexpr float kMinPlotHeight = 80.0f;
 
 bool active(RunStatus s) { return s == RunStatus::Running || s == RunStatus::Paused; }
 
@@ -190,7 +193,7 @@ void stage1(App& app) {
       series[1].values.push_back(float(g.mean));
       series[2].values.push_back(float(g.min));
     }
-  plot_lines("fitness1", series, std::max(120.0f, ImGui::GetContentRegionAvail().y - 26.0f),
+  plot_lines("fitness1", series, std::max(kMinPlotHeight, ImGui::GetContentRegionAvail().y - 26.0f),
              "generation");
   if (app.snapshot && !app.snapshot->history.empty()) {
     const GenerationStats& g = app.snapshot->history.back();
@@ -245,7 +248,7 @@ void stage2(App& app) {
       series[1].values.push_back(float(std::min(g.mean, 1e4)));
       series[2].values.push_back(float(std::min(g.median, 1e4)));
     }
-  plot_lines("fitness2", series, std::max(120.0f, ImGui::GetContentRegionAvail().y - 26.0f),
+  plot_lines("fitness2", series, std::max(kMinPlotHeight, ImGui::GetContentRegionAvail().y - 26.0f),
              "generation");
   if (app.training_snapshot && !app.training_snapshot->history.empty()) {
     const TrainGenerationStats& g = app.training_snapshot->history.back();

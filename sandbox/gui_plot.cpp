@@ -60,7 +60,9 @@ void plot_lines(const char* id, const std::vector<PlotSeries>& series, float hei
   };
 
   // Horizontal grid with labels.
-  const float step = nice_step(hi - lo, 4);
+  // About one label per 1.6 text heights, at most 4: a short plot keeps its labels apart.
+  const int ticks = std::clamp(int((pb.y - pa.y) / (1.6f * ImGui::GetTextLineHeight())), 2, 4);
+  const float step = nice_step(hi - lo, ticks);
   char buf[64];
   for (float y = std::ceil(lo / step) * step; y <= hi; y += step) {
     const ImVec2 p = to_screen(0, y);
