@@ -115,6 +115,7 @@ struct App {
   std::string training_brain_name = "follow";
   std::string training_path_name;
   bool training_collected = false;       // its brain was added to the creature
+  std::string training_dir;              // <out-dir>/training-NNN: the trained creature goes there
 
   // The creature on stage: what swims in the tank, what Stages trains and Export writes.
   Creature creature;

@@ -6,7 +6,10 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "brain/train_files.h"
+#include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/numbered_dir.h"
 #include "genome/creature_file.h"
 #include "genome/expand.h"
 #include "gui_app.h"
@@ -55,7 +58,20 @@ void collect_brain(App& app) {
   std::snprintf(buf, sizeof buf, "brain \"%s\" trained on %s: fitness %.2f, %.0f%% of the path",
                 b.name.c_str(), b.trained_on.c_str(), b.fitness,
                 100.0 * t.best_result.progress);
-  app.say(buf);
+  // Saved at once, as `evoquarium train --out` would: the body with all its brains and the
+  // run's statistics, so the work survives the sandbox closing.
+  if (app.training_dir.empty()) {
+    app.say(buf);
+    return;
+  }
+  const fs::path dir(app.training_dir);
+  try {
+    save_creature((dir / "best.creature.json").string(), app.training_creature);
+    write_file_atomic((dir / "generations.csv").string(), train_generations_csv(t.history));
+    app.say(std::string(buf) + ", saved to " + (dir / "best.creature.json").string());
+  } catch (const InputError& e) {
+    app.say(std::string(buf) + "; not saved: " + e.what(), true);
+  }
 }
 
 }  // namespace
@@ -69,12 +85,21 @@ void start_training_run(App& app) {
   app.training_path_name = app.path_name;
   app.training_snapshot.reset();
   app.training_collected = false;
+  app.training_dir.clear();
+  std::string not_saved;
+  try {
+    app.training_dir = make_numbered_dir(app.options.out_dir, "training");
+  } catch (const InputError& e) {
+    not_saved = e.what();  // training still works; only saving its result does not
+  }
   TrainSettings settings = app.train_settings;
   settings.follow.sim.drag_model = app.creature.drag;  // train in the creature's own water
   app.training = std::make_unique<TrainingRun>(settings, expand(app.creature.genome), *path, app.threads);
   start_in_background([&] { app.training->start(); }, kEvolutionNice);
   app.stage = 2;
-  app.say("training a brain for " + app.creature_label + " on path \"" + app.path_name + "\"");
+  const std::string what = "training a brain for " + app.creature_label + " on path \"" + app.path_name + "\"";
+  if (not_saved.empty()) app.say(what);
+  else app.say(what + "; its result will not be saved: " + not_saved, true);
 }
 
 void poll_stages(App& app) {

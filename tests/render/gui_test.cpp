@@ -17,6 +17,7 @@
 #include <stb_image.h>
 
 #include "evolve/checkpoint.h"
+#include "genome/creature_file.h"
 #include "evolve/evaluator.h"
 #include "evolve/evolution.h"
 #include "scratch_dir.h"
@@ -188,6 +189,12 @@ TEST(Gui, AScriptedSessionClicksThroughTheWholeWorkflow) {
   EXPECT_EQ(std::count_if(run.population.begin(), run.population.end(), [](const evo::Individual& i) { return i.pinned; }), 1);
   EXPECT_NE(r.output.find("training a brain"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("brain \"follow\" trained on sketch"), std::string::npos) << r.output;
+  // The trained creature was saved as soon as training ended, with the run's statistics.
+  const evo::Creature trained = evo::load_creature((dir / "training-001" / "best.creature.json").string());
+  ASSERT_EQ(trained.brains.size(), 1u);
+  EXPECT_EQ(trained.brains[0].name, "follow");
+  EXPECT_EQ(trained.brains[0].trained_on, "sketch");
+  EXPECT_TRUE(fs::exists(dir / "training-001" / "generations.csv"));
   // The export holds both clips and is a real binary glTF.
   EXPECT_NE(r.output.find("follow"), std::string::npos);
   const fs::path glb = dir / "creature.glb";
