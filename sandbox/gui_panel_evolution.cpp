@@ -252,9 +252,13 @@ void stage2(App& app) {
              "generation");
   if (app.training_snapshot && !app.training_snapshot->history.empty()) {
     const TrainGenerationStats& g = app.training_snapshot->history.back();
-    ImGui::TextDisabled("best %.2f  %.2f BL off the path  %.0f%% of it   %d lost  %d blew up",
-                        g.best, g.best_mean_distance_bl, 100.0 * g.best_progress,
-                        g.heading_failures, g.blowups);
+    // Short enough for the panel; the failures are in the tooltip, as in stage 1.
+    ImGui::TextDisabled("best %.2f  %.2f BL off the path  %.0f%% along", g.best, g.best_mean_distance_bl,
+                        100.0 * g.best_progress);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("The best brain kept %.2f body lengths from the path on average and covered\n"
+                        "%.0f%% of it. This generation %d lost the path (heading failure), %d blew up.",
+                        g.best_mean_distance_bl, 100.0 * g.best_progress, g.heading_failures, g.blowups);
   } else {
     ImGui::TextDisabled("fitness: distance to the path, minus speed along it (lower is better)");
   }

@@ -10,6 +10,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/numbered_dir.h"
+#include "core/progress.h"
 #include "genome/creature_file.h"
 #include "genome/expand.h"
 #include "gui_app.h"
@@ -217,8 +218,9 @@ void stages_panel(App& app) {
   ImGui::EndDisabled();
   if (training) {
     const RunProgress p = app.training->progress();
-    ImGui::TextDisabled("training: generation %d / %d (see Evolution, stage 2)", p.generation,
-                        app.train_settings.generations);
+    ImGui::TextDisabled("training: generation %d / %d, ETA %s", p.generation, app.train_settings.generations,
+                        format_duration(remaining_seconds(p, app.train_settings.generations)).c_str());
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Its progress and plot are in the Evolution panel, stage 2.");
   }
 
   ImGui::End();
