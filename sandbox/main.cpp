@@ -26,7 +26,8 @@ int main(int argc, char** argv) {
   app.add_option("--frames", gui_flags.frames, "Quit the sandbox after N frames")->check(CLI::Range(1, 100000000));
   app.add_option("--screenshot", gui_flags.screenshot, "Save the sandbox's last frame as a PNG");
   app.add_option("--script", gui_flags.script, "Drive the sandbox's UI from a script (tests)");
-  app.add_option("--out-dir", gui_flags.out_dir, "Where the sandbox saves exports, paths, creatures")
+  app.add_option("--out-dir", gui_flags.out_dir,
+                 "Where the sandbox saves its runs (evolution-NNN/, training-NNN/), exports, paths, creatures")
       ->capture_default_str();
   app.add_option("--size", [&](const CLI::results_t& r) {
         return r.size() == 2 && CLI::detail::lexical_cast(r[0], gui_flags.width) &&
