@@ -27,6 +27,13 @@ double remaining_seconds(const RunProgress& p, int generations) {
   return estimate_remaining(p.running_seconds, p.first_generation, p.generation + within, generations);
 }
 
+void TimedStatus::set(RunStatus s) {
+  status_ = s;
+  clock_.set_running(s == RunStatus::Running, std::chrono::steady_clock::now());
+}
+
+double TimedStatus::running_seconds() const { return clock_.seconds(std::chrono::steady_clock::now()); }
+
 void EvolutionRun::apply_request(const Request& r, std::vector<Individual>& pop) {
   for (Individual& ind : pop) {
     if (ind.id != r.id) continue;
@@ -74,21 +81,21 @@ void EvolutionRun::start() {
   std::lock_guard<std::mutex> lock(mutex_);
   if (started_) return;
   started_ = true;
-  enter(pause_requested_ ? RunStatus::Paused : RunStatus::Running);
+  status_.set(pause_requested_ ? RunStatus::Paused : RunStatus::Running);
   thread_ = std::thread([this] { worker(); });
 }
 
 void EvolutionRun::pause() {
   std::lock_guard<std::mutex> lock(mutex_);
   pause_requested_ = true;
-  if (status_ == RunStatus::Running) enter(RunStatus::Paused);
+  if (status_.get() == RunStatus::Running) status_.set(RunStatus::Paused);
 }
 
 void EvolutionRun::resume() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     pause_requested_ = false;
-    if (status_ == RunStatus::Paused) enter(RunStatus::Running);
+    if (status_.get() == RunStatus::Paused) status_.set(RunStatus::Running);
   }
   changed_.notify_all();
 }
@@ -100,7 +107,7 @@ void EvolutionRun::stop() {
     if (!started_) {
       // Never started: nothing runs, nothing to wait for.
       started_ = ended_ = true;
-      enter(RunStatus::Stopped);
+      status_.set(RunStatus::Stopped);
     }
   }
   changed_.notify_all();
@@ -141,18 +148,18 @@ std::shared_ptr<const EvolutionSnapshot> EvolutionRun::snapshot() const {
 
 RunStatus EvolutionRun::status() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return status_;
+  return status_.get();
 }
 
 RunProgress EvolutionRun::progress() const {
   std::lock_guard<std::mutex> lock(mutex_);
   RunProgress p;
-  p.status = status_;
+  p.status = status_.get();
   p.generation = snapshot_->generation + 1;
   p.evaluated = evaluated_;
   p.to_evaluate = to_evaluate_;
   p.error = error_;
-  p.running_seconds = clock_.seconds(std::chrono::steady_clock::now());
+  p.running_seconds = status_.running_seconds();
   p.first_generation = first_generation_;
   return p;
 }
@@ -238,16 +245,11 @@ void EvolutionRun::on_evaluated(size_t done, size_t total) {
 void EvolutionRun::set_status(RunStatus s, std::string error) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    enter(s);
+    status_.set(s);
     error_ = std::move(error);
     ended_ = true;
   }
   changed_.notify_all();
-}
-
-void EvolutionRun::enter(RunStatus s) {
-  status_ = s;
-  clock_.set_running(s == RunStatus::Running, std::chrono::steady_clock::now());
 }
 
 void EvolutionRun::worker() {

@@ -46,6 +46,19 @@ struct RunProgress {
   int first_generation = 0;
 };
 
+// A background run's status with the time it has spent Running (pauses excluded), which the
+// time left divides by: one field, so the clock always follows the status.
+class TimedStatus {
+ public:
+  RunStatus get() const { return status_; }
+  void set(RunStatus s);
+  double running_seconds() const;
+
+ private:
+  RunStatus status_ = RunStatus::Idle;
+  RunClock clock_;
+};
+
 // Estimated seconds until `generations` are done, at the pace of this run so far; negative
 // (unknown) before the run has made progress, 0 once finished.
 double remaining_seconds(const RunProgress& p, int generations);
@@ -95,7 +108,6 @@ class EvolutionRun {
   static void apply_request(const Request& r, std::vector<Individual>& pop);
   void on_evaluated(size_t done, size_t total);  // progress, pause point, cancel point
   void set_status(RunStatus s, std::string error = {});
-  void enter(RunStatus s);   // status_ = s, and the run clock follows it (mutex_ held)
   bool wait_while_paused();  // false if stopped
 
   EvolutionState state_;  // worker-only while running
@@ -107,11 +119,10 @@ class EvolutionRun {
   std::condition_variable changed_;
   std::shared_ptr<const EvolutionSnapshot> snapshot_;
   std::vector<Request> requests_;
-  RunStatus status_ = RunStatus::Idle;
+  TimedStatus status_;
   bool started_ = false, pause_requested_ = false, stop_requested_ = false, ended_ = false;
   size_t evaluated_ = 0, to_evaluate_ = 0;
   std::string error_;
-  RunClock clock_;           // runs while status_ is Running
   int first_generation_ = 0;
 };
 

@@ -17,33 +17,28 @@ TrainingRun::~TrainingRun() {
   wait();
 }
 
-void TrainingRun::enter(RunStatus s) {
-  status_ = s;
-  clock_.set_running(s == RunStatus::Running, std::chrono::steady_clock::now());
-}
-
 void TrainingRun::start() {
   std::lock_guard<std::mutex> lock(mutex_);
   if (started_) return;
   started_ = true;
-  enter(RunStatus::Running);
+  status_.set(RunStatus::Running);
   thread_ = std::thread([this] { worker(); });
 }
 
 void TrainingRun::pause() {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (status_ == RunStatus::Running) {
+  if (status_.get() == RunStatus::Running) {
     pause_requested_ = true;
-    enter(RunStatus::Paused);
+    status_.set(RunStatus::Paused);
   }
 }
 
 void TrainingRun::resume() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (status_ != RunStatus::Paused) return;
+    if (status_.get() != RunStatus::Paused) return;
     pause_requested_ = false;
-    enter(RunStatus::Running);
+    status_.set(RunStatus::Running);
   }
   changed_.notify_all();
 }
@@ -68,18 +63,18 @@ std::shared_ptr<const TrainingSnapshot> TrainingRun::snapshot() const {
 
 RunStatus TrainingRun::status() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return status_;
+  return status_.get();
 }
 
 RunProgress TrainingRun::progress() const {
   std::lock_guard<std::mutex> lock(mutex_);
   RunProgress p;
-  p.status = status_;
+  p.status = status_.get();
   p.generation = generation_;
   p.evaluated = evaluated_;
   p.to_evaluate = to_evaluate_;
   p.error = error_;
-  p.running_seconds = clock_.seconds(std::chrono::steady_clock::now());
+  p.running_seconds = status_.running_seconds();
   return p;
 }
 
@@ -121,13 +116,13 @@ void TrainingRun::worker() {
       snapshot_ = std::move(snap);
     }
     std::lock_guard<std::mutex> lock(mutex_);
-    enter(stop_requested_ ? RunStatus::Stopped : RunStatus::Finished);
+    status_.set(stop_requested_ ? RunStatus::Stopped : RunStatus::Finished);
   } catch (const Cancelled&) {
     std::lock_guard<std::mutex> lock(mutex_);
-    enter(RunStatus::Stopped);
+    status_.set(RunStatus::Stopped);
   } catch (const std::exception& e) {
     std::lock_guard<std::mutex> lock(mutex_);
-    enter(RunStatus::Failed);
+    status_.set(RunStatus::Failed);
     error_ = e.what();
   }
 }

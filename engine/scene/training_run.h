@@ -48,7 +48,6 @@ class TrainingRun {
   struct Cancelled {};
   void worker();
   void on_evaluated(size_t done, size_t total);
-  void enter(RunStatus s);  // status_ = s, and the run clock follows it (mutex_ held)
 
   TrainSettings settings_;
   BodyPlan plan_;
@@ -59,12 +58,11 @@ class TrainingRun {
   mutable std::mutex mutex_;
   std::condition_variable changed_;
   std::shared_ptr<const TrainingSnapshot> snapshot_;
-  RunStatus status_ = RunStatus::Idle;
+  TimedStatus status_;
   bool started_ = false, pause_requested_ = false, stop_requested_ = false;
   int generation_ = 0;
   size_t evaluated_ = 0, to_evaluate_ = 0;
   std::string error_;
-  RunClock clock_;  // runs while status_ is Running
 };
 
 }  // namespace evo
