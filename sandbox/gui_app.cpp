@@ -21,6 +21,7 @@
 #include <thread>
 
 #include "core/error.h"
+#include "core/numbered_dir.h"
 #include "core/thread_pool.h"
 #include "genome/creature_file.h"
 #include "genome/operators.h"
@@ -41,6 +42,15 @@ void App::say(const std::string& text, bool error) {
   errors += error;
   std::fprintf(error ? stderr : stdout, "%s%s\n", error ? "evoquarium: " : "", text.c_str());
   std::fflush(error ? stderr : stdout);
+}
+
+std::string new_run_folder(const App& app, const std::string& stem, std::string* why) {
+  try {
+    return make_numbered_dir(app.options.out_dir, stem);
+  } catch (const InputError& e) {
+    *why = e.what();
+    return {};
+  }
 }
 
 void adapt_resolution(App& app, bool on) {

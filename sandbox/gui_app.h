@@ -154,6 +154,10 @@ struct App {
 // EVQ_RENDER_SCALE wins: with it set, this only says so.
 void adapt_resolution(App& app, bool on);
 
+// A new <out-dir>/<stem>-NNN for a run to save into (core/numbered_dir.h). Empty, with the
+// one-line reason in *why, when it cannot be made: the run then goes on unsaved.
+std::string new_run_folder(const App& app, const std::string& stem, std::string* why);
+
 // gui_tank.cpp
 void update_tank(App& app);               // live creature, camera follow, scene
 void handle_tank_mouse(App& app);         // orbit, zoom, path sketching (when ImGui lets go)

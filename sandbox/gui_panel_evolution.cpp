@@ -8,7 +8,6 @@
 #include <string>
 
 #include "core/error.h"
-#include "core/numbered_dir.h"
 #include "core/progress.h"
 #include "evolve/checkpoint.h"
 #include "evolve/evolution.h"
@@ -93,6 +92,16 @@ void progress_line(const RunProgress& p, int generations) {
   ImGui::ProgressBar(std::clamp(overall, 0.0f, 1.0f), ImVec2(-1, 0), buf);
 }
 
+// Replaces the stage-1 run with one from `st` (new or loaded) saving to `dir` (none if empty),
+// started in the background; each new champion swims on stage.
+void launch_run(App& app, EvolutionState st, const std::string& dir) {
+  app.run.reset();
+  app.speed_meter->forget();  // the new run's ids are the old run's, for other creatures
+  app.run = std::make_unique<EvolutionRun>(std::move(st), app.threads, dir);
+  start_in_background([&] { app.run->start(); }, kEvolutionNice);
+  app.watch_best = true;
+}
+
 // Carries on a saved run (its folder's checkpoint.json, from a Start here or from `evoquarium
 // evolve --out`) up to the generations field or the run's own target, whichever is more, and
 // keeps saving into the same folder.
@@ -112,11 +121,7 @@ void continue_saved_run(App& app) {
     return;
   }
   app.settings = st.settings;  // the panel shows the run's own settings
-  app.run.reset();
-  app.speed_meter->forget();
-  app.run = std::make_unique<EvolutionRun>(std::move(st), app.threads, dir);
-  start_in_background([&] { app.run->start(); }, kEvolutionNice);
-  app.watch_best = true;
+  launch_run(app, std::move(st), dir);
   app.say("evolution continued after generation " + std::to_string(done - 1) + " of " + dir + ", up to " +
           std::to_string(app.settings.generations));
 }
@@ -157,18 +162,10 @@ void stage1(App& app) {
   run_buttons(
       app, status, problem.empty(), "Start",
       [&] {
-        app.run.reset();
-        app.speed_meter->forget();  // the new run's ids are the old run's, for other creatures
-        std::string dir, not_saved;
-        try {
-          dir = make_numbered_dir(app.options.out_dir, "evolution");
-          std::snprintf(app.run_dir, sizeof app.run_dir, "%s", dir.c_str());
-        } catch (const InputError& e) {
-          not_saved = e.what();  // evolving still works; only saving it does not
-        }
-        app.run = std::make_unique<EvolutionRun>(s, app.threads, dir);
-        start_in_background([&] { app.run->start(); }, kEvolutionNice);
-        app.watch_best = true;
+        std::string not_saved;
+        const std::string dir = new_run_folder(app, "evolution", &not_saved);
+        if (!dir.empty()) std::snprintf(app.run_dir, sizeof app.run_dir, "%s", dir.c_str());
+        launch_run(app, start_evolution(s), dir);
         const std::string what = "evolution started: population " + std::to_string(s.population) + ", " +
                                  std::to_string(s.generations) + " generations, seed " + std::to_string(s.seed) +
                                  ", " + drag_model_name(s.trial.sim.drag_model) + " water";

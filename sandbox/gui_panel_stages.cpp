@@ -9,7 +9,6 @@
 #include "brain/train_files.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "core/numbered_dir.h"
 #include "core/progress.h"
 #include "genome/creature_file.h"
 #include "genome/expand.h"
@@ -86,13 +85,8 @@ void start_training_run(App& app) {
   app.training_path_name = app.path_name;
   app.training_snapshot.reset();
   app.training_collected = false;
-  app.training_dir.clear();
   std::string not_saved;
-  try {
-    app.training_dir = make_numbered_dir(app.options.out_dir, "training");
-  } catch (const InputError& e) {
-    not_saved = e.what();  // training still works; only saving its result does not
-  }
+  app.training_dir = new_run_folder(app, "training", &not_saved);
   TrainSettings settings = app.train_settings;
   settings.follow.sim.drag_model = app.creature.drag;  // train in the creature's own water
   app.training = std::make_unique<TrainingRun>(settings, expand(app.creature.genome), *path, app.threads);
