@@ -216,7 +216,7 @@ TEST(RunProgress, TimeLeftIsThePaceSoFarTimesWhatRemains) {
 TEST(BackgroundEvolution, APauseStopsTheRunClockAndAResumedRunCountsFromItsStart) {
   EvolutionRun run(small_settings(12, 1000, 120), 1);
   run.start();
-  while (run.snapshot()->generation < 0) std::this_thread::sleep_for(1ms);
+  ASSERT_TRUE(wait_for([&] { return run.snapshot()->generation >= 0; }));
   run.pause();
   const RunProgress a = run.progress();
   EXPECT_GT(a.running_seconds, 0.0);

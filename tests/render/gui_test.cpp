@@ -17,9 +17,9 @@
 #include <stb_image.h>
 
 #include "evolve/checkpoint.h"
-#include "genome/creature_file.h"
 #include "evolve/evaluator.h"
 #include "evolve/evolution.h"
+#include "genome/creature_file.h"
 #include "scratch_dir.h"
 
 namespace {
