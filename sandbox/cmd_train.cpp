@@ -20,10 +20,14 @@ namespace evo::cli {
 
 namespace {
 
+// The command's defaults go beyond the paper (docs/training.md): generated paths and the bend
+// outputs. --curriculum 0 --layout paper --path FILE is the paper's form.
 struct TrainOptions {
-  std::string creature, path, out, brain_name = "follow";
+  std::string creature, path, out, brain_name = "follow", layout = "bend";
   int population = TrainSettings{}.population, generations = TrainSettings{}.generations,
       steps = TrainSettings{}.steps, hidden = 0, threads = 0;
+  int curriculum = 3, curriculum_ramp = CurriculumSettings{}.ramp_generations;
+  double curriculum_length = CurriculumSettings{}.length_bl;
   uint64_t seed = 1;
   double heading_failure = kTrainHeadingFailureBl;
   bool resume = false;
@@ -42,24 +46,27 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
   const Creature creature = load_creature(o.creature);
   const BodyPlan plan = expand(creature.genome);
   if (plan.dof() < 1) throw InputError(input_message(o.creature, "genome", "the body has no joint to steer with"));
-  const Path path = load_path(o.path);
-  const FollowCourse course = make_course(plan, path, creature_sim(creature));  // in its own water
-  const uint64_t hash = course_hash(course);
   const std::string checkpoint = o.out + "/checkpoint.json";
 
   TrainState st;
+  uint64_t saved_hash = 0;
   if (o.resume) {
-    uint64_t saved_hash = 0;
     st = load_train_checkpoint(checkpoint, &saved_hash);
-    if (saved_hash != hash)
-      throw InputError(input_message(checkpoint, "course_hash",
-                                     "the checkpoint was made with another creature or path than " + o.creature +
-                                         " and " + o.path));
     const TrainSettings& s = st.settings;
     require_same(app, "--population", checkpoint, "population", o.population, s.population);
     require_same(app, "--steps", checkpoint, "steps", o.steps, s.steps);
     require_same(app, "--seed", checkpoint, "seed", (long long)o.seed, (long long)s.seed);
     require_same(app, "--hidden", checkpoint, "hidden", o.hidden, s.hidden);
+    require_same(app, "--curriculum", checkpoint, "curriculum_paths", o.curriculum, s.curriculum.paths);
+    require_same(app, "--curriculum-ramp", checkpoint, "curriculum_ramp", o.curriculum_ramp,
+                 s.curriculum.ramp_generations);
+    if (app->count("--curriculum-length") && o.curriculum_length != s.curriculum.length_bl)
+      throw InputError(input_message(checkpoint, "settings.curriculum_length_bl",
+                                     "another --curriculum-length given (omit it to resume)"));
+    if (app->count("--layout") && o.layout != layout_name(s.layout))
+      throw InputError(input_message(checkpoint, "settings.layout",
+                                     std::string(layout_name(s.layout)) + " in the checkpoint, --layout " + o.layout +
+                                         " given (omit it to resume)"));
     if (app->count("--heading-failure") && o.heading_failure != s.follow.heading_failure_bl)
       throw InputError(input_message(checkpoint, "settings.heading_failure_bl",
                                      std::to_string(s.follow.heading_failure_bl) +
@@ -77,25 +84,48 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
     s.seed = o.seed;
     s.hidden = o.hidden;
     s.follow.heading_failure_bl = o.heading_failure;
+    s.curriculum.paths = o.curriculum;
+    s.curriculum.length_bl = o.curriculum_length;
+    s.curriculum.ramp_generations = o.curriculum_ramp;
+    if (!layout_from_name(o.layout, &s.layout)) throw InputError("--layout: \"" + o.layout + "\" is not paper or bend");
     const std::string problem = validate_train_settings(s);
     if (!problem.empty()) throw InputError(problem);
-    st = start_training(s, course.dof);
+    st = start_training(s, plan.dof());
   }
+  // A curriculum generates the paths (from the seed); the paper's form trains on --path.
+  const bool curriculum = st.settings.curriculum.active();
+  if (curriculum && !o.path.empty())
+    throw InputError("--path: the curriculum generates the training paths; --curriculum 0 trains on --path instead");
+  if (!curriculum && o.path.empty()) throw InputError("--path: required with --curriculum 0");
+  const SimConfig sim = creature_sim(creature);  // in its own water
+  const CreatureProbe probe = probe_creature(plan, sim);
+  const Path path = curriculum ? curriculum_paths(st.settings.curriculum, st.settings.seed, 0, probe.body_length).front()
+                               : load_path(o.path);
+  const FollowCourse course = make_course(plan, probe, path);
+  const uint64_t hash = course_hash(course);
+  if (o.resume && saved_hash != hash)
+    throw InputError(input_message(checkpoint, "course_hash",
+                                   "the checkpoint was made with another creature or path than " + o.creature +
+                                       (curriculum ? "" : " and " + o.path)));
   // The creature file says which water it swims in (a checkpoint stores only the step).
   st.settings.follow.sim.drag_model = creature.drag;
 
   const TrainSettings& s = st.settings;
+  const std::string trained_on =
+      curriculum ? "curriculum: " + std::to_string(s.curriculum.paths) + " generated paths of " +
+                       std::to_string(int(s.curriculum.length_bl)) + " BL a generation, seed " + std::to_string(s.seed)
+                 : std::filesystem::path(o.path).filename().string();
   std::fprintf(stderr,
-               "train: %s on %s: %d motors, %d hidden units (%zu weights), body %.2f m, torso part %d\n"
+               "train: %s on %s: %d motors, %d hidden units (%zu weights, layout %s), body %.2f m, torso part %d\n"
                "train: population %d, generations %d, %d steps of %.3g s, heading failure %.3g BL, seed %llu%s -> %s\n",
-               o.creature.c_str(), o.path.c_str(), course.dof, st.hidden, NetworkShape{course.dof, st.hidden}.weight_count(),
-               course.body_length, course.torso, s.population, s.generations, s.steps, s.follow.sim.dt,
+               o.creature.c_str(), trained_on.c_str(), course.dof, st.hidden,
+               NetworkShape{course.dof, st.hidden, s.layout}.weight_count(), layout_name(s.layout), course.body_length, course.torso, s.population, s.generations, s.steps, s.follow.sim.dt,
                s.follow.heading_failure_bl,
                (unsigned long long)s.seed, o.resume ? " (resumed)" : "", o.out.c_str());
   TrainRunOptions ro;
   ro.out_dir = o.out;
   ro.brain_name = o.brain_name;
-  ro.trained_on = std::filesystem::path(o.path).filename().string();
+  ro.trained_on = trained_on;
   ro.threads = o.threads;
   const auto t0 = std::chrono::steady_clock::now();
   run_training(st, course, creature, ro);
@@ -104,7 +134,7 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
   write_train_files(o.out, st, hash, creature, o.brain_name, ro.trained_on);
   const BrainIndividual& best = st.best();
   std::fprintf(stderr,
-               "train: best fitness %.4f (%s): mean distance %.2f BL, progress %.2f on the training path; "
+               "train: best fitness %.4f (%s): mean distance %.2f BL, progress %.2f on the last training paths; "
                "%.1f s -> %s/best.creature.json (brain \"%s\")\n",
                best.result.fitness, group_name(best.result.group), best.result.mean_distance / course.body_length,
                best.result.progress, wall, o.out.c_str(), o.brain_name.c_str());
@@ -124,7 +154,19 @@ Command add_train(CLI::App& root) {
       "a brain that follows paths it never saw; the paper's scale (population 200-300, 100-200\n"
       "generations, 1000-2000 steps) takes longer and, at 1500 steps, learns fewer turns.");
   app->add_option("--creature", o->creature, "Stage-1 creature file (.creature.json)")->required();
-  app->add_option("--path", o->path, "Training path (.path.json)")->required();
+  app->add_option("--path", o->path, "Training path (.path.json), with --curriculum 0 (the paper's form)");
+  app->add_option("--curriculum", o->curriculum,
+                  "Generated training paths per generation, new every generation, from the seed (default 3; "
+                  "0: train on --path alone, as the paper)")
+      ->check(CLI::Range(0, 64));
+  app->add_option("--curriculum-length", o->curriculum_length, "Length of each generated path in body lengths (default 10)")
+      ->check(finite_range(2.0, 1000.0));
+  app->add_option("--curriculum-ramp", o->curriculum_ramp,
+                  "Generations until the generated paths reach full difficulty (default 15)")
+      ->check(CLI::Range(1, 1000000));
+  app->add_option("--layout", o->layout,
+                  "Network outputs: bend (the paper's plus a bend per motor, default) or paper")
+      ->check(CLI::IsMember({"paper", "bend"}));
   app->add_option("--population", o->population, "Networks per generation (default 120)")->check(CLI::Range(2, 100000));
   app->add_option("--generations", o->generations, "Generations in total (default 40)")->check(CLI::Range(1, 1000000));
   app->add_option("--steps", o->steps, "Simulation steps of 0.01 s per evaluation (default 4000)")

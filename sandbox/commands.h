@@ -26,6 +26,7 @@ Command add_swim(CLI::App& root);      // cmd_swim.cpp: swim a creature straight
 Command add_export(CLI::App& root);    // cmd_export.cpp: glTF 2.0 export of an animated creature
 Command add_train(CLI::App& root);     // cmd_train.cpp: stage-2 training of a path-following brain
 Command add_follow(CLI::App& root);    // cmd_follow.cpp: follow a path with a brain, report how well
+Command add_curriculum(CLI::App& root);  // cmd_curriculum.cpp: the generated training paths as files
 
 // CLI::Range(lo, hi) for a real number that also refuses NaN: Range only compares, and NaN
 // fails every comparison, so `--seconds nan` passed it and ran with NaN. Text that is not a

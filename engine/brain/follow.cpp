@@ -22,6 +22,15 @@ FollowCourse make_course(const BodyPlan& rest_plan, const CreatureProbe& probe, 
   c.torso = probe.torso;
   c.body_length = probe.body_length;
   c.dof = rest_plan.dof();
+  c.rest_plan = rest_plan;
+  c.forward = probe.forward;
+  return c;
+}
+
+FollowCourse course_on_path(const FollowCourse& course, const Path& path) {
+  FollowCourse c = course;
+  c.path = path;
+  c.plan = place_at_path_start(course.rest_plan, course.forward, path);
   return c;
 }
 
@@ -34,7 +43,7 @@ PathFollower::PathFollower(const FollowCourse& course, const Network* brain, con
       base_period_(course.plan.period),
       tracker_(course.path, {course.body_length, params.lookahead_time, params.min_lookahead_bl},
                swimmer_.centre_of_mass(), swimmer_.centre_of_mass_velocity()) {
-  outputs_.assign(size_t(2 * course_.dof + 1), 0.0);
+  outputs_.assign(size_t(brain_ ? brain_->shape().outputs() : 2 * course_.dof + 1), 0.0);
   targets_.assign(size_t(course_.dof), 0.0);
   command_ = neutral_command(course_.dof, base_period_);
   start_cycle();
@@ -68,6 +77,7 @@ void PathFollower::compute_motor_targets() {
       const double warp = command_.warp[k];
       const double u = controller_value(p.motor[size_t(d)].curve, time_warp(tau, warp) + phase);
       targets_[k] = p.mirror_sign * p.range[size_t(d)] * rate * command_.scale[k] * u * time_warp_rate(tau, warp);
+      if (!command_.bend.empty()) targets_[k] += p.range[size_t(d)] * rate * command_.bend[k];  // network.h
     }
   }
 }

@@ -47,11 +47,16 @@ struct FollowCourse {
   int torso = 0;
   double body_length = 1.0; // m
   int dof = 0;
+  // What placing the creature on another path needs (course_on_path).
+  BodyPlan rest_plan;
+  glm::dvec3 forward{0.0, 0.0, 1.0};
 };
 
 // Probes the rest plan (brain/torso.h) and places it at the path's start.
 FollowCourse make_course(const BodyPlan& rest_plan, const Path& path, const SimConfig& sim = {});
 FollowCourse make_course(const BodyPlan& rest_plan, const CreatureProbe& probe, const Path& path);
+// The same creature placed at the start of `path` (no new probe).
+FollowCourse course_on_path(const FollowCourse& course, const Path& path);
 
 class PathFollower {
  public:

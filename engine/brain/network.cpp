@@ -10,6 +10,15 @@ namespace evo {
 
 double bipolar_sigmoid(double x) { return 2.0 / (1.0 + std::exp(-x)) - 1.0; }
 
+const char* layout_name(BrainLayout l) { return l == BrainLayout::Bend ? "bend" : "paper"; }
+
+bool layout_from_name(const std::string& name, BrainLayout* out) {
+  if (name.empty() || name == "paper") *out = BrainLayout::Paper;
+  else if (name == "bend") *out = BrainLayout::Bend;
+  else return false;
+  return true;
+}
+
 size_t NetworkShape::weight_count() const {
   return size_t(hidden) * size_t(inputs()) + size_t(outputs()) * size_t(hidden + 1);
 }
@@ -55,6 +64,7 @@ CycleCommand decode_outputs(const std::vector<double>& o, int dof, double base_p
     c.warp[size_t(k)] = kMaxWarp * o[size_t(dof + k)];
   }
   c.period = std::clamp(base_period * std::pow(kPeriodRange, o[size_t(2 * dof)]), kMinCyclePeriod, kMaxCyclePeriod);
+  if (o.size() >= size_t(3 * dof + 1)) c.bend.assign(o.begin() + 2 * dof + 1, o.begin() + 3 * dof + 1);
   return c;
 }
 
@@ -66,10 +76,13 @@ std::string validate_brain(const BrainRecord& r, int dof) {
   if (r.name.empty()) return "name: empty";
   if (r.hidden < 1 || r.hidden > kMaxHiddenUnits)
     return "hidden: " + std::to_string(r.hidden) + " is outside [1, " + std::to_string(kMaxHiddenUnits) + "]";
-  const NetworkShape shape{dof, r.hidden};
+  BrainLayout layout;
+  if (!layout_from_name(r.layout, &layout)) return "layout: \"" + r.layout + "\" is not \"paper\" or \"bend\"";
+  const NetworkShape shape{dof, r.hidden, layout};
   if (r.weights.size() != shape.weight_count())
     return "weights: " + std::to_string(r.weights.size()) + " values, " + std::to_string(dof) + " motors and " +
-           std::to_string(r.hidden) + " hidden units need " + std::to_string(shape.weight_count());
+           std::to_string(r.hidden) + " hidden units need " + std::to_string(shape.weight_count()) +
+           (layout == BrainLayout::Bend ? " (layout bend)" : "");
   for (size_t i = 0; i < r.weights.size(); ++i)
     if (!std::isfinite(r.weights[i]) || std::abs(r.weights[i]) > kMaxBrainWeight)
       return "weights[" + std::to_string(i) + "]: not a finite number within ±" + std::to_string(int(kMaxBrainWeight));
@@ -80,7 +93,9 @@ Network network_from_record(const BrainRecord& r, int dof, const std::string& so
   const std::string problem = validate_brain(r, dof);
   // problem is "FIELD: what", so the message reads "SOURCE: brains[i].FIELD: what".
   if (!problem.empty()) throw InputError(input_message(source, "", "brains[" + std::to_string(index) + "]." + problem));
-  return Network({dof, r.hidden}, r.weights);
+  BrainLayout layout = BrainLayout::Paper;
+  layout_from_name(r.layout, &layout);
+  return Network({dof, r.hidden, layout}, r.weights);
 }
 
 }  // namespace evo

@@ -15,11 +15,18 @@
 //   o[0..N-1]  amplitude scale per motor:  s = 1 + o, in (0, 2)
 //   o[N..2N-1] phase warp per motor:       p = kMaxWarp · o (brain/warp.h)
 //   o[2N]      cycle duration for all:     D = D0 · 1.5^o, clamped to [0.3, 1.2] s
+// Layout "bend" (BrainLayout::Bend), a deviation from the paper: N more outputs,
+//   o[2N+1..3N+1] bend per motor: b = o, added to the motor's target angular velocity as
+//                 b · r · 2π/D (r the joint's range): a constant push that holds the joint
+//                 bent towards one stop while the stroke goes on about it, the way a fish
+//                 holds its body bent to turn. The paper's s and p can only reshape a stroke
+//                 about the stage-1 centre; docs/training.md has what the bend output buys.
+//   The bend outputs are fed back like the others (I = 3N + 8 inputs).
 // Every output's zero means "as stage 1" (s = 1, no warp, the creature's own period D0), so
 // an all-zero chromosome swims exactly the stage-1 gait and training starts from it.
 //
 // Chromosome: W1 row by row (H × I, the bias weight last in each row), then W2 row by row
-// ((2N+1) × (H+1), the bias weight last). Length H(2N+8) + (2N+1)(H+1).
+// (O × (H+1), the bias weight last). Length H·I + O(H+1); paper layout H(2N+8) + (2N+1)(H+1).
 // The paper prints (H+1)(4N+9) = (H+1)((2N+8) + (2N+1)): it counts the output bias as a
 // (H+1)-th hidden unit with its own input weights, which a constant unit does not use. Ours
 // is shorter by exactly those 2N+8 unused weights (tests/brain/network_test.cpp).
@@ -40,12 +47,19 @@ inline constexpr double kMaxCyclePeriod = 1.2;     // s, Table 1
 // Bipolar sigmoid 2/(1+e^-x) - 1 (= tanh(x/2)), values in (-1, 1).
 double bipolar_sigmoid(double x);
 
+// Which outputs a brain has. The paper's is what every brain without a "layout" field has.
+enum class BrainLayout { Paper = 0, Bend = 1 };
+const char* layout_name(BrainLayout l);             // "paper", "bend"
+// "" (absent) and "paper" are Paper; false for an unknown name.
+bool layout_from_name(const std::string& name, BrainLayout* out);
+
 struct NetworkShape {
   int dof = 1;      // N
   int hidden = 1;   // H
-  int inputs() const { return 2 * dof + 8; }
-  int outputs() const { return 2 * dof + 1; }
-  size_t weight_count() const;        // H(2N+8) + (2N+1)(H+1)
+  BrainLayout layout = BrainLayout::Paper;
+  int outputs() const { return 2 * dof + 1 + (layout == BrainLayout::Bend ? dof : 0); }
+  int inputs() const { return outputs() + 7; }
+  size_t weight_count() const;        // H·I + O(H+1); paper: H(2N+8) + (2N+1)(H+1)
   size_t paper_weight_count() const;  // (H+1)(4N+9)
 };
 
@@ -74,7 +88,9 @@ struct CycleCommand {
   std::vector<double> scale;   // s per motor
   std::vector<double> warp;    // p per motor
   double period = 0.8;         // D, s
+  std::vector<double> bend;    // b per motor (layout bend), empty in the paper's layout
 };
+// outputs.size() says the layout: 2N + 1 the paper's, 3N + 1 with bends.
 CycleCommand decode_outputs(const std::vector<double>& outputs, int dof, double base_period);
 // The stage-1 gait: s = 1, p = 0, D = D0.
 CycleCommand neutral_command(int dof, double base_period);

@@ -57,7 +57,11 @@ Json settings_json(const TrainSettings& s) {
               {"k2", f.fitness.k2},
               {"k3", f.fitness.k3},
               {"heading_penalty", f.fitness.heading_penalty},
-              {"blowup_penalty", f.fitness.blowup_penalty}};
+              {"blowup_penalty", f.fitness.blowup_penalty},
+              {"curriculum_paths", s.curriculum.paths},
+              {"curriculum_length_bl", s.curriculum.length_bl},
+              {"curriculum_ramp", s.curriculum.ramp_generations},
+              {"layout", layout_name(s.layout)}};
 }
 
 TrainSettings settings_from(const Field& j) {
@@ -85,6 +89,13 @@ TrainSettings settings_from(const Field& j) {
   f.fitness.k3 = j["k3"].number();
   f.fitness.heading_penalty = j["heading_penalty"].number();
   f.fitness.blowup_penalty = j["blowup_penalty"].number();
+  // Version 2 checkpoints have none of these: the paper's form.
+  if (j.find("curriculum_paths")) {
+    s.curriculum.paths = j["curriculum_paths"].integer(0, 64);
+    s.curriculum.length_bl = j["curriculum_length_bl"].number(2.0, 1000.0);
+    s.curriculum.ramp_generations = j["curriculum_ramp"].integer(1, 1000000);
+    if (!layout_from_name(j["layout"].string(), &s.layout)) j["layout"].fail("not \"paper\" or \"bend\"");
+  }
   return s;
 }
 
@@ -205,7 +216,7 @@ TrainState train_checkpoint_from_json_text(const std::string& text, const std::s
   if (!parsed.ok) throw InputError(input_message(source, parsed.field, parsed.problem));
   const Field doc(parsed.value, source);
   if (doc["format"].string() != kFormat) doc["format"].fail("not a brain training checkpoint");
-  doc["version"].integer(kBrainCheckpointVersion, kBrainCheckpointVersion);
+  doc["version"].integer(2, kBrainCheckpointVersion);
   TrainState st;
   st.settings = settings_from(doc["settings"]);
   const std::string problem = validate_train_settings(st.settings);
@@ -216,7 +227,7 @@ TrainState train_checkpoint_from_json_text(const std::string& text, const std::s
   st.hidden = doc["hidden"].integer(1, kMaxHiddenUnits);
   st.generation = doc["generation"].integer(-1, st.settings.generations - 1);
   st.check_time = doc["check_time"].number(0.0, 1e12);
-  const size_t weights = NetworkShape{st.dof, st.hidden}.weight_count();
+  const size_t weights = NetworkShape{st.dof, st.hidden, st.settings.layout}.weight_count();
   const Field pop = doc["population"];
   const size_t n = pop.array_size(size_t(st.settings.population));
   if (st.generation >= 0 && n != size_t(st.settings.population))
@@ -261,6 +272,7 @@ BrainRecord best_brain_record(const TrainState& st, const std::string& name, con
   BrainRecord r;
   r.name = name;
   r.hidden = st.hidden;
+  if (st.settings.layout != BrainLayout::Paper) r.layout = layout_name(st.settings.layout);
   r.weights = best.weights;
   r.trained_on = trained_on;
   r.fitness = best.result.fitness;

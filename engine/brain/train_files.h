@@ -21,7 +21,9 @@
 
 namespace evo {
 
-inline constexpr int kBrainCheckpointVersion = 2;  // 2: results say "strayed", rows "stayed"
+// 2: results say "strayed", rows "stayed"; 3: settings say curriculum_* and layout (a version
+// 2 checkpoint still loads, as the paper's form).
+inline constexpr int kBrainCheckpointVersion = 3;
 
 // FNV-1a over everything of a course a run depends on (placed body, torso, body length,
 // path): resuming on another creature or path is refused.

@@ -26,7 +26,7 @@ std::string validate_train_settings(const TrainSettings& s) {
   if (!(s.mutation_rate >= 0.0 && s.mutation_rate <= 1.0)) return bad("mutation_rate", "must be in [0, 1]");
   if (!(s.mutation_sigma >= 0.0 && s.mutation_sigma < 100.0)) return bad("mutation_sigma", "must be in [0, 100)");
   if (!(s.init_sigma >= 0.0 && s.init_sigma < 100.0)) return bad("init_sigma", "must be in [0, 100)");
-  return "";
+  return validate_curriculum(s.curriculum);
 }
 
 const BrainIndividual& TrainState::best() const { return population[size_t(rank_brains(population).front())]; }
@@ -124,42 +124,84 @@ std::vector<BrainIndividual> next_brain_generation(const std::vector<BrainIndivi
 
 FollowResult evaluate_brain(const std::vector<double>& weights, int hidden, const FollowCourse& course,
                             const TrainSettings& s, double check_time) {
-  const Network net({course.dof, hidden}, weights);
+  const Network net({course.dof, hidden, s.layout}, weights);
   FollowRunOptions options;
   options.seconds = s.run_seconds();
   options.check_time = check_time;
   return run_follow(course, &net, s.follow, options);
 }
 
+FollowResult combine_results(const std::vector<FollowResult>& runs) {
+  FollowResult r;
+  if (runs.empty()) return r;
+  r.reached_end = true;
+  for (const FollowResult& x : runs) {
+    r.fitness += x.fitness;
+    r.group = std::max(r.group, x.group);
+    r.seconds += x.seconds;
+    r.steps += x.steps;
+    r.mean_distance += x.mean_distance;
+    r.max_distance = std::max(r.max_distance, x.max_distance);
+    r.progress += x.progress;
+    r.reached_end = r.reached_end && x.reached_end;
+    r.strayed = r.strayed || x.strayed;
+  }
+  const double n = double(runs.size());
+  r.fitness /= n;
+  r.mean_distance /= n;
+  r.progress /= n;
+  return r;
+}
+
+std::vector<FollowCourse> generation_courses(const TrainSettings& s, const FollowCourse& course, int generation) {
+  if (!s.curriculum.active()) return {course};
+  std::vector<FollowCourse> out;
+  for (const Path& p : curriculum_paths(s.curriculum, s.seed, generation, course.body_length))
+    out.push_back(course_on_path(course, p));
+  return out;
+}
+
 TrainGenerationStats run_training_generation(TrainState& st, const FollowCourse& course, ThreadPool& pool,
                                              const std::function<void(size_t, size_t)>& on_progress) {
   const TrainSettings& s = st.settings;
   const int generation = st.generation + 1;
-  const size_t weight_count = NetworkShape{st.dof, st.hidden}.weight_count();
+  const size_t weight_count = NetworkShape{st.dof, st.hidden, s.layout}.weight_count();
   std::vector<BrainIndividual> pop =
       generation == 0 ? initial_brains(s, weight_count) : next_brain_generation(st.population, s, generation);
+  const std::vector<FollowCourse> courses = generation_courses(s, course, generation);
 
-  // Unchanged elites keep their result while t_c holds: the run is deterministic.
+  // Unchanged elites keep their result while t_c holds and the path stays: the run is
+  // deterministic. With a curriculum the paths change every generation, so all run again.
   std::vector<size_t> pending;
   for (size_t i = 0; i < pop.size(); ++i)
-    if (!pop[i].evaluated || pop[i].evaluated_check_time != st.check_time) pending.push_back(i);
+    if (s.curriculum.active() || !pop[i].evaluated || pop[i].evaluated_check_time != st.check_time)
+      pending.push_back(i);
+  // One task per (individual, path): the two cores stay busy to the end of a generation.
+  const size_t per = courses.size();
+  std::vector<FollowResult> runs(pending.size() * per);
   std::mutex progress_mutex;
   size_t done = 0;
-  pool.parallel_for(pending.size(), [&](size_t k) {
-    BrainIndividual& ind = pop[pending[k]];
-    ind.result = evaluate_brain(ind.weights, st.hidden, course, s, st.check_time);
-    ind.evaluated = true;
-    ind.evaluated_check_time = st.check_time;
+  pool.parallel_for(runs.size(), [&](size_t k) {
+    const BrainIndividual& ind = pop[pending[k / per]];
+    runs[k] = evaluate_brain(ind.weights, st.hidden, courses[k % per], s, st.check_time);
     if (on_progress) {
       std::lock_guard<std::mutex> lock(progress_mutex);
-      on_progress(++done, pending.size());
+      on_progress(++done, runs.size());
     }
   });
+  int normal_runs = 0;
+  for (const FollowResult& r : runs) normal_runs += r.group == FollowGroup::Normal;
+  for (size_t j = 0; j < pending.size(); ++j) {
+    BrainIndividual& ind = pop[pending[j]];
+    ind.result = per == 1 ? runs[j] : combine_results({runs.begin() + long(j * per), runs.begin() + long((j + 1) * per)});
+    ind.evaluated = true;
+    ind.evaluated_check_time = st.check_time;
+  }
 
   TrainGenerationStats g;
   g.generation = generation;
   g.check_time = st.check_time;
-  g.evaluations = int(pending.size());
+  g.evaluations = int(runs.size());
   std::vector<double> f;
   for (const BrainIndividual& ind : pop) {
     f.push_back(ind.result.fitness);
@@ -183,7 +225,10 @@ TrainGenerationStats run_training_generation(TrainState& st, const FollowCourse&
 
   st.population = std::move(pop);
   st.generation = generation;
-  st.check_time = grown_check_time(st.check_time, s.run_seconds(), s.alpha, g.normal, s.population);
+  // N_g: normal individuals on one path; on several, normal runs per path (an individual
+  // normal on every path is rarer, and t_c is about how long the runs can be checked).
+  const int normal_share = per == 1 ? g.normal : int(std::lround(double(normal_runs) / double(per)));
+  st.check_time = grown_check_time(st.check_time, s.run_seconds(), s.alpha, normal_share, s.population);
   st.history.push_back(g);
   return g;
 }

@@ -39,6 +39,7 @@
 #include <string>
 #include <vector>
 
+#include "brain/curriculum.h"
 #include "brain/follow.h"
 #include "core/rng.h"
 
@@ -78,6 +79,10 @@ struct TrainSettings {
   double mutation_sigma = 0.2;
   double init_sigma = 0.1;   // small: generation 0 stays near the stage-1 gait (fewer instant heading failures)
   FollowParams follow = training_follow_params();
+  // Beyond the paper (brain/curriculum.h, brain/network.h): generated paths instead of the
+  // one given, and the bend outputs. Off here (the paper's form); `train` turns them on.
+  CurriculumSettings curriculum;
+  BrainLayout layout = BrainLayout::Paper;
 
   double run_seconds() const { return steps * follow.sim.dt; }
 };
@@ -129,6 +134,15 @@ std::vector<BrainIndividual> next_brain_generation(const std::vector<BrainIndivi
 // One chromosome on the course with check time t_c.
 FollowResult evaluate_brain(const std::vector<double>& weights, int hidden, const FollowCourse& course,
                             const TrainSettings& s, double check_time);
+
+// One result for runs on several paths: fitness, mean distance and progress averaged (the
+// mean fitness ranks a brain failing one path of three between one failing none and one
+// failing two), the worst group, max distance the largest, reached_end and strayed over all.
+FollowResult combine_results(const std::vector<FollowResult>& runs);
+
+// The courses generation g trains on: `course` itself (the paper), or the creature of
+// `course` placed on each of the generation's curriculum paths.
+std::vector<FollowCourse> generation_courses(const TrainSettings& s, const FollowCourse& course, int generation);
 
 // Makes (generation 0: initial_brains; later: next_brain_generation) and evaluates the next
 // generation on `pool`, updates t_c, appends and returns its statistics. `on_progress(done,

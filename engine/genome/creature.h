@@ -13,6 +13,7 @@ namespace evo {
 struct BrainRecord {
   std::string name = "follow";   // unique within the creature
   int hidden = 0;                // H, hidden units
+  std::string layout;            // outputs, brain/network.h: "" (absent) or "paper", "bend"
   std::vector<double> weights;   // the chromosome, layout as brain/network.h
   std::string trained_on;        // the path it was trained on (informational)
   double fitness = 0.0;          // stage-2 fitness when saved (lower is better)

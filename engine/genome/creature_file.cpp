@@ -195,11 +195,12 @@ Genome read_genome(const Reader& r, const Json& v) {
 }
 
 BrainRecord read_brain(const Reader& r, const Json& v, const std::string& at) {
-  r.only_fields(r.object(v, at), at, {"name", "hidden", "weights", "trained_on", "fitness"});
+  r.only_fields(r.object(v, at), at, {"name", "hidden", "layout", "weights", "trained_on", "fitness"});
   BrainRecord b;
   b.name = r.string(v, "name", at);
   if (b.name.empty()) r.fail(at + ".name", "must not be empty");
   b.hidden = r.integer(v, "hidden", at, 0, kMaxHidden);
+  if (v.contains("layout")) b.layout = r.string(v, "layout", at);  // absent: the paper's
   const Json& w = r.array(v, "weights", at, 0, kMaxWeights, "weights");
   b.weights.reserve(w.size());
   for (size_t i = 0; i < w.size(); ++i) b.weights.push_back(r.number(w[i], at + ".weights[" + std::to_string(i) + "]"));
@@ -323,12 +324,14 @@ nlohmann::ordered_json creature_to_json(const Creature& c) {
                          {"reflect", e.reflect},
                          {"terminal_only", e.terminal_only}});
   Json brains = Json::array();
-  for (const BrainRecord& b : c.brains)
-    brains.push_back(Json{{"name", b.name},
-                          {"hidden", b.hidden},
-                          {"weights", b.weights},
-                          {"trained_on", b.trained_on},
-                          {"fitness", b.fitness}});
+  for (const BrainRecord& b : c.brains) {
+    Json brain{{"name", b.name}, {"hidden", b.hidden}};
+    if (!b.layout.empty()) brain["layout"] = b.layout;  // absent: the paper's (older files)
+    brain["weights"] = b.weights;
+    brain["trained_on"] = b.trained_on;
+    brain["fitness"] = b.fitness;
+    brains.push_back(std::move(brain));
+  }
   Json doc{{"format", kFormat}, {"version", kCreatureFormatVersion}, {"name", c.name}, {"fitness", c.fitness}};
   if (c.drag != DragModel::CrossFlow) doc["drag"] = drag_model_name(c.drag);
   doc["genome"] = Json{{"root", g.root},

@@ -23,6 +23,37 @@ TEST(PathFollower, AZeroBrainSwimsExactlyTheStageOneGait) {
   EXPECT_EQ(follower.cycles(), 1 + int(3.0 / course.plan.period - 1e-9));
 }
 
+// A bend-layout brain whose only non-zero weight is the bias of motor 0's bend output: the
+// motor's target is the stage-1 drive plus b · r · 2π/D, b = σ(bias), and the joint settles
+// bent towards that side.
+TEST(PathFollower, ABendOutputAddsAConstantPushToItsMotorsTarget) {
+  const FollowCourse course = make_course(test::darter_plan(), test::preset("straight"));
+  const NetworkShape shape{course.dof, 2, BrainLayout::Bend};
+  std::vector<double> w(shape.weight_count(), 0.0);
+  const size_t w2 = size_t(shape.hidden * shape.inputs());
+  const int bend0 = 2 * course.dof + 1;
+  w[w2 + size_t(bend0 * (shape.hidden + 1) + shape.hidden)] = 2.0;  // output bend0's bias weight
+  const Network bent(shape, w);
+  const Network zero(shape, std::vector<double>(shape.weight_count(), 0.0));
+  PathFollower a(course, &bent, {}), b(course, &zero, {});
+  const double push = bipolar_sigmoid(2.0) * course.plan.parts[1].range[0] * 2.0 * 3.14159265358979323846 /
+                      course.plan.period;
+  double mean_angle_a = 0.0, mean_angle_b = 0.0;
+  for (int i = 0; i < 400; ++i) {
+    ASSERT_TRUE(a.step());
+    ASSERT_TRUE(b.step());
+    {  // open loop: the same stroke but for the push (the outputs never change here)
+      EXPECT_NEAR(a.motor_targets()[0] - b.motor_targets()[0], push, 1e-9) << i;
+      for (int k = 1; k < course.dof; ++k) EXPECT_EQ(a.motor_targets()[size_t(k)], b.motor_targets()[size_t(k)]);
+    }
+    if (i >= 200) {
+      mean_angle_a += a.swimmer().joint_angles()[0] / 200.0;
+      mean_angle_b += b.swimmer().joint_angles()[0] / 200.0;
+    }
+  }
+  EXPECT_GT(mean_angle_a - mean_angle_b, 0.2 * course.plan.parts[1].range[0]);
+}
+
 TEST(PathFollower, StartsOnThePathHeadingAlongIt) {
   const Path path = test::preset("s-curve");
   const FollowCourse course = make_course(test::darter_plan(), path);

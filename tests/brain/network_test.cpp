@@ -87,5 +87,40 @@ TEST(Network, BrainRecordValidation) {
   }
 }
 
+TEST(Network, TheBendLayoutAddsOneOutputPerMotorFedBackLikeTheOthers) {
+  for (int n : {1, 2, 5}) {
+    const NetworkShape s{n, 3, BrainLayout::Bend};
+    EXPECT_EQ(s.outputs(), 3 * n + 1);
+    EXPECT_EQ(s.inputs(), 3 * n + 8);
+    EXPECT_EQ(s.weight_count(), size_t(3 * (3 * n + 8) + (3 * n + 1) * 4));
+  }
+  // Bends are the last N outputs; the paper's 2N + 1 decode as before.
+  const CycleCommand d = decode_outputs({-1, 0.5, 1, -0.5, 1, 0.25, -0.75}, 2, 0.7);
+  EXPECT_DOUBLE_EQ(d.scale[1], 1.5);
+  EXPECT_DOUBLE_EQ(d.period, 1.05);
+  EXPECT_EQ(d.bend, (std::vector<double>{0.25, -0.75}));
+  EXPECT_TRUE(decode_outputs({-1, 0.5, 1, -0.5, 1}, 2, 0.7).bend.empty());
+}
+
+TEST(Network, LayoutNamesAndTheRecordsLayoutField) {
+  BrainLayout l = BrainLayout::Bend;
+  EXPECT_TRUE(layout_from_name("", &l));
+  EXPECT_EQ(l, BrainLayout::Paper);  // a brain without the field: the paper's
+  EXPECT_TRUE(layout_from_name("bend", &l));
+  EXPECT_EQ(l, BrainLayout::Bend);
+  EXPECT_STREQ(layout_name(l), "bend");
+  EXPECT_FALSE(layout_from_name("wide", &l));
+  BrainRecord r;
+  r.hidden = 2;
+  r.layout = "bend";
+  r.weights.assign(NetworkShape{3, 2, BrainLayout::Bend}.weight_count(), 0.5);
+  EXPECT_EQ(validate_brain(r, 3), "");
+  EXPECT_EQ(network_from_record(r, 3, "c", 0).shape().layout, BrainLayout::Bend);
+  r.layout = "";
+  EXPECT_EQ(validate_brain(r, 3), "weights: 64 values, 3 motors and 2 hidden units need 49");
+  r.layout = "wide";
+  EXPECT_EQ(validate_brain(r, 3), "layout: \"wide\" is not \"paper\" or \"bend\"");
+}
+
 }  // namespace
 }  // namespace evo

@@ -116,6 +116,65 @@ TEST(Trainer, DeterministicForAnyThreadCountAndResumable) {
   EXPECT_EQ(train_checkpoint_to_json_text(resumed, h), train_checkpoint_to_json_text(one, h));
 }
 
+// With generated paths and bend outputs: every generation trains on its own paths, the same
+// for all its individuals, from the seed alone, so threads and a resume change nothing.
+TEST(Trainer, ACurriculumRunIsDeterministicForAnyThreadCountAndResumable) {
+  const FollowCourse course = make_course(test::darter_plan(), test::preset("train-wave"));
+  TrainSettings s = tiny(6, 3, 250);
+  s.curriculum.paths = 2;
+  s.curriculum.length_bl = 4.0;
+  s.layout = BrainLayout::Bend;
+  const auto g1 = generation_courses(s, course, 1), g2 = generation_courses(s, course, 2);
+  ASSERT_EQ(g1.size(), 2u);
+  EXPECT_NE(g1[0].path.points, g2[0].path.points);
+  EXPECT_NE(g1[0].path.points, g1[1].path.points);
+  EXPECT_NEAR(g1[0].path.length(), 4.0 * course.body_length, 1e-6);
+  EXPECT_EQ(g1[0].plan.parts[0].start, course_on_path(course, g1[0].path).plan.parts[0].start);
+
+  TrainState one = start_training(s, course.dof);
+  run_generations(one, course, 1);
+  TrainState two = start_training(s, course.dof);
+  run_generations(two, course, 2);
+  const uint64_t h = course_hash(course);
+  EXPECT_EQ(train_checkpoint_to_json_text(one, h), train_checkpoint_to_json_text(two, h));
+  EXPECT_EQ(one.population[0].weights.size(), NetworkShape({course.dof, course.dof, BrainLayout::Bend}).weight_count());
+  // Elites run again on each generation's paths: every individual on both paths.
+  for (const TrainGenerationStats& g : one.history) EXPECT_EQ(g.evaluations, 12);
+
+  TrainSettings shorter = s;
+  shorter.generations = 2;
+  TrainState part = start_training(shorter, course.dof);
+  run_generations(part, course, 2);
+  TrainState resumed = train_checkpoint_from_json_text(train_checkpoint_to_json_text(part, h), "c.json", nullptr);
+  EXPECT_EQ(resumed.settings.curriculum.paths, 2);
+  EXPECT_EQ(resumed.settings.layout, BrainLayout::Bend);
+  resumed.settings.generations = 3;
+  run_generations(resumed, course, 1);
+  EXPECT_EQ(train_checkpoint_to_json_text(resumed, h), train_checkpoint_to_json_text(one, h));
+  EXPECT_EQ(best_brain_record(one, "b", "").layout, "bend");
+}
+
+TEST(Trainer, ResultsOnSeveralPathsAverageAndTheWorstGroupCounts) {
+  FollowResult a, b;
+  a.fitness = -10.0;
+  a.mean_distance = 0.2;
+  a.max_distance = 0.5;
+  a.progress = 1.0;
+  a.reached_end = true;
+  b.fitness = 1.0e4;
+  b.group = FollowGroup::HeadingFailure;
+  b.mean_distance = 0.6;
+  b.max_distance = 3.0;
+  b.progress = 0.5;
+  const FollowResult c = combine_results({a, b});
+  EXPECT_DOUBLE_EQ(c.fitness, 0.5 * (1.0e4 - 10.0));
+  EXPECT_EQ(c.group, FollowGroup::HeadingFailure);
+  EXPECT_DOUBLE_EQ(c.mean_distance, 0.4);
+  EXPECT_DOUBLE_EQ(c.max_distance, 3.0);
+  EXPECT_DOUBLE_EQ(c.progress, 0.75);
+  EXPECT_FALSE(c.reached_end);
+}
+
 TEST(Trainer, RunFilesAndSeveralBrainsOnOneBody) {
   const FollowCourse course = make_course(test::darter_plan(), test::preset("train-wave"));
   test::ScratchDir dir("train");

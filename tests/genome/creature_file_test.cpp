@@ -113,6 +113,16 @@ TEST(CreatureFile, BrainsAreOptional) {
   EXPECT_TRUE(creature_from_json_text(doc.dump(), kFile).brains.empty());
 }
 
+TEST(CreatureFile, ABrainsLayoutIsKeptAndAbsentMeansThePapers) {
+  Creature c = sample_creature();
+  ASSERT_FALSE(c.brains.empty());
+  EXPECT_EQ(Json::parse(creature_to_json_text(c))["brains"][0].count("layout"), 0u);  // older files read the same
+  c.brains[0].layout = "bend";
+  const std::string text = creature_to_json_text(c);
+  EXPECT_EQ(Json::parse(text)["brains"][0]["layout"], "bend");
+  EXPECT_EQ(creature_from_json_text(text, kFile).brains[0].layout, "bend");
+}
+
 TEST(CreatureFile, TheWaterItWasEvolvedInIsKept) {
   Creature c = sample_creature();
   EXPECT_EQ(c.drag, DragModel::CrossFlow);
