@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <tuple>
 
 #include "brain/follow.h"
 #include "brain/path.h"
@@ -30,6 +31,7 @@ struct TrainOptions {
   double curriculum_length = CurriculumSettings{}.length_bl;
   uint64_t seed = 1;
   double heading_failure = kTrainHeadingFailureBl;
+  FollowFitnessParams fitness = training_follow_params().fitness;
   bool resume = false;
 };
 
@@ -71,6 +73,13 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
       throw InputError(input_message(checkpoint, "settings.heading_failure_bl",
                                      std::to_string(s.follow.heading_failure_bl) +
                                          " in the checkpoint, another --heading-failure given (omit it to resume)"));
+    const FollowFitnessParams& k = s.follow.fitness;
+    for (auto [option, field, given, saved] : {std::tuple{"--k1", "k1", o.fitness.k1, k.k1},
+                                                std::tuple{"--k2", "k2", o.fitness.k2, k.k2},
+                                                std::tuple{"--k3", "k3", o.fitness.k3, k.k3}})
+      if (app->count(option) && given != saved)
+        throw InputError(input_message(checkpoint, std::string("settings.") + field,
+                                       std::string("another ") + option + " given (omit it to resume)"));
     if (app->count("--generations")) st.settings.generations = o.generations;
     if (st.generation + 1 > st.settings.generations)
       throw InputError(input_message(checkpoint, "generation",
@@ -84,6 +93,9 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
     s.seed = o.seed;
     s.hidden = o.hidden;
     s.follow.heading_failure_bl = o.heading_failure;
+    s.follow.fitness.k1 = o.fitness.k1;
+    s.follow.fitness.k2 = o.fitness.k2;
+    s.follow.fitness.k3 = o.fitness.k3;
     s.curriculum.paths = o.curriculum;
     s.curriculum.length_bl = o.curriculum_length;
     s.curriculum.ramp_generations = o.curriculum_ramp;
@@ -175,6 +187,13 @@ Command add_train(CLI::App& root) {
   app->add_option("--heading-failure", o->heading_failure,
                   "Heading failure in training beyond this distance from the path, in body lengths (default 1.5)")
       ->check(finite_range(0.1, 100.0));
+  app->add_option("--k1", o->fitness.k1, "Fitness weight of the distance to the path, per m (default 0.1, the paper's)")
+      ->check(finite_range(0.0, 1000.0));
+  app->add_option("--k2", o->fitness.k2, "Fitness weight of the speed along the path, per m/s (default 2, the paper's)")
+      ->check(finite_range(0.0, 1000.0));
+  app->add_option("--k3", o->fitness.k3,
+                  "Fitness weight of the acceleration towards the target, per m/s^2 (default 1, the paper's)")
+      ->check(finite_range(0.0, 1000.0));
   app->add_option("--seed", o->seed, "Run seed: the same seed gives the same run on any thread count (default 1)");
   app->add_option("--threads", o->threads, "Evaluation threads (default 0: every core)")->check(CLI::Range(0, 1024));
   app->add_option("--brain-name", o->brain_name, "Name of the brain in the output creature (default \"follow\")");
