@@ -76,7 +76,8 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
     const FollowFitnessParams& k = s.follow.fitness;
     for (auto [option, field, given, saved] : {std::tuple{"--k1", "k1", o.fitness.k1, k.k1},
                                                 std::tuple{"--k2", "k2", o.fitness.k2, k.k2},
-                                                std::tuple{"--k3", "k3", o.fitness.k3, k.k3}})
+                                                std::tuple{"--k3", "k3", o.fitness.k3, k.k3},
+                                                std::tuple{"--k4", "k4", o.fitness.k4, k.k4}})
       if (app->count(option) && given != saved)
         throw InputError(input_message(checkpoint, std::string("settings.") + field,
                                        std::string("another ") + option + " given (omit it to resume)"));
@@ -96,6 +97,7 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
     s.follow.fitness.k1 = o.fitness.k1;
     s.follow.fitness.k2 = o.fitness.k2;
     s.follow.fitness.k3 = o.fitness.k3;
+    s.follow.fitness.k4 = o.fitness.k4;
     s.curriculum.paths = o.curriculum;
     s.curriculum.length_bl = o.curriculum_length;
     s.curriculum.ramp_generations = o.curriculum_ramp;
@@ -144,12 +146,21 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // Files again, so a resume of a finished run still leaves them complete.
   write_train_files(o.out, st, hash, creature, o.brain_name, ro.trained_on);
-  const BrainIndividual& best = st.best();
-  std::fprintf(stderr,
-               "train: best fitness %.4f (%s): mean distance %.2f BL, progress %.2f on the last training paths; "
-               "%.1f s -> %s/best.creature.json (brain \"%s\")\n",
-               best.result.fitness, group_name(best.result.group), best.result.mean_distance / course.body_length,
-               best.result.progress, wall, o.out.c_str(), o.brain_name.c_str());
+  const BrainIndividual& best = st.saved();
+  if (st.champion >= 0) {
+    const FollowResult& v = st.champion_validation;
+    std::fprintf(stderr,
+                 "train: saved the elite best on %d validation paths: fitness %.4f (%s), mean distance %.2f BL, "
+                 "progress %.2f; %.1f s -> %s/best.creature.json (brain \"%s\")\n",
+                 kValidationPaths, v.fitness, group_name(v.group), v.mean_distance / course.body_length, v.progress, wall,
+                 o.out.c_str(), o.brain_name.c_str());
+  } else {
+    std::fprintf(stderr,
+                 "train: best fitness %.4f (%s): mean distance %.2f BL, progress %.2f on the training path; "
+                 "%.1f s -> %s/best.creature.json (brain \"%s\")\n",
+                 best.result.fitness, group_name(best.result.group), best.result.mean_distance / course.body_length,
+                 best.result.progress, wall, o.out.c_str(), o.brain_name.c_str());
+  }
   return 0;
 }
 
@@ -193,6 +204,10 @@ Command add_train(CLI::App& root) {
       ->check(finite_range(0.0, 1000.0));
   app->add_option("--k3", o->fitness.k3,
                   "Fitness weight of the acceleration towards the target, per m/s^2 (default 1, the paper's)")
+      ->check(finite_range(0.0, 1000.0));
+  app->add_option("--k4", o->fitness.k4,
+                  "Fitness weight of the speed along the path times the distance from it in body lengths (up to 1):\n"
+                  "with k4 = k2 speed counts fully at the path and not at all 1 BL off (not the paper's)")
       ->check(finite_range(0.0, 1000.0));
   app->add_option("--seed", o->seed, "Run seed: the same seed gives the same run on any thread count (default 1)");
   app->add_option("--threads", o->threads, "Evaluation threads (default 0: every core)")->check(CLI::Range(0, 1024));

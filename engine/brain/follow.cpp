@@ -98,7 +98,7 @@ bool PathFollower::step() {
 FollowResult run_follow(const FollowCourse& course, const Network* brain, const FollowParams& params,
                         const FollowRunOptions& options) {
   PathFollower follower(course, brain, params);
-  FollowFitnessMeter meter(params.fitness);
+  FollowFitnessMeter meter(params.fitness, course.body_length);
   FollowResult r;
   const int steps = std::max(0, int(std::lround(options.seconds / params.sim.dt)));
   const double failure_distance = params.heading_failure_bl * course.body_length;

@@ -13,12 +13,15 @@ const char* group_name(FollowGroup g) {
   return "?";
 }
 
-double instantaneous_fitness(const FollowFitnessParams& k, double d_min, double v_t, double a_t) {
-  return k.k1 * d_min - k.k2 * v_t - k.k3 * a_t;
+double instantaneous_fitness(const FollowFitnessParams& k, double d_min, double v_t, double a_t,
+                             double body_length) {
+  const double paper = k.k1 * d_min - k.k2 * v_t - k.k3 * a_t;
+  if (k.k4 == 0.0) return paper;
+  return paper + k.k4 * std::max(v_t, 0.0) * std::min(d_min / body_length, 1.0);
 }
 
 void FollowFitnessMeter::add(double d_min, double v_t, double a_t, double dt) {
-  integral_ += instantaneous_fitness(k_, d_min, v_t, a_t) * dt;
+  integral_ += instantaneous_fitness(k_, d_min, v_t, a_t, body_length_) * dt;
   time_ += dt;
 }
 

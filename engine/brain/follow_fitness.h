@@ -22,6 +22,14 @@
 // - A normal run that reaches the path's end before the run time T stops there and scores
 //   its integral scaled by T/t_a: as if it kept its average, so finishing early (being fast)
 //   is never worse than swimming on.
+// - Beyond the paper, off by default (k4 = 0): speed along the path counts only as much as
+//   the creature is close to the path,
+//     S += k4 · max(v_t, 0) · min(d_min / BL, 1)       (BL the body length)
+//   so with k4 = k2 forward speed is worth k2 at the path and nothing from 1 BL off. The
+//   paper's k1 d_min trades distance against time, not against progress: measured on the
+//   darter with generated paths (docs/training.md), k1 = 0.1 leaves it 0.57 BL off the path
+//   at 0.20 BL/s, and k1 = 1.0 makes it crawl (0.17 BL off at 0.06 BL/s): slowing down is
+//   the cheapest way to stay close. Weighting progress by closeness rewards neither.
 #include <string>
 
 namespace evo {
@@ -30,6 +38,7 @@ struct FollowFitnessParams {
   double k1 = 0.1;   // distance weight (paper, Table 1)
   double k2 = 2.0;   // speed-along-the-path weight
   double k3 = 1.0;   // acceleration-towards-the-target weight
+  double k4 = 0.0;   // speed along the path discounted by distance (above; not the paper's)
   double heading_penalty = 1.0e4;   // P
   double early_failure_weight = 100.0;  // K: a heading failure adds K (1 - t_a/T)
   double blowup_penalty = 1.0e5;    // Q
@@ -40,13 +49,15 @@ inline constexpr double kFailureMeanClamp = 1.0e3;
 enum class FollowGroup { Normal = 0, HeadingFailure = 1, BlowUp = 2 };
 const char* group_name(FollowGroup g);
 
-// S(t).
-double instantaneous_fitness(const FollowFitnessParams& k, double d_min, double v_t, double a_t);
+// S(t); `body_length` (m) only matters with k4.
+double instantaneous_fitness(const FollowFitnessParams& k, double d_min, double v_t, double a_t,
+                             double body_length = 1.0);
 
 // Integrates S over a run.
 class FollowFitnessMeter {
  public:
-  explicit FollowFitnessMeter(FollowFitnessParams params = {}) : k_(params) {}
+  explicit FollowFitnessMeter(FollowFitnessParams params = {}, double body_length = 1.0)
+      : k_(params), body_length_(body_length) {}
   void add(double d_min, double v_t, double a_t, double dt);
   double integral() const { return integral_; }
   double time() const { return time_; }
@@ -57,6 +68,7 @@ class FollowFitnessMeter {
 
  private:
   FollowFitnessParams k_;
+  double body_length_;
   double integral_ = 0.0;
   double time_ = 0.0;
 };

@@ -56,6 +56,7 @@ Json settings_json(const TrainSettings& s) {
               {"k1", f.fitness.k1},
               {"k2", f.fitness.k2},
               {"k3", f.fitness.k3},
+              {"k4", f.fitness.k4},
               {"heading_penalty", f.fitness.heading_penalty},
               {"blowup_penalty", f.fitness.blowup_penalty},
               {"curriculum_paths", s.curriculum.paths},
@@ -90,6 +91,7 @@ TrainSettings settings_from(const Field& j) {
   f.fitness.heading_penalty = j["heading_penalty"].number();
   f.fitness.blowup_penalty = j["blowup_penalty"].number();
   // Version 2 checkpoints have none of these: the paper's form.
+  if (j.find("k4")) f.fitness.k4 = j["k4"].number(0.0, 1000.0);
   if (j.find("curriculum_paths")) {
     s.curriculum.paths = j["curriculum_paths"].integer(0, 64);
     s.curriculum.length_bl = j["curriculum_length_bl"].number(2.0, 1000.0);
@@ -268,7 +270,7 @@ std::string train_generations_csv(const std::vector<TrainGenerationStats>& histo
 }
 
 BrainRecord best_brain_record(const TrainState& st, const std::string& name, const std::string& trained_on) {
-  const BrainIndividual& best = st.best();
+  const BrainIndividual& best = st.saved();
   BrainRecord r;
   r.name = name;
   r.hidden = st.hidden;

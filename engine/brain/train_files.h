@@ -40,7 +40,8 @@ inline constexpr const char* kTrainCsvHeader =
     "best_progress,evaluations,stayed";
 std::string train_generations_csv(const std::vector<TrainGenerationStats>& history);
 
-// The best chromosome of the last completed generation as a brain record.
+// The chromosome to save (TrainState::saved(): the champion, else the best of the last
+// completed generation) as a brain record.
 BrainRecord best_brain_record(const TrainState& st, const std::string& name, const std::string& trained_on);
 
 // `base` with `brain` appended, or replacing the brain of the same name (kept in place).

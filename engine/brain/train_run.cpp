@@ -30,6 +30,11 @@ void run_training(TrainState& st, const FollowCourse& course, const Creature& ba
     if (bar) bar->update(g + 1, status);
   }
   if (bar) bar->finish();
+  // The curriculum's champion (brain/trainer.h), also when a finished run is resumed.
+  if (st.settings.curriculum.active() && st.finished() && !st.population.empty() && st.generation >= 0) {
+    choose_champion(st, course, pool);
+    if (!o.out_dir.empty()) write_train_files(o.out_dir, st, hash, base, o.brain_name, o.trained_on);
+  }
 }
 
 }  // namespace evo

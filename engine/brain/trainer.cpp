@@ -225,12 +225,49 @@ TrainGenerationStats run_training_generation(TrainState& st, const FollowCourse&
 
   st.population = std::move(pop);
   st.generation = generation;
+  st.champion = -1;
   // N_g: normal individuals on one path; on several, normal runs per path (an individual
   // normal on every path is rarer, and t_c is about how long the runs can be checked).
   const int normal_share = per == 1 ? g.normal : int(std::lround(double(normal_runs) / double(per)));
   st.check_time = grown_check_time(st.check_time, s.run_seconds(), s.alpha, normal_share, s.population);
   st.history.push_back(g);
   return g;
+}
+
+}  // namespace evo
+
+namespace evo {
+
+std::vector<Path> validation_paths(const TrainSettings& s, double body_length) {
+  std::vector<Path> out;
+  for (int i = 0; i < kValidationPaths; ++i)
+    out.push_back(generated_path(s.seed, -1, i, 1.0, s.curriculum.length_bl, body_length));
+  return out;
+}
+
+void choose_champion(TrainState& st, const FollowCourse& course, ThreadPool& pool) {
+  st.champion = -1;
+  const TrainSettings& s = st.settings;
+  if (!s.curriculum.active() || st.population.empty()) return;
+  const std::vector<int> ranked = rank_brains(st.population);
+  const int elites = std::max(1, elite_count(int(ranked.size()), s.elite_fraction));
+  std::vector<FollowCourse> courses;
+  for (const Path& p : validation_paths(s, course.body_length)) courses.push_back(course_on_path(course, p));
+  const size_t per = courses.size();
+  std::vector<FollowResult> runs(size_t(elites) * per);
+  pool.parallel_for(runs.size(), [&](size_t k) {
+    const BrainIndividual& ind = st.population[size_t(ranked[k / per])];
+    runs[k] = evaluate_brain(ind.weights, st.hidden, courses[k % per], s, s.run_seconds());
+  });
+  double best = 0.0;
+  for (int e = 0; e < elites; ++e) {
+    const FollowResult r = combine_results({runs.begin() + long(size_t(e) * per), runs.begin() + long(size_t(e + 1) * per)});
+    if (st.champion < 0 || r.fitness < best) {  // ties: the better ranked
+      best = r.fitness;
+      st.champion = ranked[size_t(e)];
+      st.champion_validation = r;
+    }
+  }
 }
 
 }  // namespace evo

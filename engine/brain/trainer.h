@@ -115,8 +115,12 @@ struct TrainState {
   double check_time = 0.0;             // t_c for the next generation
   std::vector<BrainIndividual> population;  // the last completed generation, evaluated
   std::vector<TrainGenerationStats> history;
+  // The brain to save: set by choose_champion (not stored: recomputed), -1 means best().
+  int champion = -1;
+  FollowResult champion_validation;   // its runs on the validation paths, combined
   bool finished() const { return generation + 1 >= settings.generations; }
   const BrainIndividual& best() const;  // of the last completed generation
+  const BrainIndividual& saved() const { return champion >= 0 ? population[size_t(champion)] : best(); }
 };
 
 TrainState start_training(const TrainSettings& s, int dof);
@@ -149,5 +153,15 @@ std::vector<FollowCourse> generation_courses(const TrainSettings& s, const Follo
 // total)` after each evaluation, never concurrently with itself.
 TrainGenerationStats run_training_generation(TrainState& st, const FollowCourse& course, ThreadPool& pool,
                                              const std::function<void(size_t, size_t)>& on_progress = {});
+
+// Beyond the paper, with a curriculum: the last generation's best is best on that
+// generation's few paths, partly by luck. The brain saved is the elite (best 20 %) with the
+// best mean fitness on kValidationPaths generated paths of full difficulty that no
+// generation trains on (generation -1 of the run's seed), every run checked for heading
+// failures all along. Sets st.champion; a pure function of the state, so a resumed run
+// chooses the same. Without a curriculum it leaves best().
+inline constexpr int kValidationPaths = 6;
+std::vector<Path> validation_paths(const TrainSettings& s, double body_length);
+void choose_champion(TrainState& st, const FollowCourse& course, ThreadPool& pool);
 
 }  // namespace evo

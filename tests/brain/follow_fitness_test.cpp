@@ -8,6 +8,26 @@
 namespace evo {
 namespace {
 
+// k4: forward speed discounted by the distance in body lengths, up to 1 BL; backwards speed
+// is not discounted (it already costs k2 v_t).
+TEST(FollowFitness, SpeedDiscountedByDistanceInBodyLengths) {
+  FollowFitnessParams k;
+  k.k4 = 2.0;
+  const double bl = 2.0;
+  const double paper = instantaneous_fitness(FollowFitnessParams{}, 0.5, 1.5, 0.25);
+  EXPECT_DOUBLE_EQ(instantaneous_fitness(k, 0.5, 1.5, 0.25, bl), paper + 2.0 * 1.5 * 0.25);
+  // From 1 BL off the speed is worth nothing: k2 v_t - k4 v_t = 0 with k4 = k2.
+  EXPECT_NEAR(instantaneous_fitness(k, 2.0, 1.5, 0.0, bl), 0.1 * 2.0, 1e-12);
+  EXPECT_NEAR(instantaneous_fitness(k, 6.0, 1.5, 0.0, bl), 0.1 * 6.0, 1e-12);
+  EXPECT_DOUBLE_EQ(instantaneous_fitness(k, 1.0, -1.0, 0.0, bl), 0.1 * 1.0 + 2.0);
+  FollowFitnessMeter m(k, bl);
+  for (int i = 0; i < 100; ++i) m.add(1.0, 1.0, 0.0, 0.01);  // 1 s half a BL off at 1 m/s
+  EXPECT_NEAR(m.integral(), 0.1 - 2.0 + 2.0 * 0.5, 1e-12);
+  // k4 = 0 is the paper's S, whatever the body length.
+  EXPECT_EQ(instantaneous_fitness(FollowFitnessParams{}, 0.7, 0.3, 0.2, 5.0),
+            instantaneous_fitness(FollowFitnessParams{}, 0.7, 0.3, 0.2));
+}
+
 TEST(FollowFitness, TermsAndGroups) {
   const FollowFitnessParams k;
   EXPECT_DOUBLE_EQ(instantaneous_fitness(k, 2.0, 1.5, 0.5), 0.1 * 2.0 - 2.0 * 1.5 - 1.0 * 0.5);

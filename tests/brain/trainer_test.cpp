@@ -154,6 +154,46 @@ TEST(Trainer, ACurriculumRunIsDeterministicForAnyThreadCountAndResumable) {
   EXPECT_EQ(best_brain_record(one, "b", "").layout, "bend");
 }
 
+// The saved brain of a curriculum run: the elite best on the validation paths, which no
+// generation trains on; chosen the same on any thread count; the paper's form keeps best().
+TEST(Trainer, ACurriculumRunSavesTheEliteBestOnValidationPaths) {
+  const FollowCourse course = make_course(test::darter_plan(), test::preset("train-wave"));
+  TrainSettings s = tiny(10, 1, 200);
+  s.curriculum.paths = 1;
+  s.curriculum.length_bl = 3.0;
+  const auto v = validation_paths(s, course.body_length);
+  ASSERT_EQ(v.size(), size_t(kValidationPaths));
+  for (int g = 0; g < 30; ++g)
+    for (const Path& p : curriculum_paths(s.curriculum, s.seed, g, course.body_length)) EXPECT_NE(p.points, v[0].points);
+  TrainState st = start_training(s, course.dof);
+  run_generations(st, course, 2);
+  EXPECT_EQ(st.champion, -1);
+  ThreadPool one(1, [] { ensure_ode_thread(); }), two(2, [] { ensure_ode_thread(); });
+  choose_champion(st, course, one);
+  const int champion = st.champion;
+  const double fitness = st.champion_validation.fitness;
+  ASSERT_GE(champion, 0);
+  choose_champion(st, course, two);
+  EXPECT_EQ(st.champion, champion);
+  EXPECT_EQ(st.champion_validation.fitness, fitness);
+  // An elite (the best 2 of 10), and no elite did better on the validation paths.
+  const std::vector<int> ranked = rank_brains(st.population);
+  EXPECT_TRUE(champion == ranked[0] || champion == ranked[1]);
+  for (int e : {ranked[0], ranked[1]}) {
+    std::vector<FollowResult> runs;
+    for (const Path& p : v)
+      runs.push_back(evaluate_brain(st.population[size_t(e)].weights, st.hidden, course_on_path(course, p), s,
+                                    s.run_seconds()));
+    EXPECT_GE(combine_results(runs).fitness, fitness);
+  }
+  EXPECT_EQ(best_brain_record(st, "b", "").weights, st.population[size_t(champion)].weights);
+
+  TrainState paper = start_training(tiny(4, 1, 50), course.dof);
+  run_generations(paper, course, 1);
+  choose_champion(paper, course, one);
+  EXPECT_EQ(paper.champion, -1);
+}
+
 TEST(Trainer, ResultsOnSeveralPathsAverageAndTheWorstGroupCounts) {
   FollowResult a, b;
   a.fitness = -10.0;
