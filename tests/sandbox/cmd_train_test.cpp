@@ -1,0 +1,111 @@
+// The train and curriculum commands end to end: a default run trains on generated paths with
+// bend outputs and saves that layout; the paper's form trains on --path; a resume of a
+// curriculum run ends as an unbroken one; wrong combinations are one-line errors.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "core/atomic_file.h"
+#include "scratch_dir.h"
+
+namespace {
+
+struct Result {
+  int code = -1;
+  std::string out;  // stdout and stderr
+};
+
+Result run(const std::string& args) {
+  Result r;
+  const std::string cmd = std::string(EVQ_BINARY) + " " + args + " 2>&1";
+  std::FILE* p = ::popen(cmd.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+  const int status = ::pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+const std::string kAssets = std::string(EVQ_SOURCE_DIR) + "/assets/";
+const std::string kDarter = " --creature " + kAssets + "creatures/darter.creature.json";
+
+nlohmann::json brain_of(const std::string& creature_file) {
+  return nlohmann::json::parse(evo::read_file(creature_file))["brains"][0];
+}
+
+TEST(TrainCommand, ByDefaultTrainsOnGeneratedPathsWithBendOutputsAndResumesExactly) {
+  if (!std::filesystem::exists(EVQ_BINARY)) GTEST_SKIP() << "evoquarium not built";
+  const evo::test::ScratchDir d("cmd_train");
+  const std::string a = d.file("a"), b = d.file("b");
+  const std::string small = kDarter + " --population 6 --steps 150 --curriculum-length 3 --seed 4";
+  Result r = run("train" + small + " --generations 2 --out " + a);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("validation paths"), std::string::npos) << r.out;
+  const nlohmann::json brain = brain_of(a + "/best.creature.json");
+  EXPECT_EQ(brain["layout"], "bend");
+  EXPECT_EQ(brain["trained_on"], "curriculum: 3 generated paths of 3 BL a generation, seed 4");
+  EXPECT_EQ(brain["weights"].size(), 2u * (3 * 2 + 8) + (3 * 2 + 1) * 3u);  // 2 motors, 2 hidden, bend
+
+  ASSERT_EQ(run("train" + small + " --generations 1 --out " + b).code, 0);
+  r = run("train" + kDarter + " --generations 2 --resume --out " + b);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(evo::read_file(a + "/checkpoint.json"), evo::read_file(b + "/checkpoint.json"));
+  EXPECT_EQ(evo::read_file(a + "/best.creature.json"), evo::read_file(b + "/best.creature.json"));
+  r = run("train" + kDarter + " --generations 3 --curriculum 2 --resume --out " + b);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("settings.curriculum_paths"), std::string::npos) << r.out;
+}
+
+TEST(TrainCommand, ThePapersFormTrainsOnThePathAndSavesNoLayout) {
+  if (!std::filesystem::exists(EVQ_BINARY)) GTEST_SKIP() << "evoquarium not built";
+  const evo::test::ScratchDir d("cmd_train_paper");
+  const std::string path = " --path " + kAssets + "paths/train-wave.path.json";
+  const Result r = run("train" + kDarter + path +
+                       " --curriculum 0 --layout paper --population 4 --generations 1 --steps 50 --out " + d.file("p"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  const nlohmann::json brain = brain_of(d.file("p") + "/best.creature.json");
+  EXPECT_EQ(brain.count("layout"), 0u);
+  EXPECT_EQ(brain["trained_on"], "train-wave.path.json");
+  EXPECT_EQ(brain["weights"].size(), 2u * (2 * 2 + 8) + (2 * 2 + 1) * 3u);
+}
+
+TEST(TrainCommand, APathWithTheCurriculumOrNoneWithoutItIsAnError) {
+  if (!std::filesystem::exists(EVQ_BINARY)) GTEST_SKIP() << "evoquarium not built";
+  const evo::test::ScratchDir d("cmd_train_errors");
+  Result r = run("train" + kDarter + " --path " + kAssets + "paths/train-wave.path.json --out " + d.file("x"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.out.rfind("evoquarium: --path: the curriculum generates the training paths", 0), 0u) << r.out;
+  r = run("train" + kDarter + " --curriculum 0 --out " + d.file("x"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("--path: required with --curriculum 0"), std::string::npos) << r.out;
+  EXPECT_EQ(d.entries(), 0);
+}
+
+TEST(CurriculumCommand, WritesTheGeneratedPathsSizedForTheCreature) {
+  if (!std::filesystem::exists(EVQ_BINARY)) GTEST_SKIP() << "evoquarium not built";
+  const evo::test::ScratchDir d("cmd_curriculum");
+  const Result r = run("curriculum" + kDarter + " --seed 9 --paths 3 --length 6 --difficulty 1 --out " + d.file("c"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (int i = 0; i < 3; ++i) {
+    const auto p = nlohmann::json::parse(evo::read_file(d.file("c") + "/path-0" + std::to_string(i) + ".path.json"));
+    double length = 0.0;
+    for (size_t k = 1; k < p["points"].size(); ++k) {
+      double s = 0.0;
+      for (int c = 0; c < 3; ++c) s += std::pow(double(p["points"][k][c]) - double(p["points"][k - 1][c]), 2);
+      length += std::sqrt(s);
+    }
+    EXPECT_NEAR(length, 6.0 * 1.682, 0.01);  // 6 body lengths of the 1.68 m darter
+  }
+  // The same seed, the same files.
+  ASSERT_EQ(run("curriculum" + kDarter + " --seed 9 --paths 3 --length 6 --difficulty 1 --out " + d.file("e")).code, 0);
+  EXPECT_EQ(evo::read_file(d.file("c") + "/path-02.path.json"), evo::read_file(d.file("e") + "/path-02.path.json"));
+}
+
+}  // namespace
