@@ -31,8 +31,16 @@ struct TrainOptions {
   double curriculum_length = CurriculumSettings{}.length_bl;
   uint64_t seed = 1;
   double heading_failure = kTrainHeadingFailureBl;
-  FollowFitnessParams fitness = training_follow_params().fitness;
+  FollowFitnessParams fitness = default_fitness();
   bool resume = false;
+
+  // k4 = 1.5: the paper's k1 k2 k3 plus speed discounted by distance, measured best of 0-2 on
+  // the darter (docs/training.md).
+  static FollowFitnessParams default_fitness() {
+    FollowFitnessParams f = training_follow_params().fitness;
+    f.k4 = 1.5;
+    return f;
+  }
 };
 
 // With --resume the checkpoint's settings rule; an option given again must agree with them.
@@ -102,6 +110,9 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
     s.curriculum.length_bl = o.curriculum_length;
     s.curriculum.ramp_generations = o.curriculum_ramp;
     if (!layout_from_name(o.layout, &s.layout)) throw InputError("--layout: \"" + o.layout + "\" is not paper or bend");
+    // Two hidden units per motor with bends: the top of the paper's N..2N, measured better than
+    // N on the darter (docs/training.md).
+    if (o.hidden == 0 && s.layout == BrainLayout::Bend) s.hidden = 2 * plan.dof();
     const std::string problem = validate_train_settings(s);
     if (!problem.empty()) throw InputError(problem);
     st = start_training(s, plan.dof());
@@ -194,7 +205,7 @@ Command add_train(CLI::App& root) {
   app->add_option("--generations", o->generations, "Generations in total (default 40)")->check(CLI::Range(1, 1000000));
   app->add_option("--steps", o->steps, "Simulation steps of 0.01 s per evaluation (default 4000)")
       ->check(CLI::Range(1, 10000000));
-  app->add_option("--hidden", o->hidden, "Hidden units (default 0: one per motor)")->check(CLI::Range(0, 128));
+  app->add_option("--hidden", o->hidden, "Hidden units (default 0: two per motor with --layout bend, one with paper)")->check(CLI::Range(0, 128));
   app->add_option("--heading-failure", o->heading_failure,
                   "Heading failure in training beyond this distance from the path, in body lengths (default 1.5)")
       ->check(finite_range(0.1, 100.0));
@@ -207,7 +218,7 @@ Command add_train(CLI::App& root) {
       ->check(finite_range(0.0, 1000.0));
   app->add_option("--k4", o->fitness.k4,
                   "Fitness weight of the speed along the path times the distance from it in body lengths (up to 1):\n"
-                  "with k4 = k2 speed counts fully at the path and not at all 1 BL off (not the paper's)")
+                  "with k4 = k2 speed counts fully at the path and not at all 1 BL off (default 1.5; 0 the paper's)")
       ->check(finite_range(0.0, 1000.0));
   app->add_option("--seed", o->seed, "Run seed: the same seed gives the same run on any thread count (default 1)");
   app->add_option("--threads", o->threads, "Evaluation threads (default 0: every core)")->check(CLI::Range(0, 1024));

@@ -51,7 +51,7 @@ TEST(TrainCommand, ByDefaultTrainsOnGeneratedPathsWithBendOutputsAndResumesExact
   const nlohmann::json brain = brain_of(a + "/best.creature.json");
   EXPECT_EQ(brain["layout"], "bend");
   EXPECT_EQ(brain["trained_on"], "curriculum: 3 generated paths of 3 BL a generation, seed 4");
-  EXPECT_EQ(brain["weights"].size(), 2u * (3 * 2 + 8) + (3 * 2 + 1) * 3u);  // 2 motors, 2 hidden, bend
+  EXPECT_EQ(brain["weights"].size(), 4u * (3 * 2 + 8) + (3 * 2 + 1) * 5u);  // 2 motors, 4 hidden, bend
 
   ASSERT_EQ(run("train" + small + " --generations 1 --out " + b).code, 0);
   r = run("train" + kDarter + " --generations 2 --resume --out " + b);
