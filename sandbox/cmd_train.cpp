@@ -82,6 +82,7 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
     st = start_training(s, course.dof);
   }
   // The creature file says which water it swims in (a checkpoint stores only the step).
+  st.settings.follow.sim.physics = creature.physics;
   st.settings.follow.sim.drag_model = creature.drag;
 
   const TrainSettings& s = st.settings;

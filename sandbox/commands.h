@@ -46,18 +46,21 @@ inline CLI::Validator finite_range(double lo, double hi) {
       description.str());
 }
 
-// --drag crossflow|open-ends|paper: the water model a stage-1 swim runs in (SimConfig).
-inline void add_drag_option(CLI::App* app, DragModel& drag) {
+// --drag water|paper: the water model a stage-1 run evolves in (SimConfig::drag_model).
+// `servo_era` also offers the two waters of servo-era files (swim measures those creatures).
+inline void add_drag_option(CLI::App* app, DragModel& drag, bool servo_era = false) {
+  std::vector<std::string> names;
+  for (DragModel d : kWaters) names.push_back(drag_model_name(d));
+  if (servo_era)
+    for (DragModel d : {DragModel::CrossFlow, DragModel::OpenEnds}) names.push_back(drag_model_name(d));
   app->add_option_function<std::string>(
          "--drag", [&drag](const std::string& name) { parse_drag_model(name, &drag); },
-         "Water model: crossflow (the default), open-ends (only ends that meet the water are\n"
-         "blunt: faster, longer swimmers) or paper (Shim & Kim's force, always opposite v).\n"
-         "Creatures remember theirs; swim uses the creature's unless this is given")
-      ->check(CLI::IsMember([] {
-        std::vector<std::string> names;
-        for (DragModel d : kDragModels) names.push_back(drag_model_name(d));
-        return names;
-      }()));
+         std::string("Water model: water (the default: cross-flow drag with measured coefficients,\n"
+                     "a side-on cylinder, rounded open ends and skin friction) or paper (Shim & Kim's\n"
+                     "force, always straight against the motion)") +
+             (servo_era ? "; crossflow and open-ends for servo-era files.\nA creature swims in its own unless this is given"
+                        : ". Creatures remember theirs"))
+      ->check(CLI::IsMember(names));
 }
 
 }  // namespace evo::cli

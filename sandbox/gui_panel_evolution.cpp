@@ -61,21 +61,20 @@ void run_fields(int* population, int* threads, int* generations, uint64_t* seed,
   ImGui::SameLine(kColumn);
 }
 
-// The water a run evolves in (sim/swimmer.h DragModel); its creatures keep it.
+// The water a run evolves in (sim/sim_config.h kWaters); its creatures keep it.
 void water_combo(DragModel* water) {
   ImGui::SetNextItemWidth(118);
   if (ImGui::BeginCombo("water", drag_model_name(*water))) {
-    for (DragModel d : kDragModels)
+    for (DragModel d : kWaters)
       if (ImGui::Selectable(drag_model_name(d), d == *water)) *water = d;
     ImGui::EndCombo();
   }
   probe("Evolution/water");
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("crossflow: the default; the bundled brains were trained in it.\n"
-                      "open-ends: only the ends that meet the water are blunt. Swimmers reach\n"
-                      "1.6 body lengths/s (crossflow: about 0.3), but evolve longer bodies\n"
-                      "that take about three times as long to simulate.\n"
-                      "paper: Shim & Kim's drag, always straight against the motion.");
+    ImGui::SetTooltip("water: the default. Cross-flow drag with measured coefficients: a cylinder\n"
+                      "side-on (C_D 1.2), rounded open ends, skin friction along the body.\n"
+                      "paper: Shim & Kim's drag, always straight against the motion.\n"
+                      "Both with muscles: torque falls with joint speed, power is limited.");
 }
 
 void progress_line(const RunProgress& p, int generations) {
@@ -293,7 +292,7 @@ void poll_evolution(App& app) {
   if (snap->generation == app.snapshot_generation) return;
   app.snapshot_generation = snap->generation;
   for (const PopulationRow& r : app.rows)
-    app.speed_meter->request(r.id, snap->population[size_t(r.slot)].genome, snap->drag);
+    app.speed_meter->request(r.id, snap->population[size_t(r.slot)].genome, snap->physics, snap->drag);
   if (app.watch_best && !app.rows.empty()) {
     const PopulationRow& best = app.rows.front();
     const Creature c = snapshot_creature(*snap, best.slot, "gen" + std::to_string(snap->generation) + "_best");

@@ -22,7 +22,7 @@ void select_row(App& app, const PopulationRow& r) {
   app.watch_best = false;
   set_creature(app, c, r.id, "rank " + std::to_string(r.rank + 1) + " of generation " +
                                  std::to_string(app.snapshot->generation));
-  app.speed_meter->request(r.id, c.genome, c.drag, true);
+  app.speed_meter->request(r.id, c.genome, c.physics, c.drag, true);
 }
 
 // Keep, unkeep or discard the creature on stage: a request to the run while it runs (applied

@@ -88,7 +88,8 @@ void start_training_run(App& app) {
   std::string not_saved;
   app.training_dir = new_run_folder(app, "training", &not_saved);
   TrainSettings settings = app.train_settings;
-  settings.follow.sim.drag_model = app.creature.drag;  // train in the creature's own water
+  settings.follow.sim.physics = app.creature.physics;  // train in the creature's own physics
+  settings.follow.sim.drag_model = app.creature.drag;  // and water
   app.training = std::make_unique<TrainingRun>(settings, expand(app.creature.genome), *path, app.threads);
   start_in_background([&] { app.training->start(); }, kEvolutionNice);
   app.stage = 2;
@@ -124,7 +125,9 @@ void stages_panel(App& app) {
   ImGui::Text("On stage: %s", app.creature_label.c_str());
   ImGui::TextDisabled("%zu links, %d DOF, stage-1 fitness %.3f", plan.parts.size(), plan.dof(),
                       app.creature.fitness);
-  if (app.creature.drag != SimConfig{}.drag_model)  // it swims here in the water it was evolved in
+  if (app.creature.physics == Physics::Servo)  // it swims here in the physics it was bred in
+    ImGui::TextDisabled("servo-era creature, evolved in %s water", drag_model_name(app.creature.drag));
+  else if (app.creature.drag != SimConfig{}.drag_model)
     ImGui::TextDisabled("evolved in %s water", drag_model_name(app.creature.drag));
 
   section("Creature");

@@ -64,7 +64,7 @@ double script_quantity(const App& app, const std::string& name) {
   if (name == "links") return double(app.live ? app.live->plan().parts.size() : 0);
   if (name == "following") return app.live && app.live->following() ? 1.0 : 0.0;
   if (name == "brains") return double(app.creature.brains.size());
-  if (name == "open_ends") return app.creature.drag == DragModel::OpenEnds ? 1.0 : 0.0;  // on stage
+  if (name == "paper_water") return app.creature.drag == DragModel::Paper ? 1.0 : 0.0;  // on stage
   if (name == "training_generations")
     return app.training_snapshot ? double(app.training_snapshot->history.size()) : 0.0;
   if (name == "kept" || name == "removed") {
@@ -204,9 +204,11 @@ void Script::inject(App& app, ImGuiIO& io) {
         fail(s, "expected " + s.args[0] + " " + s.args[1] + " " + s.args[2] + ", got " +
                     std::to_string(v));
       else next();
-    } else if (s.op == "set" && s.args[0] == "water") {  // a name: crossflow, open-ends, paper
-      if (!parse_drag_model(s.args[1], &app.settings.trial.sim.drag_model))
-        throw std::invalid_argument("unknown water " + s.args[1] + " (" + drag_model_choices() + ")");
+    } else if (s.op == "set" && s.args[0] == "water") {  // a name: water or paper
+      DragModel water = app.settings.trial.sim.drag_model;
+      if (!parse_drag_model(s.args[1], &water) || (water != DragModel::Water && water != DragModel::Paper))
+        throw std::invalid_argument("unknown water " + s.args[1] + " (" + water_choices() + ")");
+      app.settings.trial.sim.drag_model = water;
       next();
     } else if (s.op == "set" && s.args[0] == "run_dir") {  // the folder Continue reads
       std::snprintf(app.run_dir, sizeof app.run_dir, "%s", s.args[1].c_str());

@@ -67,7 +67,7 @@ void PathFollower::compute_motor_targets() {
       const double phase = plan.phase_offsets ? p.motor[size_t(d)].phase : 0.0;
       const double warp = command_.warp[k];
       const double u = controller_value(p.motor[size_t(d)].curve, time_warp(tau, warp) + phase);
-      targets_[k] = p.mirror_sign * p.range[size_t(d)] * rate * command_.scale[k] * u * time_warp_rate(tau, warp);
+      targets_[k] = swimmer_.motor_sign(int(k)) * p.range[size_t(d)] * rate * command_.scale[k] * u * time_warp_rate(tau, warp);
     }
   }
 }

@@ -3,8 +3,8 @@
 // controller cycle, modulates every motor's stage-1 controller by an amplitude scale s and a
 // time warp p, and sets the cycle's duration D. Within a cycle, at phase τ = (t - t_0)/D:
 //   ω_k(t) = m_k · r_k · (2π/D) · s_k · U_k(w(τ, p_k) + φ_k) · w'(τ, p_k)
-// (m mirror sign, r joint range, φ the stage-1 phase gene if the body uses it). With s = 1,
-// p = 0 and D = D0 this is exactly the stage-1 drive (Swimmer::drive_controllers); the warp
+// (m the DOF's mirror sign, Swimmer::motor_sign; r joint range; φ the stage-1 phase gene if
+// the body uses it). With s = 1, p = 0 and D = D0 this is exactly the stage-1 drive (Swimmer::drive_controllers); the warp
 // factor w' makes the joint's angle follow the warped stage-1 motion (brain/warp.h).
 //
 // Decisions where the paper is silent:

@@ -43,7 +43,9 @@ json settings_json(const EvolutionSettings& s) {
       {"sim",
        {{"dt", c.dt},
         {"water_density", c.water_density},
+        {"physics", physics_name(c.physics)},
         {"drag", drag_model_name(c.drag_model)},
+        {"max_joint_speed", c.max_joint_speed},
         {"stepper", c.stepper == Stepper::Step ? "step" : "quickstep"},
         {"quick_iterations", c.quick_iterations},
         {"self_collision", c.self_collision},
@@ -74,7 +76,15 @@ EvolutionSettings settings_from(const Field& j) {
   SimConfig& c = s.trial.sim;
   c.dt = sim["dt"].number();
   c.water_density = sim["water_density"].number();
-  // Absent in checkpoints written before the choice existed: those ran the cross-flow model.
+  // Absent in checkpoints written before the choices existed: those ran servo physics, the
+  // cross-flow model and 15 rad/s joints.
+  c.physics = Physics::Servo;
+  c.drag_model = DragModel::CrossFlow;
+  if (const auto physics = sim.find("physics")) {
+    const std::string name = physics->string();
+    if (!parse_physics(name, &c.physics)) physics->fail("\"" + name + "\" is not \"muscle\" or \"servo\"");
+  }
+  if (const auto speed = sim.find("max_joint_speed")) c.max_joint_speed = speed->number();
   if (const auto drag = sim.find("drag")) {
     const std::string name = drag->string();
     if (!parse_drag_model(name, &c.drag_model))
@@ -129,8 +139,10 @@ Origin origin_from(const Field& f) {
 
 }  // namespace
 
-Creature individual_creature(const Individual& ind, int generation) {
+Creature individual_creature(const Individual& ind, int generation, const SimConfig& sim) {
   Creature c;
+  c.physics = sim.physics;
+  c.drag = sim.drag_model;
   char name[64];
   std::snprintf(name, sizeof name, "gen%d-%u-%u", generation, unsigned(ind.id >> 32), unsigned(ind.id & 0xffffffffu));
   c.name = name;
@@ -161,7 +173,7 @@ std::string checkpoint_to_json_text(const EvolutionState& st) {
                        {"cut_off", ind.score.cut_off},
                        {"steps", ind.score.steps},
                        {"check_fitness", check_fitness_json(ind.score)},
-                       {"creature", json(creature_to_json(individual_creature(ind, st.generation)))}});
+                       {"creature", json(creature_to_json(individual_creature(ind, st.generation, st.settings.trial.sim)))}});
   }
   json hist = json::array();
   for (const GenerationStats& g : st.history) hist.push_back(stats_json(g));
@@ -251,8 +263,7 @@ void write_generation_files(const std::string& dir, const EvolutionState& st) {
   write_file_atomic(dir + "/generations.csv", generations_csv(st.history));
   const std::vector<int> ranked = rank_population(st.population);
   if (!ranked.empty()) {
-    Creature best = individual_creature(st.population[size_t(ranked[0])], st.generation);
-    best.drag = st.settings.trial.sim.drag_model;
+    const Creature best = individual_creature(st.population[size_t(ranked[0])], st.generation, st.settings.trial.sim);
     save_creature(dir + "/best.creature.json", best);
   }
 }
@@ -265,8 +276,7 @@ void write_population_files(const std::string& dir, const EvolutionState& st, in
   for (int k = 0; k < n; ++k) {
     char name[32];
     std::snprintf(name, sizeof name, "/%03d.creature.json", k);
-    Creature c = individual_creature(st.population[size_t(ranked[size_t(k)])], st.generation);
-    c.drag = st.settings.trial.sim.drag_model;
+    const Creature c = individual_creature(st.population[size_t(ranked[size_t(k)])], st.generation, st.settings.trial.sim);
     save_creature(pdir + name, c);
   }
 }
@@ -278,7 +288,11 @@ uint64_t population_hash(const std::vector<Individual>& pop) {
     for (size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 0x100000001b3ull;
   };
   for (const Individual& ind : pop) {
+    // The genome as a servo-era document (no physics or water fields): the physics is in the
+    // settings, and hashes recorded before it existed stay comparable.
     Creature c;
+    c.physics = Physics::Servo;
+    c.drag = DragModel::CrossFlow;
     c.genome = ind.genome;
     const std::string text = creature_to_json_text(c);
     mix(text.data(), text.size());

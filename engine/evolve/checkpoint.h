@@ -34,7 +34,7 @@ inline constexpr const char* kGenerationsCsvHeader =
 std::string generations_csv(const std::vector<GenerationStats>& history);
 
 // The population's best creature as a Creature (name "gen<G>-<id>", fitness set).
-Creature individual_creature(const Individual& ind, int generation);
+Creature individual_creature(const Individual& ind, int generation, const SimConfig& sim);
 
 // Files of a run directory after each generation: DIR/checkpoint.json, DIR/generations.csv,
 // DIR/best.creature.json (all atomic). Creates DIR if needed.

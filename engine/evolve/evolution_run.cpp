@@ -61,6 +61,7 @@ std::shared_ptr<EvolutionSnapshot> make_snapshot(const EvolutionState& st) {
   s->generations = st.settings.generations;
   s->population = st.population;
   s->history = st.history;
+  s->physics = st.settings.trial.sim.physics;
   s->drag = st.settings.trial.sim.drag_model;
   rank_snapshot(*s);
   return s;

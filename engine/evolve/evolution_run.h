@@ -27,8 +27,9 @@ struct EvolutionSnapshot {
   std::vector<Individual> population;   // that generation, in slot order
   std::vector<int> rank;                // rank[i] of population[i]: 0 = best; -1 = removed
   std::vector<GenerationStats> history;
-  // The run's water (settings.trial.sim.drag_model): its creatures swim in it wherever shown.
-  DragModel drag = DragModel::CrossFlow;
+  // The run's physics and water (settings.trial.sim): its creatures swim in them wherever shown.
+  Physics physics = Physics::Muscle;
+  DragModel drag = DragModel::Water;
 };
 
 // Fills s.rank from s.population (selection's order; removed individuals get -1).

@@ -54,6 +54,7 @@ CreatureExportReport export_creature(const Creature& creature, const std::string
 
   SwimSampling sampling;
   sampling.fps = options.fps;
+  sampling.physics = creature.physics;
   sampling.drag = creature.drag;
   const SwimSample swim = sample_swim(plan, sampling);
   const Rig rig = make_rig(plan, swim.torso, creature.name.empty() ? "creature" : creature.name);

@@ -61,6 +61,7 @@ SwimSample sample_swim(const BodyPlan& plan, const SwimSampling& options) {
   swim_timing(plan.period, options.fps, options.max_dt, &out.config.dt, &out.stride, &keys);
   const int steps_per_period = out.stride * keys;
   out.first_step = std::max(0, options.settle_periods) * steps_per_period;
+  out.config.physics = options.physics;
   out.config.drag_model = options.drag;
 
   Swimmer sim(plan, out.config);

@@ -18,6 +18,7 @@ struct SwimSampling {
   // The loop may start at any key of this many periods after settling (0: at the first): an
   // irregular gait (motors saturated against the water) closes far better from some starts.
   int search_periods = 12;
+  Physics physics = SimConfig{}.physics;    // the creature's physics (Creature::physics)
   DragModel drag = SimConfig{}.drag_model;  // the creature's water (Creature::drag)
 };
 

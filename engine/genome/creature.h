@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "genome/genome.h"
-#include "sim/swimmer.h"
+#include "sim/sim_config.h"
 
 namespace evo {
 
@@ -23,14 +23,17 @@ struct Creature {
   Genome genome;
   std::vector<BrainRecord> brains;
   double fitness = 0.0;          // stage-1 fitness when saved (higher is better)
-  // The water it was evolved in: a gait tuned to one drag model swims differently in another,
-  // so every simulation of this creature (swim, train, follow, export, the sandbox) uses it.
-  DragModel drag = DragModel::CrossFlow;
+  // The physics and the water it was bred in: a gait tuned to one swims differently in another,
+  // so every simulation of this creature (swim, train, follow, export, the sandbox) uses them.
+  // A file without a "physics" field is servo-era (its water then defaults to crossflow).
+  Physics physics = Physics::Muscle;
+  DragModel drag = DragModel::Water;
 };
 
-// The simulation settings a creature swims in: the defaults, in the water it was evolved in.
+// The simulation settings a creature swims in: the defaults, in its physics and water.
 inline SimConfig creature_sim(const Creature& c) {
   SimConfig sim;
+  sim.physics = c.physics;
   sim.drag_model = c.drag;
   return sim;
 }

@@ -270,16 +270,28 @@ Creature creature_from_json_text(const std::string& text, const std::string& sou
   if (version != kCreatureFormatVersion)
     r.fail("version", std::to_string(version) + " is not supported (this program reads version " +
                           std::to_string(kCreatureFormatVersion) + ")");
-  r.only_fields(doc, "", {"format", "version", "name", "fitness", "drag", "genome", "brains"});
+  r.only_fields(doc, "", {"format", "version", "name", "fitness", "physics", "drag", "genome", "brains"});
 
   Creature c;
   c.name = r.string(doc, "name", "");
   c.fitness = r.number(doc, "fitness", "");
-  // Optional: files from before the choice, and creatures of the default water, leave it out.
+  // A file without "physics" was bred under the servo physics, and one without "drag" in its
+  // default water then, crossflow: such files swim exactly as they were bred (docs/formats.md).
+  c.physics = Physics::Servo;
+  c.drag = DragModel::CrossFlow;
+  if (doc.contains("physics")) {
+    const std::string physics = r.string(doc, "physics", "");
+    if (!parse_physics(physics, &c.physics)) r.fail("physics", in_quotes(physics) + " is not \"muscle\" or \"servo\"");
+    if (c.physics == Physics::Muscle) c.drag = DragModel::Water;
+  }
   if (doc.contains("drag")) {
     const std::string drag = r.string(doc, "drag", "");
-    if (!parse_drag_model(drag, &c.drag))
-      r.fail("drag", in_quotes(drag) + " is not " + drag_model_choices());
+    if (!parse_drag_model(drag, &c.drag)) r.fail("drag", in_quotes(drag) + " is not " + drag_model_choices());
+    const bool servo_era = c.drag == DragModel::CrossFlow || c.drag == DragModel::OpenEnds;
+    if (c.physics == Physics::Muscle && servo_era)
+      r.fail("drag", in_quotes(drag) + " is a servo-era water; muscle physics swims in " + water_choices());
+    if (c.physics == Physics::Servo && c.drag == DragModel::Water)
+      r.fail("drag", "\"water\" needs \"physics\": \"muscle\"");
   }
   c.genome = read_genome(r, r.field(doc, "genome", ""));
   // Brains are optional: a stage-1 creature has none yet.
@@ -330,7 +342,12 @@ nlohmann::ordered_json creature_to_json(const Creature& c) {
                           {"trained_on", b.trained_on},
                           {"fitness", b.fitness}});
   Json doc{{"format", kFormat}, {"version", kCreatureFormatVersion}, {"name", c.name}, {"fitness", c.fitness}};
-  if (c.drag != DragModel::CrossFlow) doc["drag"] = drag_model_name(c.drag);
+  if (c.physics == Physics::Servo) {  // byte for byte as servo-era files were written
+    if (c.drag != DragModel::CrossFlow) doc["drag"] = drag_model_name(c.drag);
+  } else {
+    doc["physics"] = physics_name(c.physics);
+    doc["drag"] = drag_model_name(c.drag);
+  }
   doc["genome"] = Json{{"root", g.root},
                        {"period", g.period},
                        {"phase_offsets", g.phase_offsets},

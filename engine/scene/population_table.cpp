@@ -77,6 +77,7 @@ Creature snapshot_creature(const EvolutionSnapshot& shown, int slot, const std::
   c.name = name;
   c.genome = ind.genome;
   c.fitness = ind.fitness();
+  c.physics = shown.physics;
   c.drag = shown.drag;
   return c;
 }

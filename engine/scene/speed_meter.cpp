@@ -17,13 +17,13 @@ SpeedMeter::~SpeedMeter() {
   thread_.join();
 }
 
-void SpeedMeter::request(uint64_t id, const Genome& genome, DragModel water, bool urgent) {
+void SpeedMeter::request(uint64_t id, const Genome& genome, Physics physics, DragModel water, bool urgent) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (done_.count(id) || pending_.count(id)) return;
     pending_[id] = true;
-    if (urgent) queue_.push_front(Request{id, genome, water});
-    else queue_.push_back(Request{id, genome, water});
+    if (urgent) queue_.push_front(Request{id, genome, physics, water});
+    else queue_.push_back(Request{id, genome, physics, water});
   }
   wake_.notify_one();
 }
@@ -66,6 +66,7 @@ void SpeedMeter::worker() {
     busy_ = true;
     lock.unlock();
     SimConfig sim = sim_;
+    sim.physics = q.physics;
     sim.drag_model = q.water;
     const SwimReport r = measure_swim(expand(q.genome), seconds_, sim);
     lock.lock();

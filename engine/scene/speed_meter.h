@@ -18,8 +18,8 @@ namespace evo {
 
 class SpeedMeter {
  public:
-  // `sim` is the simulation every measurement uses, but for the water, which comes with each
-  // request (a run's creatures swim in the run's water).
+  // `sim` is the simulation every measurement uses, but for the physics and the water, which
+  // come with each request (a run's creatures swim in the run's).
   explicit SpeedMeter(SimConfig sim = {}, double seconds = kSpeedReportSeconds);
   ~SpeedMeter();
   SpeedMeter(const SpeedMeter&) = delete;
@@ -27,7 +27,7 @@ class SpeedMeter {
 
   // Queues `genome` under `id` unless it is measured or queued already. Newer requests go
   // first when `urgent` (the row the user just selected).
-  void request(uint64_t id, const Genome& genome, DragModel water, bool urgent = false);
+  void request(uint64_t id, const Genome& genome, Physics physics, DragModel water, bool urgent = false);
   // Measured as `evoquarium swim` measures (measure_swim), so the table agrees with the
   // command line, the generation's "best ... BL/s" and generations.csv.
   std::optional<SwimReport> get(uint64_t id) const;
@@ -48,6 +48,7 @@ class SpeedMeter {
   struct Request {
     uint64_t id;
     Genome genome;
+    Physics physics;
     DragModel water;
   };
   std::deque<Request> queue_;

@@ -1,5 +1,6 @@
 #include "sim/drag.h"
 
+#include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 
@@ -42,6 +43,40 @@ glm::dvec3 drag_force_open_ends(const CapsuleShape& c, const glm::dvec3& axis, c
   return -rho * (normal_area * glm::length(vn) * vn + axial_area * glm::length(vt) * vt);
 }
 
+glm::dvec3 drag_force_water(const CapsuleShape& c, const glm::dvec3& axis, const glm::dvec3& v, double rho) {
+  const double along = glm::dot(v, axis);
+  const glm::dvec3 vt = along * axis;
+  const glm::dvec3 vn = v - vt;
+  const double disc = kPi * c.radius * c.radius;
+  const double open = c.start_open + c.end_open;
+  const double normal_area = kSideOnCylinder * 2.0 * c.radius * c.length + kSideOnSphere * 0.5 * disc * open;
+  const double leading_open = along > 0.0 ? c.end_open : c.start_open;
+  const double wetted = 2.0 * kPi * c.radius * c.length + 2.0 * disc * open;
+  const double axial_area = kNosePressure * disc * leading_open + kSkinFriction * wetted;
+  return -rho * (normal_area * glm::length(vn) * vn + axial_area * glm::length(vt) * vt);
+}
+
+glm::dvec3 drag_torque_coefficients_water(const CapsuleShape& c, double rho) {
+  const double R = c.radius, L = c.length;
+  const double t = kSideOnCylinder * drag_torque_body_transverse(c, rho) + kSideOnSphere * drag_torque_caps_transverse(c, rho);
+  const double R4 = R * R * R * R;
+  const double z = rho * kSkinFriction * (2.0 * kPi * R4 * L + (c.start_open + c.end_open) * (3.0 * kPi * kPi / 8.0) * R4 * R);
+  return {t, t, z};
+}
+
+glm::dvec3 dissipative_force(const glm::dvec3& f, const glm::dvec3& v, double mass, double dt) {
+  const glm::dvec3 dv = f * (dt / mass);
+  const double along = glm::dot(v, dv), dv2 = glm::dot(dv, dv);
+  if (!(along < 0.0) || dv2 <= 0.0) return glm::dvec3(0.0);
+  return f * std::min(1.0, -along / dv2);
+}
+
+double dissipative_torque(double t, double w, double inertia, double dt) {
+  const double dw = t * dt / inertia;
+  if (!(dw * w < 0.0)) return 0.0;
+  return std::abs(dw) > std::abs(w) ? t * (std::abs(w) / std::abs(dw)) : t;
+}
+
 double drag_torque_body_transverse(const CapsuleShape& c, double rho) {
   const double L = c.length;
   return rho * c.radius * L * L * L * L / 16.0;
@@ -63,7 +98,10 @@ glm::dvec3 drag_torque_coefficients(const CapsuleShape& c, double rho) {
 }
 
 glm::dvec3 drag_torque_local(const CapsuleShape& c, const glm::dvec3& w, double rho) {
-  const glm::dvec3 k = drag_torque_coefficients(c, rho);
+  return drag_torque_local(drag_torque_coefficients(c, rho), w);
+}
+
+glm::dvec3 drag_torque_local(const glm::dvec3& k, const glm::dvec3& w) {
   return {-k.x * w.x * std::abs(w.x), -k.y * w.y * std::abs(w.y), -k.z * w.z * std::abs(w.z)};
 }
 

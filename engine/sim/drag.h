@@ -1,11 +1,12 @@
 #pragma once
-// Simplified hydrodynamic drag on a capsule (SPEC §4, Shim & Kim §5). Pure functions of the
-// capsule's size and velocities, so every term is testable against its analytic value.
+// Simplified hydrodynamic drag on a capsule (Shim & Kim §5; docs/physics.md, Drag). Pure
+// functions of the capsule's size and velocities, so every term is testable against its
+// analytic value.
 //
 // Conventions: R radius, L cylinder length without caps, ρ water density. The capsule's axis
 // is its local z. The formulas use the paper's coefficient ρ·A·|v|·v (no factor 1/2).
 //
-// Derivation of the torque terms (the printed paper has slips, see SPEC §4 notes):
+// Derivation of the torque terms (the printed paper has slips: docs/physics.md):
 // - Cylinder body about a transverse axis (x or y): a slice at height z (z from -L/2 to L/2)
 //   of projected area 2R dz moves at ω z and feels force ρ 2R (ωz)² dz at arm z:
 //     T = 2 · 2ρR ω|ω| ∫_0^{L/2} z³ dz = ρ R L⁴ / 16 · ω|ω|.
@@ -58,7 +59,7 @@ glm::dvec3 drag_force_crossflow(const CapsuleShape& c, const glm::dvec3& axis, c
 
 // Cross-flow drag where only open ends are blunt (DragModel::OpenEnds). Along the axis the
 // paper charges every capsule a flat disc, ρπR²v², so a chain of five capsules is as blunt as
-// five separate ones, and no undulating body beats about 0.4 BL/s (notes on issue 4). Here
+// five separate ones, and no undulating body beats about 0.4 BL/s (docs/physics.md). Here
 // an end inside a neighbour meets no water, and an open end is rounded; s and e are the open
 // shares of the two ends (CapsuleShape):
 //   F = -ρ [ A_n |v_n| v_n + A_t |v_t| v_t ]
@@ -67,10 +68,44 @@ glm::dvec3 drag_force_crossflow(const CapsuleShape& c, const glm::dvec3& axis, c
 // For a lone capsule the normal part is the paper's and crossflow's.
 glm::dvec3 drag_force_open_ends(const CapsuleShape& c, const glm::dvec3& axis, const glm::dvec3& v, double rho);
 
-// Coefficients c with T_i = -c_i ω_i|ω_i| about the local axes (x, y transverse; z axial).
+// The default water (DragModel::Water): cross-flow with measured coefficients both ways, in
+// the ρ·A·|v|·v convention (C_D/2). The paper's normal term, ρ(2RL)v², is C_D = 2: a circular
+// cylinder side-on has C_D ≈ 1.2 at the Reynolds numbers of metre-long swimmers (10⁴-10⁶,
+// subcritical; Hoerner, Fluid-Dynamic Drag, ch. 3), and open hemispherical ends side-on are a
+// sphere's C_D ≈ 0.47. Along the axis only open ends meet the water, rounded (kNosePressure),
+// plus skin friction (kSkinFriction), as in the open-ends model:
+//   F = -ρ [ A_n |v_n| v_n + A_t |v_t| v_t ]
+//   A_n = kSideOnCylinder 2RL + kSideOnSphere (πR²/2)(s + e)
+//   A_t = kNosePressure πR² open(leading end) + kSkinFriction (2πRL + 2πR²(s + e))
+inline constexpr double kSideOnCylinder = 0.6;
+inline constexpr double kSideOnSphere = 0.235;
+glm::dvec3 drag_force_water(const CapsuleShape& c, const glm::dvec3& axis, const glm::dvec3& v, double rho);
+
+// Coefficients c with T_i = -c_i ω_i|ω_i| about the local axes (x, y transverse; z axial), in
+// the paper's convention (every model but Water).
 glm::dvec3 drag_torque_coefficients(const CapsuleShape& c, double rho);
 
-// Drag torque in the capsule's local frame for local angular velocity omega_local.
+// The Water model's torque coefficients: the transverse integrals above with the side-on
+// coefficients (kSideOnCylinder on the body, kSideOnSphere on the caps); about the axis a
+// smooth capsule feels only skin friction, ρ kSkinFriction (ωr)² on its wetted surface at arm r:
+//   c_z = ρ kSkinFriction (2π R⁴ L + (s + e) (3π²/8) R⁵)
+// (the paper's pressure term on the axial section would be right for a paddle, not a cylinder).
+glm::dvec3 drag_torque_coefficients_water(const CapsuleShape& c, double rho);
+
+// Energy guard (Physics::Muscle): drag may only slow a body, whatever the velocity it was
+// computed from (the mid-step prediction can point the other way after a hard deceleration).
+// The velocity change it causes alone, Δ = F dt / m, is scaled by s in [0, 1] so that
+// v + sΔ is no longer than v: s = min(1, -v·Δ / |Δ|²) when Δ opposes v, else 0. Then the
+// force never has a component along v and never more than stops the body along Δ within
+// the step, so |v + sΔ| <= |v|: no kinetic energy from drag.
+glm::dvec3 dissipative_force(const glm::dvec3& f, const glm::dvec3& v, double mass, double dt);
+// The same about one principal axis: torque t on spin w with moment of inertia `inertia`.
+double dissipative_torque(double t, double w, double inertia, double dt);
+
+// Drag torque in the capsule's local frame for local angular velocity omega_local, from
+// coefficients k (drag_torque_coefficients or drag_torque_coefficients_water).
+glm::dvec3 drag_torque_local(const glm::dvec3& k, const glm::dvec3& omega_local);
+// The paper's coefficients.
 glm::dvec3 drag_torque_local(const CapsuleShape& c, const glm::dvec3& omega_local, double rho);
 
 // Parts of the transverse coefficient, exposed for the tests.

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iterator>
 #include <glm/geometric.hpp>
 #include <ode/ode.h>
 
@@ -21,6 +20,9 @@ constexpr double kStopErp = 0.5;
 // on light limbs that kick blew up 8% of random genomes (tests/genome property test); 0.1
 // brings it to 0.1% and leaves the fish's swim unchanged.
 constexpr double kStopFudge = 0.1;
+// Period of the spring that keeps two touching capsules apart (muscle physics), s: ten steps
+// of 0.01 s, so a contact is resolved, not a one-step kick.
+constexpr double kContactPeriod = 0.1;
 
 glm::dvec3 to_glm(const dReal* v) { return {v[0], v[1], v[2]}; }
 
@@ -51,6 +53,7 @@ struct Swimmer::Ode {
   dThreadingImplementationID threading = nullptr;
   std::vector<dBodyID> bodies;
   std::vector<dJointID> joints;  // joints[i] connects part i to its parent; joints[0] unused
+  std::vector<dJointFeedback> feedback;  // muscle physics: the forces each joint applied
   ~Ode() {
     if (contacts) dJointGroupDestroy(contacts);
     if (world) dWorldDestroy(world);  // destroys bodies and joints too
@@ -93,32 +96,6 @@ double segment_distance(const glm::dvec3& p0, const glm::dvec3& p1, const glm::d
   return glm::length(ca - cb);
 }
 
-const char* drag_model_name(DragModel m) {
-  switch (m) {
-    case DragModel::Paper: return "paper";
-    case DragModel::CrossFlow: return "crossflow";
-    case DragModel::OpenEnds: return "open-ends";
-  }
-  return "crossflow";
-}
-
-bool parse_drag_model(const std::string& name, DragModel* m) {
-  for (DragModel d : kDragModels)
-    if (name == drag_model_name(d)) {
-      *m = d;
-      return true;
-    }
-  return false;
-}
-
-std::string drag_model_choices() {
-  std::string out;
-  const size_t n = std::size(kDragModels);
-  for (size_t i = 0; i < n; ++i)
-    out += (i == 0 ? "" : i + 1 == n ? " or " : ", ") + std::string("\"") + drag_model_name(kDragModels[i]) + "\"";
-  return out;
-}
-
 Swimmer::Swimmer(const BodyPlan& plan, const SimConfig& config)
     : plan_(plan), config_(config), ode_(std::make_unique<Ode>()) {
   ensure_ode_thread();
@@ -141,13 +118,23 @@ Swimmer::Swimmer(const BodyPlan& plan, const SimConfig& config)
   last_spin_.assign(parts.size(), glm::dvec3(0.0));
   shapes_.resize(parts.size());
   for (size_t i = 0; i < parts.size(); ++i) shapes_[i] = CapsuleShape{parts[i].radius, parts[i].length};
-  if (config_.drag_model == DragModel::OpenEnds) {  // the other models count every end open
+  // Paper and crossflow count every end open; the other two know which ends meet the water.
+  if (config_.drag_model == DragModel::OpenEnds || config_.drag_model == DragModel::Water) {
     const auto open = open_end_fractions(plan_);
     for (size_t i = 0; i < parts.size(); ++i) {
       shapes_[i].start_open = open[i][0];
       shapes_[i].end_open = open[i][1];
     }
   }
+  torque_coefficients_.resize(parts.size());
+  for (size_t i = 0; i < parts.size(); ++i)
+    torque_coefficients_[i] = config_.drag_model == DragModel::Water
+                                  ? drag_torque_coefficients_water(shapes_[i], config_.water_density)
+                                  : drag_torque_coefficients(shapes_[i], config_.water_density);
+  const bool muscles = config_.physics == Physics::Muscle;
+  // Muscles apply their torques explicitly (apply_muscles); a zero force limit keeps ODE's
+  // velocity motors out of the solve.
+  auto motor_limit = [&](const PartPlan& p) { return muscles ? 0.0 : p.max_torque; };
   for (size_t i = 0; i < parts.size(); ++i) {
     const PartPlan& p = parts[i];
     dBodyID b = dBodyCreate(o.world);
@@ -176,7 +163,7 @@ Swimmer::Swimmer(const BodyPlan& plan, const SimConfig& config)
       dJointSetHingeAxis(j, ax.x, ax.y, ax.z);
       dJointSetHingeParam(j, dParamLoStop, -p.range[0]);
       dJointSetHingeParam(j, dParamHiStop, p.range[0]);
-      dJointSetHingeParam(j, dParamFMax, p.max_torque);
+      dJointSetHingeParam(j, dParamFMax, motor_limit(p));
       dJointSetHingeParam(j, dParamVel, 0.0);
       dJointSetHingeParam(j, dParamStopERP, kStopErp);
       dJointSetHingeParam(j, dParamFudgeFactor, kStopFudge);
@@ -190,8 +177,8 @@ Swimmer::Swimmer(const BodyPlan& plan, const SimConfig& config)
       dJointSetUniversalParam(j, dParamHiStop, p.range[0]);
       dJointSetUniversalParam(j, dParamLoStop2, -p.range[1]);
       dJointSetUniversalParam(j, dParamHiStop2, p.range[1]);
-      dJointSetUniversalParam(j, dParamFMax, p.max_torque);
-      dJointSetUniversalParam(j, dParamFMax2, p.max_torque);
+      dJointSetUniversalParam(j, dParamFMax, motor_limit(p));
+      dJointSetUniversalParam(j, dParamFMax2, motor_limit(p));
       dJointSetUniversalParam(j, dParamVel, 0.0);
       dJointSetUniversalParam(j, dParamVel2, 0.0);
       dJointSetUniversalParam(j, dParamStopERP, kStopErp);
@@ -203,19 +190,89 @@ Swimmer::Swimmer(const BodyPlan& plan, const SimConfig& config)
     dof_ += dof_count(p.joint);
   }
   targets_.resize(size_t(dof_));
-
-  if (config_.self_collision) {
-    // Parent and child overlap at their joint by construction; pairs that already touch in
-    // the rest pose (siblings on one attach point) are left alone too, or the first step
-    // would kick them apart.
-    for (size_t i = 0; i < parts.size(); ++i)
-      for (size_t j = i + 1; j < parts.size(); ++j) {
-        if (parts[j].parent == int(i) || parts[i].parent == int(j)) continue;
-        const double d = segment_distance(parts[i].start, parts[i].end(), parts[j].start, parts[j].end(), nullptr, nullptr);
-        if (d < parts[i].radius + parts[j].radius) continue;
-        contact_pairs_.emplace_back(int(i), int(j));
-      }
+  command_.assign(size_t(dof_), 0.0);
+  activation_.assign(size_t(dof_), 0.0);
+  for (size_t i = 1; i < parts.size(); ++i)
+    for (int d = 0; d < dof_count(parts[i].joint); ++d)
+      motor_sign_.push_back(d == 0 || !muscles ? parts[i].mirror_sign : 1.0);
+  if (muscles) {
+    make_muscles();
+    o.feedback.resize(parts.size());
+    joint_power_.assign(parts.size(), 0.0);
+    for (size_t i = 1; i < parts.size(); ++i) dJointSetFeedback(o.joints[i], &o.feedback[i]);
   }
+  if (config_.self_collision) make_contact_pairs();
+}
+
+void Swimmer::make_muscles() {
+  // Power: kMusclePower per kilogram of the lighter side of the joint (the child's subtree or
+  // the rest of the body), which is what the muscle swings; a thin tail on a heavy torso gets a
+  // tail's power, whichever part is the root.
+  const auto& parts = plan_.parts;
+  std::vector<double> subtree(masses_);
+  for (size_t i = parts.size(); i-- > 1;) subtree[size_t(parts[i].parent)] += subtree[i];
+  for (size_t i = 1; i < parts.size(); ++i) {
+    const PartPlan& p = parts[i];
+    const double lighter = std::min(subtree[i], total_mass_ - subtree[i]);
+    for (int d = 0; d < dof_count(p.joint); ++d) {
+      MuscleSpec m;
+      m.max_torque = p.max_torque;
+      m.max_power = kMusclePower * lighter;
+      m.max_speed = kUnloadedSpeedRatio * config_.max_joint_speed;
+      muscles_.push_back(m);
+    }
+  }
+}
+
+void Swimmer::make_contact_pairs() {
+  // Parent and child overlap at their joint by construction: never a pair. Under servo
+  // physics pairs that touch in the rest pose (siblings on one attach point, every reflected
+  // pair) were left out too, so reflected limbs passed through each other. Under muscle
+  // physics such a pair collides with the stretch of each axis that lies beyond the rest
+  // contact by the two radii (beyond their shared joint), no closer than those stretches were
+  // at rest, so the first step kicks nothing apart.
+  const auto& parts = plan_.parts;
+  const bool muscles = config_.physics == Physics::Muscle;
+  for (size_t i = 0; i < parts.size(); ++i)
+    for (size_t j = i + 1; j < parts.size(); ++j) {
+      if (parts[j].parent == int(i) || parts[i].parent == int(j)) continue;
+      const PartPlan& pa = parts[i];
+      const PartPlan& pb = parts[j];
+      glm::dvec3 ca, cb;
+      const double d = segment_distance(pa.start, pa.end(), pb.start, pb.end(), &ca, &cb);
+      ContactPair pair;
+      pair.a = int(i);
+      pair.b = int(j);
+      pair.reach = pa.radius + pb.radius;
+      if (d >= pair.reach) {
+        contact_pairs_.push_back(pair);
+        continue;
+      }
+      if (!muscles) continue;
+      // Keep the stretch of each axis farther than the two radii from the rest contact, on the
+      // side of the longer remainder; a contact mid-axis (a crossing) leaves nothing to keep.
+      auto beyond = [&](const PartPlan& p, const glm::dvec3& c, double* lo, double* hi) {
+        const double at = glm::dot(c - p.start, p.axis()), gap = pair.reach;
+        if (at + gap < p.length && at <= 0.5 * p.length) {
+          *lo = (at + gap) / p.length;
+          *hi = 1.0;
+          return true;
+        }
+        if (at - gap > 0.0 && at > 0.5 * p.length) {
+          *lo = 0.0;
+          *hi = (at - gap) / p.length;
+          return true;
+        }
+        return false;
+      };
+      if (!beyond(pa, ca, &pair.a_lo, &pair.a_hi) || !beyond(pb, cb, &pair.b_lo, &pair.b_hi)) continue;
+      pair.whole = false;
+      const auto at = [](const PartPlan& p, double s) { return p.start + p.axis() * (s * p.length); };
+      const double rest = segment_distance(at(pa, pair.a_lo), at(pa, pair.a_hi), at(pb, pair.b_lo), at(pb, pair.b_hi),
+                                           nullptr, nullptr);
+      pair.reach = std::min(pair.reach, rest);
+      if (pair.reach > 1e-6) contact_pairs_.push_back(pair);
+    }
 }
 
 Swimmer::~Swimmer() = default;
@@ -223,6 +280,10 @@ Swimmer::~Swimmer() = default;
 void Swimmer::set_motor_targets(const double* omega) {
   const double limit = config_.max_joint_speed;
   auto clip = [limit](double w) { return std::clamp(w, -limit, limit); };
+  if (config_.physics == Physics::Muscle) {
+    for (int k = 0; k < dof_; ++k) command_[size_t(k)] = clip(omega[k]);
+    return;
+  }
   int k = 0;
   for (size_t i = 1; i < plan_.parts.size(); ++i) {
     dJointID j = ode_->joints[i];
@@ -242,12 +303,64 @@ void Swimmer::drive_controllers() {
   int k = 0;
   for (size_t i = 1; i < plan_.parts.size(); ++i) {
     const PartPlan& p = plan_.parts[i];
-    for (int d = 0; d < dof_count(p.joint); ++d) {
+    for (int d = 0; d < dof_count(p.joint); ++d, ++k) {
       const double phase = plan_.phase_offsets ? p.motor[d].phase : 0.0;
-      out[k++] = p.mirror_sign * p.range[d] * rate * controller_value(p.motor[d].curve, s + phase);
+      out[k] = motor_sign_[size_t(k)] * p.range[d] * rate * controller_value(p.motor[d].curve, s + phase);
     }
   }
   set_motor_targets(out);
+}
+
+void Swimmer::apply_muscles() {
+  // Each DOF's velocity motor drives towards the command with at most the muscle's available
+  // torque, which ODE's solver keeps |τ| within (sim/muscle.h), reached through the
+  // activation lag. Hill's curve is read at the commanded speed |ω*|: at the joint's own speed
+  // it would be an explicit, very stiff damping (dτ/dω ~ 5 τ0/ω_max) swinging between full and
+  // no torque from step to step. The power limit is read at the faster of |ω*| and the joint's
+  // speed: at |ω*| alone it grows without bound where ω* crosses zero, and a lagging joint got
+  // a braking impulse there that the step size decided. docs/physics.md, Muscles.
+  const double keep = std::exp(-config_.dt / kActivationTime);
+  size_t k = 0;
+  auto limit = [&](size_t dof, double rate) {
+    const MuscleSpec& m = muscles_[dof];
+    const double speed = std::abs(command_[dof]);
+    const double target = std::min(m.max_torque * force_velocity(speed, m.max_speed),
+                                   m.max_power / std::max({speed, std::abs(rate), 1e-9}));
+    activation_[dof] = steps_ == 0 ? target : target + (activation_[dof] - target) * keep;
+    return activation_[dof];
+  };
+  for (size_t i = 1; i < plan_.parts.size(); ++i) {
+    dJointID j = ode_->joints[i];
+    if (plan_.parts[i].joint == JointType::Hinge) {
+      dJointSetHingeParam(j, dParamVel, command_[k]);
+      dJointSetHingeParam(j, dParamFMax, limit(k, dJointGetHingeAngleRate(j)));
+      k += 1;
+    } else {
+      dJointSetUniversalParam(j, dParamVel, command_[k]);
+      dJointSetUniversalParam(j, dParamFMax, limit(k, dJointGetUniversalAngle1Rate(j)));
+      dJointSetUniversalParam(j, dParamVel2, command_[k + 1]);
+      dJointSetUniversalParam(j, dParamFMax2, limit(k + 1, dJointGetUniversalAngle2Rate(j)));
+      k += 2;
+    }
+  }
+}
+
+void Swimmer::add_muscle_work() {
+  // A joint's constraint forces do no work on the pair it joins (they only keep the anchor
+  // together and the twist locked), so the power of everything the joint applied to its two
+  // bodies, F·v + T·ω over both, is its muscles' power; positive parts add up, per joint.
+  double work = 0.0;
+  for (size_t i = 1; i < plan_.parts.size(); ++i) {
+    const dJointFeedback& f = ode_->feedback[i];
+    const dBodyID a = ode_->bodies[size_t(plan_.parts[i].parent)], b = ode_->bodies[i];
+    const dReal *va = dBodyGetLinearVel(a), *wa = dBodyGetAngularVel(a), *vb = dBodyGetLinearVel(b),
+                *wb = dBodyGetAngularVel(b);
+    double power = 0.0;
+    for (int c = 0; c < 3; ++c) power += f.f1[c] * va[c] + f.t1[c] * wa[c] + f.f2[c] * vb[c] + f.t2[c] * wb[c];
+    joint_power_[i] = power;
+    work += std::max(0.0, power);
+  }
+  positive_work_ += work * config_.dt;
 }
 
 // Drag is explicit, but evaluated at the middle of the step rather than at its start.
@@ -268,6 +381,7 @@ void Swimmer::drive_controllers() {
 void Swimmer::apply_drag(bool restart) {
   const double rho = config_.water_density;
   const double dt = config_.dt;
+  const bool guard = config_.physics == Physics::Muscle;
   for (size_t i = 0; i < plan_.parts.size(); ++i) {
     dBodyID b = ode_->bodies[i];
     const CapsuleShape& shape = shapes_[i];
@@ -283,40 +397,69 @@ void Swimmer::apply_drag(bool restart) {
     const glm::dvec3 w_mid = w + 0.5 * (w - last_spin_[i]);
     last_velocity_[i] = v;
     last_spin_[i] = w;
-    glm::dvec3 f = config_.drag_model == DragModel::Paper       ? drag_force(shape, rot[2], v_mid, rho)
-                   : config_.drag_model == DragModel::CrossFlow ? drag_force_crossflow(shape, rot[2], v_mid, rho)
-                                                                : drag_force_open_ends(shape, rot[2], v_mid, rho);
-    const double fmag = glm::length(f), stop = masses_[i] * glm::length(v) / dt;
-    if (fmag > stop) f *= stop / fmag;
-    dBodyAddForce(b, f.x, f.y, f.z);
+    glm::dvec3 f;
+    switch (config_.drag_model) {
+      case DragModel::Paper: f = drag_force(shape, rot[2], v_mid, rho); break;
+      case DragModel::CrossFlow: f = drag_force_crossflow(shape, rot[2], v_mid, rho); break;
+      case DragModel::OpenEnds: f = drag_force_open_ends(shape, rot[2], v_mid, rho); break;
+      case DragModel::Water: f = drag_force_water(shape, rot[2], v_mid, rho); break;
+    }
     const glm::dvec3 w_local = glm::transpose(rot) * w;
     const glm::dvec3 w_mid_local = glm::transpose(rot) * w_mid;
-    glm::dvec3 t = drag_torque_local(shape, w_mid_local, rho);
-    for (int a = 0; a < 3; ++a) {
-      const double stop_t = inertia_[i][a] * std::abs(w_local[a]) / dt;
-      if (std::abs(t[a]) > stop_t) t[a] = std::copysign(stop_t, t[a]);
+    glm::dvec3 t = drag_torque_local(torque_coefficients_[i], w_mid_local);
+    if (guard) {
+      f = dissipative_force(f, v, masses_[i], dt);
+      for (int a = 0; a < 3; ++a) t[a] = dissipative_torque(t[a], w_local[a], inertia_[i][a], dt);
+    } else {  // servo physics: a cap on the size only (it could push along v: docs/physics.md)
+      const double fmag = glm::length(f), stop = masses_[i] * glm::length(v) / dt;
+      if (fmag > stop) f *= stop / fmag;
+      for (int a = 0; a < 3; ++a) {
+        const double stop_t = inertia_[i][a] * std::abs(w_local[a]) / dt;
+        if (std::abs(t[a]) > stop_t) t[a] = std::copysign(stop_t, t[a]);
+      }
     }
+    dBodyAddForce(b, f.x, f.y, f.z);
     dBodyAddRelTorque(b, t.x, t.y, t.z);
   }
 }
 
 void Swimmer::collide() {
   dJointGroupEmpty(ode_->contacts);
-  for (const auto& [i, j] : contact_pairs_) {
+  for (const ContactPair& pair : contact_pairs_) {
+    const int i = pair.a, j = pair.b;
     const PartState a = part(i), b = part(j);
     const PartPlan& pa = plan_.parts[size_t(i)];
     const PartPlan& pb = plan_.parts[size_t(j)];
     const glm::dvec3 ha = a.rotation[2] * (0.5 * pa.length), hb = b.rotation[2] * (0.5 * pb.length);
     glm::dvec3 ca, cb;
-    const double d = segment_distance(a.position - ha, a.position + ha, b.position - hb, b.position + hb, &ca, &cb);
-    const double depth = pa.radius + pb.radius - d;
+    double d;
+    if (pair.whole) {
+      d = segment_distance(a.position - ha, a.position + ha, b.position - hb, b.position + hb, &ca, &cb);
+    } else {  // shares s of an axis sit at position + (2s - 1) × half-axis
+      d = segment_distance(a.position + (2.0 * pair.a_lo - 1.0) * ha, a.position + (2.0 * pair.a_hi - 1.0) * ha,
+                           b.position + (2.0 * pair.b_lo - 1.0) * hb, b.position + (2.0 * pair.b_hi - 1.0) * hb, &ca, &cb);
+    }
+    const double depth = pair.reach - d;
     if (depth <= 0.0 || d < 1e-9) continue;
     const glm::dvec3 n = (ca - cb) / d;  // from b towards a, as ODE wants for body1 = a
     dContact c{};
     c.surface.mode = dContactSoftERP | dContactSoftCFM;
     c.surface.mu = 0.0;  // wet skin: no friction, contacts only keep parts apart
-    c.surface.soft_erp = 0.2;
-    c.surface.soft_cfm = 1e-4;
+    if (config_.physics == Physics::Muscle) {
+      // A critically damped spring of a tenth of a second's period for the pair's reduced
+      // mass, as ODE's ERP and CFM for this step (ODE manual, "Joint error and the ERP",
+      // spring and damper): the same contact at any step. The fixed 0.2 / 1e-4 are a spring
+      // whose stiffness grows as the step shrinks, and evolution bred two reflected limbs that
+      // clapped against it: 0.164 BL/s at dt = 0.01, 0.103 at dt/8 (0.118 / 0.129 without
+      // contacts).
+      const double m = masses_[size_t(i)] * masses_[size_t(j)] / (masses_[size_t(i)] + masses_[size_t(j)]);
+      const double w = 2.0 * kPi / kContactPeriod, k = m * w * w, damping = 2.0 * m * w, h = config_.dt;
+      c.surface.soft_erp = h * k / (h * k + damping);
+      c.surface.soft_cfm = 1.0 / (h * k + damping);
+    } else {
+      c.surface.soft_erp = 0.2;
+      c.surface.soft_cfm = 1e-4;
+    }
     const glm::dvec3 pos = 0.5 * (ca + cb);
     c.geom.pos[0] = pos.x; c.geom.pos[1] = pos.y; c.geom.pos[2] = pos.z;
     c.geom.normal[0] = n.x; c.geom.normal[1] = n.y; c.geom.normal[2] = n.z;
@@ -368,6 +511,7 @@ bool Swimmer::step() {
     if (blown_up_) return false;
   }
   apply_drag(restart);
+  if (config_.physics == Physics::Muscle) apply_muscles();
   if (!contact_pairs_.empty()) collide();
   try {
     if (config_.stepper == Stepper::Step)
@@ -381,6 +525,7 @@ bool Swimmer::step() {
   }
   time_ += config_.dt;
   ++steps_;
+  if (config_.physics == Physics::Muscle) add_muscle_work();
   check_blowup();
   return !blown_up_;
 }

@@ -12,61 +12,10 @@
 
 #include "sim/body_plan.h"
 #include "sim/drag.h"
+#include "sim/muscle.h"
+#include "sim/sim_config.h"
 
 namespace evo {
-
-enum class Stepper : uint8_t {
-  Step,       // dWorldStep: direct (Dantzig LCP) solve; exact joints, deterministic
-  QuickStep,  // dWorldQuickStep: iterative SOR; faster for big bodies, softer joints
-};
-
-enum class DragModel : uint8_t {
-  Paper,      // F = -ρ (2RL sinθ + πR²)|v| v, always opposite v (Shim & Kim §5)
-  CrossFlow,  // normal and axial parts dragged separately (drag.h): lets undulation thrust
-  OpenEnds,   // cross-flow, but ends inside a neighbour meet no water; open ends rounded
-};
-
-// Every model, the default first: the order of drag_model_choices() and the --drag help.
-inline constexpr DragModel kDragModels[] = {DragModel::CrossFlow, DragModel::OpenEnds, DragModel::Paper};
-
-// Names used on the command line and in files: "crossflow", "open-ends", "paper".
-const char* drag_model_name(DragModel m);
-// The model called `name`; false (and *m unchanged) for an unknown name.
-bool parse_drag_model(const std::string& name, DragModel* m);
-// The names for an error message: "crossflow", "open-ends" or "paper".
-std::string drag_model_choices();
-
-struct SimConfig {
-  // Fixed time step. 100 Hz resolves the fastest controller (D = 0.3 s, 6 pieces) with 5
-  // steps a piece, keeps the explicit drag of the smallest capsule far inside its stability
-  // limit (c |v| dt < 0.2 at 5 m/s), and makes the paper's 1000-2000 steps 10-20 s of
-  // swimming. tests/sim checks halving it changes a swim by only a few per cent.
-  double dt = 0.01;
-  double water_density = kWaterDensity;
-  // CrossFlow stays the default: the bundled creatures and brains were made with it. OpenEnds
-  // (evoquarium evolve --drag open-ends) is the better physics for chains and breeds swimmers
-  // three times faster in body lengths, but ten-link bodies that cost three times as much to
-  // simulate; it becomes the default once stage 2 is retuned for it (notes on issue 4).
-  DragModel drag_model = DragModel::CrossFlow;
-  Stepper stepper = Stepper::Step;
-  int quick_iterations = 20;
-  // Capsules that are not parent and child (and do not already touch in the rest pose)
-  // push each other apart, so limbs do not pass through each other in a render or a game.
-  bool self_collision = true;
-  // Fastest a motor may turn its joint, rad/s: the controllers' targets are clipped to it.
-  // Like a muscle's maximum shortening speed it bounds how fast a stroke can be, and it is
-  // set where dt resolves the stroke (0.15 rad a step). Without it evolution found strokes
-  // of 25-30 rad/s that whipped the torso round at 24 rad/s, unresolved at dt = 0.01, and
-  // lived on the integration error: that champion swam 0.74 m/s at dt = 0.01 and 0.57 at
-  // dt = 0.000625. With the limit the champion of the same run swims 0.463 / 0.456 m/s
-  // (tests/evolve TimeStep). Peak tail rotation of metre-long fish is near 10 rad/s.
-  double max_joint_speed = 15.0;
-  // Blow-up limits: beyond these the integration has failed (real swimmers are far slower).
-  double max_speed = 50.0;          // m/s, any part
-  double max_spin = 200.0;          // rad/s, any part
-  double max_distance = 1.0e4;      // m from the origin
-  double max_joint_separation = 0.5;// m: a joint's two anchors drifting apart means failure
-};
 
 struct PartState {
   glm::dvec3 position{0.0};   // centre of the capsule, world
@@ -89,13 +38,29 @@ class Swimmer {
 
   // Motor target angular velocities, one per degree of freedom in part order (part 1's
   // DOFs, then part 2's, ...), rad/s, clipped to ±SimConfig::max_joint_speed. They hold
-  // until set again.
+  // until set again. Servo physics hands them to ODE's velocity motors; muscle physics turns
+  // them into torques each step (sim/muscle.h).
   void set_motor_targets(const double* omega);
 
   // The paper's stage-1 drive: targets from each part's MotorProgram at the current time,
-  // ω = mirror_sign · range · (2π/D) · U(t/D + phase). The 2π/D makes a full-amplitude
+  // ω = motor_sign(k) · range · (2π/D) · U(t/D + phase). The 2π/D makes a full-amplitude
   // sinusoidal U sweep the joint through ± its range.
   void drive_controllers();
+
+  // +1, or -1 where degree of freedom k of a reflected part must turn the other way for the
+  // part to move as the mirror image of its twin. The reflected frame is M R M (M = diag(1,
+  // -1, 1), genome/expand.cpp): its x axis is the reflection of the twin's and its y axis the
+  // reflection negated, and a reflection reverses the sense of a rotation, so DOF 0 (about x)
+  // flips and DOF 1 (about y) keeps its sign. Servo-era files flipped both (Physics::Servo).
+  double motor_sign(int k) const { return motor_sign_[size_t(k)]; }
+
+  // Positive work the muscles have done since the start, J (Σ max(0, τ ω) dt per degree of
+  // freedom); 0 under servo physics, whose motor work ODE does not report.
+  double positive_work() const { return positive_work_; }
+  // Muscle physics: the power joint i's muscles put into the body in the last step, W
+  // (joint_power()[0] unused: the root has no joint).
+  const std::vector<double>& joint_power() const { return joint_power_; }
+  const std::vector<MuscleSpec>& muscles() const { return muscles_; }
 
   // Applies drag (at mid-step velocities, see apply_drag), resolves self-contacts and
   // advances dt. Returns false once blown up (and
@@ -121,6 +86,10 @@ class Swimmer {
  private:
   struct Ode;
   void apply_drag(bool restart);
+  void make_muscles();
+  void make_contact_pairs();
+  void apply_muscles();
+  void add_muscle_work();
   void collide();
   void check_blowup();
 
@@ -132,8 +101,24 @@ class Swimmer {
   std::vector<glm::dvec3> inertia_;  // principal moments (local x, y, z) per part
   // Each part's velocities at the start of the previous step (world), for the mid-step drag.
   std::vector<glm::dvec3> last_velocity_, last_spin_;
-  std::vector<std::pair<int, int>> contact_pairs_;
+  std::vector<glm::dvec3> torque_coefficients_;  // per part: T_i = -k_i ω_i|ω_i|, local axes
+  // A pair of capsules that may collide, with the stretch of each axis that takes part: a
+  // pair touching in the rest pose (a reflected pair on one attach point) collides only
+  // beyond its shared joint, and no closer than it was at rest (Physics::Muscle).
+  struct ContactPair {
+    int a = 0, b = 0;
+    double a_lo = 0.0, a_hi = 1.0, b_lo = 0.0, b_hi = 1.0;  // shares of each axis, from its start
+    double reach = 0.0;                                     // contact below this distance, m
+    bool whole = true;                                      // the full axes (servo physics)
+  };
+  std::vector<ContactPair> contact_pairs_;
   std::vector<double> targets_;  // drive_controllers' scratch, one per DOF (no allocation per step)
+  std::vector<double> motor_sign_;    // per DOF
+  std::vector<double> command_;       // muscle physics: clipped targets, per DOF
+  std::vector<double> activation_;    // muscle physics: the torque limit after activation, N·m
+  std::vector<double> joint_power_;   // muscle physics: power each joint put in last step, W
+  std::vector<MuscleSpec> muscles_;   // muscle physics: per DOF
+  double positive_work_ = 0.0;
   double total_mass_ = 0.0;
   int dof_ = 0;
   double time_ = 0.0;

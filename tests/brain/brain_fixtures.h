@@ -16,6 +16,15 @@ inline std::string asset(const std::string& rel) { return std::string(EVQ_SOURCE
 // limit, so its speed holds at finer time steps (tests/evolve TimeStep).
 inline BodyPlan darter_plan() { return expand(load_creature(asset("creatures/darter.creature.json")).genome); }
 
+// The darter is a servo-era file: it swims in the physics and water it names (creature_sim),
+// as every command swims it. Tests of its measured behaviour use these.
+inline SimConfig darter_sim() { return creature_sim(load_creature(asset("creatures/darter.creature.json"))); }
+inline FollowParams darter_params() {
+  FollowParams p;
+  p.sim = darter_sim();
+  return p;
+}
+
 inline Path preset(const std::string& name) { return load_path(asset("paths/" + name + ".path.json")); }
 
 }  // namespace evo::test

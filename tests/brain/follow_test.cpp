@@ -25,26 +25,26 @@ TEST(PathFollower, AZeroBrainSwimsExactlyTheStageOneGait) {
 
 TEST(PathFollower, StartsOnThePathHeadingAlongIt) {
   const Path path = test::preset("s-curve");
-  const FollowCourse course = make_course(test::darter_plan(), path);
-  PathFollower f(course, nullptr, {});
+  const FollowCourse course = make_course(test::darter_plan(), path, test::darter_sim());
+  PathFollower f(course, nullptr, test::darter_params());
   EXPECT_NEAR(f.closest().distance, 0.0, 1e-9);
   for (int i = 0; i < 200; ++i) f.step();
   EXPECT_GT(f.closest().arc, 0.5);  // it swam forwards along the first segment
 }
 
 TEST(RunFollow, HeadingFailuresOnlyWhileCheckedAndTheEndStopsTheRun) {
-  const FollowCourse course = make_course(test::darter_plan(), test::preset("straight"));
+  const FollowCourse course = make_course(test::darter_plan(), test::preset("straight"), test::darter_sim());
   FollowRunOptions o;
   // The stage-1 gait drifts off a straight line: the darter (1.68 m, 0.53 m/s) is 2 BL off
   // after 36.9 s (measured), so 50 s leaves room both for the failure and for straying further.
   o.seconds = 50.0;
-  const FollowResult failed = run_follow(course, nullptr, {}, o);
+  const FollowResult failed = run_follow(course, nullptr, test::darter_params(), o);
   EXPECT_TRUE(failed.heading_failure());
   EXPECT_LT(failed.seconds, 50.0);
   EXPECT_GT(failed.fitness, FollowFitnessParams{}.heading_penalty - kFailureMeanClamp);
   EXPECT_NEAR(failed.max_distance, 2.0 * course.body_length, 0.05 * course.body_length);
   o.check_time = 0.0;
-  const FollowResult unchecked = run_follow(course, nullptr, {}, o);
+  const FollowResult unchecked = run_follow(course, nullptr, test::darter_params(), o);
   EXPECT_EQ(unchecked.group, FollowGroup::Normal);
   EXPECT_FALSE(failed.strayed);
   EXPECT_TRUE(unchecked.strayed);  // it left the path unchecked: TrainGenerationStats::stayed
@@ -58,7 +58,7 @@ TEST(RunFollow, HeadingFailuresOnlyWhileCheckedAndTheEndStopsTheRun) {
   // 240 s leaves a margin for the run; finishing in under 120 s is the claim.
   o.seconds = 240.0;
   o.check_time = 1e300;
-  const FollowResult done = run_follow(course, &net, {}, o);
+  const FollowResult done = run_follow(course, &net, test::darter_params(), o);
   EXPECT_TRUE(done.reached_end);
   EXPECT_EQ(done.group, FollowGroup::Normal);
   EXPECT_DOUBLE_EQ(done.progress, 1.0);

@@ -56,7 +56,7 @@ TEST(Placement, RotationBetween) {
 
 TEST(Placement, TheMeasuredForwardPointsAlongTheFirstSegment) {
   const BodyPlan plan = test::darter_plan();
-  const CreatureProbe probe = probe_creature(plan);
+  const CreatureProbe probe = probe_creature(plan, test::darter_sim());
   EXPECT_FALSE(probe.blew_up);
   EXPECT_GT(probe.speed, 0.5);
   const Path path = make_path({{3, 1, 2}, {3 + 6, 1 + 2, 2 - 3}, {20, 0, 0}});
@@ -64,7 +64,7 @@ TEST(Placement, TheMeasuredForwardPointsAlongTheFirstSegment) {
   EXPECT_NEAR(glm::length(rest_centre_of_mass(placed) - path.points[0]), 0.0, 1e-12);
   // Swimming is rotation-invariant (no gravity): the placed creature's own probe swims
   // along the path's first segment.
-  const CreatureProbe again = probe_creature(placed);
+  const CreatureProbe again = probe_creature(placed, test::darter_sim());
   EXPECT_GT(glm::dot(again.forward, path.direction(0)), 0.999);
   EXPECT_EQ(again.torso, probe.torso);
   EXPECT_NEAR(again.speed, probe.speed, 1e-6 * probe.speed);

@@ -174,7 +174,7 @@ TEST(Trainer, ATinyBudgetBeatsAnUntrainedBrainOnUnseenPathsForEverySeed) {
   // (lower is better; both still fail, and a failure that comes later scores better) and in
   // the share of the path reached.
   const BodyPlan plan = test::darter_plan();
-  const CreatureProbe probe = probe_creature(plan);
+  const CreatureProbe probe = probe_creature(plan, test::darter_sim());
   const FollowCourse train = make_course(plan, probe, test::preset("straight"));
   const int generations = 6;  // about 7 s in Release and under ASan alike
   FollowRunOptions o;
@@ -183,17 +183,18 @@ TEST(Trainer, ATinyBudgetBeatsAnUntrainedBrainOnUnseenPathsForEverySeed) {
   std::vector<FollowResult> before;
   for (const char* name : {"lane-change"}) {
     unseen.push_back(make_course(plan, probe, test::preset(name)));
-    before.push_back(run_follow(unseen.back(), nullptr, {}, o));
+    before.push_back(run_follow(unseen.back(), nullptr, test::darter_params(), o));
     ASSERT_TRUE(before.back().heading_failure()) << name;  // the gait alone strays
   }
   for (uint64_t seed : {1, 2, 3}) {
     TrainSettings s = tiny(24, generations, 4500);
     s.seed = seed;
+    s.follow.sim = test::darter_sim();
     TrainState st = start_training(s, train.dof);
     run_generations(st, train, 0);
     const Network trained({train.dof, st.hidden}, st.best().weights);
     for (size_t k = 0; k < unseen.size(); ++k) {
-      const FollowResult after = run_follow(unseen[k], &trained, {}, o);
+      const FollowResult after = run_follow(unseen[k], &trained, test::darter_params(), o);
       std::printf("seed %d path %zu: fitness %.2f -> %.2f, progress %.3f -> %.3f, seconds %.1f -> %.1f\n",
                   int(seed), k, before[k].fitness, after.fitness, before[k].progress, after.progress,
                   before[k].seconds, after.seconds);

@@ -26,8 +26,13 @@ EvolutionState run(const EvolutionSettings& s, int threads) {
   return st;
 }
 
-constexpr uint64_t kRecordedPopulationHash = 9031537297351062200ull;
-constexpr uint64_t kRecordedBestBits = 4602372957345342927ull;  // best fitness 0.48302125784865...
+// Servo physics in the cross-flow water: the values recorded before muscle physics existed,
+// unchanged by it (old files and checkpoints evolve exactly as they did).
+constexpr uint64_t kServoPopulationHash = 9031537297351062200ull;
+constexpr uint64_t kServoBestBits = 4602372957345342927ull;  // best fitness 0.48302125784865...
+// Muscle physics in the default water.
+constexpr uint64_t kRecordedPopulationHash = 7466802482751006428ull;
+constexpr uint64_t kRecordedBestBits = 4600351003021578575ull;
 
 uint64_t bits(double x) {
   uint64_t b;
@@ -63,6 +68,12 @@ TEST(Determinism, AFixedSeedGivesTheRecordedPopulation) {
   const EvolutionState st = run(small_settings(12, 3, 150), 2);
   EXPECT_EQ(population_hash(st.population), kRecordedPopulationHash);
   EXPECT_EQ(bits(st.history.back().best), kRecordedBestBits) << st.history.back().best;
+  EvolutionSettings servo = small_settings(12, 3, 150);
+  servo.trial.sim.physics = Physics::Servo;
+  servo.trial.sim.drag_model = DragModel::CrossFlow;
+  const EvolutionState old = run(servo, 2);
+  EXPECT_EQ(population_hash(old.population), kServoPopulationHash);
+  EXPECT_EQ(bits(old.history.back().best), kServoBestBits) << old.history.back().best;
 }
 
 TEST(Evolution, StatsAndTheCutOffRule) {
@@ -103,6 +114,7 @@ TEST(Evolution, StatsAndTheCutOffRule) {
 // Each generation reports how fast its best swims, as `evoquarium swim` would measure it.
 TEST(Evolution, EachGenerationSaysHowFastItsBestSwims) {
   EvolutionSettings s = small_settings(16, 4, 150);
+  s.trial.sim.physics = Physics::Servo;
   s.trial.sim.drag_model = DragModel::OpenEnds;  // measured in the run's water
   ThreadEvaluator ev(2);
   EvolutionState st = start_evolution(s);
@@ -151,6 +163,7 @@ TEST(Evolution, CheckpointRoundTripsExactly) {
   EvolutionSettings s = small_settings(12, 2, 100);
   s.phase_offsets = true;
   s.trial.sim.stepper = Stepper::QuickStep;
+  s.trial.sim.physics = Physics::Servo;
   s.trial.sim.drag_model = DragModel::OpenEnds;
   EvolutionState st = run(s, 2);
   st.population[3].pinned = true;
@@ -163,12 +176,18 @@ TEST(Evolution, CheckpointRoundTripsExactly) {
   EXPECT_TRUE(back.population[5].removed);
   EXPECT_EQ(back.settings.trial.sim.stepper, Stepper::QuickStep);
   EXPECT_EQ(back.settings.trial.sim.drag_model, DragModel::OpenEnds);
-  // Checkpoints from before the drag choice ran the cross-flow model.
+  EXPECT_EQ(back.settings.trial.sim.physics, Physics::Servo);
+  // Checkpoints from before the choices ran servo physics in the cross-flow model.
   std::string old = text;
-  const size_t at = old.find("\"drag\": \"open-ends\",");
-  ASSERT_NE(at, std::string::npos);
-  old.erase(at, std::string("\"drag\": \"open-ends\",").size());
-  EXPECT_EQ(checkpoint_from_json_text(old, "old.json").settings.trial.sim.drag_model, DragModel::CrossFlow);
+  for (const std::string field : {"\"physics\": \"servo\",", "\"drag\": \"open-ends\",", "\"max_joint_speed\": 15.0,"}) {
+    const size_t at = old.rfind(field);  // in the settings, after the creature documents
+    ASSERT_NE(at, std::string::npos) << field;
+    old.erase(at, field.size());
+  }
+  const SimConfig was = checkpoint_from_json_text(old, "old.json").settings.trial.sim;
+  EXPECT_EQ(was.physics, Physics::Servo);
+  EXPECT_EQ(was.drag_model, DragModel::CrossFlow);
+  EXPECT_EQ(was.max_joint_speed, 15.0);
   EXPECT_TRUE(back.settings.phase_offsets);
   EXPECT_EQ(back.settings.seed, s.seed);
   EXPECT_EQ(back.history.size(), 2u);
@@ -210,6 +229,13 @@ TEST(Evolution, BadCheckpointsGiveOneLineErrors) {
     EXPECT_NE(at, std::string::npos) << from;
     return t.replace(at, from.size(), to);
   };
+  // The settings come after the population's creature documents, which name the water too.
+  auto replace_in_settings = [&](const std::string& from, const std::string& to) {
+    std::string t = good;
+    const size_t at = t.rfind(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return t.replace(at, from.size(), to);
+  };
   expect_error("{ not json", "not valid JSON");
   expect_error("[1, 2]", "expected a JSON object");
   expect_error(replace("\"evoquarium-evolution-checkpoint\"", "\"other\""), "format");
@@ -218,7 +244,8 @@ TEST(Evolution, BadCheckpointsGiveOneLineErrors) {
   expect_error(replace("\n  \"steps\": 50", "\n  \"steps\": \"many\""), "settings.steps: expected an integer");
   expect_error(replace("\"id\": 0", "\"id\": -4"), "population[0].id: expected a non-negative integer");
   expect_error(replace("\"stepper\": \"step\"", "\"stepper\": \"rk4\""), "settings.sim.stepper");
-  expect_error(replace("\"drag\": \"crossflow\"", "\"drag\": \"syrup\""), "settings.sim.drag: \"syrup\" is not");
+  expect_error(replace_in_settings("\"drag\": \"water\"", "\"drag\": \"syrup\""), "settings.sim.drag: \"syrup\" is not");
+  expect_error(replace_in_settings("\"physics\": \"muscle\"", "\"physics\": \"steam\""), "settings.sim.physics: \"steam\" is not");
   expect_error(replace("\"generation\": 0,", "\"generation\": 5,"), "generation: 5 is outside");
   expect_error(replace("\"pinned\": false", "\"pinned\": 3"), "population[0].pinned: expected true or false");
   expect_error(replace("\"origin\": \"random\"", "\"origin\": \"magic\""), "population[0].origin");

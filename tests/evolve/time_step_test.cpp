@@ -11,12 +11,13 @@
 namespace evo {
 namespace {
 
-double speed_at(const BodyPlan& plan, double dt, double max_joint_speed = SimConfig{}.max_joint_speed,
-                DragModel drag = SimConfig{}.drag_model) {
-  SimConfig sim;
+// These creatures are servo-era files: they swim in the physics and water they name
+// (creature_sim), as every command swims them.
+double speed_at(const Creature& c, double dt, double max_joint_speed = SimConfig{}.max_joint_speed) {
+  const BodyPlan plan = expand(c.genome);
+  SimConfig sim = creature_sim(c);
   sim.dt = dt;
   sim.max_joint_speed = max_joint_speed;
-  sim.drag_model = drag;
   const SwimReport r = measure_swim(plan, 20.0, sim);
   EXPECT_FALSE(r.blew_up) << "dt " << dt;
   return r.speed_m_per_s;
@@ -29,9 +30,8 @@ double speed_at(const BodyPlan& plan, double dt, double max_joint_speed = SimCon
 // 17 rad/s; the joint speed limit, a separate decision tested below, is lifted here.)
 TEST(TimeStep, TheDarterThatLivedOnTheDragLagSwimsTheSameAtAFinerStep) {
   const Creature c = load_creature(std::string(EVQ_SOURCE_DIR) + "/tests/evolve/data/lagging-darter.creature.json");
-  const BodyPlan plan = expand(c.genome);
   const double unlimited = 1e9;
-  const double coarse = speed_at(plan, 0.01, unlimited), fine = speed_at(plan, 0.00125, unlimited);
+  const double coarse = speed_at(c, 0.01, unlimited), fine = speed_at(c, 0.00125, unlimited);
   EXPECT_GT(fine, 0.3);  // it does swim (0.387 m/s)
   EXPECT_NEAR(coarse, fine, 0.05 * fine);
 }
@@ -41,8 +41,7 @@ TEST(TimeStep, TheDarterThatLivedOnTheDragLagSwimsTheSameAtAFinerStep) {
 // 0.521 m/s at 0.00125.
 TEST(TimeStep, TheBundledChampionSwimsTheSameAtAFinerStep) {
   const Creature c = load_creature(std::string(EVQ_SOURCE_DIR) + "/assets/creatures/darter.creature.json");
-  const BodyPlan plan = expand(c.genome);
-  const double coarse = speed_at(plan, 0.01), fine = speed_at(plan, 0.00125);
+  const double coarse = speed_at(c, 0.01), fine = speed_at(c, 0.00125);
   EXPECT_GT(fine, 0.5);
   EXPECT_NEAR(coarse, fine, 0.03 * fine);
 }
@@ -56,8 +55,8 @@ TEST(TimeStep, TheOpenEndsChampionSwimsOverOneAndAHalfBodyLengthsASecondAtAnySte
   ASSERT_EQ(c.drag, DragModel::OpenEnds);
   const BodyPlan plan = expand(c.genome);
   const double unchanged = SimConfig{}.max_joint_speed;
-  const double coarse = speed_at(plan, 0.01, unchanged, c.drag);
-  const double fine = speed_at(plan, 0.00125, unchanged, c.drag);
+  const double coarse = speed_at(c, 0.01, unchanged);
+  const double fine = speed_at(c, 0.00125, unchanged);
   EXPECT_GT(fine / body_length(plan), 1.5);
   EXPECT_GT(coarse / body_length(plan), 1.5);
   EXPECT_NEAR(coarse, fine, 0.03 * fine);

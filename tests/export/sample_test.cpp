@@ -194,6 +194,7 @@ TEST(SwimStart, AnIrregularGaitLoopsFromItsBestClosingStart) {
   const Creature streak = load_creature(std::string(EVQ_SOURCE_DIR) + "/assets/creatures/streak.creature.json");
   const BodyPlan plan = expand(streak.genome);
   SwimSampling first;
+  first.physics = streak.physics;
   first.drag = streak.drag;
   first.search_periods = 0;
   const SwimSample from_first = sample_swim(plan, first);

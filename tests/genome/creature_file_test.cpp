@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <functional>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -113,17 +114,41 @@ TEST(CreatureFile, BrainsAreOptional) {
   EXPECT_TRUE(creature_from_json_text(doc.dump(), kFile).brains.empty());
 }
 
-TEST(CreatureFile, TheWaterItWasEvolvedInIsKept) {
+TEST(CreatureFile, ThePhysicsAndWaterItWasBredInAreKept) {
   Creature c = sample_creature();
-  EXPECT_EQ(c.drag, DragModel::CrossFlow);
-  // The default water is left out, so files from before the field read the same.
-  EXPECT_EQ(Json::parse(creature_to_json_text(c)).count("drag"), 0u);
-  c.drag = DragModel::OpenEnds;
-  const std::string text = creature_to_json_text(c);
-  EXPECT_EQ(Json::parse(text)["drag"], "open-ends");
-  EXPECT_EQ(creature_from_json_text(text, kFile).drag, DragModel::OpenEnds);
+  EXPECT_EQ(c.physics, Physics::Muscle);
+  EXPECT_EQ(c.drag, DragModel::Water);
+  const Json doc = Json::parse(creature_to_json_text(c));
+  EXPECT_EQ(doc["physics"], "muscle");
+  EXPECT_EQ(doc["drag"], "water");
   c.drag = DragModel::Paper;
-  EXPECT_EQ(creature_from_json_text(creature_to_json_text(c), kFile).drag, DragModel::Paper);
+  const Creature back = creature_from_json_text(creature_to_json_text(c), kFile);
+  EXPECT_EQ(back.physics, Physics::Muscle);
+  EXPECT_EQ(back.drag, DragModel::Paper);
+}
+
+TEST(CreatureFile, AFileWithoutAPhysicsStampIsServoEraAndIsWrittenBackAsItWas) {
+  Json doc = Json::parse(creature_to_json_text(sample_creature()));
+  doc.erase("physics");
+  doc.erase("drag");
+  Creature c = creature_from_json_text(doc.dump(), kFile);
+  EXPECT_EQ(c.physics, Physics::Servo);
+  EXPECT_EQ(c.drag, DragModel::CrossFlow);  // that era's default water
+  EXPECT_EQ(Json::parse(creature_to_json_text(c)).count("physics"), 0u);
+  EXPECT_EQ(Json::parse(creature_to_json_text(c)).count("drag"), 0u);
+  doc["drag"] = "open-ends";
+  c = creature_from_json_text(doc.dump(), kFile);
+  EXPECT_EQ(c.drag, DragModel::OpenEnds);
+  EXPECT_EQ(Json::parse(creature_to_json_text(c))["drag"], "open-ends");
+  // The committed servo-era creatures: read and written back byte for byte.
+  for (const char* name : {"darter", "streak", "darter-follow"}) {  // written by the program (fish is by hand)
+    const std::string path = std::string(EVQ_SOURCE_DIR) + "/assets/creatures/" + name + ".creature.json";
+    std::ifstream in(path);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const Creature old = creature_from_json_text(text, path);
+    EXPECT_EQ(old.physics, Physics::Servo) << name;
+    EXPECT_EQ(creature_to_json_text(old), text) << name;
+  }
 }
 
 TEST(CreatureFile, TheReferenceFish) {
@@ -278,9 +303,16 @@ TEST(CreatureFileErrors, Brains) {
 }
 
 TEST(CreatureFileErrors, UnknownWater) {
-  expect_error([](Json& d) { d["drag"] = "honey"; }, "drag: \"honey\" is not \"crossflow\", \"open-ends\" or \"paper\"");
+  expect_error([](Json& d) { d["drag"] = "honey"; }, "drag: \"honey\" is not \"water\", \"paper\", \"crossflow\" or \"open-ends\"");
   expect_error([](Json& d) { d["drag"] = 2; }, "drag: must be a string");
 }
+
+TEST(CreatureFileErrors, WatersAndPhysicsThatDoNotGoTogether) {
+  expect_error([](Json& d) { d["drag"] = "crossflow"; }, "drag: \"crossflow\" is a servo-era water");
+  expect_error([](Json& d) { d["physics"] = "servo"; d["drag"] = "water"; }, "drag: \"water\" needs \"physics\": \"muscle\"");
+  expect_error([](Json& d) { d["physics"] = "steam"; }, "physics: \"steam\" is not \"muscle\" or \"servo\"");
+}
+
 
 TEST(CreatureFileErrors, MissingFileNamesIt) {
   try {

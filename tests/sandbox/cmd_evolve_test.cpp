@@ -99,17 +99,24 @@ TEST(EvolveCommand, TheDragModelIsChosenOnceAndKeptOnResume) {
 
   const evo::test::ScratchDir d("cmd_evolve");
   const std::string c = (d.path() / "c").string();
-  ASSERT_EQ(run("evolve --population 6 --generations 1 --steps 20 --drag open-ends --out " + c).code, 0);
-  EXPECT_NE(evo::read_file(c + "/checkpoint.json").find("\"drag\": \"open-ends\""), std::string::npos);
-  // The creatures it writes remember their water, and swim in it unless told otherwise.
-  EXPECT_NE(evo::read_file(c + "/best.creature.json").find("\"drag\": \"open-ends\""), std::string::npos);
+  ASSERT_EQ(run("evolve --population 6 --generations 1 --steps 20 --drag paper --out " + c).code, 0);
+  EXPECT_NE(evo::read_file(c + "/checkpoint.json").find("\"drag\": \"paper\""), std::string::npos);
+  // The creatures it writes remember their physics and water, and swim in them unless told
+  // otherwise.
+  const std::string best = evo::read_file(c + "/best.creature.json");
+  EXPECT_NE(best.find("\"physics\": \"muscle\""), std::string::npos);
+  EXPECT_NE(best.find("\"drag\": \"paper\""), std::string::npos);
   r = run("swim --seconds 1 --json --creature " + c + "/best.creature.json");
   ASSERT_EQ(r.code, 0) << r.out;
-  EXPECT_EQ(nlohmann::json::parse(r.out)["drag"].get<std::string>(), "open-ends");
-  r = run("evolve --generations 2 --drag crossflow --resume --out " + c);
+  EXPECT_EQ(nlohmann::json::parse(r.out)["drag"].get<std::string>(), "paper");
+  r = run("evolve --generations 2 --drag water --resume --out " + c);
   EXPECT_NE(r.code, 0);
-  EXPECT_NE(r.out.find("settings.sim.drag: open-ends in the checkpoint"), std::string::npos) << r.out;
-  EXPECT_EQ(run("evolve --generations 2 --drag open-ends --resume --out " + c).code, 0);
+  EXPECT_NE(r.out.find("settings.sim.drag: paper in the checkpoint"), std::string::npos) << r.out;
+  EXPECT_EQ(run("evolve --generations 2 --drag paper --resume --out " + c).code, 0);
+  // Servo-era waters are for old files only: a new run cannot choose them.
+  r = run("evolve --population 6 --generations 1 --steps 20 --drag open-ends --out " + c + "x");
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find("--drag: open-ends not in"), std::string::npos) << r.out;
 }
 
 TEST(EvolveCommand, BadInputGivesOneLineAndNonZeroExit) {

@@ -67,8 +67,8 @@ TEST(SpeedMeter, MeasuresInTheBackgroundOnceAnId) {
   g.nodes.resize(1);
   g.nodes[0].recursion_limit = 3;
   g.edges.push_back(EdgeGene{});
-  meter.request(7, g, DragModel::CrossFlow);
-  meter.request(7, g, DragModel::CrossFlow);  // already queued: ignored
+  meter.request(7, g, Physics::Servo, DragModel::CrossFlow);
+  meter.request(7, g, Physics::Servo, DragModel::CrossFlow);  // already queued: ignored
   meter.drain();
   const std::optional<SwimReport> r = meter.get(7);
   ASSERT_TRUE(r.has_value());
@@ -88,20 +88,21 @@ TEST(SpeedMeter, EachRequestSwimsInItsOwnWaterAndForgetStartsAfresh) {
   g.nodes[0].recursion_limit = 4;
   g.nodes[0].motor[0].curve.points = {1.0, -1.0};  // a full-range beat: a chain that swims
   g.edges.push_back(EdgeGene{});
-  meter.request(1, g, DragModel::CrossFlow);
-  meter.request(2, g, DragModel::OpenEnds);
+  meter.request(1, g, Physics::Muscle, DragModel::Water);
+  meter.request(2, g, Physics::Servo, DragModel::OpenEnds);
   meter.drain();
   SimConfig open;
+  open.physics = Physics::Servo;
   open.drag_model = DragModel::OpenEnds;
   ASSERT_TRUE(meter.get(1) && meter.get(2));
   EXPECT_EQ(meter.get(1)->speed_m_per_s, measure_swim(expand(g), 2.0).speed_m_per_s);
   EXPECT_EQ(meter.get(2)->speed_m_per_s, measure_swim(expand(g), 2.0, open).speed_m_per_s);
   EXPECT_NE(meter.get(1)->speed_m_per_s, meter.get(2)->speed_m_per_s);
   // A new run reuses ids for other creatures: forget() drops the old results, and id 1 is
-  // measured again, now in open-ends water.
+  // measured again, now in the servo-era open-ends water.
   meter.forget();
   EXPECT_FALSE(meter.get(1).has_value());
-  meter.request(1, g, DragModel::OpenEnds);
+  meter.request(1, g, Physics::Servo, DragModel::OpenEnds);
   meter.drain();
   ASSERT_TRUE(meter.get(1).has_value());
   EXPECT_EQ(meter.get(1)->speed_m_per_s, measure_swim(expand(g), 2.0, open).speed_m_per_s);

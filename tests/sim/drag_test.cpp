@@ -138,3 +138,56 @@ TEST(Drag, TorqueOpposesSpinOnEveryAxisAndIsQuadratic) {
 
 }  // namespace
 }  // namespace evo
+
+namespace evo {
+namespace {
+
+TEST(WaterDrag, SideOnAndAlongTheAxisWithMeasuredCoefficients) {
+  const double R = 0.1, L = 0.6, rho = 1000.0;
+  constexpr double pi = 3.14159265358979323846;
+  CapsuleShape c{R, L};
+  c.start_open = 1.0;
+  c.end_open = 0.25;  // three quarters of the far end inside a neighbour
+  const glm::dvec3 axis(0, 0, 1);
+  // Across: C_D 1.2 on the cylinder, 0.47 on the open half-caps (ρ A v² convention: halves).
+  const glm::dvec3 across = drag_force_water(c, axis, {2, 0, 0}, rho);
+  EXPECT_NEAR(across.x, -rho * (0.6 * 2 * R * L + 0.235 * 0.5 * pi * R * R * 1.25) * 4.0, 1e-9);
+  // Along +z the end (z = L) leads: its open quarter is the nose; skin friction on the wetted skin.
+  const glm::dvec3 along = drag_force_water(c, axis, {0, 0, 3}, rho);
+  const double wetted = 2 * pi * R * L + 2 * pi * R * R * 1.25;
+  EXPECT_NEAR(along.z, -rho * (0.2 * pi * R * R * 0.25 + 0.0025 * wetted) * 9.0, 1e-9);
+  const glm::dvec3 back = drag_force_water(c, axis, {0, 0, -3}, rho);  // the open start leads
+  EXPECT_NEAR(back.z, rho * (0.2 * pi * R * R + 0.0025 * wetted) * 9.0, 1e-9);
+  // Torques: the paper's transverse integrals with the side-on coefficients; the spin only
+  // skin friction, ρ C_f (2π R⁴ L + (s + e)(3π²/8) R⁵).
+  const glm::dvec3 k = drag_torque_coefficients_water(c, rho);
+  EXPECT_NEAR(k.x, 0.6 * drag_torque_body_transverse(c, rho) + 0.235 * drag_torque_caps_transverse(c, rho), 1e-12);
+  EXPECT_EQ(k.x, k.y);
+  EXPECT_NEAR(k.z, rho * 0.0025 * (2 * pi * std::pow(R, 4) * L + 1.25 * 3 * pi * pi / 8 * std::pow(R, 5)), 1e-15);
+  EXPECT_LT(k.z, 0.05 * drag_torque_axial(c, rho));  // far below the paper's paddle-like term
+}
+
+TEST(WaterDrag, TheEnergyGuardOnlyEverSlowsABody) {
+  const double m = 20.0, dt = 0.01;
+  const glm::dvec3 v(3, -1, 0.5);
+  // Resolved drag opposite v passes unchanged.
+  EXPECT_EQ(dissipative_force(-5.0 * v, v, m, dt), -5.0 * v);
+  // Along v (a prediction that points the other way): none at all.
+  EXPECT_EQ(dissipative_force(4.0 * v, v, m, dt), glm::dvec3(0.0));
+  // So strong it would reverse v: scaled to stop the body along the force, no further.
+  const glm::dvec3 f = dissipative_force(-1e6 * v, v, m, dt);
+  EXPECT_NEAR(glm::length(v + f * dt / m), 0.0, 1e-12);
+  // Sideways to v: a pure push that would speed the body up is refused.
+  EXPECT_EQ(dissipative_force(glm::dvec3(1, 3, 0), v, m, dt), glm::dvec3(0.0));
+  // Oblique, any size: never longer than v afterwards.
+  for (double s : {0.1, 1.0, 10.0, 1e3, 1e6}) {
+    const glm::dvec3 g = dissipative_force(s * glm::dvec3(-2, 1, 3), v, m, dt);
+    EXPECT_LE(glm::length(v + g * dt / m), glm::length(v) * (1 + 1e-15)) << s;
+  }
+  EXPECT_EQ(dissipative_torque(-3.0, 2.0, 1.5, dt), -3.0);
+  EXPECT_EQ(dissipative_torque(3.0, 2.0, 1.5, dt), 0.0);
+  EXPECT_NEAR(dissipative_torque(-1e6, 2.0, 1.5, dt) * dt / 1.5, -2.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace evo

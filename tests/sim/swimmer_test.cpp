@@ -60,16 +60,24 @@ TEST(Swimmer, StiffDragStopsButNeverReversesInOneStep) {
   // A small capsule at 40 m/s: its explicit drag impulse would be c|v|dt = 75 times its
   // momentum and fling it backwards; the cap stops it instead.
   const double R = 0.1, L = 0.2;
-  Swimmer s(single_capsule(R, L));
-  s.set_part_velocity(0, {40.0, 0, 0}, {0, 0, 0});
-  s.step();
-  EXPECT_NEAR(s.part(0).velocity.x, 0.0, 1e-9);
-  // In resolved motion the cap is inactive: one step at 0.5 m/s loses exactly ρA v² dt / m.
-  Swimmer slow(single_capsule(R, L));
-  slow.set_part_velocity(0, {0.5, 0, 0}, {0, 0, 0});
-  slow.step();
-  const double loss = kWaterDensity * (2 * R * L + kPi * R * R) * 0.25 * 0.01 / capsule_mass(R, L);
-  EXPECT_NEAR(slow.part(0).velocity.x, 0.5 - loss, 1e-12);
+  for (Physics physics : {Physics::Servo, Physics::Muscle}) {
+    SimConfig cfg;
+    cfg.physics = physics;
+    cfg.drag_model = physics == Physics::Servo ? DragModel::CrossFlow : DragModel::Water;
+    Swimmer s(single_capsule(R, L), cfg);
+    s.set_part_velocity(0, {40.0, 0, 0}, {0, 0, 0});
+    s.step();
+    EXPECT_NEAR(s.part(0).velocity.x, 0.0, 1e-9);
+    // In resolved motion the cap is inactive: one step at 0.5 m/s loses exactly ρA v² dt / m,
+    // A the side-on area of the model (a lone capsule's ends are both open).
+    Swimmer slow(single_capsule(R, L), cfg);
+    slow.set_part_velocity(0, {0.5, 0, 0}, {0, 0, 0});
+    slow.step();
+    const double area = physics == Physics::Servo ? 2 * R * L + kPi * R * R
+                                                  : kSideOnCylinder * 2 * R * L + kSideOnSphere * kPi * R * R;
+    const double loss = kWaterDensity * area * 0.25 * 0.01 / capsule_mass(R, L);
+    EXPECT_NEAR(slow.part(0).velocity.x, 0.5 - loss, 1e-12);
+  }
 }
 
 // Spin about a principal axis decays as I ω' = -k ω², so ω(t) = ω0 / (1 + k ω0 t / I).
@@ -78,7 +86,7 @@ TEST(Swimmer, SpinDecaysAsTheQuadraticDragLawOnEachAxis) {
   dMass mass;
   dMassSetCapsule(&mass, kBodyDensity, 3, R, L);
   const glm::dvec3 inertia(mass.I[0], mass.I[5], mass.I[10]);
-  const glm::dvec3 k = drag_torque_coefficients({R, L}, kWaterDensity);
+  const glm::dvec3 k = drag_torque_coefficients_water({R, L}, kWaterDensity);  // the default water
   for (int axis = 0; axis < 3; ++axis) {
     Swimmer s(single_capsule(R, L));
     glm::dvec3 w0(0.0);
@@ -134,6 +142,7 @@ TEST(Swimmer, HandMadeFishSwimsAClearDistanceInTenSeconds) {
 TEST(Swimmer, AnEelSwimsMoreThanTwiceAsFastWhenOnlyOpenEndsAreBlunt) {
   auto distance = [](DragModel m) {
     SimConfig cfg;
+    cfg.physics = Physics::Servo;  // the servo-era waters
     cfg.drag_model = m;
     Swimmer s(test_eel(), cfg);
     const glm::dvec3 start = s.centre_of_mass();
@@ -187,7 +196,10 @@ TEST(Swimmer, HalvingTheTimeStepChangesTheSwimLittle) {
 
 TEST(Swimmer, MotorsTurnTheirJointsNoFasterThanTheSpeedLimit) {
   const BodyPlan plan = test_fish();
-  Swimmer s(plan);
+  SimConfig servo;
+  servo.physics = Physics::Servo;  // strong enough to reach the limit in a few steps
+  servo.drag_model = DragModel::CrossFlow;
+  Swimmer s(plan, servo);
   const double limit = s.config().max_joint_speed, dt = s.config().dt;
   const std::vector<double> fast(size_t(s.dof()), 10.0 * limit);
   std::vector<double> before = s.joint_angles();
@@ -262,6 +274,8 @@ TEST(Swimmer, SelfCollisionKeepsNonAdjacentPartsApart) {
   BodyPlan plan = test_pincer();
   auto min_gap = [&](bool collide) {
     SimConfig cfg;
+    cfg.physics = Physics::Servo;  // its fixed strength swings the arms together within 300 steps
+    cfg.drag_model = DragModel::CrossFlow;
     cfg.self_collision = collide;
     Swimmer s(plan, cfg);
     double gap = 1e9;
