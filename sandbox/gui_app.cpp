@@ -321,7 +321,7 @@ int run(const Options& options) {
       ++app->frame;
       const bool last_frame = options.frames > 0 && app->frame >= options.frames;
       if (script) {
-        script->after_frame(*app);
+        script->after_frame();
         if (script->done()) {
           if (script->failed()) {
             std::fprintf(stderr, "evoquarium: %s\n", script->error().c_str());

@@ -24,8 +24,6 @@ void status_overlay(App& app) {
   }
 
   const float w = io.DisplaySize.x, h = io.DisplaySize.y;
-  ImDrawList* dl = ImGui::GetBackgroundDrawList();
-  (void)dl;
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs |
                                  ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
                                  ImGuiWindowFlags_NoNav | ImGuiWindowFlags_AlwaysAutoResize |

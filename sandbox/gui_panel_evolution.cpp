@@ -26,7 +26,7 @@ constexpr float kMinPlotHeight = 80.0f;
 
 bool active(RunStatus s) { return s == RunStatus::Running || s == RunStatus::Paused; }
 
-void run_buttons(App& app, RunStatus status, bool can_start, const char* start_label,
+void run_buttons(RunStatus status, bool can_start, const char* start_label,
                  const std::function<void()>& start, const std::function<void()>& pause,
                  const std::function<void()>& resume, const std::function<void()>& stop) {
   ImGui::BeginDisabled(active(status) || !can_start);
@@ -45,7 +45,6 @@ void run_buttons(App& app, RunStatus status, bool can_start, const char* start_l
   if (ImGui::Button("Stop", ImVec2(80, 0))) stop();
   probe("Evolution/Stop");
   ImGui::EndDisabled();
-  (void)app;
 }
 
 // The settings both stages share, in two columns; the caller adds one more field after.
@@ -160,7 +159,7 @@ void stage1(App& app) {
 
   const std::string problem = validate_settings(s);
   run_buttons(
-      app, status, problem.empty(), "Start",
+      status, problem.empty(), "Start",
       [&] {
         std::string not_saved;
         const std::string dir = new_run_folder(app, "evolution", &not_saved);
@@ -224,7 +223,7 @@ void stage2(App& app) {
 
   const bool has_path = current_path(app).has_value();
   run_buttons(
-      app, status, app.has_creature && has_path && validate_train_settings(s).empty(), "Train",
+      status, app.has_creature && has_path && validate_train_settings(s).empty(), "Train",
       [&] { start_training_run(app); }, [&] { app.training->pause(); },
       [&] { app.training->resume(); },
       [&] {

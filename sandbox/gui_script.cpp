@@ -239,8 +239,7 @@ void Script::inject(App& app, ImGuiIO& io) {
   }
 }
 
-void Script::after_frame(App& app) {
-  (void)app;
+void Script::after_frame() {
   if (pending_screenshot_.empty()) return;
   ImGuiIO& io = ImGui::GetIO();
   const ImVec2 fb = io.DisplayFramebufferScale;

@@ -40,7 +40,7 @@ class Script {
   // Called every frame between the backend's NewFrame and ImGui::NewFrame.
   void inject(App& app, ImGuiIO& io);
   // Called after the frame is drawn, before the swap (screenshots, checks).
-  void after_frame(App& app);
+  void after_frame();
 
   bool done() const { return pc_ >= steps_.size() || failed_; }
   bool failed() const { return failed_; }

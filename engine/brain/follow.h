@@ -65,7 +65,6 @@ class PathFollower {
   const Swimmer& swimmer() const { return swimmer_; }
   const FollowCourse& course() const { return course_; }
   double time() const { return swimmer_.time(); }
-  const PathTracker& tracker() const { return tracker_; }
   const PathPoint& closest() const { return tracker_.closest(); }  // d_min = closest().distance
   const HeadingTarget& target() const { return tracker_.target(); }
   const CycleCommand& command() const { return command_; }
@@ -76,8 +75,6 @@ class PathFollower {
   // Terms of S(t) for the last step.
   double along_speed() const { return tracker_.along_speed(); }                 // v_t, m/s
   double target_acceleration() const { return tracker_.target_acceleration(); } // a_T, m/s²
-  // Motor targets of the current step (for tests: compare with the stage-1 drive).
-  const std::vector<double>& motor_targets() const { return targets_; }
 
  private:
   void start_cycle();

@@ -29,9 +29,9 @@ const char* Renderer::pass_name(int pass) {
 }
 
 Renderer::Renderer(const std::string& shader_dir) : dir_(shader_dir) {
-  if (const GLubyte* r = glGetString(GL_RENDERER)) gl_renderer_ = reinterpret_cast<const char*>(r);
-  if (gl_renderer_.find("llvmpipe") != std::string::npos ||
-      gl_renderer_.find("softpipe") != std::string::npos)
+  std::string gl_renderer;
+  if (const GLubyte* r = glGetString(GL_RENDERER)) gl_renderer = reinterpret_cast<const char*>(r);
+  if (gl_renderer.find("llvmpipe") != std::string::npos || gl_renderer.find("softpipe") != std::string::npos)
     settings.render_scale = 0.5f;
   if (const char* env = std::getenv("EVQ_RENDER_SCALE")) {
     const float v = std::strtof(env, nullptr);
@@ -421,7 +421,6 @@ void Renderer::draw(const RenderScene& scene, const OrbitCamera& camera, int wid
   scenery_.clear();
   for (const SceneCapsule& c : scene.capsules) (c.creature >= 0 ? creatures_ : scenery_).push_back(c);
   append_decorations(scene, &scenery_);
-  last_instances_ = int(creatures_.size() + scenery_.size());
   bind_common(programs_.capsule, view_proj, eye, scene.time, surface_y);
   draw_capsules(detailed_, creatures_);
   draw_capsules(simple_, scenery_);

@@ -44,13 +44,10 @@ class Renderer {
   std::string reload();
 
   RenderSettings settings;
-  const std::string& shader_dir() const { return dir_; }
-  const std::string& gl_renderer() const { return gl_renderer_; }
   // This GL's default render scale (before any change to settings), and whether
   // EVQ_RENDER_SCALE set it: then it stays put.
   float default_scale() const { return default_scale_; }
   bool scale_pinned() const { return scale_pinned_; }
-  int last_instance_count() const { return last_instances_; }
 
   // With settings.profile: wall ms spent per pass, summed over profiled_frames.
   enum Pass { kWater, kSand, kCapsules, kParticles, kPresent, kPassCount };
@@ -79,7 +76,6 @@ class Renderer {
   void ensure_target(int width, int height);
 
   std::string dir_;
-  std::string gl_renderer_;
   float default_scale_ = 1.0f;
   bool scale_pinned_ = false;
   Programs programs_;
@@ -94,7 +90,6 @@ class Renderer {
   GLuint caustics_tex_ = 0, sand_tex_ = 0, noise_tex_ = 0;
   GLuint fbo_ = 0, fbo_colour_ = 0, fbo_depth_ = 0;
   int fbo_w_ = 0, fbo_h_ = 0;
-  int last_instances_ = 0;
   std::vector<SceneCapsule> creatures_, scenery_;
   std::vector<float> staging_;
 };
