@@ -178,6 +178,24 @@ uint64_t course_hash(const FollowCourse& c) {
   return h;
 }
 
+uint64_t brain_population_hash(const std::vector<BrainIndividual>& pop) {
+  uint64_t h = 0xcbf29ce484222325ull;
+  for (const BrainIndividual& ind : pop) {
+    for (double w : ind.weights) fnv(h, w);
+    const FollowResult& r = ind.result;
+    const uint8_t flags[4] = {ind.evaluated, uint8_t(r.group), r.reached_end, r.strayed};
+    fnv(h, flags, sizeof flags);
+    fnv(h, ind.evaluated_check_time);
+    fnv(h, r.fitness);
+    fnv(h, r.seconds);
+    fnv(h, &r.steps, sizeof r.steps);
+    fnv(h, r.mean_distance);
+    fnv(h, r.max_distance);
+    fnv(h, r.progress);
+  }
+  return h;
+}
+
 std::string train_checkpoint_to_json_text(const TrainState& st, uint64_t hash) {
   Json pop = Json::array();
   for (const BrainIndividual& ind : st.population)

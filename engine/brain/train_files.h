@@ -27,6 +27,10 @@ inline constexpr int kBrainCheckpointVersion = 2;  // 2: results say "strayed", 
 // path): resuming on another creature or path is refused.
 uint64_t course_hash(const FollowCourse& course);
 
+// FNV-1a over every chromosome's weights and every result's bits: equal hashes mean the same
+// population, bit for bit (the stage-2 twin of evolve/checkpoint.h's population_hash).
+uint64_t brain_population_hash(const std::vector<BrainIndividual>& pop);
+
 std::string train_checkpoint_to_json_text(const TrainState& st, uint64_t course_hash);
 // Throws InputError "SOURCE: FIELD: problem". `course_hash` receives the stored hash.
 TrainState train_checkpoint_from_json_text(const std::string& text, const std::string& source,

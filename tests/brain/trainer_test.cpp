@@ -1,6 +1,7 @@
 #include "brain/trainer.h"
 
 #include <cstdio>
+#include <cstring>
 #include <gtest/gtest.h>
 
 #include "brain/train_files.h"
@@ -114,6 +115,25 @@ TEST(Trainer, DeterministicForAnyThreadCountAndResumable) {
   resumed.settings.generations = 3;
   run_generations(resumed, course, 1);
   EXPECT_EQ(train_checkpoint_to_json_text(resumed, h), train_checkpoint_to_json_text(one, h));
+}
+
+// A recorded run: the same seed must give these bits on every build and machine, at any
+// thread count (the physics, the target rule, the network, the operators and the random
+// streams all feed it). When a change alters them on purpose, run this test, record the new
+// values and say why in the commit.
+constexpr uint64_t kRecordedBrainsHash = 14965158889608868693ull;
+constexpr uint64_t kRecordedBestBits = 13838828390676173223ull;  // best fitness -3.6743652659954...
+
+TEST(Determinism, AFixedSeedGivesTheRecordedBrains) {
+  const FollowCourse course = make_course(test::darter_plan(), test::preset("train-wave"));
+  for (int threads : {1, 2}) {
+    TrainState st = start_training(tiny(8, 3, 300), course.dof);
+    run_generations(st, course, threads);
+    uint64_t best_bits;
+    std::memcpy(&best_bits, &st.history.back().best, sizeof best_bits);
+    EXPECT_EQ(brain_population_hash(st.population), kRecordedBrainsHash) << threads << " threads";
+    EXPECT_EQ(best_bits, kRecordedBestBits) << threads << " threads, best " << st.history.back().best;
+  }
 }
 
 TEST(Trainer, RunFilesAndSeveralBrainsOnOneBody) {
