@@ -33,7 +33,8 @@ inline constexpr const char* kGenerationsCsvHeader =
     "generation,best,mean,min,blowups,cutoffs,evals_per_s,seconds,evaluations,reused,best_bl_per_s";
 std::string generations_csv(const std::vector<GenerationStats>& history);
 
-// The population's best creature as a Creature (name "gen<G>-<id>", fitness set).
+// An individual as a Creature: name "gen<G>-<B>-<S>" (generation G of the file, and the
+// generation B and slot S it was born in, its id), genome and fitness set.
 Creature individual_creature(const Individual& ind, int generation);
 
 // Files of a run directory after each generation: DIR/checkpoint.json, DIR/generations.csv,

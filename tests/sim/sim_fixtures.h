@@ -1,5 +1,5 @@
 #pragma once
-// Small hand-built bodies shared by the sim tests and benchmarks.
+// Small hand-built bodies shared by the sim, evolve and sandbox tests.
 #include "sim/body_plan.h"
 
 namespace evo {
