@@ -138,14 +138,17 @@ std::optional<Creature> bundled_creature(App& app, bool want_brain) {
   return first;
 }
 
-// The demo's path: a preset the bundled brain was not trained on, if the file says which.
+// The demo's path: the S-curve preset (assets/paths/s-curve.path.json, the README's
+// screenshot), else a preset the bundled brain was not trained on, if the file says which.
 std::optional<std::string> demo_path(const App& app, const Creature& c) {
   const std::string trained = c.brains.empty() ? "" : c.brains.front().trained_on;
   for (const std::string& p : app.path_presets) {
     const std::string stem = fs::path(p).stem().stem().string();
     if (!trained.empty() && trained.find(stem) != std::string::npos) continue;
-    if (stem.find("s_curve") != std::string::npos || stem.find("scurve") != std::string::npos)
-      return p;
+    std::string letters;  // "s-curve", "s_curve" and "scurve" alike
+    for (char ch : stem)
+      if (ch != '-' && ch != '_') letters += ch;
+    if (letters == "scurve") return p;
   }
   for (const std::string& p : app.path_presets) {
     const std::string stem = fs::path(p).stem().stem().string();

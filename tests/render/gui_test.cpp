@@ -9,11 +9,14 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <string>
+#include <vector>
 
+#include <nlohmann/json.hpp>
 #include <stb_image.h>
 
 #include "evolve/checkpoint.h"
@@ -108,6 +111,35 @@ void hue_sat(const Rgb& c, double* hue, double* sat) {
   *hue = h / 6.0;
 }
 
+// The names of a binary glTF's animations, from its JSON chunk (the glTF 2.0 binary layout: a 12-byte
+// header "glTF", version, length; then chunk length, chunk type "JSON", the JSON text). Empty
+// if the file is not a binary glTF.
+std::vector<std::string> glb_animation_names(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  char header[20] = {};
+  if (!in.read(header, sizeof header) || std::string(header, 4) != "glTF" || std::string(header + 16, 4) != "JSON")
+    return {};
+  uint32_t json_length = 0;
+  std::memcpy(&json_length, header + 12, 4);
+  std::string text(json_length, '\0');
+  if (!in.read(text.data(), std::streamsize(json_length))) return {};
+  const nlohmann::json doc = nlohmann::json::parse(text, nullptr, false);
+  std::vector<std::string> names;
+  if (doc.is_object() && doc.contains("animations"))
+    for (const auto& a : doc["animations"]) names.push_back(a.value("name", ""));
+  return names;
+}
+
+TEST(Gui, TheDemoOpensOnTheBundledBrainFollowingTheSCurve) {
+  // The README's caption and screenshot: the demo follows the S-curve, a path the bundled
+  // brain never saw (it was trained on train-turns).
+  const evo::test::ScratchDir scratch("gui_demo");
+  const Result r = run(under_xvfb("--demo --frames 3 --out-dir " + scratch.path().string()));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("path \"S-curve:"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("path \"circle"), std::string::npos) << r.output;
+}
+
 TEST(Gui, TheTankLooksLikeWaterWithSandAndACreatureInTheMiddle) {
   const evo::test::ScratchDir scratch("gui_shot");
   const fs::path& dir = scratch.path();
@@ -195,14 +227,11 @@ TEST(Gui, AScriptedSessionClicksThroughTheWholeWorkflow) {
   EXPECT_EQ(trained.brains[0].name, "follow");
   EXPECT_EQ(trained.brains[0].trained_on, "sketch");
   EXPECT_TRUE(fs::exists(dir / "training-001" / "generations.csv"));
-  // The export holds both clips and is a real binary glTF.
-  EXPECT_NE(r.output.find("follow"), std::string::npos);
+  // The export is a real binary glTF and holds both clips: the creature follows the sketch
+  // with its new brain, so "follow" comes after "swim".
   const fs::path glb = dir / "creature.glb";
   ASSERT_TRUE(fs::exists(glb)) << r.output;
-  std::ifstream in(glb, std::ios::binary);
-  char magic[4] = {};
-  in.read(magic, 4);
-  EXPECT_EQ(std::string(magic, 4), "glTF");
+  EXPECT_EQ(glb_animation_names(glb), (std::vector<std::string>{"swim", "follow"}));
   EXPECT_TRUE(fs::exists(dir / "creature.path.json"));  // the sketch the follow clip used
   const Png img = load_png(shot);
   EXPECT_EQ(img.w, 1280);
