@@ -1,4 +1,4 @@
-// evoquarium evolve: stage-1 evolution of bodies and motor controllers (SPEC §5), in
+// evoquarium evolve: stage-1 evolution of bodies and motor controllers (docs/stage1.md), in
 // parallel, deterministic for a seed whatever the thread count, resumable.
 #include <cstdio>
 #include <filesystem>

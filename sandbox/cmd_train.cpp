@@ -1,6 +1,6 @@
-// evoquarium train: stage 2 (SPEC §6): a network that makes a stage-1 creature follow a path,
-// its weights found by a genetic algorithm. Parallel, deterministic for a seed whatever the
-// thread count, resumable.
+// evoquarium train: stage 2 (docs/stage2.md): a network that makes a stage-1 creature follow a
+// path, its weights found by a genetic algorithm. Parallel, deterministic for a seed whatever
+// the thread count, resumable.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>

@@ -2,7 +2,9 @@
 // Scripted UI sessions for tests and demos: a small text file of steps that moves the mouse
 // and clicks through the real ImGui widgets (found by name, see probe()), drags on the tank,
 // waits for evolution, and checks the sandbox's state. Input is injected into ImGui's io
-// after the GLFW backend's NewFrame and before ImGui::NewFrame (ImGui 1.86, HEADLESS.md).
+// after the GLFW backend's NewFrame (which overwrites io.MousePos and io.MouseDown every frame)
+// and before ImGui::NewFrame: Debian's ImGui 1.86 has no io.AddMousePosEvent (1.87). A click
+// takes three frames: hover, press, release (ImGui::Button is true on the release).
 //
 //   # comment
 //   frames N                       wait N frames

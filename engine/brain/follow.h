@@ -1,7 +1,8 @@
 #pragma once
-// Stage 2 driving a stage-1 creature along a path (SPEC §6): the network, sampled once per
-// controller cycle, modulates every motor's stage-1 controller by an amplitude scale s and a
-// time warp p, and sets the cycle's duration D. Within a cycle, at phase τ = (t - t_0)/D:
+// Stage 2 driving a stage-1 creature along a path (Shim & Kim 2005, §7; docs/stage2.md): the
+// network, sampled once per controller cycle, modulates every motor's stage-1 controller by an
+// amplitude scale s and a time warp p, and sets the cycle's duration D. Within a cycle, at
+// phase τ = (t - t_0)/D:
 //   ω_k(t) = m_k · r_k · (2π/D) · s_k · U_k(w(τ, p_k) + φ_k) · w'(τ, p_k)
 // (m mirror sign, r joint range, φ the stage-1 phase gene if the body uses it). With s = 1,
 // p = 0 and D = D0 this is exactly the stage-1 drive (Swimmer::drive_controllers); the warp

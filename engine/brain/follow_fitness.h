@@ -1,5 +1,5 @@
 #pragma once
-// Stage-2 fitness (SPEC §6, paper §7.2), lower is better:
+// Stage-2 fitness (Shim & Kim 2005, §7.2; docs/stage2.md), lower is better:
 //   f = ∫ ( k_1 d_min(t) - k_2 v_t(t) - k_3 a_T(t) ) dt,   k_1 = 0.1, k_2 = 2.0, k_3 = 1.0
 // d_min the distance to the path, v_t the velocity along the path at the closest point, a_T
 // the acceleration towards the current target. S(t) is the integrand.
@@ -14,10 +14,9 @@
 // - A heading failure also pays for failing early: P + mean S + K (1 - t_a/T), K = 100.
 //   The paper's P + mean S does not say which failure lasted longer, and when a whole
 //   generation fails (t_c grown past a turn the gait cannot take yet) selection is then blind
-//   to the one thing that would help. Measured on train-turns with the bundled champion
-//   (1.68 m): t_c swung between 10.75 s (114-119 of 120 normal) and 12.75 s (all failed)
-//   for 40 generations and the brain never learned the first turn. K = 100 makes lasting 1 %
-//   of T longer worth one unit of mean S (|S| is a few units) and keeps the groups apart:
+//   to the one thing that would help (measured: docs/stage2.md, Failure groups). K = 100
+//   makes lasting 1 % of T longer worth one unit of mean S (|S| is a few units) and keeps
+//   the groups apart:
 //   normal << P - 1e3 <= heading failure <= P + 1e3 + K < Q - 1e3.
 // - A normal run that reaches the path's end before the run time T stops there and scores
 //   its integral scaled by T/t_a: as if it kept its average, so finishing early (being fast)
@@ -61,7 +60,7 @@ class FollowFitnessMeter {
   double time_ = 0.0;
 };
 
-// The growing check time (SPEC §6): failures are checked only while t <= t_c;
+// The growing check time (paper §7.2): failures are checked only while t <= t_c;
 //   t_c(g+1) = T ((1 - α) N_g / P_size + α),  N_g the normal survivors of generation g.
 double next_check_time(double run_time, double alpha, int normal_count, int population);
 

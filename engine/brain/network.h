@@ -1,6 +1,7 @@
 #pragma once
-// The stage-2 network (SPEC §6, paper §7.1): one hidden layer of bipolar sigmoid units that
-// modulates a stage-1 creature's motor controllers once per controller cycle.
+// The stage-2 network (Shim & Kim 2005, §7.1; docs/stage2.md): one hidden layer of bipolar
+// sigmoid units that modulates a stage-1 creature's motor controllers once per controller
+// cycle.
 //
 // N = the body's degrees of freedom (motors), H = hidden units (the paper uses N..2N).
 // Inputs x, I = 2N + 8 of them:

@@ -1,5 +1,6 @@
 #pragma once
-// The path a creature follows (SPEC §6): a piecewise-linear 3D polyline.
+// The path a creature follows (Shim & Kim 2005, §7; docs/stage2.md): a piecewise-linear 3D
+// polyline.
 //
 // File format (assets/paths/*.path.json):  {"points": [[x, y, z], ...]}  in metres, +Y up as
 // glTF. An optional "name" string is allowed; other keys are ignored.

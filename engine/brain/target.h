@@ -1,5 +1,5 @@
 #pragma once
-// The target point of the heading rule (SPEC §6, paper Fig. 8, after Rivals et al. 1993).
+// The target point of the heading rule (Shim & Kim 2005, §7, Fig. 8, after Rivals et al. 1993).
 //
 // Take the path segment closest to the centre of mass, with unit direction n. The plane with
 // normal n through the tip of the velocity vector, c + v·(1 s), cuts the path at the target T.

@@ -1,5 +1,5 @@
 #pragma once
-// What a short stage-1 swim tells about a creature before stage 2 (SPEC §6):
+// What a short stage-1 swim tells about a creature before stage 2 (Shim & Kim 2005, §7):
 // - the torso: the part that stays, on average, closest to the centre of mass. The network
 //   sees velocity and target in its frame (the paper: an arbitrary body has no labelled
 //   trunk, so one must be chosen);

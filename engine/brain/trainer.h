@@ -1,36 +1,26 @@
 #pragma once
-// The stage-2 genetic algorithm (SPEC §6, paper §7.2-8): a population of network chromosomes
-// (brain/network.h) evaluated on one course (creature + path, brain/follow.h).
+// The stage-2 genetic algorithm (Shim & Kim 2005, §7.2 and §8; docs/stage2.md): a population
+// of network chromosomes (brain/network.h) evaluated on one course (creature + path,
+// brain/follow.h).
 //
-// Settings as the paper's stage 1, adapted to weight vectors:
+// As the paper's stage 1, adapted to weight vectors:
 // - the best 20% are copied unchanged (elites);
 // - the other 80%: the first parent wins a size-2 tournament (the better wins with
-//   probability 0.9), 40% are its mutated copies, 60% a crossover with an elite (the paper's
-//   30% crossover plus the 30% grafting, which joins graphs and has no meaning for a
-//   fixed-length weight vector) at 1-4 cut points (the paper allows "up to 4-point");
+//   probability 0.9), 40% are its mutated copies, 60% a crossover with an elite at 1-4 cut
+//   points (the paper's 30% grafting joins graphs and means nothing for a fixed-length
+//   vector, so it goes to crossover);
 // - every offspring is mutated: each weight with probability `mutation_rate` gets Gaussian
-//   noise of deviation `mutation_sigma`.
-// - Generation 0: slot 0 is the all-zero chromosome, the unmodulated stage-1 gait (so the
-//   search starts from "swim straight" and never ranks below it), the rest N(0, init_sigma).
-// - Failures are checked while t <= t_c; t_c starts at α T and follows the share of normal
-//   survivors N_g (brain/follow_fitness.h), α = 0.25, moving at most kMaxCheckTimeGrowth T
-//   per generation towards the formula, up or down:
-//     t_c(g+1) = clamp(formula(N_g), t_c(g) - kMaxCheckTimeGrowth T, t_c(g) + kMaxCheckTimeGrowth T)
-//   Why, measured on train-turns: the bare formula oscillates (most survive a short t_c, so
-//   the next is near T, where most fail, so the one after is short again: 4 s, 13 s, 4 s...);
-//   with a floor (t_c never shrinking) t_c jumped from 5 s to T = 20 s after generation 0 and
-//   every run then failed for 35 generations, and even rate-limited the floor trapped a
-//   run: the stage-1 champion (1.68 m) survived a 10 s check, t_c grew to 14 s, past the
-//   first turn, where all 120 failed, and for 38 generations nothing was normal, so nothing
-//   selected for turning. Rate-limited both ways, the population adapts to each check, and
-//   falls back to a shorter one it can survive. Counting as N_g only the runs that stayed
-//   within the threshold all run long (TrainGenerationStats::stayed) left t_c stuck at 5 s,
-//   since nothing selects for staying after t_c.
-// - Heading failure in training at `follow.heading_failure_bl` = kTrainHeadingFailureBl body
-//   lengths, tighter than the 2 BL at which `follow` reports a failure: the fitness weighs
-//   distance lightly (k1 = 0.1 against k2 = 2.0 for speed), so the threshold is what keeps the
-//   brain close to the path; a brain trained to stay within 1.5 BL keeps a margin on paths it
-//   never saw.
+//   noise of deviation `mutation_sigma`;
+// - generation 0: slot 0 is the all-zero chromosome, the unmodulated stage-1 gait (the search
+//   starts from "swim straight" and never ranks below it), the rest N(0, init_sigma).
+// - Failures are checked while t <= t_c, t_c(0) = α T. t_c follows the paper's formula of the
+//   normal survivors N_g (brain/follow_fitness.h), but moves at most kMaxCheckTimeGrowth T
+//   per generation, up or down: the bare formula oscillates, and a t_c that may only grow
+//   traps a run past a turn it cannot take yet (measured: docs/stage2.md, Check time).
+// - Heading failure in training at kTrainHeadingFailureBl body lengths, tighter than the 2 BL
+//   at which `follow` reports one: the fitness weighs distance lightly (k1 = 0.1 against
+//   k2 = 2.0), so the threshold is what keeps the brain close to the path, and a margin is
+//   left for paths it never saw.
 // Deterministic: slot i of generation g draws only from stream_seed(seed, g, i), and every
 // evaluation is a pure function of (chromosome, course, t_c), so the thread count and the
 // order of evaluation change nothing.
@@ -49,7 +39,9 @@ class ThreadPool;
 inline constexpr double kTrainHeadingFailureBl = 1.5;
 inline constexpr double kMaxCheckTimeGrowth = 0.05;  // of T per generation: αT to T in 15 generations at best
 
-// The t_c rule above.
+// The t_c rule above:
+//   t_c(g+1) = clamp(next_check_time(T, α, N_g, P_size),
+//                    t_c(g) - kMaxCheckTimeGrowth T, t_c(g) + kMaxCheckTimeGrowth T)
 double grown_check_time(double current, double run_time, double alpha, int normal_count, int population);
 
 inline FollowParams training_follow_params() {
@@ -59,11 +51,9 @@ inline FollowParams training_follow_params() {
 }
 
 struct TrainSettings {
-  // Defaults: a run of about a minute here that follows every unseen preset (notes on issue
-  // 5). Paper: 200-300 networks, 100-200 generations, 1000-2000 steps; measured with the
-  // bundled darter on train-turns, 200 x 100 x 1500 (123 s) ends 0.47-0.64 BL from unseen
-  // paths, 120 x 40 x 4000 (58 s) 0.36-0.40 BL: 15 s runs end before the training path's
-  // second turn, so the turns the brain learns from are few.
+  // Defaults: fewer networks and generations than the paper's 200-300 x 100-200, but longer
+  // runs than its 1000-2000 steps: a 15 s run ends before the training path's second turn,
+  // so it has few turns to learn from (measured: docs/stage2.md, Defaults).
   int population = 120;
   int generations = 40;
   int steps = 4000;              // 40 s at dt = 0.01 s

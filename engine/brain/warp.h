@@ -1,6 +1,6 @@
 #pragma once
-// Time warping inside one controller cycle (SPEC §6, after Wu & Popović 2003): the network's
-// phase-warp output p bends time within the cycle without moving its ends.
+// Time warping inside one controller cycle (Shim & Kim 2005, §7, after Wu & Popović 2003): the
+// network's phase-warp output p bends time within the cycle without moving its ends.
 //
 //   w(τ) = τ + (p/π) sin(πτ),   τ in [0, 1] the phase within the cycle,  |p| < 1
 //   w(0) = 0, w(1) = 1, w'(τ) = 1 + p cos(πτ) > 0  (monotone for |p| < 1)

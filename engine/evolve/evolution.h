@@ -1,8 +1,9 @@
 #pragma once
-// The stage-1 evolution loop (SPEC §5): settings, per-generation statistics and the state a
-// run carries from one generation to the next. The state is plain data and everything the
-// next generation depends on (population with scores, generation number, run seed, settings)
-// is in it, so a run saved after generation k and resumed continues exactly as if unbroken.
+// The stage-1 evolution loop (Shim & Kim 2005, §6; docs/stage1.md): settings, per-generation
+// statistics and the state a run carries from one generation to the next. The state is plain
+// data and everything the next generation depends on (population with scores, generation
+// number, run seed, settings) is in it, so a run saved after generation k and resumed
+// continues exactly as if unbroken.
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -49,9 +50,10 @@ struct EvolutionState {
   bool finished() const { return generation + 1 >= settings.generations; }
 };
 
-// The quarter-time cut-off threshold for the generation after `previous` (SPEC §5 leaves
-// "the previous generation's lowest fitness" open; a lowest of 0 from a blow-up would switch
-// the rule off, and a cut-off creature's partial score would ratchet it down). Reading chosen:
+// The quarter-time cut-off threshold for the generation after `previous` (the paper leaves
+// "the previous generation's lowest fitness" open, docs/decisions.md; a lowest of 0 from a
+// blow-up would switch the rule off, and a cut-off creature's partial score would ratchet it
+// down). Reading chosen:
 //   ratio x the lowest fitness among the previous generation's individuals that completed
 //   the trial (neither blew up nor were cut off);
 // 0 (no cut-off) when there is no previous generation (generation 0) or none completed.

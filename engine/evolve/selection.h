@@ -1,8 +1,8 @@
 #pragma once
-// Selection and variation of stage 1 (SPEC §5, paper §6) as a pure function: (population,
-// run seed, generation) -> next population, no hidden state. Every offspring slot draws from
-// its own random stream stream_seed(seed, generation, slot), so the result is the same
-// whichever thread or machine computes it.
+// Selection and variation of stage 1 (Shim & Kim 2005, §6; docs/stage1.md) as a pure function:
+// (population, run seed, generation) -> next population, no hidden state. Every offspring slot
+// draws from its own random stream stream_seed(seed, generation, slot), so the result is the
+// same whichever thread or machine computes it.
 #include <cstdint>
 #include <vector>
 

@@ -1,5 +1,6 @@
 #pragma once
-// Stage-1 fitness (SPEC §5, paper §6): how far and how straight a creature swims.
+// Stage-1 fitness (Shim & Kim 2005, §6; docs/stage1.md): how far and how straight a creature
+// swims.
 //   f = k_a Σ_i |p_i - p_{i-1}| + k_b |p_end - p_start|,  p_i the centre of mass after step i
 // The first term rewards any motion, the second moving away from the start (straightness).
 #include <limits>
@@ -40,8 +41,9 @@ struct SwimTrial {
   int steps = 600;           // simulation steps (paper: 1000-2000)
   SimConfig sim;             // time step, stepper, blow-up limits
   SwimFitnessParams params;
-  // Quarter-time cut-off (SPEC §5): once cutoff_fraction of the steps are done, a creature
-  // whose fitness so far is below `cutoff_threshold` stops there. <= 0 disables it.
+  // Quarter-time cut-off (paper §6, docs/stage1.md): once cutoff_fraction of the steps are
+  // done, a creature whose fitness so far is below `cutoff_threshold` stops there. <= 0
+  // disables it.
   double cutoff_threshold = 0.0;
   double cutoff_fraction = 0.25;
 };

@@ -5,7 +5,7 @@
 //
 // Frames. The simulation has no gravity and so no "up"; it is free to use glTF's axes, and
 // does: metres, right-handed, the exported coordinates are the simulation's unchanged
-// (identity conversion). Paths (issue 5) are +Y up in the same axes, so a "follow" clip lies
+// (identity conversion). Paths (brain/path.h) are +Y up in the same axes, so a "follow" clip lies
 // on its path as written. The "swim" clip is in the creature's own frame (sample.h): its
 // centre of mass near the origin, its mean swimming direction along +Z (glTF's "forward" for
 // assets) and its torso's y axis as close to +Y as that allows.

@@ -1,8 +1,9 @@
 #pragma once
-// The genotype (SPEC §2, Sims 1994 §3): a directed graph whose nodes describe capsules and
-// whose edges say where and how a copy of the target node is attached to the source node.
-// Expanded into a body tree by genome/expand.h. Plain data; every value lives inside the
-// ranges of genome/limits.h (Table 1 of the paper, plus the choices documented there).
+// The genotype (Shim & Kim 2005, §3; Sims 1994, §3; docs/genome.md): a directed graph whose
+// nodes describe capsules and whose edges say where and how a copy of the target node is
+// attached to the source node. Expanded into a body tree by genome/expand.h. Plain data; every
+// value lives inside the ranges of genome/limits.h (Table 1 of the paper, plus the choices
+// documented there).
 #include <array>
 #include <cstdint>
 #include <vector>

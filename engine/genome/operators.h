@@ -1,6 +1,7 @@
 #pragma once
-// Variation operators on genomes (SPEC §5, Sims 1994 §5). Pure functions of their inputs and
-// a seeded generator; every one returns a valid genome (validate_genome(g) == "").
+// Variation operators on genomes (Shim & Kim 2005, §6; Sims 1994, §5; docs/genome.md). Pure
+// functions of their inputs and a seeded generator; every one returns a valid genome
+// (validate_genome(g) == "").
 #include <string>
 
 #include "core/rng.h"

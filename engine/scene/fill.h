@@ -22,9 +22,9 @@ struct CreatureLook {
 // A look for creature `id`: its palette colour and the rest-pose torso of `plan`.
 CreatureLook look_for(const BodyPlan& plan, uint64_t id);
 
-// The part nearest the body's mass-weighted centre in the rest pose. The torso of SPEC §6
-// is measured over a short swim (brain/); before any swim this is the best guess and, for
-// the compact bodies evolution makes, usually the same part.
+// The part nearest the body's mass-weighted centre in the rest pose. The torso of stage 2
+// (docs/stage2.md, Torso) is measured over a short swim (brain/); before any swim this is the
+// best guess and, for the compact bodies evolution makes, usually the same part.
 int rest_pose_torso(const BodyPlan& plan);
 
 // Appends the creature's capsules and a SceneCreature; returns the creature's index.

@@ -185,14 +185,14 @@ TEST(Trainer, BadCheckpointsNameTheField) {
 }
 
 TEST(Trainer, ATinyBudgetBeatsAnUntrainedBrainOnUnseenPathsForEverySeed) {
-  // Trained on the straight preset, tested on a path it never saw. The untrained gait's beat
-  // is not quite symmetric, so it drifts off even a straight line (2 BL after 37 s) and the
-  // lane change (after 31 s); a tiny budget does not learn to turn (that takes a minute, see
-  // notes on issue 5), but it learns to correct the drift, which carries it further along
+  // Trained on the straight preset, tested on a path it never saw. The untrained gait's beat is
+  // not quite symmetric, so it drifts off even a straight line (2 BL after 37 s) and the lane
+  // change (after 31 s); a tiny budget does not learn to turn (that takes a minute, see
+  // docs/stage2.md, Defaults), but it learns to correct the drift, which carries it further along
   // the lane change before it strays. Training runs must outlast the drift (45 s), or there is
-  // nothing to learn. Every seed must show it, in the stage-2 fitness on the unseen path
-  // (lower is better; both still fail, and a failure that comes later scores better) and in
-  // the share of the path reached.
+  // nothing to learn. Every seed must show it, in the stage-2 fitness on the unseen path (lower is
+  // better; both still fail, and a failure that comes later scores better) and in the share of the
+  // path reached.
   const BodyPlan plan = test::darter_plan();
   const CreatureProbe probe = probe_creature(plan);
   const FollowCourse train = make_course(plan, probe, test::preset("straight"));

@@ -57,7 +57,7 @@ class ExportCli : public ::testing::Test {
     EXPECT_NE(r.out.find("5 parts"), std::string::npos) << r.out;
     const nlohmann::json report = validate(file);
     EXPECT_EQ(report["errors"], 0) << report.dump(1);
-    // Warnings are listed in the note; none are expected.
+    // The exporter is meant to give the validator nothing to warn about.
     EXPECT_EQ(report["warnings"], 0) << report.dump(1);
   }
 

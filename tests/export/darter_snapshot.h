@@ -1,7 +1,7 @@
 #pragma once
-// A snapshot of an evolved creature (assets/creatures/darter.creature.json as of issue 6, brain
-// left out): 3 parts, universal joints, a fast 0.3 s period. Kept here, not read from assets/,
-// so re-evolving the asset cannot change the test.
+// A snapshot of an evolved creature (assets/creatures/darter.creature.json as first shipped,
+// brain left out): 3 parts, universal joints, a fast 0.3 s period. Kept here, not read from
+// assets/, so re-evolving the asset cannot change the test.
 namespace evo::test {
 
 inline const char* darter_json() {

@@ -127,7 +127,7 @@ TEST(CreatureFile, TheWaterItWasEvolvedInIsKept) {
 }
 
 TEST(CreatureFile, TheReferenceFish) {
-  // The hand-made creature of issue 2 (its numbers are tuned elsewhere): it loads, has three
+  // The hand-made reference fish (assets/creatures/fish.creature.json): it loads, has three
   // links, and survives a save and load unchanged.
   const std::string path = std::string(EVQ_SOURCE_DIR) + "/assets/creatures/fish.creature.json";
   const Creature fish = load_creature(path);

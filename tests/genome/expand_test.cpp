@@ -1,4 +1,5 @@
-// Golden tests of genome expansion (SPEC §2, Fig. 3): poses worked out by hand.
+// Golden tests of genome expansion (Shim & Kim 2005, §3, Fig. 3; docs/genome.md): poses worked
+// out by hand.
 #include "genome/expand.h"
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Variation operators: unit behaviour, and the property test of issue 3 (thousands of random
+// Variation operators: unit behaviour, and a property test (thousands of random
 // genomes and operator chains: valid genomes, 3-10 link bodies inside the ranges, that build
 // in ODE and swim 2 s without blowing up).
 #include "genome/operators.h"

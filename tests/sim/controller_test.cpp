@@ -1,4 +1,4 @@
-// The piecewise-sinusoidal controller of SPEC §3.
+// The piecewise-sinusoidal controller (Shim & Kim 2005, §4, Fig. 4; docs/physics.md, Motors).
 #include "sim/controller.h"
 
 #include <cmath>

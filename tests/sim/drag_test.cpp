@@ -1,4 +1,5 @@
-// Drag terms against their analytic values (SPEC §4; derivations in engine/sim/drag.h).
+// Drag terms against their analytic values (Shim & Kim 2005, §5; derivations in
+// docs/physics.md, Drag).
 #include "sim/drag.h"
 
 #include <cmath>
