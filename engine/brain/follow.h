@@ -1,7 +1,8 @@
 #pragma once
-// Stage 2 driving a stage-1 creature along a path (SPEC §6): the network, sampled once per
-// controller cycle, modulates every motor's stage-1 controller by an amplitude scale s and a
-// time warp p, and sets the cycle's duration D. Within a cycle, at phase τ = (t - t_0)/D:
+// Stage 2 driving a stage-1 creature along a path (Shim & Kim 2005, §7; docs/stage2.md): the
+// network, sampled once per controller cycle, modulates every motor's stage-1 controller by an
+// amplitude scale s and a time warp p, and sets the cycle's duration D. Within a cycle, at
+// phase τ = (t - t_0)/D:
 //   ω_k(t) = m_k · r_k · (2π/D) · s_k · U_k(w(τ, p_k) + φ_k) · w'(τ, p_k)
 // (m the DOF's mirror sign, Swimmer::motor_sign; r joint range; φ the stage-1 phase gene if
 // the body uses it). With s = 1, p = 0 and D = D0 this is exactly the stage-1 drive (Swimmer::drive_controllers); the warp
@@ -65,7 +66,6 @@ class PathFollower {
   const Swimmer& swimmer() const { return swimmer_; }
   const FollowCourse& course() const { return course_; }
   double time() const { return swimmer_.time(); }
-  const PathTracker& tracker() const { return tracker_; }
   const PathPoint& closest() const { return tracker_.closest(); }  // d_min = closest().distance
   const HeadingTarget& target() const { return tracker_.target(); }
   const CycleCommand& command() const { return command_; }
@@ -76,8 +76,6 @@ class PathFollower {
   // Terms of S(t) for the last step.
   double along_speed() const { return tracker_.along_speed(); }                 // v_t, m/s
   double target_acceleration() const { return tracker_.target_acceleration(); } // a_T, m/s²
-  // Motor targets of the current step (for tests: compare with the stage-1 drive).
-  const std::vector<double>& motor_targets() const { return targets_; }
 
  private:
   void start_cycle();

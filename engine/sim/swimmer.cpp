@@ -20,9 +20,6 @@ constexpr double kStopErp = 0.5;
 // on light limbs that kick blew up 8% of random genomes (tests/genome property test); 0.1
 // brings it to 0.1% and leaves the fish's swim unchanged.
 constexpr double kStopFudge = 0.1;
-// Period of the spring that keeps two touching capsules apart (muscle physics), s: ten steps
-// of 0.01 s, so a contact is resolved, not a one-step kick.
-constexpr double kContactPeriod = 0.1;
 
 glm::dvec3 to_glm(const dReal* v) { return {v[0], v[1], v[2]}; }
 
@@ -446,16 +443,15 @@ void Swimmer::collide() {
     c.surface.mode = dContactSoftERP | dContactSoftCFM;
     c.surface.mu = 0.0;  // wet skin: no friction, contacts only keep parts apart
     if (config_.physics == Physics::Muscle) {
-      // A critically damped spring of a tenth of a second's period for the pair's reduced
-      // mass, as ODE's ERP and CFM for this step (ODE manual, "Joint error and the ERP",
-      // spring and damper): the same contact at any step. The fixed 0.2 / 1e-4 are a spring
-      // whose stiffness grows as the step shrinks, and evolution bred two reflected limbs that
-      // clapped against it: 0.164 BL/s at dt = 0.01, 0.103 at dt/8 (0.118 / 0.129 without
-      // contacts).
-      const double m = masses_[size_t(i)] * masses_[size_t(j)] / (masses_[size_t(i)] + masses_[size_t(j)]);
-      const double w = 2.0 * kPi / kContactPeriod, k = m * w * w, damping = 2.0 * m * w, h = config_.dt;
-      c.surface.soft_erp = h * k / (h * k + damping);
-      c.surface.soft_cfm = 1.0 / (h * k + damping);
+      // Inelastic and without push-out: the contact only stops the two capsules approaching.
+      // Contacts are found at each step's start, so a fast limb is already inside its twin when
+      // one is made, and any push-out (ODE's ERP) turns that depth, which no force paid for,
+      // into speed: evolution bred reflected limbs that clapped against it and swam 0.443 BL/s
+      // at dt 0.01 and 0.011 at dt/8, with a fixed ERP 0.2 and also with a spring-damper ERP
+      // and CFM chosen for the step. Overlap left over is harmless: limbs part by their own
+      // strokes, and the pair's contact ends once they do.
+      c.surface.soft_erp = 0.0;
+      c.surface.soft_cfm = 1e-6;
     } else {
       c.surface.soft_erp = 0.2;
       c.surface.soft_cfm = 1e-4;

@@ -1,6 +1,7 @@
 #include "brain/trainer.h"
 
 #include <cstdio>
+#include <cstring>
 #include <gtest/gtest.h>
 
 #include "brain/train_files.h"
@@ -116,6 +117,29 @@ TEST(Trainer, DeterministicForAnyThreadCountAndResumable) {
   EXPECT_EQ(train_checkpoint_to_json_text(resumed, h), train_checkpoint_to_json_text(one, h));
 }
 
+// A recorded run: the same seed must give these bits on every build and machine, at any
+// thread count (the physics, the target rule, the network, the operators and the random
+// streams all feed it). When a change alters them on purpose, run this test, record the new
+// values and say why in the commit.
+constexpr uint64_t kRecordedBrainsHash = 14965158889608868693ull;
+constexpr uint64_t kRecordedBestBits = 13838828390676173223ull;  // best fitness -3.6743652659954...
+
+// The darter in the servo physics its file names: these values were recorded before muscle
+// physics existed, so they also show that stage 2 of old creatures is unchanged by it.
+TEST(Determinism, AFixedSeedGivesTheRecordedBrains) {
+  const FollowCourse course = make_course(test::darter_plan(), test::preset("train-wave"), test::darter_sim());
+  for (int threads : {1, 2}) {
+    TrainSettings settings = tiny(8, 3, 300);
+    settings.follow.sim = test::darter_sim();
+    TrainState st = start_training(settings, course.dof);
+    run_generations(st, course, threads);
+    uint64_t best_bits;
+    std::memcpy(&best_bits, &st.history.back().best, sizeof best_bits);
+    EXPECT_EQ(brain_population_hash(st.population), kRecordedBrainsHash) << threads << " threads";
+    EXPECT_EQ(best_bits, kRecordedBestBits) << threads << " threads, best " << st.history.back().best;
+  }
+}
+
 TEST(Trainer, RunFilesAndSeveralBrainsOnOneBody) {
   const FollowCourse course = make_course(test::darter_plan(), test::preset("train-wave"));
   test::ScratchDir dir("train");
@@ -165,14 +189,14 @@ TEST(Trainer, BadCheckpointsNameTheField) {
 }
 
 TEST(Trainer, ATinyBudgetBeatsAnUntrainedBrainOnUnseenPathsForEverySeed) {
-  // Trained on the straight preset, tested on a path it never saw. The untrained gait's beat
-  // is not quite symmetric, so it drifts off even a straight line (2 BL after 37 s) and the
-  // lane change (after 31 s); a tiny budget does not learn to turn (that takes a minute, see
-  // notes on issue 5), but it learns to correct the drift, which carries it further along
+  // Trained on the straight preset, tested on a path it never saw. The untrained gait's beat is
+  // not quite symmetric, so it drifts off even a straight line (2 BL after 37 s) and the lane
+  // change (after 31 s); a tiny budget does not learn to turn (that takes a minute, see
+  // docs/stage2.md, Defaults), but it learns to correct the drift, which carries it further along
   // the lane change before it strays. Training runs must outlast the drift (45 s), or there is
-  // nothing to learn. Every seed must show it, in the stage-2 fitness on the unseen path
-  // (lower is better; both still fail, and a failure that comes later scores better) and in
-  // the share of the path reached.
+  // nothing to learn. Every seed must show it, in the stage-2 fitness on the unseen path (lower is
+  // better; both still fail, and a failure that comes later scores better) and in the share of the
+  // path reached.
   const BodyPlan plan = test::darter_plan();
   const CreatureProbe probe = probe_creature(plan, test::darter_sim());
   const FollowCourse train = make_course(plan, probe, test::preset("straight"));

@@ -31,8 +31,8 @@ EvolutionState run(const EvolutionSettings& s, int threads) {
 constexpr uint64_t kServoPopulationHash = 9031537297351062200ull;
 constexpr uint64_t kServoBestBits = 4602372957345342927ull;  // best fitness 0.48302125784865...
 // Muscle physics in the default water.
-constexpr uint64_t kRecordedPopulationHash = 7466802482751006428ull;
-constexpr uint64_t kRecordedBestBits = 4600351003021578575ull;
+constexpr uint64_t kRecordedPopulationHash = 3812561633844568101ull;
+constexpr uint64_t kRecordedBestBits = 4598964197441606966ull;
 
 uint64_t bits(double x) {
   uint64_t b;
