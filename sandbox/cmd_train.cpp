@@ -1,6 +1,6 @@
-// evoquarium train: stage 2 (SPEC §6): a network that makes a stage-1 creature follow a path,
-// its weights found by a genetic algorithm. Parallel, deterministic for a seed whatever the
-// thread count, resumable.
+// evoquarium train: stage 2 (docs/stage2.md): a network that makes a stage-1 creature follow a
+// path, its weights found by a genetic algorithm. Parallel, deterministic for a seed whatever
+// the thread count, resumable.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -133,6 +133,7 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
                                    "the checkpoint was made with another creature or path than " + o.creature +
                                        (curriculum ? "" : " and " + o.path)));
   // The creature file says which water it swims in (a checkpoint stores only the step).
+  st.settings.follow.sim.physics = creature.physics;
   st.settings.follow.sim.drag_model = creature.drag;
 
   const TrainSettings& s = st.settings;
@@ -144,7 +145,8 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
                "train: %s on %s: %d motors, %d hidden units (%zu weights, layout %s), body %.2f m, torso part %d\n"
                "train: population %d, generations %d, %d steps of %.3g s, heading failure %.3g BL, seed %llu%s -> %s\n",
                o.creature.c_str(), trained_on.c_str(), course.dof, st.hidden,
-               NetworkShape{course.dof, st.hidden, s.layout}.weight_count(), layout_name(s.layout), course.body_length, course.torso, s.population, s.generations, s.steps, s.follow.sim.dt,
+               NetworkShape{course.dof, st.hidden, s.layout}.weight_count(), layout_name(s.layout), course.body_length,
+               course.torso, s.population, s.generations, s.steps, s.follow.sim.dt,
                s.follow.heading_failure_bl,
                (unsigned long long)s.seed, o.resume ? " (resumed)" : "", o.out.c_str());
   TrainRunOptions ro;

@@ -26,7 +26,7 @@ constexpr float kMinPlotHeight = 80.0f;
 
 bool active(RunStatus s) { return s == RunStatus::Running || s == RunStatus::Paused; }
 
-void run_buttons(App& app, RunStatus status, bool can_start, const char* start_label,
+void run_buttons(RunStatus status, bool can_start, const char* start_label,
                  const std::function<void()>& start, const std::function<void()>& pause,
                  const std::function<void()>& resume, const std::function<void()>& stop) {
   ImGui::BeginDisabled(active(status) || !can_start);
@@ -45,7 +45,6 @@ void run_buttons(App& app, RunStatus status, bool can_start, const char* start_l
   if (ImGui::Button("Stop", ImVec2(80, 0))) stop();
   probe("Evolution/Stop");
   ImGui::EndDisabled();
-  (void)app;
 }
 
 // The settings both stages share, in two columns; the caller adds one more field after.
@@ -61,21 +60,20 @@ void run_fields(int* population, int* threads, int* generations, uint64_t* seed,
   ImGui::SameLine(kColumn);
 }
 
-// The water a run evolves in (sim/swimmer.h DragModel); its creatures keep it.
+// The water a run evolves in (sim/sim_config.h kWaters); its creatures keep it.
 void water_combo(DragModel* water) {
   ImGui::SetNextItemWidth(118);
   if (ImGui::BeginCombo("water", drag_model_name(*water))) {
-    for (DragModel d : kDragModels)
+    for (DragModel d : kWaters)
       if (ImGui::Selectable(drag_model_name(d), d == *water)) *water = d;
     ImGui::EndCombo();
   }
   probe("Evolution/water");
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("crossflow: the default; the bundled brains were trained in it.\n"
-                      "open-ends: only the ends that meet the water are blunt. Swimmers reach\n"
-                      "1.6 body lengths/s (crossflow: about 0.3), but evolve longer bodies\n"
-                      "that take about three times as long to simulate.\n"
-                      "paper: Shim & Kim's drag, always straight against the motion.");
+    ImGui::SetTooltip("water: the default. Cross-flow drag with measured coefficients: a cylinder\n"
+                      "side-on (C_D 1.2), rounded open ends, skin friction along the body.\n"
+                      "paper: Shim & Kim's drag, always straight against the motion.\n"
+                      "Both with muscles: torque falls with joint speed, power is limited.");
 }
 
 void progress_line(const RunProgress& p, int generations) {
@@ -160,7 +158,7 @@ void stage1(App& app) {
 
   const std::string problem = validate_settings(s);
   run_buttons(
-      app, status, problem.empty(), "Start",
+      status, problem.empty(), "Start",
       [&] {
         std::string not_saved;
         const std::string dir = new_run_folder(app, "evolution", &not_saved);
@@ -224,7 +222,7 @@ void stage2(App& app) {
 
   const bool has_path = current_path(app).has_value();
   run_buttons(
-      app, status, app.has_creature && has_path && validate_train_settings(s).empty(), "Train",
+      status, app.has_creature && has_path && validate_train_settings(s).empty(), "Train",
       [&] { start_training_run(app); }, [&] { app.training->pause(); },
       [&] { app.training->resume(); },
       [&] {
@@ -293,7 +291,7 @@ void poll_evolution(App& app) {
   if (snap->generation == app.snapshot_generation) return;
   app.snapshot_generation = snap->generation;
   for (const PopulationRow& r : app.rows)
-    app.speed_meter->request(r.id, snap->population[size_t(r.slot)].genome, snap->drag);
+    app.speed_meter->request(r.id, snap->population[size_t(r.slot)].genome, snap->physics, snap->drag);
   if (app.watch_best && !app.rows.empty()) {
     const PopulationRow& best = app.rows.front();
     const Creature c = snapshot_creature(*snap, best.slot, "gen" + std::to_string(snap->generation) + "_best");

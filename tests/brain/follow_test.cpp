@@ -27,7 +27,7 @@ TEST(PathFollower, AZeroBrainSwimsExactlyTheStageOneGait) {
 // motor's target is the stage-1 drive plus b · r · 2π/D, b = σ(bias), and the joint settles
 // bent towards that side.
 TEST(PathFollower, ABendOutputAddsAConstantPushToItsMotorsTarget) {
-  const FollowCourse course = make_course(test::darter_plan(), test::preset("straight"));
+  const FollowCourse course = make_course(test::darter_plan(), test::preset("straight"), test::darter_sim());
   const NetworkShape shape{course.dof, 2, BrainLayout::Bend};
   std::vector<double> w(shape.weight_count(), 0.0);
   const size_t w2 = size_t(shape.hidden * shape.inputs());
@@ -35,7 +35,7 @@ TEST(PathFollower, ABendOutputAddsAConstantPushToItsMotorsTarget) {
   w[w2 + size_t(bend0 * (shape.hidden + 1) + shape.hidden)] = 2.0;  // output bend0's bias weight
   const Network bent(shape, w);
   const Network zero(shape, std::vector<double>(shape.weight_count(), 0.0));
-  PathFollower a(course, &bent, {}), b(course, &zero, {});
+  PathFollower a(course, &bent, test::darter_params()), b(course, &zero, test::darter_params());
   const double push = bipolar_sigmoid(2.0) * course.plan.parts[1].range[0] * 2.0 * 3.14159265358979323846 /
                       course.plan.period;
   double mean_angle_a = 0.0, mean_angle_b = 0.0;
@@ -56,26 +56,26 @@ TEST(PathFollower, ABendOutputAddsAConstantPushToItsMotorsTarget) {
 
 TEST(PathFollower, StartsOnThePathHeadingAlongIt) {
   const Path path = test::preset("s-curve");
-  const FollowCourse course = make_course(test::darter_plan(), path);
-  PathFollower f(course, nullptr, {});
+  const FollowCourse course = make_course(test::darter_plan(), path, test::darter_sim());
+  PathFollower f(course, nullptr, test::darter_params());
   EXPECT_NEAR(f.closest().distance, 0.0, 1e-9);
   for (int i = 0; i < 200; ++i) f.step();
   EXPECT_GT(f.closest().arc, 0.5);  // it swam forwards along the first segment
 }
 
 TEST(RunFollow, HeadingFailuresOnlyWhileCheckedAndTheEndStopsTheRun) {
-  const FollowCourse course = make_course(test::darter_plan(), test::preset("straight"));
+  const FollowCourse course = make_course(test::darter_plan(), test::preset("straight"), test::darter_sim());
   FollowRunOptions o;
   // The stage-1 gait drifts off a straight line: the darter (1.68 m, 0.53 m/s) is 2 BL off
   // after 36.9 s (measured), so 50 s leaves room both for the failure and for straying further.
   o.seconds = 50.0;
-  const FollowResult failed = run_follow(course, nullptr, {}, o);
+  const FollowResult failed = run_follow(course, nullptr, test::darter_params(), o);
   EXPECT_TRUE(failed.heading_failure());
   EXPECT_LT(failed.seconds, 50.0);
   EXPECT_GT(failed.fitness, FollowFitnessParams{}.heading_penalty - kFailureMeanClamp);
   EXPECT_NEAR(failed.max_distance, 2.0 * course.body_length, 0.05 * course.body_length);
   o.check_time = 0.0;
-  const FollowResult unchecked = run_follow(course, nullptr, {}, o);
+  const FollowResult unchecked = run_follow(course, nullptr, test::darter_params(), o);
   EXPECT_EQ(unchecked.group, FollowGroup::Normal);
   EXPECT_FALSE(failed.strayed);
   EXPECT_TRUE(unchecked.strayed);  // it left the path unchecked: TrainGenerationStats::stayed
@@ -89,7 +89,7 @@ TEST(RunFollow, HeadingFailuresOnlyWhileCheckedAndTheEndStopsTheRun) {
   // 240 s leaves a margin for the run; finishing in under 120 s is the claim.
   o.seconds = 240.0;
   o.check_time = 1e300;
-  const FollowResult done = run_follow(course, &net, {}, o);
+  const FollowResult done = run_follow(course, &net, test::darter_params(), o);
   EXPECT_TRUE(done.reached_end);
   EXPECT_EQ(done.group, FollowGroup::Normal);
   EXPECT_DOUBLE_EQ(done.progress, 1.0);
