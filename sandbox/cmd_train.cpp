@@ -186,9 +186,10 @@ Command add_train(CLI::App& root) {
       "Train a path-following brain for a stage-1 creature (stage 2, Shim & Kim 2005 §7).\n"
       "Writes DIR/best.creature.json (the creature with the brain added, or replacing the brain\n"
       "of the same name), DIR/generations.csv and DIR/checkpoint.json (after every generation;\n"
-      "--resume continues from it exactly). The defaults take about a minute on two cores and give\n"
-      "a brain that follows paths it never saw; the paper's scale (population 200-300, 100-200\n"
-      "generations, 1000-2000 steps) takes longer and, at 1500 steps, learns fewer turns.");
+      "--resume continues from it exactly). By default every generation trains on new generated\n"
+      "paths (turns to 1 body length, corners to 120 degrees, hairpins, 3D) with a bend output per\n"
+      "motor and speed discounted by distance (k4): beyond the paper, see docs/training.md.\n"
+      "--curriculum 0 --layout paper --k4 0 --path FILE is the paper's form.");
   app->add_option("--creature", o->creature, "Stage-1 creature file (.creature.json)")->required();
   app->add_option("--path", o->path, "Training path (.path.json), with --curriculum 0 (the paper's form)");
   app->add_option("--curriculum", o->curriculum,
