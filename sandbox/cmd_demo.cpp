@@ -3,7 +3,9 @@
 // this very binary, printing each command line first so the demo also teaches the CLI:
 //   1. a short stage 1 (evolve), to watch evolution work;
 //   2. stage 2 (train) on the bundled stage-1 creature (assets/creatures/darter) and a preset training path: a short
-//      stage 1 does not breed a swimmer fast enough to learn a path in a minute or two;
+//      stage 1 does not breed a swimmer fast enough to learn a path in a minute or two. The
+//      paper's form (one path): it trains in about a minute, the bundled darter-follow's brain
+//      (train's default curriculum takes a few: docs/training.md);
 //   3. follow: the trained creature on a path it never saw, the report printed;
 //   4. export: the result as .glb with its "swim" and "follow" clips.
 #include <cstdio>
@@ -70,7 +72,8 @@ int run_demo(const DemoOptions& o) {
                      out + "/stage1"});
   if (rc) return rc;
   if ((rc = run_self({"swim", "--creature", out + "/stage1/best.creature.json"}))) return rc;
-  if ((rc = run_self({"train", "--creature", bundled, "--path", train_path, "--population",
+  if ((rc = run_self({"train", "--creature", bundled, "--path", train_path, "--curriculum", "0", "--layout", "paper",
+                      "--k4", "0", "--population",
                       std::to_string(o.train_population), "--generations", std::to_string(o.train_generations),
                       "--seed", "1", "--threads", threads, "--out", out + "/stage2"})))
     return rc;
