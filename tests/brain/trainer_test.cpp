@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <cstring>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "brain/train_files.h"
 #include "brain/train_run.h"
@@ -193,6 +194,23 @@ TEST(Trainer, ACurriculumRunSavesTheEliteBestOnValidationPaths) {
   run_generations(paper, course, 1);
   choose_champion(paper, course, one);
   EXPECT_EQ(paper.champion, -1);
+}
+
+// A checkpoint from before the curriculum (version 2, no curriculum, layout or k4 settings)
+// still resumes, as the paper's form.
+TEST(Trainer, AVersionTwoCheckpointLoadsAsThePapersForm) {
+  const FollowCourse course = make_course(test::darter_plan(), test::preset("train-wave"));
+  TrainState st = start_training(tiny(4, 2, 50), course.dof);
+  run_generations(st, course, 1);
+  nlohmann::ordered_json doc = nlohmann::ordered_json::parse(train_checkpoint_to_json_text(st, 7));
+  doc["version"] = 2;
+  for (const char* key : {"k4", "curriculum_paths", "curriculum_length_bl", "curriculum_ramp", "layout"})
+    ASSERT_EQ(doc["settings"].erase(key), 1u) << key;
+  const TrainState old = train_checkpoint_from_json_text(doc.dump(), "old.json", nullptr);
+  EXPECT_FALSE(old.settings.curriculum.active());
+  EXPECT_EQ(old.settings.layout, BrainLayout::Paper);
+  EXPECT_EQ(old.settings.follow.fitness.k4, 0.0);
+  EXPECT_EQ(train_checkpoint_to_json_text(old, 7), train_checkpoint_to_json_text(st, 7));
 }
 
 TEST(Trainer, ResultsOnSeveralPathsAverageAndTheWorstGroupCounts) {
