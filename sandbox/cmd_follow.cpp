@@ -2,7 +2,6 @@
 // The creature starts on the path's first point, its measured stage-1 swimming direction
 // along the first segment, and runs until the path's end, a heading failure (farther than
 // the training threshold from the path), a blow-up or --seconds.
-#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -13,6 +12,7 @@
 #include "brain/follow.h"
 #include "brain/network.h"
 #include "brain/path.h"
+#include "brain/path_run.h"
 #include "brain/train_files.h"
 #include "commands.h"
 #include "core/atomic_file.h"
@@ -30,12 +30,6 @@ struct FollowOptions {
   double seconds = 0.0;
 };
 
-// Without --seconds: three times as long as the stage-1 gait needs for the path's length,
-// within [20 s, 600 s] (the run stops at the path's end anyway).
-double automatic_seconds(double path_length, double speed) {
-  return std::clamp(3.0 * path_length / std::max(speed, 0.05), 20.0, 600.0);
-}
-
 int run_follow_command(const FollowOptions& o) {
   const Creature creature = load_creature(o.creature);
   const BodyPlan plan = expand(creature.genome);
@@ -43,7 +37,7 @@ int run_follow_command(const FollowOptions& o) {
   FollowParams params;
   params.sim = creature_sim(creature);  // the water it was evolved (and trained) in
   const CreatureProbe probe = probe_creature(plan, params.sim);
-  const FollowCourse course = make_course(plan, probe, path);
+  const int dof = plan.dof();
 
   std::optional<Network> net;
   std::string brain_name = "(stage-1 gait)";
@@ -58,34 +52,36 @@ int run_follow_command(const FollowOptions& o) {
     if (index < 0) {
       std::fprintf(stderr, "follow: %s has no brain; following with the stage-1 gait alone\n", o.creature.c_str());
     } else {
-      net.emplace(network_from_record(creature.brains[size_t(index)], course.dof, o.creature, index));
+      net.emplace(network_from_record(creature.brains[size_t(index)], dof, o.creature, index));
       brain_name = creature.brains[size_t(index)].name;
     }
   }
 
-  FollowRunOptions run;
-  run.seconds = o.seconds > 0.0 ? o.seconds : automatic_seconds(path.length(), probe.speed);
-  const FollowResult r = run_follow(course, net ? &*net : nullptr, params, run);
+  const PathRun run = run_path(plan, probe, path, net ? &*net : nullptr, params, o.seconds);
+  const FollowResult& r = run.result;
+  const double body_length = run.body_length;
 
   const nlohmann::ordered_json report{
       {"creature", o.creature},
       {"path", o.path},
       {"brain", brain_name},
       {"path_length_m", path.length()},
-      {"body_length_m", course.body_length},
+      {"body_length_m", body_length},
       {"mean_distance_m", r.mean_distance},
       {"max_distance_m", r.max_distance},
-      {"mean_distance_bl", r.mean_distance / course.body_length},
+      {"mean_distance_bl", r.mean_distance / body_length},
       {"progress", r.progress},
       {"reached_end", r.reached_end},
       {"seconds", r.seconds},
+      {"speed_bl_per_s", run.speed_bl_per_s},
       {"blew_up", r.blew_up()},
       {"heading_failure", r.heading_failure()},
   };
   write_file_atomic(o.report, report.dump(2) + "\n");
-  std::printf("follow: %s [%s] on %s: mean distance %.3f m (%.2f BL), max %.3f m, progress %.3f, %.1f s%s%s\n",
+  std::printf("follow: %s [%s] on %s: mean distance %.3f m (%.2f BL), max %.3f m, progress %.3f, %.1f s, "
+              "%.2f BL/s along it%s%s\n",
               o.creature.c_str(), brain_name.c_str(), o.path.c_str(), r.mean_distance,
-              r.mean_distance / course.body_length, r.max_distance, r.progress, r.seconds,
+              r.mean_distance / body_length, r.max_distance, r.progress, r.seconds, run.speed_bl_per_s,
               r.heading_failure() ? ", heading failure" : "", r.blew_up() ? ", blew up" : "");
   return 0;
 }
@@ -97,8 +93,9 @@ Command add_follow(CLI::App& root) {
   CLI::App* app = root.add_subcommand(
       "follow",
       "Make a creature follow a path with one of its brains and report how well it did:\n"
-      "mean_distance_m, max_distance_m, progress (0-1), seconds, body_length_m, blew_up,\n"
-      "heading_failure. Stops at the path's end.");
+      "mean_distance_m, max_distance_m, progress (0-1), seconds, speed_bl_per_s (the path's\n"
+      "length reached / seconds / body length), body_length_m, blew_up, heading_failure.\n"
+      "Stops at the path's end.");
   app->add_option("--creature", o->creature, "Creature file with a brain (.creature.json)")->required();
   app->add_option("--path", o->path, "Path to follow (.path.json)")->required();
   app->add_option("--brain", o->brain, "Name of the brain to use (default: the creature's first)");

@@ -6,6 +6,7 @@
 
 #include "brain/follow.h"
 #include "brain/network.h"
+#include "brain/path_run.h"
 #include "brain/train_files.h"
 #include "core/error.h"
 #include "export/gltf_writer.h"
@@ -74,7 +75,7 @@ CreatureExportReport export_creature(const Creature& creature, const std::string
     fs.fps = options.fps;
     fs.seconds = options.follow_seconds > 0.0
                      ? options.follow_seconds
-                     : std::clamp(3.0 * path->length() / std::max(probe.speed, 0.05), 20.0, 600.0);
+                     : follow_seconds_limit(path->length(), probe.speed);
     const FollowSample follow = sample_follow(course, &*brain, params, fs);
     clips.push_back(follow.clip);
     report.follow_keys = int(follow.clip.times.size());

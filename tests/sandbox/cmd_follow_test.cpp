@@ -1,0 +1,40 @@
+// `evoquarium follow` as a user runs it: the report file and the printed summary.
+#include <cstdio>
+#include <cstdlib>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <sys/wait.h>
+
+#include "core/atomic_file.h"
+#include "genome/creature_file.h"
+#include "genome/expand.h"
+#include "scratch_dir.h"
+
+namespace evo {
+namespace {
+
+std::string asset(const std::string& rel) { return std::string(EVQ_SOURCE_DIR) + "/assets/" + rel; }
+
+TEST(FollowCommand, ReportsTheSpeedAlongThePathInBodyLengthsPerSecond) {
+  const test::ScratchDir dir("follow_cmd");
+  const std::string creature = asset("creatures/darter-follow.creature.json"), report = dir.file("r.json");
+  const std::string cmd = std::string(EVQ_BINARY) + " follow --creature '" + creature + "' --path '" +
+                          asset("paths/straight.path.json") + "' --seconds 30 --report '" + report + "' > '" +
+                          dir.file("out.txt") + "'";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << cmd;
+  const nlohmann::json r = nlohmann::json::parse(read_file(report));
+  const double bl = body_length(expand(load_creature(creature).genome));
+  EXPECT_DOUBLE_EQ(r["body_length_m"].get<double>(), bl);
+  const double speed = r["speed_bl_per_s"].get<double>();
+  EXPECT_DOUBLE_EQ(speed, r["progress"].get<double>() * r["path_length_m"].get<double>() /
+                              r["seconds"].get<double>() / bl);
+  EXPECT_GT(speed, 0.1);  // it did swim along the path
+  char printed[32];
+  std::snprintf(printed, sizeof printed, "%.2f BL/s along it", speed);
+  EXPECT_NE(read_file(dir.file("out.txt")).find(printed), std::string::npos) << read_file(dir.file("out.txt"));
+}
+
+}  // namespace
+}  // namespace evo
