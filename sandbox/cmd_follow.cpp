@@ -33,7 +33,7 @@ struct FollowOptions {
 int run_follow_command(const FollowOptions& o) {
   const Creature creature = load_creature(o.creature);
   const BodyPlan plan = expand(creature.genome);
-  const Path path = load_path(o.path);
+  const Path path = load_path_for_body(o.path, body_length(plan));
   FollowParams params;
   params.sim = creature_sim(creature);  // the water it was evolved (and trained) in
   const CreatureProbe probe = probe_creature(plan, params.sim);
@@ -65,6 +65,7 @@ int run_follow_command(const FollowOptions& o) {
       {"creature", o.creature},
       {"path", o.path},
       {"brain", brain_name},
+      {"path_units", path_units_name(path.units)},
       {"path_length_m", path.length()},
       {"body_length_m", body_length},
       {"mean_distance_m", r.mean_distance},

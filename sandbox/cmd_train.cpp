@@ -42,7 +42,7 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
   const Creature creature = load_creature(o.creature);
   const BodyPlan plan = expand(creature.genome);
   if (plan.dof() < 1) throw InputError(input_message(o.creature, "genome", "the body has no joint to steer with"));
-  const Path path = load_path(o.path);
+  const Path path = load_path_for_body(o.path, body_length(plan));  // body lengths: this body's
   const FollowCourse course = make_course(plan, path, creature_sim(creature));  // in its own water
   const uint64_t hash = course_hash(course);
   const std::string checkpoint = o.out + "/checkpoint.json";

@@ -131,6 +131,10 @@ struct App {
   PathEditor path;
   bool editing_path = false;
   std::string path_name = "sketch";
+  // A path loaded in body lengths stays one: its points are scaled to the creature on stage
+  // (and again when another comes on stage), and it is saved in body lengths.
+  PathUnits path_units = PathUnits::Metres;
+  double path_unit_m = 1.0;               // Path::unit_m of the points in the editor
   std::vector<std::string> path_presets;  // files in assets/paths/
   std::vector<std::string> bundled;       // files in assets/creatures/
 
@@ -164,6 +168,7 @@ void handle_tank_mouse(App& app);         // orbit, zoom, path sketching (when I
 // Puts `c` on stage (stage 1, or following the path when follow_path is set).
 void set_creature(App& app, const Creature& c, uint64_t id, const std::string& label);
 // Loads a path file into the editor (and onto the follower); false (and said) on bad input.
+// A path in body lengths is scaled to the creature on stage.
 bool load_path_file(App& app, const std::string& file);
 // Loads a creature file onto the stage; one with brains follows the path with its first.
 void open_creature_file(App& app, const std::string& file);

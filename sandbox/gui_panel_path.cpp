@@ -42,8 +42,9 @@ void path_panel(App& app) {
     if (app.follow_path) restart_live(app);
   }
   ImGui::SameLine();
-  ImGui::TextDisabled("%zu points, %.1f m", app.path.points().size(),
-                      double(PathEditor::length(app.path.points())));
+  ImGui::TextDisabled("%zu points, %.1f m%s", app.path.points().size(),
+                      double(PathEditor::length(app.path.points())),
+                      app.path_units == PathUnits::BodyLengths ? " (in body lengths)" : "");
 
   section("Presets");
   for (size_t i = 0; i < app.path_presets.size(); ++i) {

@@ -21,7 +21,10 @@ std::optional<Path> current_path(const App& app) {
   std::vector<glm::dvec3> d;
   for (const glm::vec3& p : pts) d.emplace_back(p);
   try {
-    return make_path(d, "sketch", app.path_name);
+    Path path = make_path(d, "sketch", app.path_name);
+    path.units = app.path_units;
+    path.unit_m = app.path_unit_m;
+    return path;
   } catch (const InputError&) {
     return std::nullopt;  // e.g. every point on top of each other
   }
@@ -56,6 +59,22 @@ void restart_live(App& app) {
   });
 }
 
+// A path in body lengths takes the size of the body now on stage.
+void fit_path_to_creature(App& app) {
+  if (app.path_units != PathUnits::BodyLengths || !app.has_creature) return;
+  const std::optional<Path> path = current_path(app);
+  if (!path) return;
+  try {
+    const Path scaled = scale_to_body(*path, body_length(expand(app.creature.genome)), app.path_name);
+    std::vector<glm::vec3> pts;
+    for (const glm::dvec3& q : scaled.points) pts.emplace_back(q);
+    app.path.set_points(pts);
+    app.path_unit_m = scaled.unit_m;
+  } catch (const InputError& e) {
+    app.say(e.what(), true);
+  }
+}
+
 void set_creature(App& app, const Creature& c, uint64_t id, const std::string& label) {
   const bool same_body = app.has_creature && id != 0 && id == app.creature_id;
   app.creature = c;
@@ -63,17 +82,22 @@ void set_creature(App& app, const Creature& c, uint64_t id, const std::string& l
   app.creature_id = id;
   app.creature_label = label;
   if (app.brain_index >= int(c.brains.size())) app.brain_index = c.brains.empty() ? -1 : 0;
+  if (!same_body) fit_path_to_creature(app);
   if (!same_body || !app.live) restart_live(app);
 }
 
 bool load_path_file(App& app, const std::string& file) {
   try {
-    const Path p = load_path(file);
+    Path p = load_path(file);
+    if (app.has_creature) p = scale_to_body(p, body_length(expand(app.creature.genome)), file);
     std::vector<glm::vec3> pts;
     for (const glm::dvec3& q : p.points) pts.emplace_back(q);
     app.path.set_points(pts);
+    app.path_units = p.units;
+    app.path_unit_m = p.unit_m;
     app.path_name = p.name.empty() ? std::filesystem::path(file).stem().stem().string() : p.name;
-    app.say("path \"" + app.path_name + "\": " + std::to_string(pts.size()) + " points");
+    app.say("path \"" + app.path_name + "\": " + std::to_string(pts.size()) + " points" +
+            (p.units == PathUnits::BodyLengths ? ", in body lengths" : ""));
     if (app.follow_path) restart_live(app);
     return true;
   } catch (const InputError& e) {
@@ -176,7 +200,11 @@ void handle_tank_mouse(App& app) {
     if (app.path.busy() && !ImGui::IsMouseDown(0)) {
       const bool was_sketch = app.path.sketching();
       app.path.release();
-      if (was_sketch) app.path_name = "sketch";
+      if (was_sketch) {
+        app.path_name = "sketch";
+        app.path_units = PathUnits::Metres;  // drawn on the water, in metres
+        app.path_unit_m = 1.0;
+      }
       if (app.follow_path) restart_live(app);
     }
     // Editing uses the left button; the right button still orbits by dragging.

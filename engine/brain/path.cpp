@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <glm/geometric.hpp>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -34,6 +35,10 @@ PathPoint closest_on_segment(const Path& path, int k, const glm::dvec3& p, doubl
 }
 
 }  // namespace
+
+const char* path_units_name(PathUnits units) {
+  return units == PathUnits::BodyLengths ? "body_lengths" : "metres";
+}
 
 glm::dvec3 Path::direction(int k) const {
   return (points[size_t(k) + 1] - points[size_t(k)]) / segment_length(k);
@@ -78,6 +83,15 @@ Path path_from_json_text(const std::string& text, const std::string& source) {
     if (!it->is_string()) throw InputError(input_message(source, "name", "not a string"));
     name = it->get<std::string>();
   }
+  PathUnits units = PathUnits::Metres;
+  if (const auto u = doc.find("units"); u != doc.end()) {
+    if (!u->is_string()) throw InputError(input_message(source, "units", "not a string (\"metres\" or \"body_lengths\")"));
+    const std::string text_units = u->get<std::string>();
+    if (text_units == "body_lengths") units = PathUnits::BodyLengths;
+    else if (text_units != "metres")
+      throw InputError(input_message(source, "units", nlohmann::json(text_units).dump() +
+                                                          " is not \"metres\" or \"body_lengths\""));
+  }
   const auto it = doc.find("points");
   if (it == doc.end()) throw InputError(input_message(source, "points", "missing"));
   if (!it->is_array()) throw InputError(input_message(source, "points", "not an array of [x, y, z]"));
@@ -99,7 +113,9 @@ Path path_from_json_text(const std::string& text, const std::string& source) {
     }
     points.push_back(q);
   }
-  return make_path(points, source, name);
+  Path path = make_path(points, source, name);
+  path.units = units;
+  return path;
 }
 
 Path load_path(const std::string& file) {
@@ -111,9 +127,11 @@ std::string path_to_json_text(const Path& path) {
   using J = nlohmann::ordered_json;
   std::string out = "{\n";
   if (!path.name.empty()) out += "  \"name\": " + J(path.name).dump() + ",\n";
+  const bool body_lengths = path.units == PathUnits::BodyLengths;
+  if (body_lengths) out += "  \"units\": \"body_lengths\",\n";
   out += "  \"points\": [\n";
   for (size_t i = 0; i < path.points.size(); ++i) {
-    const glm::dvec3& p = path.points[i];
+    const glm::dvec3 p = body_lengths && path.unit_m != 1.0 ? path.points[i] / path.unit_m : path.points[i];
     out += "    [" + J(p.x).dump() + ", " + J(p.y).dump() + ", " + J(p.z).dump() + "]";
     out += i + 1 < path.points.size() ? ",\n" : "\n";
   }
@@ -121,6 +139,37 @@ std::string path_to_json_text(const Path& path) {
 }
 
 void save_path(const std::string& file, const Path& path) { write_file_atomic(file, path_to_json_text(path)); }
+
+Path scale_to_body(const Path& path, double body_length, const std::string& source) {
+  if (path.units == PathUnits::Metres) return path;
+  if (!std::isfinite(body_length) || body_length <= 0.0) {
+    char got[64];
+    std::snprintf(got, sizeof got, "%g", body_length);
+    throw InputError(input_message(source, "units", "body_lengths needs a creature's body length, got " +
+                                                        std::string(got)));
+  }
+  if (body_length == path.unit_m) return path;
+  // One multiplication per coordinate (the file's coordinates times body_length when unscaled):
+  // a saved path then reads back within a rounding of what was loaded.
+  const double factor = body_length / path.unit_m;
+  std::vector<glm::dvec3> points;
+  points.reserve(path.points.size());
+  for (const glm::dvec3& p : path.points) points.push_back(path.unit_m == 1.0 ? p * body_length : p * factor);
+  char scale[64];
+  std::snprintf(scale, sizeof scale, " (scaled to a body length of %.4g m)", body_length);
+  try {
+    Path scaled = make_path(points, source, path.name);
+    scaled.units = path.units;
+    scaled.unit_m = body_length;
+    return scaled;
+  } catch (const InputError& e) {
+    throw InputError(e.what() + std::string(scale));
+  }
+}
+
+Path load_path_for_body(const std::string& file, double body_length) {
+  return scale_to_body(load_path(file), body_length, file);
+}
 
 PathPoint closest_point(const Path& path, const glm::dvec3& p) {
   return closest_point_in_arc_range(path, p, 0.0, path.length());

@@ -2,7 +2,9 @@
 // The path a creature follows (SPEC §6): a piecewise-linear 3D polyline.
 //
 // File format (assets/paths/*.path.json):  {"points": [[x, y, z], ...]}  in metres, +Y up as
-// glTF. An optional "name" string is allowed; other keys are ignored.
+// glTF. An optional "name" string is allowed; other keys are ignored. An optional "units":
+// "metres" (the default) or "body_lengths": a path of the second kind is drawn for any
+// creature and scaled to the body length of the one that follows it (scale_to_body).
 //
 // Frame: path coordinates are simulation coordinates, unchanged. The simulation has the same
 // axes (+Y up) and nothing in it depends on "up" (gravity is off: neutral buoyancy), so no
@@ -24,8 +26,16 @@ inline constexpr double kMaxPathCoordinate = 1000.0;   // m, |x|, |y|, |z|
 // Consecutive points closer than this are one point: a zero-length segment has no direction.
 inline constexpr double kPathPointMerge = 1e-6;        // m
 
+// What one unit of a path file's coordinates is.
+enum class PathUnits { Metres, BodyLengths };
+const char* path_units_name(PathUnits units);  // "metres", "body_lengths": as in the file
+
 struct Path {
   std::string name;
+  PathUnits units = PathUnits::Metres;
+  // Metres per unit of the file: points are the file's coordinates times this. 1 for a path in
+  // metres and for one in body lengths not yet scaled to a creature; the body length once it is.
+  double unit_m = 1.0;
   std::vector<glm::dvec3> points;  // at least 2, no two consecutive ones closer than kPathPointMerge
   std::vector<double> arc;         // arc[i]: length along the path from points[0] to points[i]
 
@@ -54,11 +64,23 @@ Path make_path(const std::vector<glm::dvec3>& points, const std::string& source 
 
 // Throws InputError "FILE: FIELD: problem" (one line) for anything malformed: not JSON, not an
 // object, no "points", a point that is not 3 numbers, non-finite or huge values, fewer than 2
-// distinct points, more than kMaxPathPoints points.
+// distinct points, more than kMaxPathPoints points, "units" neither "metres" nor "body_lengths".
+// A path in body lengths comes back unscaled (unit_m 1): see scale_to_body.
 Path load_path(const std::string& file);
 Path path_from_json_text(const std::string& text, const std::string& source_name);
+// Writes the file's coordinates: a path in body lengths is written in body lengths (its
+// points divided by unit_m) with its "units", so it reads back for any creature.
 std::string path_to_json_text(const Path& path);
 void save_path(const std::string& file, const Path& path);  // atomic
+
+// The path as a creature `body_length` metres long follows it: one in body lengths rescaled so
+// that a unit is body_length metres (whatever it was scaled to before), one in metres as it
+// is. Throws InputError "SOURCE: points: ..." if the scaled path is degenerate (fewer than 2
+// distinct points, a coordinate beyond kMaxPathCoordinate) and "SOURCE: units: ..." for a body
+// length that is not a positive finite number.
+Path scale_to_body(const Path& path, double body_length, const std::string& source);
+// load_path, then scale_to_body.
+Path load_path_for_body(const std::string& file, double body_length);
 
 // The point of the whole path closest to p (the first one, lowest arc, on a tie).
 PathPoint closest_point(const Path& path, const glm::dvec3& p);

@@ -44,6 +44,8 @@ CreatureExportReport export_creature(const Creature& creature, const std::string
   std::optional<Path> path = options.path;
   if (!path && !options.path_file.empty()) path = load_path(options.path_file);
   const BodyPlan plan = expand(creature.genome);
+  // A path in body lengths is this body's size.
+  if (path) path = scale_to_body(*path, body_length(plan), options.path_file.empty() ? source : options.path_file);
   CreatureExportReport report;
 
   std::optional<Network> brain;

@@ -63,6 +63,82 @@ TEST(PathFile, RoundTripAndDuplicateMerging) {
   for (size_t i = 0; i < p.points.size(); ++i) EXPECT_EQ(q.points[i], p.points[i]);  // bit for bit
 }
 
+TEST(PathUnits, MetresByDefaultBodyLengthsWhenTheFileSaysSo) {
+  const std::string pts = R"("points": [[0,0,0],[3,0,4]])";
+  const Path plain = path_from_json_text("{" + pts + "}", "p");
+  EXPECT_EQ(plain.units, PathUnits::Metres);
+  EXPECT_EQ(path_from_json_text(R"({"units": "metres", )" + pts + "}", "p").units, PathUnits::Metres);
+  const Path bl = path_from_json_text(R"({"units": "body_lengths", )" + pts + "}", "p");
+  EXPECT_EQ(bl.units, PathUnits::BodyLengths);
+  EXPECT_EQ(bl.unit_m, 1.0);             // not scaled to a creature yet
+  EXPECT_DOUBLE_EQ(bl.length(), 5.0);    // body lengths
+  EXPECT_STREQ(path_units_name(bl.units), "body_lengths");
+  EXPECT_EQ(load_error(R"({"units": "feet", )" + pts + "}"),
+            R"(p.path.json: units: "feet" is not "metres" or "body_lengths")");
+  EXPECT_EQ(load_error(R"({"units": 2, )" + pts + "}"),
+            R"(p.path.json: units: not a string ("metres" or "body_lengths"))");
+  EXPECT_EQ(load_error(R"({"units": "Metres", )" + pts + "}"),
+            R"(p.path.json: units: "Metres" is not "metres" or "body_lengths")");  // exact spelling
+}
+
+TEST(PathUnits, ABodyLengthsPathIsScaledToTheBodyThatFollowsIt) {
+  const Path bl = path_from_json_text(R"({"units": "body_lengths", "points": [[0,0,0],[3,0,4],[3,1,4]]})", "p");
+  const Path big = scale_to_body(bl, 2.0, "p");
+  EXPECT_EQ(big.units, PathUnits::BodyLengths);
+  EXPECT_EQ(big.unit_m, 2.0);
+  EXPECT_EQ(big.points[1], glm::dvec3(6, 0, 8));
+  EXPECT_DOUBLE_EQ(big.length(), 12.0);
+  EXPECT_EQ(big.arc[1], 10.0);
+  // Rescaled to another body: from body lengths again, not from the first scale.
+  const Path small = scale_to_body(big, 0.5, "p");
+  EXPECT_EQ(small.unit_m, 0.5);
+  EXPECT_DOUBLE_EQ(small.points[1].x, 1.5);
+  EXPECT_DOUBLE_EQ(small.points[1].z, 2.0);
+  EXPECT_EQ(scale_to_body(big, 2.0, "p").points, big.points);  // the same body: unchanged
+  // A path in metres is every creature's.
+  const Path m = make_path({{0, 0, 0}, {3, 0, 4}});
+  const Path same = scale_to_body(m, 2.0, "p");
+  EXPECT_EQ(same.points, m.points);
+  EXPECT_EQ(same.unit_m, 1.0);
+}
+
+TEST(PathUnits, ABodyLengthsPathSavesInBodyLengths) {
+  const Path bl = path_from_json_text(
+      R"({"name": "loop", "units": "body_lengths", "points": [[0,0,0],[0.1,0.3333333333333333,2],[3,4,2]]})", "t");
+  const Path unscaled = path_from_json_text(path_to_json_text(bl), "t");
+  EXPECT_EQ(unscaled.units, PathUnits::BodyLengths);
+  EXPECT_EQ(unscaled.name, "loop");
+  EXPECT_EQ(unscaled.points, bl.points);  // bit for bit
+  const Path scaled = scale_to_body(bl, 1.68, "t");
+  const std::string text = path_to_json_text(scaled);
+  EXPECT_NE(text.find(R"("units": "body_lengths")"), std::string::npos) << text;
+  const Path back = path_from_json_text(text, "t");
+  EXPECT_EQ(back.unit_m, 1.0);
+  ASSERT_EQ(back.points.size(), bl.points.size());
+  for (size_t i = 0; i < bl.points.size(); ++i)
+    EXPECT_LT(glm::length(back.points[i] - bl.points[i]), 1e-14) << i;  // within a rounding
+  EXPECT_EQ(path_to_json_text(make_path({{0, 0, 0}, {1, 0, 0}})).find("units"), std::string::npos);
+}
+
+TEST(PathUnits, APathDegenerateOnceScaledIsAnErrorNamingFileAndField) {
+  const Path tiny = path_from_json_text(R"({"units": "body_lengths", "points": [[0,0,0],[1e-4,0,0]]})", "f.path.json");
+  const auto scale_error = [](const Path& p, double bl) -> std::string {
+    try {
+      scale_to_body(p, bl, "f.path.json");
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(scale_error(tiny, 1e-3),
+            "f.path.json: points: a path needs at least 2 distinct points, got 1 (scaled to a body length of 0.001 m)");
+  const Path wide = path_from_json_text(R"({"units": "body_lengths", "points": [[0,0,0],[0,600,0]]})", "f.path.json");
+  EXPECT_EQ(scale_error(wide, 2.0), "f.path.json: points[1][1]: beyond ±1000 m (scaled to a body length of 2 m)");
+  EXPECT_EQ(scale_error(wide, 1.5), "");
+  EXPECT_EQ(scale_error(wide, NAN), "f.path.json: units: body_lengths needs a creature's body length, got nan");
+  EXPECT_EQ(scale_error(wide, 0.0), "f.path.json: units: body_lengths needs a creature's body length, got 0");
+}
+
 TEST(PathGeometry, ArcLengthClosestPointProgress) {
   const Path p = make_path({{0, 0, 0}, {0, 0, 10}, {10, 0, 10}});
   EXPECT_DOUBLE_EQ(p.length(), 20.0);
@@ -114,9 +190,15 @@ TEST(PathPresets, AllLoadAndAreSizedForMetreLongCreatures) {
   for (const auto& e : std::filesystem::directory_iterator(test::asset("paths"))) {
     if (e.path().string().find(".path.json") == std::string::npos) continue;
     const Path p = load_path(e.path().string());
-    // At least a few body lengths; at most about a minute at 2-3 m/s.
-    EXPECT_GE(p.length(), 20.0) << e.path();
-    EXPECT_LE(p.length(), 150.0) << e.path();
+    if (p.units == PathUnits::BodyLengths) {
+      // 30-90 s at 1 BL/s.
+      EXPECT_GE(p.length(), 30.0) << e.path();
+      EXPECT_LE(p.length(), 90.0) << e.path();
+    } else {
+      // At least a few body lengths; at most about a minute at 2-3 m/s.
+      EXPECT_GE(p.length(), 20.0) << e.path();
+      EXPECT_LE(p.length(), 150.0) << e.path();
+    }
     ++count;
   }
   EXPECT_GE(count, 9);
