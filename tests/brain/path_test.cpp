@@ -1,6 +1,9 @@
 #include "brain/path.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <numeric>
 #include <filesystem>
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -201,7 +204,7 @@ TEST(PathPresets, AllLoadAndAreSizedForMetreLongCreatures) {
     }
     ++count;
   }
-  EXPECT_GE(count, 9);
+  EXPECT_GE(count, 13);
   for (const char* name : {"straight", "train-wave", "train-turns", "s-curve", "spiral", "heart", "circle",
                            "lane-change", "zigzag"})
     EXPECT_NO_THROW(test::preset(name));
@@ -229,6 +232,54 @@ TEST(PathPresets, UnseenPathsBendNoTighterThanTheDarterTurns) {
     EXPECT_GE(tightest_bend(test::preset(name)), 9.9) << name;
   EXPECT_GT(tightest_bend(test::preset("spiral")), 11.5);  // radius 12 m
   EXPECT_NEAR(tightest_bend(test::preset("heart")), 10.0, 0.1);
+}
+
+// Turn between consecutive segments at every interior point, degrees.
+std::vector<double> turns_deg(const Path& p) {
+  std::vector<double> t;
+  for (int k = 1; k < p.segments(); ++k)
+    t.push_back(std::acos(std::clamp(glm::dot(p.direction(k - 1), p.direction(k)), -1.0, 1.0)) * 180.0 / M_PI);
+  return t;
+}
+
+TEST(PathPresets, TheTightOnesAreInBodyLengthsWithRealCornersAndTurns) {
+  for (const char* name : {"square", "hairpin", "slalom-tight", "figure-eight"}) {
+    const Path p = test::preset(name);
+    EXPECT_EQ(p.units, PathUnits::BodyLengths) << name;
+    EXPECT_EQ(p.points.front().y, 0.0) << name;  // on one level
+  }
+  // The metre presets stay metres: the bundled brains were trained and measured on them.
+  for (const char* name : {"straight", "train-wave", "train-turns", "s-curve", "spiral", "heart", "circle",
+                           "lane-change", "zigzag"})
+    EXPECT_EQ(test::preset(name).units, PathUnits::Metres) << name;
+  // The square: four sharp right angles, nothing else bends.
+  const std::vector<double> square = turns_deg(test::preset("square"));
+  EXPECT_EQ(std::count_if(square.begin(), square.end(), [](double a) { return std::abs(a - 90.0) < 1e-6; }), 4);
+  EXPECT_EQ(std::count_if(square.begin(), square.end(), [](double a) { return a > 1e-6; }), 4);
+  // The others bend on arcs of 1.5 BL (to the 4 decimals of the file), by 180 degrees one way
+  // and back (hairpin), 180 each way (slalom), 360 each way (figure-eight): the heading about
+  // +Y, summed.
+  for (const char* name : {"hairpin", "slalom-tight", "figure-eight"})
+    EXPECT_NEAR(tightest_bend(test::preset(name)), 1.5, 0.01) << name;
+  const auto heading_range = [](const Path& p) {
+    double h = 0.0, lo = 0.0, hi = 0.0;
+    for (int k = 1; k < p.segments(); ++k) {
+      const glm::dvec3 a = p.direction(k - 1), b = p.direction(k);
+      h += std::atan2(glm::cross(a, b).y, glm::dot(a, b)) * 180.0 / M_PI;
+      lo = std::min(lo, h);
+      hi = std::max(hi, h);
+    }
+    return std::array<double, 3>{lo, hi, h};
+  };
+  const std::array<double, 3> hairpin = heading_range(test::preset("hairpin"));
+  EXPECT_NEAR(hairpin[1] - hairpin[0], 180.0, 0.1);
+  EXPECT_NEAR(hairpin[2], 0.0, 0.1);  // it ends heading as it started
+  const std::array<double, 3> eight = heading_range(test::preset("figure-eight"));
+  // (Chords: at a change from one loop to the other the heading is half a 9.5 degree step short.)
+  EXPECT_NEAR(eight[1] - eight[0], 360.0 - 9.47 / 2, 0.1);
+  const std::array<double, 3> slalom = heading_range(test::preset("slalom-tight"));
+  EXPECT_NEAR(slalom[1] - slalom[0], 180.0 - 9.5, 0.5);  // short by half a 9.5 degree step at each end
+  EXPECT_NEAR(slalom[2], 0.0, 0.1);
 }
 
 }  // namespace
