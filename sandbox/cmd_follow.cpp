@@ -42,13 +42,7 @@ int run_follow_command(const FollowOptions& o) {
   std::optional<Network> net;
   std::string brain_name = "(stage-1 gait)";
   if (!o.stage1) {
-    int index = o.brain.empty() ? (creature.brains.empty() ? -1 : 0) : find_brain(creature, o.brain);
-    if (!o.brain.empty() && index < 0) {
-      std::string names;
-      for (const BrainRecord& b : creature.brains) names += (names.empty() ? "" : ", ") + b.name;
-      throw InputError(input_message(o.creature, "brains", "no brain named \"" + o.brain + "\" (" +
-                                                               (names.empty() ? "it has none" : "it has " + names) + ")"));
-    }
+    const int index = brain_to_use(creature, o.brain, o.creature);
     if (index < 0) {
       std::fprintf(stderr, "follow: %s has no brain; following with the stage-1 gait alone\n", o.creature.c_str());
     } else {
@@ -88,6 +82,17 @@ int run_follow_command(const FollowOptions& o) {
 }
 
 }  // namespace
+
+int brain_to_use(const Creature& creature, const std::string& name, const std::string& file) {
+  const int index = name.empty() ? (creature.brains.empty() ? -1 : 0) : find_brain(creature, name);
+  if (!name.empty() && index < 0) {
+    std::string names;
+    for (const BrainRecord& b : creature.brains) names += (names.empty() ? "" : ", ") + b.name;
+    throw InputError(input_message(file, "brains", "no brain named \"" + name + "\" (" +
+                                                       (names.empty() ? "it has none" : "it has " + names) + ")"));
+  }
+  return index;
+}
 
 Command add_follow(CLI::App& root) {
   auto o = std::make_shared<FollowOptions>();

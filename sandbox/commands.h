@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "genome/creature.h"
 #include "sim/swimmer.h"
 
 namespace evo::cli {
@@ -26,6 +27,11 @@ Command add_swim(CLI::App& root);      // cmd_swim.cpp: swim a creature straight
 Command add_export(CLI::App& root);    // cmd_export.cpp: glTF 2.0 export of an animated creature
 Command add_train(CLI::App& root);     // cmd_train.cpp: stage-2 training of a path-following brain
 Command add_follow(CLI::App& root);    // cmd_follow.cpp: follow a path with a brain, report how well
+Command add_course(CLI::App& root);    // cmd_course.cpp: a brain over many paths it never saw
+
+// The brain --brain NAME asks for, else the first; -1 for a creature without brains. Throws
+// InputError "FILE: brains: no brain named ..." for a name it does not have (cmd_follow.cpp).
+int brain_to_use(const Creature& creature, const std::string& name, const std::string& file);
 
 // CLI::Range(lo, hi) for a real number that also refuses NaN: Range only compares, and NaN
 // fails every comparison, so `--seconds nan` passed it and ran with NaN. Text that is not a

@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
       evo::cli::add_export(app),
       evo::cli::add_train(app),
       evo::cli::add_follow(app),
+      evo::cli::add_course(app),
   };
   try {
     app.parse(argc, argv);
