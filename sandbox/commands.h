@@ -28,6 +28,7 @@ Command add_export(CLI::App& root);    // cmd_export.cpp: glTF 2.0 export of an 
 Command add_train(CLI::App& root);     // cmd_train.cpp: stage-2 training of a path-following brain
 Command add_follow(CLI::App& root);    // cmd_follow.cpp: follow a path with a brain, report how well
 Command add_course(CLI::App& root);    // cmd_course.cpp: a brain over many paths it never saw
+Command add_targets(CLI::App& root);   // cmd_targets.cpp: a brain steering to a jumping target
 
 // The brain --brain NAME asks for, else the first; -1 for a creature without brains. Throws
 // InputError "FILE: brains: no brain named ..." for a name it does not have (cmd_follow.cpp).

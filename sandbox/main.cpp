@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
       evo::cli::add_train(app),
       evo::cli::add_follow(app),
       evo::cli::add_course(app),
+      evo::cli::add_targets(app),
   };
   try {
     app.parse(argc, argv);

@@ -47,7 +47,8 @@ void PathFollower::start_cycle() {
   const glm::dmat3 to_local = glm::transpose(torso.rotation);
   const double bl = course_.body_length;
   const glm::dvec3 v = to_local * tracker_.velocity() / bl;
-  const glm::dvec3 t = to_local * (tracker_.target().point.point - tracker_.com()) / bl;
+  const glm::dvec3 target = steer_point_ ? *steer_point_ : tracker_.target().point.point;
+  const glm::dvec3 t = to_local * (target - tracker_.com()) / bl;
   const double v3[3] = {v.x, v.y, v.z}, t3[3] = {t.x, t.y, t.z};
   network_inputs(v3, t3, outputs_, inputs_);
   std::vector<double> out(outputs_.size());

@@ -17,6 +17,7 @@
 // - Tracking and the fitness terms: brain/tracker.h. The run ends at the path's end: once the
 //   closest point is the path's last point.
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "brain/follow_fitness.h"
@@ -78,6 +79,10 @@ class PathFollower {
   double target_acceleration() const { return tracker_.target_acceleration(); } // a_T, m/s²
   // Motor targets of the current step (for tests: compare with the stage-1 drive).
   const std::vector<double>& motor_targets() const { return targets_; }
+  // Steering to a point instead of the path's heading target (brain/target_follower.h): from
+  // the next cycle on the network is fed `point` (world, m) as T; nullopt: the path's again.
+  void steer_to(const std::optional<glm::dvec3>& point) { steer_point_ = point; }
+  const std::vector<double>& inputs() const { return inputs_; }  // what the network saw last
 
  private:
   void start_cycle();
@@ -95,6 +100,7 @@ class PathFollower {
   std::vector<double> targets_;
   std::vector<double> inputs_;
   PathTracker tracker_;
+  std::optional<glm::dvec3> steer_point_;
 };
 
 struct FollowRunOptions {
