@@ -9,6 +9,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "genome/expand.h"
 #include "gui_app.h"
 #include "render/screenshot.h"
 
@@ -58,6 +59,9 @@ double script_quantity(const App& app, const std::string& name) {
   if (name == "generations") return app.snapshot ? double(app.snapshot->history.size()) : 0.0;
   if (name == "rows") return double(app.rows.size());
   if (name == "path_points") return double(app.path.points().size());
+  if (name == "path_length_bl")  // the path in the editor, in body lengths of the creature on stage
+    return app.has_creature ? PathEditor::length(app.path.points()) / body_length(expand(app.creature.genome)) : 0.0;
+  if (name == "path_in_body_lengths") return app.path_units == PathUnits::BodyLengths ? 1.0 : 0.0;
   if (name == "has_creature") return app.has_creature ? 1.0 : 0.0;
   if (name == "creature_id") return double(app.creature_id);
   if (name == "watch_best") return app.watch_best ? 1.0 : 0.0;

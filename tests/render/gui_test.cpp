@@ -235,6 +235,14 @@ TEST(Gui, AnEvolutionIsSavedAsItGoesAndContinuesWhereItStopped) {
   EXPECT_FALSE(fs::exists(dir / "evolution-002"));
 }
 
+TEST(Gui, APresetInBodyLengthsTakesTheSizeOfTheCreatureOnStage) {
+  const evo::test::ScratchDir scratch("gui_path_units");
+  const std::string script = std::string(EVQ_SOURCE_DIR) + "/tests/render/path_units.script";
+  const Result r = run(under_xvfb("--script " + script + " --out-dir " + scratch.str()));
+  ASSERT_EQ(r.code, 0) << r.output;  // the script's expects hold (40 BL square, metres circle)
+  EXPECT_NE(r.output.find("81 points, in body lengths"), std::string::npos) << r.output;
+}
+
 TEST(Gui, ABrokenShaderIsAOneLineErrorNamingTheFile) {
   const evo::test::ScratchDir scratch("gui_shader");
   const fs::path& dir = scratch.path();
