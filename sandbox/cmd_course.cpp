@@ -2,6 +2,7 @@
 // on (brain/path_gen.h: the same seeds every time), and the presets if asked, each run as
 // `follow` runs it; per path and in summary: mean distance, progress, heading failures and
 // the speed along the path beside the creature's straight-line speed (as `swim` measures it).
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
