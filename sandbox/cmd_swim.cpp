@@ -41,9 +41,10 @@ Command add_swim(CLI::App& root) {
             if (app->count("--drag")) sim.drag_model = o->drag;  // ...unless another is asked for
             const SwimReport r = measure_swim(plan, o->seconds, sim);
             if (o->json) {
-              const nlohmann::json j{{"creature", o->creature},
+              nlohmann::json j{{"creature", o->creature},
                                      {"seconds", r.seconds},
                                      {"dt", o->dt},
+                                     {"physics", physics_name(sim.physics)},
                                      {"drag", drag_model_name(sim.drag_model)},
                                      {"distance_m", r.distance_m},
                                      {"path_m", r.path_m},
@@ -52,13 +53,26 @@ Command add_swim(CLI::App& root) {
                                      {"speed_bl_per_s", r.speed_bl_per_s},
                                      {"fitness", r.fitness},
                                      {"links", plan.parts.size()},
-                                     {"blew_up", r.blew_up}};
+                                     {"blew_up", r.blew_up},
+                                     {"displacement_m", {r.displacement_m.x, r.displacement_m.y, r.displacement_m.z}},
+                                     {"mass_kg", r.mass_kg},
+                                     {"torso_roll_deg", r.torso_roll_deg},
+                                     {"torso_yaw_deg", r.torso_yaw_deg}};
+              // Servo motors do not report their work: null rather than a made-up zero.
+              j["cost_of_transport"] = r.has_work ? nlohmann::json(r.cost_of_transport) : nlohmann::json(nullptr);
+              j["power_w_per_kg"] = r.has_work ? nlohmann::json(r.power_w_per_kg) : nlohmann::json(nullptr);
               std::printf("%s\n", j.dump().c_str());
             } else {
               std::printf("%s: %zu links, body length %.3f m\n", o->creature.c_str(), plan.parts.size(),
                           r.body_length_m);
               std::printf("swam %.3f m in %.2f s: %.3f m/s = %.3f body lengths/s%s\n", r.distance_m, r.seconds,
                           r.speed_m_per_s, r.speed_bl_per_s, r.blew_up ? " (the simulation blew up)" : "");
+              if (r.has_work)
+                std::printf("cost of transport %.3f, %.1f W/kg; torso roll %.1f deg, yaw %.1f deg\n", r.cost_of_transport,
+                            r.power_w_per_kg, r.torso_roll_deg, r.torso_yaw_deg);
+              else
+                std::printf("torso roll %.1f deg, yaw %.1f deg (servo-era: no motor work reported)\n", r.torso_roll_deg,
+                            r.torso_yaw_deg);
             }
             return 0;
           }};

@@ -8,17 +8,6 @@
 
 namespace evo {
 
-int torso_from_distances(const std::vector<double>& mean_distance) {
-  // Mirrored limbs (a reflected edge) are exactly as far from the centre of mass; their sums
-  // differ only by rounding, which depends on the creature's orientation. A relative tie
-  // tolerance lets the lowest index win, so the torso is the same wherever the body is placed.
-  constexpr double kTie = 1e-9;
-  int best = 0;
-  for (size_t i = 1; i < mean_distance.size(); ++i)
-    if (mean_distance[i] < mean_distance[size_t(best)] * (1.0 - kTie)) best = int(i);
-  return best;
-}
-
 CreatureProbe probe_creature(const BodyPlan& plan, const SimConfig& sim, double seconds) {
   CreatureProbe probe;
   probe.body_length = body_length(plan);

@@ -5,6 +5,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "evolve/torso_swing.h"
+
 namespace evo {
 
 SwimFitnessMeter::SwimFitnessMeter(const glm::dvec3& start, SwimFitnessParams params)
@@ -65,14 +67,26 @@ SwimReport measure_swim(const BodyPlan& plan, double seconds, const SimConfig& s
   SwimFitnessMeter meter(swimmer.centre_of_mass(), params);
   SwimReport r;
   r.body_length_m = body_length(plan);
+  r.mass_kg = swimmer.total_mass();
+  const glm::dmat3 root_start = swimmer.part(0).rotation;
   const int steps = std::max(1, int(std::lround(seconds / sim.dt)));
+  // Every part's orientation, and its distance to the centre of mass summed, to find the
+  // torso afterwards (a few hundred kilobytes for the longest swims).
+  std::vector<std::vector<glm::dmat3>> rotations(plan.parts.size());
+  std::vector<double> distance(plan.parts.size(), 0.0);
   for (int i = 0; i < steps; ++i) {
     swimmer.drive_controllers();
     if (!swimmer.step()) {
       r.blew_up = true;
       break;
     }
-    meter.add(swimmer.centre_of_mass());
+    const glm::dvec3 com = swimmer.centre_of_mass();
+    meter.add(com);
+    for (size_t p = 0; p < plan.parts.size(); ++p) {
+      const PartState s = swimmer.part(int(p));
+      rotations[p].push_back(s.rotation);
+      distance[p] += glm::length(s.position - com);
+    }
   }
   r.seconds = swimmer.time();
   r.distance_m = glm::length(meter.last() - meter.start());
@@ -80,6 +94,18 @@ SwimReport measure_swim(const BodyPlan& plan, double seconds, const SimConfig& s
   r.speed_m_per_s = r.seconds > 0.0 ? r.distance_m / r.seconds : 0.0;
   r.speed_bl_per_s = r.body_length_m > 0.0 ? r.speed_m_per_s / r.body_length_m : 0.0;
   r.fitness = r.blew_up ? 0.0 : meter.value();
+  r.displacement_m = glm::transpose(root_start) * (meter.last() - meter.start());
+  r.has_work = sim.physics == Physics::Muscle;
+  if (r.has_work) {
+    r.positive_work_j = swimmer.positive_work();
+    r.cost_of_transport = r.distance_m > 0.0 ? r.positive_work_j / (r.mass_kg * kGravity * r.distance_m) : 0.0;
+    r.power_w_per_kg = r.seconds > 0.0 ? r.positive_work_j / r.seconds / r.mass_kg : 0.0;
+  }
+  const int torso = torso_from_distances(distance);
+  const size_t first_period = size_t(std::lround(plan.period / sim.dt));
+  const TorsoSwing swing = torso_swing(rotations[size_t(torso)], first_period);
+  r.torso_roll_deg = swing.roll_deg;
+  r.torso_yaw_deg = swing.yaw_deg;
   return r;
 }
 

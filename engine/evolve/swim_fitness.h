@@ -72,6 +72,10 @@ inline constexpr double kSpeedReportSeconds = 10.0;
 
 // How fast a creature swims (evoquarium swim): net displacement of the centre of mass over
 // `seconds` from rest (start-up included, as a viewer sees it), and that in body lengths.
+// Standard gravity, m/s²: the cost of transport's weight (W⁺ / (m g d)) is the creature's
+// weight on land, the usual yardstick across animals.
+inline constexpr double kGravity = 9.81;
+
 struct SwimReport {
   double seconds = 0.0;         // simulated (less than asked if it blew up)
   double distance_m = 0.0;      // |p_end - p_start|
@@ -81,6 +85,17 @@ struct SwimReport {
   double speed_bl_per_s = 0.0;
   double fitness = 0.0;         // stage-1 f over the same run (0 after a blow-up)
   bool blew_up = false;
+  glm::dvec3 displacement_m{0.0};  // p_end - p_start in the root part's starting frame
+  double mass_kg = 0.0;
+  // Muscle physics only (servo motors do not report their work): the muscles' positive work,
+  // J; cost of transport W⁺ / (m g d); mean positive power per kilogram, W/kg.
+  bool has_work = false;
+  double positive_work_j = 0.0;
+  double cost_of_transport = 0.0;
+  double power_w_per_kg = 0.0;
+  // The torso's largest roll and heading swing from their means after the first period.
+  double torso_roll_deg = 0.0;
+  double torso_yaw_deg = 0.0;
 };
 SwimReport measure_swim(const BodyPlan& plan, double seconds, const SimConfig& sim = {},
                         SwimFitnessParams params = {});
