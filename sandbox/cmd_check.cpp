@@ -35,6 +35,7 @@ Command add_check(CLI::App& root) {
                                              {"brains", c.brains.size()},
                                              {"period_s", c.genome.period},
                                              {"phase_offsets", c.genome.phase_offsets},
+                                             {"physics", physics_name(c.physics)},
                                              {"drag", drag_model_name(c.drag)}};
               std::printf("%s\n", j.dump().c_str());
             } else {
@@ -44,6 +45,11 @@ Command add_check(CLI::App& root) {
               std::printf("  genome: %zu nodes, %zu edges, period %.3f s, phase offsets %s\n", c.genome.nodes.size(),
                           c.genome.edges.size(), c.genome.period, c.genome.phase_offsets ? "on" : "off");
               std::printf("  water: %s drag\n", drag_model_name(c.drag));
+              if (c.physics == Physics::Servo)
+                std::printf("  physics: servo (bred before muscles: velocity servos, reflected universal\n"
+                            "    joints not mirror images; it swims as it was bred)\n");
+              else
+                std::printf("  physics: muscle\n");
               std::printf("  brains: %zu", c.brains.size());
               for (const BrainRecord& b : c.brains) std::printf(" \"%s\"", b.name.c_str());
               std::printf("\n");

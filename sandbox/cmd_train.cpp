@@ -125,7 +125,7 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
   const SimConfig sim = creature_sim(creature);  // in its own water
   const CreatureProbe probe = probe_creature(plan, sim);
   const Path path = curriculum ? curriculum_paths(st.settings.curriculum, st.settings.seed, 0, probe.body_length).front()
-                               : load_path(o.path);
+                               : load_path_for_body(o.path, body_length(plan));  // body lengths: this body's
   const FollowCourse course = make_course(plan, probe, path);
   const uint64_t hash = course_hash(course);
   if (o.resume && saved_hash != hash)

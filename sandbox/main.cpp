@@ -44,6 +44,8 @@ int main(int argc, char** argv) {
       evo::cli::add_train(app),
       evo::cli::add_follow(app),
       evo::cli::add_curriculum(app),
+      evo::cli::add_course(app),
+      evo::cli::add_targets(app),
   };
   try {
     app.parse(argc, argv);

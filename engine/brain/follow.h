@@ -18,6 +18,7 @@
 // - Tracking and the fitness terms: brain/tracker.h. The run ends at the path's end: once the
 //   closest point is the path's last point.
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "brain/follow_fitness.h"
@@ -83,6 +84,11 @@ class PathFollower {
   // Terms of S(t) for the last step.
   double along_speed() const { return tracker_.along_speed(); }                 // v_t, m/s
   double target_acceleration() const { return tracker_.target_acceleration(); } // a_T, m/s²
+  // Steering to a point instead of the path's heading target (brain/target_follower.h): from
+  // the next cycle on the network is fed `point` (world, m) as T; nullopt: the path's again.
+  void steer_to(const std::optional<glm::dvec3>& point) { steer_point_ = point; }
+  const PathTracker& tracker() const { return tracker_; }
+  const std::vector<double>& inputs() const { return inputs_; }  // what the network saw last
 
  private:
   void start_cycle();
@@ -100,6 +106,7 @@ class PathFollower {
   std::vector<double> targets_;
   std::vector<double> inputs_;
   PathTracker tracker_;
+  std::optional<glm::dvec3> steer_point_;
 };
 
 struct FollowRunOptions {

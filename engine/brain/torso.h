@@ -30,8 +30,5 @@ struct CreatureProbe {
 // measured until then is used.
 CreatureProbe probe_creature(const BodyPlan& plan, const SimConfig& sim = {}, double seconds = kProbeSeconds);
 
-// Index of the part whose mean distance to the centre of mass is smallest (the lowest index
-// on a tie); `mean_distance[i]` per part.
-int torso_from_distances(const std::vector<double>& mean_distance);
 
 }  // namespace evo

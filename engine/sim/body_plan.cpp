@@ -65,6 +65,17 @@ double body_length(const BodyPlan& plan) {
   return best;
 }
 
+int torso_from_distances(const std::vector<double>& mean_distance) {
+  // Mirrored limbs (a reflected edge) are exactly as far from the centre of mass; their sums
+  // differ only by rounding, which depends on the creature's orientation. A relative tie
+  // tolerance lets the lowest index win, so the torso is the same wherever the body is placed.
+  constexpr double kTie = 1e-9;
+  int best = 0;
+  for (size_t i = 1; i < mean_distance.size(); ++i)
+    if (mean_distance[i] < mean_distance[size_t(best)] * (1.0 - kTie)) best = int(i);
+  return best;
+}
+
 std::string validate_plan(const BodyPlan& plan) {
   if (plan.parts.empty()) return "body has no parts";
   if (!(plan.period > 0.0) || !std::isfinite(plan.period)) return "period must be positive";

@@ -92,6 +92,11 @@ std::vector<std::array<double, 2>> open_end_fractions(const BodyPlan& plan);
 // Longest extent of the rest pose, caps included, m: the body length used for BL/s.
 double body_length(const BodyPlan& plan);
 
+// The torso (Shim & Kim §7): the part that stays, on average, closest to the centre of mass.
+// Index of the part whose mean distance to the centre of mass is smallest (the lowest index
+// on a tie); `mean_distance[i]` per part.
+int torso_from_distances(const std::vector<double>& mean_distance);
+
 // Checks the plan is a well-formed tree with finite, positive sizes; returns "" or a reason.
 std::string validate_plan(const BodyPlan& plan);
 

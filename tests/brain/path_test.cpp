@@ -1,6 +1,9 @@
 #include "brain/path.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <numeric>
 #include <filesystem>
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -63,6 +66,82 @@ TEST(PathFile, RoundTripAndDuplicateMerging) {
   for (size_t i = 0; i < p.points.size(); ++i) EXPECT_EQ(q.points[i], p.points[i]);  // bit for bit
 }
 
+TEST(PathUnits, MetresByDefaultBodyLengthsWhenTheFileSaysSo) {
+  const std::string pts = R"("points": [[0,0,0],[3,0,4]])";
+  const Path plain = path_from_json_text("{" + pts + "}", "p");
+  EXPECT_EQ(plain.units, PathUnits::Metres);
+  EXPECT_EQ(path_from_json_text(R"({"units": "metres", )" + pts + "}", "p").units, PathUnits::Metres);
+  const Path bl = path_from_json_text(R"({"units": "body_lengths", )" + pts + "}", "p");
+  EXPECT_EQ(bl.units, PathUnits::BodyLengths);
+  EXPECT_EQ(bl.unit_m, 1.0);             // not scaled to a creature yet
+  EXPECT_DOUBLE_EQ(bl.length(), 5.0);    // body lengths
+  EXPECT_STREQ(path_units_name(bl.units), "body_lengths");
+  EXPECT_EQ(load_error(R"({"units": "feet", )" + pts + "}"),
+            R"(p.path.json: units: "feet" is not "metres" or "body_lengths")");
+  EXPECT_EQ(load_error(R"({"units": 2, )" + pts + "}"),
+            R"(p.path.json: units: not a string ("metres" or "body_lengths"))");
+  EXPECT_EQ(load_error(R"({"units": "Metres", )" + pts + "}"),
+            R"(p.path.json: units: "Metres" is not "metres" or "body_lengths")");  // exact spelling
+}
+
+TEST(PathUnits, ABodyLengthsPathIsScaledToTheBodyThatFollowsIt) {
+  const Path bl = path_from_json_text(R"({"units": "body_lengths", "points": [[0,0,0],[3,0,4],[3,1,4]]})", "p");
+  const Path big = scale_to_body(bl, 2.0, "p");
+  EXPECT_EQ(big.units, PathUnits::BodyLengths);
+  EXPECT_EQ(big.unit_m, 2.0);
+  EXPECT_EQ(big.points[1], glm::dvec3(6, 0, 8));
+  EXPECT_DOUBLE_EQ(big.length(), 12.0);
+  EXPECT_EQ(big.arc[1], 10.0);
+  // Rescaled to another body: from body lengths again, not from the first scale.
+  const Path small = scale_to_body(big, 0.5, "p");
+  EXPECT_EQ(small.unit_m, 0.5);
+  EXPECT_DOUBLE_EQ(small.points[1].x, 1.5);
+  EXPECT_DOUBLE_EQ(small.points[1].z, 2.0);
+  EXPECT_EQ(scale_to_body(big, 2.0, "p").points, big.points);  // the same body: unchanged
+  // A path in metres is every creature's.
+  const Path m = make_path({{0, 0, 0}, {3, 0, 4}});
+  const Path same = scale_to_body(m, 2.0, "p");
+  EXPECT_EQ(same.points, m.points);
+  EXPECT_EQ(same.unit_m, 1.0);
+}
+
+TEST(PathUnits, ABodyLengthsPathSavesInBodyLengths) {
+  const Path bl = path_from_json_text(
+      R"({"name": "loop", "units": "body_lengths", "points": [[0,0,0],[0.1,0.3333333333333333,2],[3,4,2]]})", "t");
+  const Path unscaled = path_from_json_text(path_to_json_text(bl), "t");
+  EXPECT_EQ(unscaled.units, PathUnits::BodyLengths);
+  EXPECT_EQ(unscaled.name, "loop");
+  EXPECT_EQ(unscaled.points, bl.points);  // bit for bit
+  const Path scaled = scale_to_body(bl, 1.68, "t");
+  const std::string text = path_to_json_text(scaled);
+  EXPECT_NE(text.find(R"("units": "body_lengths")"), std::string::npos) << text;
+  const Path back = path_from_json_text(text, "t");
+  EXPECT_EQ(back.unit_m, 1.0);
+  ASSERT_EQ(back.points.size(), bl.points.size());
+  for (size_t i = 0; i < bl.points.size(); ++i)
+    EXPECT_LT(glm::length(back.points[i] - bl.points[i]), 1e-14) << i;  // within a rounding
+  EXPECT_EQ(path_to_json_text(make_path({{0, 0, 0}, {1, 0, 0}})).find("units"), std::string::npos);
+}
+
+TEST(PathUnits, APathDegenerateOnceScaledIsAnErrorNamingFileAndField) {
+  const Path tiny = path_from_json_text(R"({"units": "body_lengths", "points": [[0,0,0],[1e-4,0,0]]})", "f.path.json");
+  const auto scale_error = [](const Path& p, double bl) -> std::string {
+    try {
+      scale_to_body(p, bl, "f.path.json");
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(scale_error(tiny, 1e-3),
+            "f.path.json: points: a path needs at least 2 distinct points, got 1 (scaled to a body length of 0.001 m)");
+  const Path wide = path_from_json_text(R"({"units": "body_lengths", "points": [[0,0,0],[0,600,0]]})", "f.path.json");
+  EXPECT_EQ(scale_error(wide, 2.0), "f.path.json: points[1][1]: beyond ±1000 m (scaled to a body length of 2 m)");
+  EXPECT_EQ(scale_error(wide, 1.5), "");
+  EXPECT_EQ(scale_error(wide, NAN), "f.path.json: units: body_lengths needs a creature's body length, got nan");
+  EXPECT_EQ(scale_error(wide, 0.0), "f.path.json: units: body_lengths needs a creature's body length, got 0");
+}
+
 TEST(PathGeometry, ArcLengthClosestPointProgress) {
   const Path p = make_path({{0, 0, 0}, {0, 0, 10}, {10, 0, 10}});
   EXPECT_DOUBLE_EQ(p.length(), 20.0);
@@ -114,12 +193,18 @@ TEST(PathPresets, AllLoadAndAreSizedForMetreLongCreatures) {
   for (const auto& e : std::filesystem::directory_iterator(test::asset("paths"))) {
     if (e.path().string().find(".path.json") == std::string::npos) continue;
     const Path p = load_path(e.path().string());
-    // At least a few body lengths; at most about a minute at 2-3 m/s.
-    EXPECT_GE(p.length(), 20.0) << e.path();
-    EXPECT_LE(p.length(), 150.0) << e.path();
+    if (p.units == PathUnits::BodyLengths) {
+      // 30-90 s at 1 BL/s.
+      EXPECT_GE(p.length(), 30.0) << e.path();
+      EXPECT_LE(p.length(), 90.0) << e.path();
+    } else {
+      // At least a few body lengths; at most about a minute at 2-3 m/s.
+      EXPECT_GE(p.length(), 20.0) << e.path();
+      EXPECT_LE(p.length(), 150.0) << e.path();
+    }
     ++count;
   }
-  EXPECT_GE(count, 9);
+  EXPECT_GE(count, 13);
   for (const char* name : {"straight", "train-wave", "train-turns", "s-curve", "spiral", "heart", "circle",
                            "lane-change", "zigzag"})
     EXPECT_NO_THROW(test::preset(name));
@@ -147,6 +232,54 @@ TEST(PathPresets, UnseenPathsBendNoTighterThanTheDarterTurns) {
     EXPECT_GE(tightest_bend(test::preset(name)), 9.9) << name;
   EXPECT_GT(tightest_bend(test::preset("spiral")), 11.5);  // radius 12 m
   EXPECT_NEAR(tightest_bend(test::preset("heart")), 10.0, 0.1);
+}
+
+// Turn between consecutive segments at every interior point, degrees.
+std::vector<double> turns_deg(const Path& p) {
+  std::vector<double> t;
+  for (int k = 1; k < p.segments(); ++k)
+    t.push_back(std::acos(std::clamp(glm::dot(p.direction(k - 1), p.direction(k)), -1.0, 1.0)) * 180.0 / M_PI);
+  return t;
+}
+
+TEST(PathPresets, TheTightOnesAreInBodyLengthsWithRealCornersAndTurns) {
+  for (const char* name : {"square", "hairpin", "slalom-tight", "figure-eight"}) {
+    const Path p = test::preset(name);
+    EXPECT_EQ(p.units, PathUnits::BodyLengths) << name;
+    EXPECT_EQ(p.points.front().y, 0.0) << name;  // on one level
+  }
+  // The metre presets stay metres: the bundled brains were trained and measured on them.
+  for (const char* name : {"straight", "train-wave", "train-turns", "s-curve", "spiral", "heart", "circle",
+                           "lane-change", "zigzag"})
+    EXPECT_EQ(test::preset(name).units, PathUnits::Metres) << name;
+  // The square: four sharp right angles, nothing else bends.
+  const std::vector<double> square = turns_deg(test::preset("square"));
+  EXPECT_EQ(std::count_if(square.begin(), square.end(), [](double a) { return std::abs(a - 90.0) < 1e-6; }), 4);
+  EXPECT_EQ(std::count_if(square.begin(), square.end(), [](double a) { return a > 1e-6; }), 4);
+  // The others bend on arcs of 1.5 BL (to the 4 decimals of the file), by 180 degrees one way
+  // and back (hairpin), 180 each way (slalom), 360 each way (figure-eight): the heading about
+  // +Y, summed.
+  for (const char* name : {"hairpin", "slalom-tight", "figure-eight"})
+    EXPECT_NEAR(tightest_bend(test::preset(name)), 1.5, 0.01) << name;
+  const auto heading_range = [](const Path& p) {
+    double h = 0.0, lo = 0.0, hi = 0.0;
+    for (int k = 1; k < p.segments(); ++k) {
+      const glm::dvec3 a = p.direction(k - 1), b = p.direction(k);
+      h += std::atan2(glm::cross(a, b).y, glm::dot(a, b)) * 180.0 / M_PI;
+      lo = std::min(lo, h);
+      hi = std::max(hi, h);
+    }
+    return std::array<double, 3>{lo, hi, h};
+  };
+  const std::array<double, 3> hairpin = heading_range(test::preset("hairpin"));
+  EXPECT_NEAR(hairpin[1] - hairpin[0], 180.0, 0.1);
+  EXPECT_NEAR(hairpin[2], 0.0, 0.1);  // it ends heading as it started
+  const std::array<double, 3> eight = heading_range(test::preset("figure-eight"));
+  // (Chords: at a change from one loop to the other the heading is half a 9.5 degree step short.)
+  EXPECT_NEAR(eight[1] - eight[0], 360.0 - 9.47 / 2, 0.1);
+  const std::array<double, 3> slalom = heading_range(test::preset("slalom-tight"));
+  EXPECT_NEAR(slalom[1] - slalom[0], 180.0 - 9.5, 0.5);  // short by half a 9.5 degree step at each end
+  EXPECT_NEAR(slalom[2], 0.0, 0.1);
 }
 
 }  // namespace
