@@ -46,12 +46,13 @@ TEST(TimeStep, TheBundledChampionSwimsTheSameAtAFinerStep) {
   EXPECT_NEAR(coarse, fine, 0.03 * fine);
 }
 
-// The bundled open-ends champion (assets/creatures/streak: `evolve --drag open-ends`,
+// The servo-era open-ends champion (tests/evolve/data/streak, retired from assets/ because
+// its speed came from the servo-era mirror rule; bred with `evolve --drag open-ends`,
 // 300 x 300 x 1500, seed 1, phase genes; 10 links, 2.75 m), in the water its file names:
 // 4.661 m/s at dt = 0.01 and 4.626 m/s at 0.00125 over 20 s, 1.70 and 1.68 BL/s. Finer
 // steps scatter by 2-4 % either way (4.45 at 0.005, 4.44 at 0.000625) without a trend.
 TEST(TimeStep, TheOpenEndsChampionSwimsOverOneAndAHalfBodyLengthsASecondAtAnyStep) {
-  const Creature c = load_creature(std::string(EVQ_SOURCE_DIR) + "/assets/creatures/streak.creature.json");
+  const Creature c = load_creature(std::string(EVQ_SOURCE_DIR) + "/tests/evolve/data/streak.creature.json");
   ASSERT_EQ(c.drag, DragModel::OpenEnds);
   const BodyPlan plan = expand(c.genome);
   const double unchanged = SimConfig{}.max_joint_speed;

@@ -191,7 +191,7 @@ TEST(SwimStart, ARepeatingGaitLoopsFromTheFirstSettledKey) {
 // from the first settled key its loop missed by 410 mm and 53 degrees. Among the starts of 12
 // periods one closes about eight times better; the rest of the miss is spread over the loop.
 TEST(SwimStart, AnIrregularGaitLoopsFromItsBestClosingStart) {
-  const Creature streak = load_creature(std::string(EVQ_SOURCE_DIR) + "/assets/creatures/streak.creature.json");
+  const Creature streak = load_creature(std::string(EVQ_SOURCE_DIR) + "/tests/evolve/data/streak.creature.json");
   const BodyPlan plan = expand(streak.genome);
   SwimSampling first;
   first.physics = streak.physics;

@@ -141,8 +141,9 @@ TEST(CreatureFile, AFileWithoutAPhysicsStampIsServoEraAndIsWrittenBackAsItWas) {
   EXPECT_EQ(c.drag, DragModel::OpenEnds);
   EXPECT_EQ(Json::parse(creature_to_json_text(c))["drag"], "open-ends");
   // The committed servo-era creatures: read and written back byte for byte.
-  for (const char* name : {"darter", "streak", "darter-follow"}) {  // written by the program (fish is by hand)
-    const std::string path = std::string(EVQ_SOURCE_DIR) + "/assets/creatures/" + name + ".creature.json";
+  // Written by the program (fish is by hand); streak is kept as a test file since it retired.
+  for (const char* name : {"assets/creatures/darter", "tests/evolve/data/streak", "assets/creatures/darter-follow"}) {
+    const std::string path = std::string(EVQ_SOURCE_DIR) + "/" + name + ".creature.json";
     std::ifstream in(path);
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     const Creature old = creature_from_json_text(text, path);

@@ -83,7 +83,7 @@ TEST(EvolveCommand, TheDragModelIsChosenOnceAndKeptOnResume) {
   if (!std::filesystem::exists(EVQ_BINARY)) GTEST_SKIP() << "evoquarium not built";
   // The bundled open-ends champion swims three times as far in its own water, which its
   // file names, as in the default one.
-  const std::string streak = std::string(EVQ_SOURCE_DIR) + "/assets/creatures/streak.creature.json";
+  const std::string streak = std::string(EVQ_SOURCE_DIR) + "/tests/evolve/data/streak.creature.json";
   Result r = run("swim --seconds 5 --json --creature " + streak);
   ASSERT_EQ(r.code, 0) << r.out;
   const auto open = nlohmann::json::parse(r.out);
