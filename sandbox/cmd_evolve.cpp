@@ -6,6 +6,7 @@
 #include <string>
 
 #include "commands.h"
+#include "distributed.h"
 #include "core/error.h"
 #include "core/progress.h"
 #include "evolve/checkpoint.h"
@@ -31,6 +32,7 @@ struct EvolveOptions {
   DragModel drag = SimConfig{}.drag_model;
   std::string out;
   bool resume = false;
+  double mpi_timeout = kDefaultMpiTimeout;
 };
 
 // With --resume the checkpoint's settings rule; an option given again must agree with them
@@ -80,20 +82,30 @@ int run_evolve(const EvolveOptions& o, const CLI::App* app) {
   std::filesystem::create_directories(o.out, ec);
   if (ec) throw InputError(input_message(o.out, "", "cannot create directory: " + ec.message()));
 
-  ThreadEvaluator evaluator(o.threads);
+  const std::unique_ptr<Evaluator> evaluator = make_swim_evaluator(o.threads, o.mpi_timeout);
   const EvolutionSettings& s = state.settings;
-  std::fprintf(stderr, "evolve: population %d, generations %d, %d steps of %.3g s, %s drag, seed %llu, %d threads%s -> %s\n",
+  std::fprintf(stderr, "evolve: population %d, generations %d, %d steps of %.3g s, %s drag, seed %llu, %d threads%s%s -> %s\n",
                s.population, s.generations, s.trial.steps, s.trial.sim.dt, drag_model_name(s.trial.sim.drag_model),
-               (unsigned long long)s.seed,
-               evaluator.concurrency(), o.resume ? " (resumed)" : "", o.out.c_str());
+               (unsigned long long)s.seed, evaluator->concurrency(),
+               mpi_ranks() > 1 ? (" on " + std::to_string(mpi_ranks()) + " MPI ranks").c_str() : "",
+               o.resume ? " (resumed)" : "", o.out.c_str());
   ProgressBar bar("evolve", s.generations, state.generation + 1);
   std::string status;
   while (!state.finished()) {
     const int gen = state.generation + 1;
-    const GenerationStats g = run_generation(state, evaluator, [&](size_t done, size_t total) {
-      // Stay short of the next whole unit: the generation counts as done once its files are written.
-      bar.update(gen + 0.999 * (total ? double(done) / double(total) : 1.0), status);
-    });
+    GenerationStats g;
+    try {
+      g = run_generation(state, *evaluator, [&](size_t done, size_t total) {
+        // Stay short of the next whole unit: the generation counts as done once its files are written.
+        bar.update(gen + 0.999 * (total ? double(done) / double(total) : 1.0), status);
+      });
+    } catch (const std::runtime_error& e) {
+      if (mpi_ranks() == 1) throw;
+      bar.finish();
+      // A lost rank: the files are those of the last complete generation (state is unchanged).
+      throw std::runtime_error(std::string(e.what()) + "; " + o.out + " holds generation " +
+                               std::to_string(state.generation) + " complete (--resume continues)");
+    }
     char line[192];
     std::snprintf(line, sizeof line,
                   "gen %d best %.3f (%.2f BL/s) mean %.3f min %.3f | blowups %d cutoffs %d | %.0f evals/s, %d reused",
@@ -145,6 +157,7 @@ Command add_evolve(CLI::App& root) {
   add_drag_option(app, o->drag);
   app->add_option("--out", o->out, "Output directory")->required();
   app->add_flag("--resume", o->resume, "Continue the run saved in DIR/checkpoint.json");
+  add_mpi_timeout_option(app, o->mpi_timeout);
   return {app, [o, app] { return run_evolve(*o, app); }};
 }
 

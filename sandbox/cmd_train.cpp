@@ -12,6 +12,7 @@
 #include "brain/train_files.h"
 #include "brain/train_run.h"
 #include "commands.h"
+#include "distributed.h"
 #include "core/error.h"
 #include "genome/creature_file.h"
 #include "genome/expand.h"
@@ -27,6 +28,7 @@ struct TrainOptions {
   uint64_t seed = 1;
   double heading_failure = kTrainHeadingFailureBl;
   bool resume = false;
+  double mpi_timeout = kDefaultMpiTimeout;
 };
 
 // With --resume the checkpoint's settings rule; an option given again must agree with them.
@@ -87,18 +89,28 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
   const TrainSettings& s = st.settings;
   std::fprintf(stderr,
                "train: %s on %s: %d motors, %d hidden units (%zu weights), body %.2f m, torso part %d\n"
-               "train: population %d, generations %d, %d steps of %.3g s, heading failure %.3g BL, seed %llu%s -> %s\n",
+               "train: population %d, generations %d, %d steps of %.3g s, heading failure %.3g BL, seed %llu%s%s -> %s\n",
                o.creature.c_str(), o.path.c_str(), course.dof, st.hidden, NetworkShape{course.dof, st.hidden}.weight_count(),
                course.body_length, course.torso, s.population, s.generations, s.steps, s.follow.sim.dt,
                s.follow.heading_failure_bl,
-               (unsigned long long)s.seed, o.resume ? " (resumed)" : "", o.out.c_str());
+               (unsigned long long)s.seed, mpi_ranks() > 1 ? (", " + std::to_string(mpi_ranks()) + " MPI ranks").c_str() : "",
+               o.resume ? " (resumed)" : "", o.out.c_str());
   TrainRunOptions ro;
   ro.out_dir = o.out;
   ro.brain_name = o.brain_name;
   ro.trained_on = std::filesystem::path(o.path).filename().string();
   ro.threads = o.threads;
+  const std::unique_ptr<BrainEvaluator> distributed = make_brain_evaluator(o.threads, o.mpi_timeout, creature, path);
+  ro.evaluator = distributed.get();
   const auto t0 = std::chrono::steady_clock::now();
-  run_training(st, course, creature, ro);
+  try {
+    run_training(st, course, creature, ro);
+  } catch (const std::runtime_error& e) {
+    if (!distributed) throw;
+    // A lost rank: the files are those of the last complete generation (st is unchanged).
+    throw std::runtime_error(std::string(e.what()) + "; " + o.out + " holds generation " +
+                             std::to_string(st.generation) + " complete (--resume continues)");
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // Files again, so a resume of a finished run still leaves them complete.
   write_train_files(o.out, st, hash, creature, o.brain_name, ro.trained_on);
@@ -138,6 +150,7 @@ Command add_train(CLI::App& root) {
   app->add_option("--brain-name", o->brain_name, "Name of the brain in the output creature (default \"follow\")");
   app->add_option("--out", o->out, "Output directory")->required();
   app->add_flag("--resume", o->resume, "Continue the run saved in DIR/checkpoint.json");
+  add_mpi_timeout_option(app, o->mpi_timeout);
   return {app, [o, app] { return run_train(*o, app); }};
 }
 

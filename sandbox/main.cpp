@@ -7,11 +7,18 @@
 
 #include "commands.h"
 #include "core/error.h"
+#include "distributed.h"
+#if EVQ_HAVE_MPI
+#include "dist/job_kinds.h"
+#include "dist/mpi_session.h"
+#endif
 #if EVQ_HAVE_GUI
 #include "gui.h"
 #endif
 
-int main(int argc, char** argv) {
+namespace {
+
+int run_command(int argc, char** argv) {
   CLI::App app{"Evoquarium: virtual sea creatures that evolve to swim, then learn to follow any path.\n"
                "Run with no command to open the sandbox (or, with no display, the headless demo)."};
   app.require_subcommand(0, 1);
@@ -80,4 +87,30 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "evoquarium: error: %s\n", e.what());
     return 1;
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+#if EVQ_HAVE_MPI
+  // Under mpirun rank 0 runs the command and the other ranks evaluate for it (dist/mpi_session.h).
+  if (evo::dist::launched_by_mpi()) {
+    try {
+      evo::dist::MpiSession session(&argc, &argv);
+      if (!session.startup_error().empty()) {
+        if (!session.is_worker()) std::fprintf(stderr, "evoquarium: %s\n", session.startup_error().c_str());
+        return session.finish(1);
+      }
+      if (session.is_worker()) return session.serve(evo::dist::standard_job_kinds());
+      evo::cli::set_mpi_session(&session);
+      const int code = run_command(argc, argv);
+      evo::cli::set_mpi_session(nullptr);
+      return session.finish(code);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "evoquarium: error: %s\n", e.what());
+      return 1;
+    }
+  }
+#endif
+  return run_command(argc, argv);
 }

@@ -9,6 +9,7 @@ packages=(
   libode-dev libglfw3-dev libglm-dev libimgui-dev
   libtinygltf-dev nlohmann-json3-dev libstb-dev libcli11-dev
   libgtest-dev libbenchmark-dev
+  libopenmpi-dev openmpi-bin
   xvfb xauth libgl1-mesa-dri libgl-dev libegl-dev
 )
 

@@ -10,7 +10,13 @@
 namespace evo {
 
 void run_training(TrainState& st, const FollowCourse& course, const Creature& base, const TrainRunOptions& o) {
-  ThreadPool pool(o.threads, [] { ensure_ode_thread(); });
+  std::unique_ptr<ThreadPool> pool;
+  std::unique_ptr<ThreadBrainEvaluator> threads;
+  if (!o.evaluator) {
+    pool = std::make_unique<ThreadPool>(o.threads, [] { ensure_ode_thread(); });
+    threads = std::make_unique<ThreadBrainEvaluator>(*pool);
+  }
+  BrainEvaluator& evaluator = o.evaluator ? *o.evaluator : *threads;
   const uint64_t hash = course_hash(course);
   std::unique_ptr<ProgressBar> bar;
   if (o.show_progress)
@@ -18,7 +24,7 @@ void run_training(TrainState& st, const FollowCourse& course, const Creature& ba
   std::string status;
   while (!st.finished()) {
     const int g = st.generation + 1;
-    const TrainGenerationStats stats = run_training_generation(st, course, pool, [&](size_t done, size_t total) {
+    const TrainGenerationStats stats = run_training_generation(st, course, evaluator, [&](size_t done, size_t total) {
       if (bar) bar->update(g + double(done) / double(total), status);
     });
     char buf[160];

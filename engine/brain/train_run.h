@@ -7,6 +7,7 @@
 #include <string>
 
 #include "brain/train_files.h"
+#include "brain/brain_evaluator.h"
 #include "brain/trainer.h"
 #include "genome/creature.h"
 
@@ -17,6 +18,7 @@ struct TrainRunOptions {
   std::string brain_name = "follow";
   std::string trained_on;            // recorded in the brain (the path's file name)
   int threads = 0;                   // 0: every core
+  BrainEvaluator* evaluator = nullptr;  // evaluates the generations if set (then `threads` is unused)
   bool show_progress = true;
   std::FILE* progress_out = stderr;
 };

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <mutex>
 
+#include "brain/brain_evaluator.h"
 #include "brain/network.h"
 #include "core/thread_pool.h"
 #include "evolve/selection.h"
@@ -133,6 +133,12 @@ FollowResult evaluate_brain(const std::vector<double>& weights, int hidden, cons
 
 TrainGenerationStats run_training_generation(TrainState& st, const FollowCourse& course, ThreadPool& pool,
                                              const std::function<void(size_t, size_t)>& on_progress) {
+  ThreadBrainEvaluator evaluator(pool);
+  return run_training_generation(st, course, evaluator, on_progress);
+}
+
+TrainGenerationStats run_training_generation(TrainState& st, const FollowCourse& course, BrainEvaluator& evaluator,
+                                             const std::function<void(size_t, size_t)>& on_progress) {
   const TrainSettings& s = st.settings;
   const int generation = st.generation + 1;
   const size_t weight_count = NetworkShape{st.dof, st.hidden}.weight_count();
@@ -141,20 +147,22 @@ TrainGenerationStats run_training_generation(TrainState& st, const FollowCourse&
 
   // Unchanged elites keep their result while t_c holds: the run is deterministic.
   std::vector<size_t> pending;
+  std::vector<const std::vector<double>*> weights;
   for (size_t i = 0; i < pop.size(); ++i)
-    if (!pop[i].evaluated || pop[i].evaluated_check_time != st.check_time) pending.push_back(i);
-  std::mutex progress_mutex;
-  size_t done = 0;
-  pool.parallel_for(pending.size(), [&](size_t k) {
+    if (!pop[i].evaluated || pop[i].evaluated_check_time != st.check_time) {
+      pending.push_back(i);
+      weights.push_back(&pop[i].weights);
+    }
+  std::function<void(size_t)> progress;
+  if (on_progress) progress = [&](size_t done) { on_progress(done, pending.size()); };
+  const std::vector<FollowResult> results =
+      evaluator.evaluate(weights, course, BrainTrial{st.hidden, s, st.check_time}, progress);
+  for (size_t k = 0; k < pending.size(); ++k) {
     BrainIndividual& ind = pop[pending[k]];
-    ind.result = evaluate_brain(ind.weights, st.hidden, course, s, st.check_time);
+    ind.result = results[k];
     ind.evaluated = true;
     ind.evaluated_check_time = st.check_time;
-    if (on_progress) {
-      std::lock_guard<std::mutex> lock(progress_mutex);
-      on_progress(++done, pending.size());
-    }
-  });
+  }
 
   TrainGenerationStats g;
   g.generation = generation;

@@ -45,6 +45,7 @@
 namespace evo {
 
 class ThreadPool;
+class BrainEvaluator;  // brain/brain_evaluator.h
 
 inline constexpr double kTrainHeadingFailureBl = 1.5;
 inline constexpr double kMaxCheckTimeGrowth = 0.05;  // of T per generation: αT to T in 15 generations at best
@@ -131,8 +132,12 @@ FollowResult evaluate_brain(const std::vector<double>& weights, int hidden, cons
                             const TrainSettings& s, double check_time);
 
 // Makes (generation 0: initial_brains; later: next_brain_generation) and evaluates the next
-// generation on `pool`, updates t_c, appends and returns its statistics. `on_progress(done,
-// total)` after each evaluation, never concurrently with itself.
+// generation with `evaluator`, updates t_c, appends and returns its statistics. `on_progress(done,
+// total)` after each evaluation, never concurrently with itself. If evaluation throws, the
+// state is unchanged.
+TrainGenerationStats run_training_generation(TrainState& st, const FollowCourse& course, BrainEvaluator& evaluator,
+                                             const std::function<void(size_t, size_t)>& on_progress = {});
+// The same on this machine's `pool` (ThreadBrainEvaluator).
 TrainGenerationStats run_training_generation(TrainState& st, const FollowCourse& course, ThreadPool& pool,
                                              const std::function<void(size_t, size_t)>& on_progress = {});
 
