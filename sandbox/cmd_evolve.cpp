@@ -152,7 +152,7 @@ Command add_evolve(CLI::App& root) {
   app->add_option("--steps", o->steps, "Simulation steps of 0.01 s per evaluation (default 1000; paper 1000-2000)")
       ->check(CLI::Range(1, 10000000));
   app->add_option("--seed", o->seed, "Run seed: the same seed gives the same run on any thread count (default 1)");
-  app->add_option("--threads", o->threads, "Evaluation threads (default 0: every core)")->check(CLI::Range(0, 1024));
+  app->add_option("--threads", o->threads, "Evaluation threads (default 0: every core it may use; under mpirun, of each rank)")->check(CLI::Range(0, 1024));
   app->add_flag("--phase-offsets", o->phase_offsets, "Evolve a phase shift per motor (paper §9; default off)");
   add_drag_option(app, o->drag);
   app->add_option("--out", o->out, "Output directory")->required();

@@ -146,7 +146,7 @@ Command add_train(CLI::App& root) {
                   "Heading failure in training beyond this distance from the path, in body lengths (default 1.5)")
       ->check(finite_range(0.1, 100.0));
   app->add_option("--seed", o->seed, "Run seed: the same seed gives the same run on any thread count (default 1)");
-  app->add_option("--threads", o->threads, "Evaluation threads (default 0: every core)")->check(CLI::Range(0, 1024));
+  app->add_option("--threads", o->threads, "Evaluation threads (default 0: every core it may use; under mpirun, of each rank)")->check(CLI::Range(0, 1024));
   app->add_option("--brain-name", o->brain_name, "Name of the brain in the output creature (default \"follow\")");
   app->add_option("--out", o->out, "Output directory")->required();
   app->add_flag("--resume", o->resume, "Continue the run saved in DIR/checkpoint.json");

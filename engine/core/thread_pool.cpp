@@ -2,9 +2,16 @@
 
 #include <algorithm>
 
+#include <sched.h>
+
 namespace evo {
 
 int ThreadPool::default_threads() {
+  // The cores this process may run on: fewer than the machine's when it is bound to some
+  // (taskset, a container's CPU set, mpirun binding each rank to a core).
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) > 0) return CPU_COUNT(&set);
   return int(std::max(1u, std::thread::hardware_concurrency()));
 }
 

@@ -15,7 +15,7 @@ namespace evo {
 
 class ThreadPool {
  public:
-  // threads <= 0 means std::thread::hardware_concurrency() (at least 1). `on_thread_start`
+  // threads <= 0 means default_threads(): the cores this process may run on. `on_thread_start`
   // runs once in each worker before its first item, e.g. evo::ensure_ode_thread.
   explicit ThreadPool(int threads = 0, std::function<void()> on_thread_start = {});
   ~ThreadPool();

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include <gtest/gtest.h>
+#include <sched.h>
 
 namespace evo {
 namespace {
@@ -76,6 +77,22 @@ TEST(ThreadPool, DefaultIsEveryCore) {
   ThreadPool pool;
   EXPECT_EQ(pool.size(), ThreadPool::default_threads());
   EXPECT_GE(ThreadPool::default_threads(), 1);
+}
+
+// mpirun binds each rank to a core, taskset and containers to a few: "every core" is those.
+TEST(ThreadPool, DefaultCountsOnlyTheCoresThisProcessIsBoundTo) {
+  cpu_set_t all;
+  ASSERT_EQ(sched_getaffinity(0, sizeof all, &all), 0);
+  EXPECT_EQ(ThreadPool::default_threads(), CPU_COUNT(&all));
+  int first = 0;
+  while (!CPU_ISSET(first, &all)) ++first;
+  cpu_set_t one;
+  CPU_ZERO(&one);
+  CPU_SET(first, &one);
+  ASSERT_EQ(sched_setaffinity(0, sizeof one, &one), 0);
+  const int bound = ThreadPool::default_threads();
+  ASSERT_EQ(sched_setaffinity(0, sizeof all, &all), 0);
+  EXPECT_EQ(bound, 1);
 }
 
 }  // namespace
