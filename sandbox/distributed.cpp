@@ -24,10 +24,14 @@ int mpi_ranks() { return 1; }
 #endif
 
 void add_mpi_timeout_option(CLI::App* app, double& seconds) {
+#if !EVQ_HAVE_MPI
+  (void)app, (void)seconds;  // a build without MPI has no workers to wait for
+#else
   app->add_option("--mpi-timeout", seconds,
                   "Under mpirun: end the run when a worker holding work sends nothing for this many\n"
                   "seconds (busy workers send a heartbeat every 0.5 s; default 30)")
       ->check(finite_range(1.0, 86400.0));
+#endif
 }
 
 std::unique_ptr<Evaluator> make_swim_evaluator(int threads, double mpi_timeout) {

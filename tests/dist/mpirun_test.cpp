@@ -221,7 +221,7 @@ TEST(MpirunFaults, ATrainingWorkerThatStopsAnsweringEndsTheRunWithOneLineNamingI
   const std::string common = " train --creature " + asset("creatures/darter.creature.json") + " --path " +
                              asset("paths/s-curve.path.json") + " --population 10 --steps 600 --seed 6";
   auto job = std::async(std::launch::async, [&] {
-    return run(mpirun(3) + evq() + common + " --generations 1000 --threads 1 --mpi-timeout 2 --out " + dir);
+    return run(mpirun(3) + evq() + common + " --generations 1000 --threads 1 --mpi-timeout 3 --out " + dir);
   });
   const KillJobOnExit cleanup{dir};
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
@@ -236,7 +236,7 @@ TEST(MpirunFaults, ATrainingWorkerThatStopsAnsweringEndsTheRunWithOneLineNamingI
   const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - stopped).count();
   ::kill(pid, SIGKILL);  // in case Open MPI left it (it should not)
   EXPECT_NE(r.code, 0) << r.out;
-  EXPECT_GE(waited, 1.9);
+  EXPECT_GE(waited, 2.9);
   EXPECT_LT(waited, 30.0);
   // Our one line: which rank, why, and where the run stands.
   std::istringstream lines(r.out);
@@ -249,7 +249,7 @@ TEST(MpirunFaults, ATrainingWorkerThatStopsAnsweringEndsTheRunWithOneLineNamingI
     }
   EXPECT_EQ(ours, 1) << r.out;
   EXPECT_NE(said.find("worker rank 2 on "), std::string::npos) << said;
-  EXPECT_NE(said.find("sent nothing for 2 s"), std::string::npos) << said;
+  EXPECT_NE(said.find("sent nothing for 3 s"), std::string::npos) << said;
   EXPECT_NE(said.find("--resume continues"), std::string::npos) << said;
   const int saved = nlohmann::json::parse(evo::read_file(dir + "/checkpoint.json"))["generation"].get<int>();
   EXPECT_NE(said.find("holds generation " + std::to_string(saved) + " complete"), std::string::npos) << said;
