@@ -70,7 +70,6 @@ std::vector<std::string> TaskFarm::run(const FarmJob& job, const std::function<v
   const uint64_t id = ++job_;
   const size_t n = job.count;
   std::vector<std::string> results(n);
-  timings_.assign(n, ItemTiming{});
   if (n == 0) return results;
   for (Worker& w : workers_) {
     t.send(w.rank, kContext, WireWriter().pod(id).text(job.kind).text(job.context).take());
@@ -81,7 +80,6 @@ std::vector<std::string> TaskFarm::run(const FarmJob& job, const std::function<v
   struct LocalDone {
     size_t index;
     std::string bytes;
-    double seconds;
     std::exception_ptr error;
   };
   struct Local {
@@ -107,9 +105,8 @@ std::vector<std::string> TaskFarm::run(const FarmJob& job, const std::function<v
 
   size_t next = 0, done = 0;
   int local_in_flight = 0;  // as this thread counts them (local.in_flight drops when a task ends)
-  auto finished = [&](size_t index, int rank, double seconds, std::string bytes) {
+  auto finished = [&](size_t index, std::string bytes) {
     results[index] = std::move(bytes);
-    timings_[index] = ItemTiming{index, rank, seconds};
     ++done;
     if (on_progress) on_progress(done);
   };
@@ -124,14 +121,12 @@ std::vector<std::string> TaskFarm::run(const FarmJob& job, const std::function<v
         ++local.in_flight;
       }
       local_.submit([&, i] {
-        LocalDone d{i, {}, 0.0, nullptr};
-        const auto t0 = std::chrono::steady_clock::now();
+        LocalDone d{i, {}, nullptr};
         try {
           d.bytes = job.evaluate_local(i);
         } catch (...) {
           d.error = std::current_exception();
         }
-        d.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         {
           std::lock_guard<std::mutex> lock(local.mutex);
           local.done.push_back(std::move(d));
@@ -158,10 +153,9 @@ std::vector<std::string> TaskFarm::run(const FarmJob& job, const std::function<v
       WireReader in(m.bytes);
       if (m.tag == kResult) {
         const uint64_t job_id = in.pod<uint64_t>(), index = in.pod<uint64_t>();
-        const double seconds = in.pod<double>();
         if (job_id != id || index >= n) continue;
         --w.in_flight;
-        finished(size_t(index), w.rank, seconds, in.text());
+        finished(size_t(index), in.text());
       } else if (m.tag == kFailure) {
         const uint64_t job_id = in.pod<uint64_t>(), index = in.pod<uint64_t>();
         const std::string what = in.text();
@@ -179,7 +173,7 @@ std::vector<std::string> TaskFarm::run(const FarmJob& job, const std::function<v
       --local_in_flight;
       any = true;
       if (d.error) std::rethrow_exception(d.error);
-      finished(d.index, 0, d.seconds, std::move(d.bytes));
+      finished(d.index, std::move(d.bytes));
     }
     t.progress();
     if (done == n) break;

@@ -32,21 +32,13 @@ struct FarmJob {
   std::function<std::string(size_t)> evaluate_local;  // result bytes of item i, on rank 0's threads
 };
 
-// Where and how long item `index` of the last job was evaluated.
-struct ItemTiming {
-  size_t index = 0;
-  int rank = 0;
-  double seconds = 0.0;
-};
-
 class TaskFarm {
  public:
   TaskFarm(MpiSession& session, int threads, double timeout_s);
   // Results of items 0..count-1, in order. `on_progress(done)` on this thread after each.
   std::vector<std::string> run(const FarmJob& job, const std::function<void(size_t done)>& on_progress = {});
 
-  int concurrency() const;                    // evaluation threads over all ranks
-  const std::vector<ItemTiming>& timings() const { return timings_; }
+  int concurrency() const;  // evaluation threads over all ranks
   bool lost() const { return lost_; }
 
  private:
@@ -65,7 +57,6 @@ class TaskFarm {
   EvalThreads local_;
   std::vector<Worker> workers_;
   uint64_t job_ = 0;
-  std::vector<ItemTiming> timings_;
   bool lost_ = false;
 };
 

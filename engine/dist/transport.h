@@ -17,7 +17,7 @@ enum Tag : int {
   kHello,      // worker -> rank 0: int threads, text host
   kContext,    // rank 0 -> worker: u64 job, text kind, text context
   kTask,       // rank 0 -> worker: u64 job, u64 index, text item
-  kResult,     // worker -> rank 0: u64 job, u64 index, double seconds, text result
+  kResult,     // worker -> rank 0: u64 job, u64 index, text result
   kFailure,    // worker -> rank 0: u64 job, u64 index, text what went wrong
   kBeat,       // worker -> rank 0: still working (sent while it holds tasks)
   kStop,       // rank 0 -> worker

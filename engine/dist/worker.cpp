@@ -75,10 +75,7 @@ int MpiSession::serve(const JobKinds& kinds) {
             WireWriter out;
             int tag = kResult;
             try {
-              const auto t0 = std::chrono::steady_clock::now();
-              std::string result = (*evaluate)(*item);
-              const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-              out.pod(task_job).pod(index).pod(seconds).text(result);
+              out.pod(task_job).pod(index).text((*evaluate)(*item));
             } catch (const std::exception& e) {
               tag = kFailure;
               out.pod(task_job).pod(index).text(e.what());

@@ -46,9 +46,13 @@ Result run(const std::string& args) {
 std::string evq() { return EVQ_BINARY; }
 
 // One machine: more ranks than cores (--oversubscribe), and as root Open MPI wants consent.
-std::string mpirun(int ranks) {
-  return std::string(EVQ_MPIEXEC) + " --allow-run-as-root --oversubscribe -np " + std::to_string(ranks) + " ";
+// Under AddressSanitizer (make test-asan) leak checking is off for the ranks: Open MPI's
+// runtime keeps allocations to the end by design, and LeakSanitizer would fail every rank.
+std::string mpiexec() {
+  return "ASAN_OPTIONS=\"${ASAN_OPTIONS}:detect_leaks=0\" " + std::string(EVQ_MPIEXEC) +
+         " --allow-run-as-root --oversubscribe ";
 }
+std::string mpirun(int ranks) { return mpiexec() + "-np " + std::to_string(ranks) + " "; }
 
 bool have_mpirun() { return fs::exists(EVQ_BINARY) && fs::exists(EVQ_MPIEXEC); }
 
@@ -267,7 +271,7 @@ TEST(MpirunIdentity, AWorkerOfAnotherBuildStopsTheJobInOneLineBeforeAnyWork) {
   if (!have_mpirun() || !fs::exists(EVQ_DIST_PEER)) GTEST_SKIP() << "evoquarium, its peer or mpirun missing";
   const evo::test::ScratchDir d("mpi_identity");
   const std::string dir = d.file("run");
-  const Result r = run(std::string(EVQ_MPIEXEC) + " --allow-run-as-root --oversubscribe -np 1 " + evq() +
+  const Result r = run(mpiexec() + "-np 1 " + evq() +
                        " evolve --population 4 --generations 1 --steps 10 --out " + dir + " : -np 1 " + EVQ_DIST_PEER);
   EXPECT_NE(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("evoquarium: rank 1 on "), std::string::npos) << r.out;
