@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <string>
 
-#include "brain/train_files.h"
 #include "brain/brain_evaluator.h"
+#include "brain/train_files.h"
 #include "brain/trainer.h"
 #include "genome/creature.h"
 

@@ -19,7 +19,13 @@ namespace {
 // How often a busy worker tells rank 0 it is alive; rank 0's timeout is many of these.
 constexpr double kBeatSeconds = 0.5;
 // The loop's period when nothing happens: a task waits at most this long to be picked up.
-constexpr double kPollSeconds = 0.0005;
+// Each wake costs some 20 us of a core (measured: an idle worker polling every 0.5 ms took
+// 4.7 % of one), so an idle worker, whose next task comes only with the next generation or
+// job, looks less often than a busy one or one that has just sent a result, whose next task
+// answers it.
+constexpr double kBusyPollSeconds = 0.0005;
+constexpr double kIdlePollSeconds = 0.005;
+constexpr double kBusyAfterSeconds = 0.05;  // "just": a result or a message this recently
 }  // namespace
 
 int MpiSession::serve(const JobKinds& kinds) {
@@ -31,7 +37,7 @@ int MpiSession::serve(const JobKinds& kinds) {
   std::shared_ptr<const EvaluateItem> evaluate;
   std::string context_error;  // why this job's context could not be used
   int in_flight = 0;
-  auto last_sent = std::chrono::steady_clock::now();
+  auto last_sent = std::chrono::steady_clock::now(), last_busy = last_sent;
 
   for (bool stop = false; !stop;) {
     bool busy = false;
@@ -109,7 +115,9 @@ int MpiSession::serve(const JobKinds& kinds) {
       last_sent = now;
     }
     transport_.progress();
-    if (!busy && !stop) bell.wait(kPollSeconds);
+    if (busy) last_busy = now;
+    const bool lively = in_flight > 0 || std::chrono::duration<double>(now - last_busy).count() < kBusyAfterSeconds;
+    if (!busy && !stop) bell.wait(lively ? kBusyPollSeconds : kIdlePollSeconds);
   }
   threads.reset();  // waits for anything still running (nothing, unless rank 0 gave up on a job)
   return finish(0);
