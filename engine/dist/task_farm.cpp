@@ -127,11 +127,11 @@ std::vector<std::string> TaskFarm::run(const FarmJob& job, const std::function<v
         } catch (...) {
           d.error = std::current_exception();
         }
-        {
-          std::lock_guard<std::mutex> lock(local.mutex);
-          local.done.push_back(std::move(d));
-          --local.in_flight;
-        }
+        // Ring before letting go of the lock: once in_flight is 0, run() may return and the
+        // bell with it.
+        std::lock_guard<std::mutex> lock(local.mutex);
+        local.done.push_back(std::move(d));
+        --local.in_flight;
         bell.ring();
       });
     }
