@@ -10,6 +10,7 @@ packages=(
   libtinygltf-dev nlohmann-json3-dev libstb-dev libcli11-dev
   libgtest-dev libbenchmark-dev
   clang-format-14
+  libopenmpi-dev openmpi-bin
   xvfb xauth libgl1-mesa-dri libgl-dev libegl-dev
 )
 

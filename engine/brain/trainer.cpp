@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <mutex>
 
+#include "brain/brain_evaluator.h"
 #include "brain/network.h"
 #include "core/thread_pool.h"
 #include "evolve/selection.h"
@@ -163,6 +163,12 @@ std::vector<FollowCourse> generation_courses(const TrainSettings& s, const Follo
 
 TrainGenerationStats run_training_generation(TrainState& st, const FollowCourse& course, ThreadPool& pool,
                                              const std::function<void(size_t, size_t)>& on_progress) {
+  ThreadBrainEvaluator evaluator(pool);
+  return run_training_generation(st, course, evaluator, on_progress);
+}
+
+TrainGenerationStats run_training_generation(TrainState& st, const FollowCourse& course, BrainEvaluator& evaluator,
+                                             const std::function<void(size_t, size_t)>& on_progress) {
   const TrainSettings& s = st.settings;
   const int generation = st.generation + 1;
   const size_t weight_count = NetworkShape{st.dof, st.hidden, s.layout}.weight_count();
@@ -173,27 +179,33 @@ TrainGenerationStats run_training_generation(TrainState& st, const FollowCourse&
   // Unchanged elites keep their result while t_c holds and the path stays: the run is
   // deterministic. With a curriculum the paths change every generation, so all run again.
   std::vector<size_t> pending;
+  std::vector<const std::vector<double>*> weights;
   for (size_t i = 0; i < pop.size(); ++i)
-    if (s.curriculum.active() || !pop[i].evaluated || pop[i].evaluated_check_time != st.check_time)
+    if (s.curriculum.active() || !pop[i].evaluated || pop[i].evaluated_check_time != st.check_time) {
       pending.push_back(i);
-  // One task per (individual, path): the two cores stay busy to the end of a generation.
-  const size_t per = courses.size();
-  std::vector<FollowResult> runs(pending.size() * per);
-  std::mutex progress_mutex;
-  size_t done = 0;
-  pool.parallel_for(runs.size(), [&](size_t k) {
-    const BrainIndividual& ind = pop[pending[k / per]];
-    runs[k] = evaluate_brain(ind.weights, st.hidden, courses[k % per], s, st.check_time);
-    if (on_progress) {
-      std::lock_guard<std::mutex> lock(progress_mutex);
-      on_progress(++done, runs.size());
+      weights.push_back(&pop[i].weights);
     }
-  });
+  // Every pending individual on each of the generation's paths (one with the paper's form).
+  const size_t per = courses.size();
+  const size_t total = pending.size() * per;
+  std::vector<std::vector<FollowResult>> runs;  // runs[path][individual]
+  for (size_t c = 0; c < per; ++c) {
+    std::function<void(size_t)> progress;
+    if (on_progress) progress = [&, c](size_t done) { on_progress(c * pending.size() + done, total); };
+    runs.push_back(evaluator.evaluate(weights, courses[c], BrainTrial{st.hidden, s, st.check_time}, progress));
+  }
   int normal_runs = 0;
-  for (const FollowResult& r : runs) normal_runs += r.group == FollowGroup::Normal;
-  for (size_t j = 0; j < pending.size(); ++j) {
-    BrainIndividual& ind = pop[pending[j]];
-    ind.result = per == 1 ? runs[j] : combine_results({runs.begin() + long(j * per), runs.begin() + long((j + 1) * per)});
+  for (const auto& path_runs : runs)
+    for (const FollowResult& r : path_runs) normal_runs += r.group == FollowGroup::Normal;
+  for (size_t k = 0; k < pending.size(); ++k) {
+    BrainIndividual& ind = pop[pending[k]];
+    if (per == 1) {
+      ind.result = runs[0][k];
+    } else {
+      std::vector<FollowResult> mine;
+      for (size_t c = 0; c < per; ++c) mine.push_back(runs[c][k]);
+      ind.result = combine_results(mine);
+    }
     ind.evaluated = true;
     ind.evaluated_check_time = st.check_time;
   }
@@ -201,7 +213,7 @@ TrainGenerationStats run_training_generation(TrainState& st, const FollowCourse&
   TrainGenerationStats g;
   g.generation = generation;
   g.check_time = st.check_time;
-  g.evaluations = int(runs.size());
+  g.evaluations = int(total);
   std::vector<double> f;
   for (const BrainIndividual& ind : pop) {
     f.push_back(ind.result.fitness);
@@ -246,22 +258,26 @@ std::vector<Path> validation_paths(const TrainSettings& s, double body_length) {
 }
 
 void choose_champion(TrainState& st, const FollowCourse& course, ThreadPool& pool) {
+  ThreadBrainEvaluator evaluator(pool);
+  choose_champion(st, course, evaluator);
+}
+
+void choose_champion(TrainState& st, const FollowCourse& course, BrainEvaluator& evaluator) {
   st.champion = -1;
   const TrainSettings& s = st.settings;
   if (!s.curriculum.active() || st.population.empty()) return;
   const std::vector<int> ranked = rank_brains(st.population);
   const int elites = std::max(1, elite_count(int(ranked.size()), s.elite_fraction));
-  std::vector<FollowCourse> courses;
-  for (const Path& p : validation_paths(s, course.body_length)) courses.push_back(course_on_path(course, p));
-  const size_t per = courses.size();
-  std::vector<FollowResult> runs(size_t(elites) * per);
-  pool.parallel_for(runs.size(), [&](size_t k) {
-    const BrainIndividual& ind = st.population[size_t(ranked[k / per])];
-    runs[k] = evaluate_brain(ind.weights, st.hidden, courses[k % per], s, s.run_seconds());
-  });
+  std::vector<const std::vector<double>*> weights;
+  for (int e = 0; e < elites; ++e) weights.push_back(&st.population[size_t(ranked[size_t(e)])].weights);
+  std::vector<std::vector<FollowResult>> runs;  // runs[path][elite]
+  for (const Path& p : validation_paths(s, course.body_length))
+    runs.push_back(evaluator.evaluate(weights, course_on_path(course, p), BrainTrial{st.hidden, s, s.run_seconds()}));
   double best = 0.0;
   for (int e = 0; e < elites; ++e) {
-    const FollowResult r = combine_results({runs.begin() + long(size_t(e) * per), runs.begin() + long(size_t(e + 1) * per)});
+    std::vector<FollowResult> mine;
+    for (const auto& path_runs : runs) mine.push_back(path_runs[size_t(e)]);
+    const FollowResult r = combine_results(mine);
     if (st.champion < 0 || r.fitness < best) {  // ties: the better ranked
       best = r.fitness;
       st.champion = ranked[size_t(e)];

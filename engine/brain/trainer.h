@@ -36,6 +36,7 @@
 namespace evo {
 
 class ThreadPool;
+class BrainEvaluator;  // brain/brain_evaluator.h
 
 inline constexpr double kTrainHeadingFailureBl = 1.5;
 inline constexpr double kMaxCheckTimeGrowth = 0.05;  // of T per generation: αT to T in 15 generations at best
@@ -139,8 +140,12 @@ FollowResult combine_results(const std::vector<FollowResult>& runs);
 std::vector<FollowCourse> generation_courses(const TrainSettings& s, const FollowCourse& course, int generation);
 
 // Makes (generation 0: initial_brains; later: next_brain_generation) and evaluates the next
-// generation on `pool`, updates t_c, appends and returns its statistics. `on_progress(done,
-// total)` after each evaluation, never concurrently with itself.
+// generation with `evaluator`, updates t_c, appends and returns its statistics. `on_progress(done,
+// total)` after each evaluation, never concurrently with itself. If evaluation throws, the
+// state is unchanged.
+TrainGenerationStats run_training_generation(TrainState& st, const FollowCourse& course, BrainEvaluator& evaluator,
+                                             const std::function<void(size_t, size_t)>& on_progress = {});
+// The same on this machine's `pool` (ThreadBrainEvaluator).
 TrainGenerationStats run_training_generation(TrainState& st, const FollowCourse& course, ThreadPool& pool,
                                              const std::function<void(size_t, size_t)>& on_progress = {});
 
@@ -152,6 +157,7 @@ TrainGenerationStats run_training_generation(TrainState& st, const FollowCourse&
 // chooses the same. Without a curriculum it leaves best().
 inline constexpr int kValidationPaths = 6;
 std::vector<Path> validation_paths(const TrainSettings& s, double body_length);
+void choose_champion(TrainState& st, const FollowCourse& course, BrainEvaluator& evaluator);
 void choose_champion(TrainState& st, const FollowCourse& course, ThreadPool& pool);
 
 }  // namespace evo
