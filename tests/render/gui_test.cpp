@@ -217,7 +217,8 @@ TEST(Gui, AScriptedSessionClicksThroughTheWholeWorkflow) {
   // The stopped run is on disk up to its last whole generation, the kept creature pinned.
   const evo::EvolutionState run = evo::load_checkpoint((dir / "evolution-001" / "checkpoint.json").string());
   EXPECT_GE(run.generation, 1);
-  EXPECT_EQ(run.settings.trial.sim.drag_model, evo::DragModel::OpenEnds);
+  EXPECT_EQ(run.settings.trial.sim.drag_model, evo::DragModel::Paper);
+  EXPECT_EQ(run.settings.trial.sim.physics, evo::Physics::Muscle);
   EXPECT_EQ(std::count_if(run.population.begin(), run.population.end(), [](const evo::Individual& i) { return i.pinned; }), 1);
   EXPECT_NE(r.output.find("training a brain"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("brain \"follow\" trained on sketch"), std::string::npos) << r.output;
