@@ -121,6 +121,9 @@ struct App {
   Creature creature;
   bool has_creature = false;
   uint64_t creature_id = 0;              // individual id (0: not from the current run)
+  // The speed meter's key for the creature on stage: its id, or for a file (id 0) a hash of its
+  // text with the top bit set, so it never meets a generation's ids.
+  uint64_t stage_speed_key = 0;
   std::string creature_label;
   int brain_index = -1;                  // -1: stage-1 gait, else creature.brains[i]
   bool follow_path = false;              // swim along the path (stage 2) or straight (stage 1)

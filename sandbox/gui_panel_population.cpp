@@ -82,7 +82,10 @@ void population_panel(App& app) {
     return;
   }
   for (PopulationRow& r : app.rows)
-    if (std::optional<SwimReport> s = app.speed_meter->get(r.id)) r.speed_bl = s->speed_bl_per_s;
+    if (std::optional<SwimReport> s = app.speed_meter->get(r.id)) {
+      r.speed_bl = s->speed_bl_per_s;
+      if (s->has_work) r.cost_of_transport = s->cost_of_transport;
+    }
 
   const int selected = find_row(app.rows, app.creature_id);
   const bool running = app.run && (app.run->status() == RunStatus::Running ||
@@ -120,13 +123,14 @@ void population_panel(App& app) {
   const ImGuiTableFlags flags = ImGuiTableFlags_Sortable | ImGuiTableFlags_RowBg |
                                 ImGuiTableFlags_ScrollY | ImGuiTableFlags_BordersInnerV |
                                 ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_Resizable;
-  if (ImGui::BeginTable("population", 5, flags)) {
+  if (ImGui::BeginTable("population", 6, flags)) {
     ImGui::TableSetupScrollFreeze(0, 1);
     ImGui::TableSetupColumn("rank", ImGuiTableColumnFlags_DefaultSort, 0.8f);
     ImGui::TableSetupColumn("fitness", ImGuiTableColumnFlags_PreferSortDescending, 1.2f);
     ImGui::TableSetupColumn("links", ImGuiTableColumnFlags_PreferSortDescending, 0.8f);
     ImGui::TableSetupColumn("DOF", ImGuiTableColumnFlags_PreferSortDescending, 0.7f);
     ImGui::TableSetupColumn("BL/s", ImGuiTableColumnFlags_PreferSortDescending, 0.9f);
+    ImGui::TableSetupColumn("CoT", 0, 0.8f);  // cost of transport: lower is more efficient
     ImGui::TableHeadersRow();
     if (ImGuiTableSortSpecs* specs = ImGui::TableGetSortSpecs()) {
       if (specs->SpecsCount > 0) {
@@ -157,6 +161,9 @@ void population_panel(App& app) {
       ImGui::TableNextColumn();
       if (r.speed_bl) ImGui::Text("%.2f", *r.speed_bl);
       else ImGui::TextDisabled("...");
+      ImGui::TableNextColumn();
+      if (r.cost_of_transport) ImGui::Text("%.2f", *r.cost_of_transport);
+      else ImGui::TextDisabled(r.speed_bl ? "-" : "...");  // servo-era: no work reported
     }
     ImGui::EndTable();
   }

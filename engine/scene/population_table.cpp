@@ -42,6 +42,10 @@ void sort_rows(std::vector<PopulationRow>& rows, PopulationColumn column, bool a
         if (a.speed_bl.has_value() != b.speed_bl.has_value()) return a.speed_bl ? -1 : 1;
         if (a.speed_bl) c = cmp(*a.speed_bl, *b.speed_bl);
         break;
+      case PopulationColumn::CostOfTransport:  // unmeasured last, as speeds
+        if (a.cost_of_transport.has_value() != b.cost_of_transport.has_value()) return a.cost_of_transport ? -1 : 1;
+        if (a.cost_of_transport) c = cmp(*a.cost_of_transport, *b.cost_of_transport);
+        break;
     }
     return ascending ? c : -c;
   };

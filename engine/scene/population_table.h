@@ -19,11 +19,12 @@ struct PopulationRow {
   int links = 0;
   int dof = 0;
   std::optional<double> speed_bl;  // body lengths per second, once measured
+  std::optional<double> cost_of_transport;  // W⁺ / (m g d), once measured (muscle physics)
   bool pinned = false;
   bool blew_up = false;
 };
 
-enum class PopulationColumn { Rank, Fitness, Links, Dof, Speed };
+enum class PopulationColumn { Rank, Fitness, Links, Dof, Speed, CostOfTransport };
 
 // One row per individual of the snapshot that is not removed, in rank order.
 std::vector<PopulationRow> population_rows(const EvolutionSnapshot& snapshot);

@@ -44,6 +44,10 @@ TEST(PopulationTable, UnmeasuredSpeedsGoLastInEitherDirection) {
   EXPECT_EQ(ranks(rows), (std::vector<int>{2, 1, 0, 3}));
   sort_rows(rows, PopulationColumn::Speed, true);
   EXPECT_EQ(ranks(rows), (std::vector<int>{1, 2, 0, 3}));
+  rows[0].cost_of_transport = 2.5;  // rank 1
+  rows[1].cost_of_transport = 0.7;  // rank 2
+  sort_rows(rows, PopulationColumn::CostOfTransport, true);
+  EXPECT_EQ(ranks(rows), (std::vector<int>{2, 1, 0, 3}));  // the most efficient first
 }
 
 TEST(PopulationTable, RowsLeaveOutRemovedIndividualsAndCountLinks) {
