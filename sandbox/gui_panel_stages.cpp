@@ -123,20 +123,24 @@ void stages_panel(App& app) {
   }
   const BodyPlan plan = expand(app.creature.genome);
   ImGui::Text("On stage: %s", app.creature_label.c_str());
-  ImGui::TextDisabled("%zu links, %d DOF, stage-1 fitness %.3f", plan.parts.size(), plan.dof(),
-                      app.creature.fitness);
-  // How fast and how efficiently it swims straight, as `evoquarium swim` measures it.
+  // One line: its size, and how fast and how efficiently it swims straight, as `evoquarium
+  // swim` measures it (the stage-1 fitness in the tooltip).
+  std::optional<SwimReport> measured;
   if (app.speed_meter) {
     app.speed_meter->request(app.stage_speed_key, app.creature.genome, app.creature.physics, app.creature.drag, true);
-    if (const std::optional<SwimReport> r = app.speed_meter->get(app.stage_speed_key)) {
-      if (r->has_work)
-        ImGui::TextDisabled("swims %.2f BL/s, cost of transport %.2f", r->speed_bl_per_s, r->cost_of_transport);
-      else
-        ImGui::TextDisabled("swims %.2f BL/s", r->speed_bl_per_s);
-    } else {
-      ImGui::TextDisabled("measuring its speed...");
-    }
+    measured = app.speed_meter->get(app.stage_speed_key);
   }
+  if (!measured)
+    ImGui::TextDisabled("%zu links, %d DOF, measuring its speed...", plan.parts.size(), plan.dof());
+  else if (measured->has_work)
+    ImGui::TextDisabled("%zu links, %d DOF, %.2f BL/s, CoT %.2f", plan.parts.size(), plan.dof(),
+                        measured->speed_bl_per_s, measured->cost_of_transport);
+  else
+    ImGui::TextDisabled("%zu links, %d DOF, %.2f BL/s", plan.parts.size(), plan.dof(), measured->speed_bl_per_s);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Stage-1 fitness %.3f. Body lengths per second and cost of transport (muscle\n"
+                      "work / (weight x distance); lower is more efficient) over 10 s from rest.",
+                      app.creature.fitness);
   if (app.creature.physics == Physics::Servo)  // it swims here in the physics it was bred in
     ImGui::TextDisabled("servo-era creature, evolved in %s water", drag_model_name(app.creature.drag));
   else if (app.creature.drag != SimConfig{}.drag_model)
