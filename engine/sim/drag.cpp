@@ -30,30 +30,31 @@ glm::dvec3 drag_force_crossflow(const CapsuleShape& c, const glm::dvec3& axis, c
   return -rho * (side_area * glm::length(vn) * vn + end_area * glm::length(vt) * vt);
 }
 
-glm::dvec3 drag_force_open_ends(const CapsuleShape& c, const glm::dvec3& axis, const glm::dvec3& v, double rho) {
+namespace {
+// Cross-flow drag where only open ends meet the water (open-ends and water): the normal part
+// with the given side-on coefficients on the cylinder and on the open half-caps, the axial part
+// a rounded nose on the leading open end plus skin friction on the wetted surface.
+glm::dvec3 drag_force_open_capsule(const CapsuleShape& c, const glm::dvec3& axis, const glm::dvec3& v, double rho,
+                                   double side_cylinder, double side_caps) {
   const double along = glm::dot(v, axis);
   const glm::dvec3 vt = along * axis;
   const glm::dvec3 vn = v - vt;
   const double disc = kPi * c.radius * c.radius;
   const double open = c.start_open + c.end_open;
-  const double normal_area = 2.0 * c.radius * c.length + 0.5 * disc * open;
+  const double normal_area = side_cylinder * 2.0 * c.radius * c.length + side_caps * 0.5 * disc * open;
   const double leading_open = along > 0.0 ? c.end_open : c.start_open;
   const double wetted = 2.0 * kPi * c.radius * c.length + 2.0 * disc * open;
   const double axial_area = kNosePressure * disc * leading_open + kSkinFriction * wetted;
   return -rho * (normal_area * glm::length(vn) * vn + axial_area * glm::length(vt) * vt);
 }
+}  // namespace
+
+glm::dvec3 drag_force_open_ends(const CapsuleShape& c, const glm::dvec3& axis, const glm::dvec3& v, double rho) {
+  return drag_force_open_capsule(c, axis, v, rho, 1.0, 1.0);  // the paper's side-on coefficients
+}
 
 glm::dvec3 drag_force_water(const CapsuleShape& c, const glm::dvec3& axis, const glm::dvec3& v, double rho) {
-  const double along = glm::dot(v, axis);
-  const glm::dvec3 vt = along * axis;
-  const glm::dvec3 vn = v - vt;
-  const double disc = kPi * c.radius * c.radius;
-  const double open = c.start_open + c.end_open;
-  const double normal_area = kSideOnCylinder * 2.0 * c.radius * c.length + kSideOnSphere * 0.5 * disc * open;
-  const double leading_open = along > 0.0 ? c.end_open : c.start_open;
-  const double wetted = 2.0 * kPi * c.radius * c.length + 2.0 * disc * open;
-  const double axial_area = kNosePressure * disc * leading_open + kSkinFriction * wetted;
-  return -rho * (normal_area * glm::length(vn) * vn + axial_area * glm::length(vt) * vt);
+  return drag_force_open_capsule(c, axis, v, rho, kSideOnCylinder, kSideOnSphere);
 }
 
 glm::dvec3 drag_torque_coefficients_water(const CapsuleShape& c, double rho) {

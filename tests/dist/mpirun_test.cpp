@@ -19,29 +19,16 @@
 
 #include "core/atomic_file.h"
 #include "evolve/checkpoint.h"
+#include "run_command.h"
 #include "scratch_dir.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code = -1;
-  std::string out;  // stdout and stderr
-};
+using Result = evo::test::CommandResult;
 
-Result run(const std::string& args) {
-  Result r;
-  const std::string cmd = args + " 2>&1";
-  std::FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int status = ::pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+Result run(const std::string& command) { return evo::test::run_command(command); }
 
 std::string evq() { return EVQ_BINARY; }
 

@@ -11,27 +11,15 @@
 #include <nlohmann/json.hpp>
 
 #include "core/atomic_file.h"
+#include "run_command.h"
 #include "scratch_dir.h"
 
 namespace {
 
-struct Result {
-  int code = -1;
-  std::string out;  // stdout and stderr
-};
+using Result = evo::test::CommandResult;
 
-Result run(const std::string& args) {
-  Result r;
-  const std::string cmd = std::string(EVQ_BINARY) + " " + args + " 2>&1";
-  std::FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int status = ::pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+// Runs evoquarium with `args`.
+Result run(const std::string& args) { return evo::test::run_command(std::string(EVQ_BINARY) + " " + args); }
 
 const std::string kAssets = std::string(EVQ_SOURCE_DIR) + "/assets/";
 const std::string kDarter = " --creature " + kAssets + "creatures/darter.creature.json";
