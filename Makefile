@@ -32,10 +32,13 @@ test-asan: deps
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
 	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS)
 
+# Tests launched under mpirun are left out: Open MPI's TCP transport (mca_btl_tcp) takes its
+# own locks in an order ThreadSanitizer reports as a potential deadlock, inside Open MPI. The
+# threads of engine/dist (EvalThreads, Doorbell) are tested here without mpirun.
 test-tsan: deps
 	cmake -S . -B $(TSAN_BUILD) $(GEN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEVQ_TSAN=ON -DEVQ_BENCH=OFF -DEVQ_GUI=OFF
 	cmake --build $(TSAN_BUILD) -j $(JOBS)
-	cd $(TSAN_BUILD) && TSAN_OPTIONS=halt_on_error=1 ctest --output-on-failure -j $(JOBS) -R 'Thread|Parallel|Background|Determin|SpeedMeter|TrainingRun|Rescore'
+	cd $(TSAN_BUILD) && TSAN_OPTIONS=halt_on_error=1 ctest --output-on-failure -j $(JOBS) -R 'Thread|Parallel|Background|Determin|SpeedMeter|TrainingRun|Rescore|EvalThreads|Doorbell|Curriculum' -E 'Mpirun'
 
 bench: build
 	@for b in $(BUILD)/*_bench; do echo "== $$b"; $$b; done
