@@ -3,8 +3,8 @@
 // changes only genes the body does not express (a node past the recursion limit, a control
 // point beyond N, a phase gene with phase offsets off), so in paper-scale runs a tenth (open
 // ends) to a third (the default water) of the offspring grow exactly the body of an
-// individual of the previous generation (measured, notes on issue 4). The simulation is deterministic, so the earlier
-// score is the score; only the quarter-time cut-off, whose threshold changes from generation
+// individual of the previous generation (measured: docs/stage1.md). The simulation is
+// deterministic, so the earlier score is the score; only the quarter-time cut-off, whose threshold changes from generation
 // to generation, has to be replayed. Reusing changes no result, bit for bit.
 #include <string>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Genotype to phenotype (SPEC §2, Fig. 3): copies nodes along edges into a tree of capsules.
+// Genotype to phenotype (Shim & Kim §3, Fig. 3; docs/genome.md): copies nodes along edges into a tree of capsules.
 #include "genome/genome.h"
 #include "sim/body_plan.h"
 

@@ -22,7 +22,7 @@ enum class JointType : uint8_t { Hinge = 1, Universal = 2 };
 
 inline int dof_count(JointType j) { return int(j); }
 
-inline constexpr double kWaterDensity = 1000.0;   // ρ, kg/m³ (SPEC §4)
+inline constexpr double kWaterDensity = 1000.0;   // ρ, kg/m³ (Shim & Kim §5)
 inline constexpr double kBodyDensity = 1000.0;    // equal to water: neutral buoyancy
 
 // Motor strength rule (the paper gives none). Sims 1994 made strength proportional to the
@@ -31,11 +31,9 @@ inline constexpr double kBodyDensity = 1000.0;    // equal to water: neutral buo
 //   τ_max = kMuscleStress · π R² · R,   R = min(R_parent, R_child):
 // a muscle filling the thinner part's cross-section acting at an arm of its radius.
 // kMuscleStress is vertebrate skeletal muscle's peak isometric stress (about 0.2 MPa).
-// Why the thinner part (measured, notes on issue 2): with the thicker one a fat torso gave a
-// thin 35 kg limb 37 kN·m, enough to whip it at 27 rad/s (tip speed 27 m/s) against its own
-// drag; such strokes are unresolved at dt = 0.01 and evolution harvested the integration
-// error (2.19 m/s at dt = 0.01, 1.56 m/s at 0.0025). With the thinner part the same limb
-// peaks near 3.5 rad/s, a real tail beat's range.
+// Why the thinner part: with the thicker one fat torsos whipped thin limbs at 27 rad/s,
+// strokes no 100 Hz step resolves, and evolution harvested the integration error (the
+// measurements: docs/physics.md, Strength rule).
 inline constexpr double kMuscleStress = 2.0e5;  // Pa
 
 struct MotorProgram {

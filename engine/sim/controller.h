@@ -1,5 +1,5 @@
 #pragma once
-// Piecewise-sinusoidal motor controller (SPEC §3, Shim & Kim §4, Fig. 4).
+// Piecewise-sinusoidal motor controller (Shim & Kim §4, Fig. 4; docs/physics.md, Motors).
 //
 // N control points p_0..p_{N-1} in [-1, 1], closed so that p_N = p_0, period D. For
 // nD/N <= t < (n+1)D/N:

@@ -27,7 +27,7 @@ struct CapsuleShape {
   double length = 0.2;  // L, cylinder without caps, m
   // Share of each hemispherical end's cross-section that meets the water, [0, 1]. An end
   // inside a neighbouring capsule (at a joint) is part of the body's interior, not its skin
-  // (open_end_fractions in sim/body_plan.h). Only DragModel::OpenEnds sets them below 1.
+  // (open_end_fractions in sim/body_plan.h). Only DragModel::OpenEnds and Water set them below 1.
   double start_open = 1.0;  // the z = 0 end
   double end_open = 1.0;    // the z = L end
 };

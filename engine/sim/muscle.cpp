@@ -15,9 +15,9 @@ double force_velocity(double omega_along, double max_speed) {
   return 1.0 + rise * x / (x + k);
 }
 
-double available_torque(const MuscleSpec& m, double speed) {
-  const double cap = m.max_torque * force_velocity(speed, m.max_speed);
-  return speed > 0.0 ? std::min(cap, m.max_power / speed) : cap;
+double available_torque(const MuscleSpec& m, double command_speed, double joint_speed) {
+  return std::min(m.max_torque * force_velocity(command_speed, m.max_speed),
+                  m.max_power / std::max({command_speed, joint_speed, 1e-9}));
 }
 
 }  // namespace evo

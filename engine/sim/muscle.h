@@ -6,10 +6,11 @@
 // The controller still commands a joint angular velocity ω* (Shim & Kim §4: U(t) is a target
 // velocity) and a velocity motor drives the joint towards it; what a muscle changes is the
 // torque the motor may use. A servo has a fixed cap; a muscle's force falls as it shortens
-// faster (Hill 1938) and its power is bounded by the tissue, so each step the cap is
-//   τ_avail = min(τ0 f(ω/ω_max), P_max/|ω| while shortening),   P_max = kMusclePower × mass,
-// f Hill's hyperbola of the commanded speed |ω*| (Swimmer::apply_muscles says why not the
-// joint's own). force_velocity also gives the eccentric branch for completeness.
+// faster (Hill 1938) and its power is bounded by the tissue, so each step the cap's target is
+//   τ_avail = min(τ0 f(|ω*|/ω_max), P_max / max(|ω*|, |ω|)),   P_max = kMusclePower × mass,
+// f Hill's hyperbola, ω* the command and ω the joint's own speed (Swimmer::apply_muscles says
+// why each is read where it is), reached through the activation lag below. force_velocity also
+// gives the eccentric branch, which ODE's one-bound motor limit cannot use.
 //
 // Tried and dropped, by measurement (docs/physics.md, Muscles):
 // - an explicit torque g (ω* - ω) (no bounded rows, so ODE's one-factorisation path): stable
@@ -53,8 +54,8 @@ struct MuscleSpec {
 // kEccentricPlateau when lengthening. Continuous, with the same slope on both sides of 0.
 double force_velocity(double omega_along, double max_speed);
 
-// τ_avail, N·m: the most torque the muscle can give shortening at `speed` >= 0:
-// min(τ0 f(speed), P_max / speed).
-double available_torque(const MuscleSpec& m, double speed);
+// τ_avail, N·m, for a command of `command_speed` = |ω*| with the joint turning at `joint_speed`
+// = |ω|: min(τ0 f(|ω*|), P_max / max(|ω*|, |ω|)).
+double available_torque(const MuscleSpec& m, double command_speed, double joint_speed);
 
 }  // namespace evo

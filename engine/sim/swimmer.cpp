@@ -129,9 +129,6 @@ Swimmer::Swimmer(const BodyPlan& plan, const SimConfig& config)
                                   ? drag_torque_coefficients_water(shapes_[i], config_.water_density)
                                   : drag_torque_coefficients(shapes_[i], config_.water_density);
   const bool muscles = config_.physics == Physics::Muscle;
-  // Muscles apply their torques explicitly (apply_muscles); a zero force limit keeps ODE's
-  // velocity motors out of the solve.
-  auto motor_limit = [&](const PartPlan& p) { return muscles ? 0.0 : p.max_torque; };
   for (size_t i = 0; i < parts.size(); ++i) {
     const PartPlan& p = parts[i];
     dBodyID b = dBodyCreate(o.world);
@@ -160,7 +157,7 @@ Swimmer::Swimmer(const BodyPlan& plan, const SimConfig& config)
       dJointSetHingeAxis(j, ax.x, ax.y, ax.z);
       dJointSetHingeParam(j, dParamLoStop, -p.range[0]);
       dJointSetHingeParam(j, dParamHiStop, p.range[0]);
-      dJointSetHingeParam(j, dParamFMax, motor_limit(p));
+      dJointSetHingeParam(j, dParamFMax, p.max_torque);
       dJointSetHingeParam(j, dParamVel, 0.0);
       dJointSetHingeParam(j, dParamStopERP, kStopErp);
       dJointSetHingeParam(j, dParamFudgeFactor, kStopFudge);
@@ -174,8 +171,8 @@ Swimmer::Swimmer(const BodyPlan& plan, const SimConfig& config)
       dJointSetUniversalParam(j, dParamHiStop, p.range[0]);
       dJointSetUniversalParam(j, dParamLoStop2, -p.range[1]);
       dJointSetUniversalParam(j, dParamHiStop2, p.range[1]);
-      dJointSetUniversalParam(j, dParamFMax, motor_limit(p));
-      dJointSetUniversalParam(j, dParamFMax2, motor_limit(p));
+      dJointSetUniversalParam(j, dParamFMax, p.max_torque);
+      dJointSetUniversalParam(j, dParamFMax2, p.max_torque);
       dJointSetUniversalParam(j, dParamVel, 0.0);
       dJointSetUniversalParam(j, dParamVel2, 0.0);
       dJointSetUniversalParam(j, dParamStopERP, kStopErp);
@@ -263,7 +260,6 @@ void Swimmer::make_contact_pairs() {
         return false;
       };
       if (!beyond(pa, ca, &pair.a_lo, &pair.a_hi) || !beyond(pb, cb, &pair.b_lo, &pair.b_hi)) continue;
-      pair.whole = false;
       const auto at = [](const PartPlan& p, double s) { return p.start + p.axis() * (s * p.length); };
       const double rest = segment_distance(at(pa, pair.a_lo), at(pa, pair.a_hi), at(pb, pair.b_lo), at(pb, pair.b_hi),
                                            nullptr, nullptr);
@@ -319,10 +315,7 @@ void Swimmer::apply_muscles() {
   const double keep = std::exp(-config_.dt / kActivationTime);
   size_t k = 0;
   auto limit = [&](size_t dof, double rate) {
-    const MuscleSpec& m = muscles_[dof];
-    const double speed = std::abs(command_[dof]);
-    const double target = std::min(m.max_torque * force_velocity(speed, m.max_speed),
-                                   m.max_power / std::max({speed, std::abs(rate), 1e-9}));
+    const double target = available_torque(muscles_[dof], std::abs(command_[dof]), std::abs(rate));
     activation_[dof] = steps_ == 0 ? target : target + (activation_[dof] - target) * keep;
     return activation_[dof];
   };
@@ -383,7 +376,7 @@ void Swimmer::apply_drag(bool restart) {
     dBodyID b = ode_->bodies[i];
     const CapsuleShape& shape = shapes_[i];
     const glm::dmat3 rot = to_glm_rotation(dBodyGetRotation(b));
-    // Flow velocity on a capsule is minus its centre-of-mass velocity (SPEC §4).
+    // Flow velocity on a capsule is minus its centre-of-mass velocity (Shim & Kim §5).
     const glm::dvec3 v = to_glm(dBodyGetLinearVel(b));
     const glm::dvec3 w = to_glm(dBodyGetAngularVel(b));
     if (restart) {
@@ -429,13 +422,10 @@ void Swimmer::collide() {
     const PartPlan& pb = plan_.parts[size_t(j)];
     const glm::dvec3 ha = a.rotation[2] * (0.5 * pa.length), hb = b.rotation[2] * (0.5 * pb.length);
     glm::dvec3 ca, cb;
-    double d;
-    if (pair.whole) {
-      d = segment_distance(a.position - ha, a.position + ha, b.position - hb, b.position + hb, &ca, &cb);
-    } else {  // shares s of an axis sit at position + (2s - 1) × half-axis
-      d = segment_distance(a.position + (2.0 * pair.a_lo - 1.0) * ha, a.position + (2.0 * pair.a_hi - 1.0) * ha,
-                           b.position + (2.0 * pair.b_lo - 1.0) * hb, b.position + (2.0 * pair.b_hi - 1.0) * hb, &ca, &cb);
-    }
+    // Share s of an axis sits at position + (2s - 1) × half-axis (exactly ∓ half-axis at 0, 1).
+    const double d =
+        segment_distance(a.position + (2.0 * pair.a_lo - 1.0) * ha, a.position + (2.0 * pair.a_hi - 1.0) * ha,
+                         b.position + (2.0 * pair.b_lo - 1.0) * hb, b.position + (2.0 * pair.b_hi - 1.0) * hb, &ca, &cb);
     const double depth = pair.reach - d;
     if (depth <= 0.0 || d < 1e-9) continue;
     const glm::dvec3 n = (ca - cb) / d;  // from b towards a, as ODE wants for body1 = a

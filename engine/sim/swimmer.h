@@ -109,7 +109,6 @@ class Swimmer {
     int a = 0, b = 0;
     double a_lo = 0.0, a_hi = 1.0, b_lo = 0.0, b_hi = 1.0;  // shares of each axis, from its start
     double reach = 0.0;                                     // contact below this distance, m
-    bool whole = true;                                      // the full axes (servo physics)
   };
   std::vector<ContactPair> contact_pairs_;
   std::vector<double> targets_;  // drive_controllers' scratch, one per DOF (no allocation per step)

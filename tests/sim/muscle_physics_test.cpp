@@ -185,7 +185,9 @@ TEST(MusclePhysics, WithMusclesOffAndRandomKicksTheKineticEnergyNeverRises) {
           s.add_part_force(k, glm::dvec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)) * 3000.0);
       ASSERT_TRUE(s.step()) << s.blowup_reason();
       const double e = kinetic_energy(s);
-      if (!kick) EXPECT_LE(e, last * (1 + 1e-9) + 1e-12) << "step " << i;
+      if (!kick) {
+        EXPECT_LE(e, last * (1 + 1e-9) + 1e-12) << "step " << i;
+      }
       last = e;
     }
     EXPECT_GT(last, 0.0);
@@ -289,10 +291,14 @@ TEST(Muscle, ThePowerLimitCapsTheTorqueOfFastStrokes) {
   m.max_torque = 1000.0;
   m.max_power = 2000.0;
   m.max_speed = 30.0;
-  EXPECT_DOUBLE_EQ(available_torque(m, 0.0), 1000.0);
-  EXPECT_DOUBLE_EQ(available_torque(m, 1.0), 1000.0 * force_velocity(1.0, 30.0));  // strength binds
-  EXPECT_DOUBLE_EQ(available_torque(m, 10.0), 200.0);                               // power binds
-  for (double w = 0.5; w < 30.0; w += 0.5) EXPECT_LE(available_torque(m, w) * w, 2000.0 * (1 + 1e-12));
+  EXPECT_DOUBLE_EQ(available_torque(m, 0.0, 0.0), 1000.0);
+  EXPECT_DOUBLE_EQ(available_torque(m, 1.0, 0.0), 1000.0 * force_velocity(1.0, 30.0));  // strength binds
+  EXPECT_DOUBLE_EQ(available_torque(m, 10.0, 0.0), 200.0);                               // power binds
+  for (double w = 0.5; w < 30.0; w += 0.5) EXPECT_LE(available_torque(m, w, 0.0) * w, 2000.0 * (1 + 1e-12));
+  // A joint turning faster than its command (lagging where ω* crosses zero) is bounded at its
+  // own speed: no unbounded torque near ω* = 0.
+  EXPECT_DOUBLE_EQ(available_torque(m, 0.0, 10.0), 200.0);
+  EXPECT_DOUBLE_EQ(available_torque(m, 2.0, 10.0), 200.0);
 }
 
 }  // namespace
