@@ -138,6 +138,9 @@ function(evq_tests name)
   gtest_discover_tests(evq_${name}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 RUN_SERIAL ${serial})
 endfunction()
 
+# Every C++ source follows .clang-format; a file that does not fails `make test`, naming itself.
+add_test(NAME SourcesFollowTheStyle COMMAND "${CMAKE_SOURCE_DIR}/scripts/format.sh" --check)
+
 evq_tests(core    DEPS evq_core)
 evq_tests(sim     DEPS evq_sim)
 evq_tests(genome  DEPS evq_genome)

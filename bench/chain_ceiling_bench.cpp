@@ -56,8 +56,8 @@ struct Result {
 void print(const char* what, const Result& r) {
   const Chain& c = r.chain;
   std::printf("%-28s %5.3f BL/s  CoT %6.3f  %5.1f W/kg | %2d links L %.2f R %.2f amp %.2f x%.2f D %.2f lag %+.2f\n",
-              what, r.swim.speed_bl_per_s, r.swim.cost_of_transport, r.swim.power_w_per_kg, c.links, c.length,
-              c.radius, c.amplitude, c.growth, c.period, c.lag);
+              what, r.swim.speed_bl_per_s, r.swim.cost_of_transport, r.swim.power_w_per_kg, c.links, c.length, c.radius,
+              c.amplitude, c.growth, c.period, c.lag);
 }
 
 }  // namespace

@@ -82,7 +82,8 @@ int main(int argc, char** argv) {
   s.trial.steps = steps;
   evo::EvolutionState st = evo::start_evolution(s);
   TimingEvaluator ev(threads);
-  const std::string dir = (std::filesystem::temp_directory_path() / ("evq_scaling_" + std::to_string(::getpid()))).string();
+  const std::string dir =
+      (std::filesystem::temp_directory_path() / ("evq_scaling_" + std::to_string(::getpid()))).string();
 
   std::vector<std::vector<double>> costs;
   std::vector<double> master;
@@ -107,7 +108,8 @@ int main(int argc, char** argv) {
 
   // Per generation on R one-thread ranks: rank 0's work, then the replayed evaluation.
   double serial = 0.0;
-  for (size_t g = 0; g < costs.size(); ++g) serial += master[g] + std::accumulate(costs[g].begin(), costs[g].end(), 0.0);
+  for (size_t g = 0; g < costs.size(); ++g)
+    serial += master[g] + std::accumulate(costs[g].begin(), costs[g].end(), 0.0);
   const double per_gen_serial = serial / double(costs.size());
   std::printf("\nranks  s/generation  speed-up  efficiency  (evaluation bound: the slowest body)  %d-generation run\n",
               100);

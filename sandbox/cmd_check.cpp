@@ -17,7 +17,8 @@ Command add_check(CLI::App& root) {
     bool json = false;
   };
   auto opt = std::make_shared<Options>();
-  CLI::App* app = root.add_subcommand("check", "Validate a creature file and print its links, degrees of freedom and body length.");
+  CLI::App* app =
+      root.add_subcommand("check", "Validate a creature file and print its links, degrees of freedom and body length.");
   app->add_option("file", opt->file, "Creature file (.creature.json)")->required();
   app->add_flag("--json", opt->json, "Print one JSON object instead of text");
   return {app, [opt] {
@@ -46,10 +47,10 @@ Command add_check(CLI::App& root) {
                           c.genome.edges.size(), c.genome.period, c.genome.phase_offsets ? "on" : "off");
               std::printf("  water: %s drag\n", drag_model_name(c.drag));
               if (c.physics == Physics::Servo)
-                std::printf("  physics: servo (bred before muscles: velocity servos, reflected universal\n"
-                            "    joints not mirror images; it swims as it was bred)\n");
-              else
-                std::printf("  physics: muscle\n");
+                std::printf(
+                    "  physics: servo (bred before muscles: velocity servos, reflected universal\n"
+                    "    joints not mirror images; it swims as it was bred)\n");
+              else std::printf("  physics: muscle\n");
               std::printf("  brains: %zu", c.brains.size());
               for (const BrainRecord& b : c.brains) std::printf(" \"%s\"", b.name.c_str());
               std::printf("\n");

@@ -62,12 +62,13 @@ nlohmann::ordered_json summary_json(const CourseSummary& s) {
 
 void print_summary(const char* label, const CourseSummary& s, double straight) {
   if (s.paths == 0) return;
-  std::printf("%-10s %3d paths: mean distance median %.2f BL, worst %.2f BL | progress median %.2f, worst %.2f | "
-              "%d heading failures%s | speed along median %.2f BL/s (%.0f%% of straight), worst %.2f BL/s\n",
-              label, s.paths, s.median_distance_bl, s.worst_distance_bl, s.median_progress, s.worst_progress,
-              s.heading_failures, s.blow_ups ? (", " + std::to_string(s.blow_ups) + " blew up").c_str() : "",
-              s.median_speed_bl_per_s, straight > 0.0 ? 100.0 * s.median_speed_bl_per_s / straight : 0.0,
-              s.worst_speed_bl_per_s);
+  std::printf(
+      "%-10s %3d paths: mean distance median %.2f BL, worst %.2f BL | progress median %.2f, worst %.2f | "
+      "%d heading failures%s | speed along median %.2f BL/s (%.0f%% of straight), worst %.2f BL/s\n",
+      label, s.paths, s.median_distance_bl, s.worst_distance_bl, s.median_progress, s.worst_progress,
+      s.heading_failures, s.blow_ups ? (", " + std::to_string(s.blow_ups) + " blew up").c_str() : "",
+      s.median_speed_bl_per_s, straight > 0.0 ? 100.0 * s.median_speed_bl_per_s / straight : 0.0,
+      s.worst_speed_bl_per_s);
 }
 
 int run_course_command(const CourseCommandOptions& o) {
@@ -81,7 +82,8 @@ int run_course_command(const CourseCommandOptions& o) {
   std::string brain_name = "(stage-1 gait)", trained_on;
   if (!o.stage1) {
     const int index = brain_to_use(creature, o.brain, o.creature);
-    if (index < 0) throw InputError(input_message(o.creature, "brains", "the creature has no brain (--stage1 for the gait alone)"));
+    if (index < 0)
+      throw InputError(input_message(o.creature, "brains", "the creature has no brain (--stage1 for the gait alone)"));
     net.emplace(network_from_record(creature.brains[size_t(index)], plan.dof(), o.creature, index));
     brain_name = creature.brains[size_t(index)].name;
     trained_on = creature.brains[size_t(index)].trained_on;
@@ -100,8 +102,8 @@ int run_course_command(const CourseCommandOptions& o) {
   }
 
   const SwimReport straight = measure_swim(plan, kSpeedReportSeconds, params.sim);
-  std::fprintf(stderr, "course: %s [%s] over %zu generated paths (set %d, seeds %llu-%llu)%s, %s\n",
-               o.creature.c_str(), brain_name.c_str(), generated, o.set, (unsigned long long)course_seed(o.set, 0),
+  std::fprintf(stderr, "course: %s [%s] over %zu generated paths (set %d, seeds %llu-%llu)%s, %s\n", o.creature.c_str(),
+               brain_name.c_str(), generated, o.set, (unsigned long long)course_seed(o.set, 0),
                (unsigned long long)course_seed(o.set, std::max(0, o.paths - 1)),
                o.presets ? (" and " + std::to_string(paths.size() - generated) + " presets").c_str() : "",
                o.seconds > 0.0 ? ("at most " + std::to_string(int(o.seconds)) + " s each").c_str()
@@ -121,10 +123,10 @@ int run_course_command(const CourseCommandOptions& o) {
   for (const CourseRun& r : runs) {
     const FollowResult& f = r.run.result;
     const bool seen = !trained_on.empty() && r.seed == 0 && trained_on.find(r.name) != std::string::npos;
-    std::printf("%-24s %7.1f %8.2f %8.2f %8.2f %8.2f %7.1f%s%s%s\n", r.name.c_str(), r.run.path_length / r.run.body_length,
-                r.run.mean_distance_bl(), f.max_distance / r.run.body_length, f.progress, r.run.speed_bl_per_s,
-                f.seconds, f.heading_failure() ? "  heading failure" : "", f.blew_up() ? "  blew up" : "",
-                seen ? "  (trained on it)" : "");
+    std::printf("%-24s %7.1f %8.2f %8.2f %8.2f %8.2f %7.1f%s%s%s\n", r.name.c_str(),
+                r.run.path_length / r.run.body_length, r.run.mean_distance_bl(), f.max_distance / r.run.body_length,
+                f.progress, r.run.speed_bl_per_s, f.seconds, f.heading_failure() ? "  heading failure" : "",
+                f.blew_up() ? "  blew up" : "", seen ? "  (trained on it)" : "");
     per_path.push_back({{"name", r.name},
                         {"seed", r.seed},
                         {"units", path_units_name(r.units)},
@@ -148,16 +150,17 @@ int run_course_command(const CourseCommandOptions& o) {
               straight.speed_bl_per_s, kSpeedReportSeconds,
               straight.speed_bl_per_s > 0.0 ? all.median_speed_bl_per_s / straight.speed_bl_per_s : 0.0);
   if (!o.json.empty()) {
-    nlohmann::ordered_json j{{"creature", o.creature},
-                             {"brain", brain_name},
-                             {"set", o.set},
-                             {"body_length_m", body_length(plan)},
-                             {"straight_speed_bl_per_s", straight.speed_bl_per_s},
-                             {"speed_ratio", straight.speed_bl_per_s > 0.0 ? all.median_speed_bl_per_s / straight.speed_bl_per_s : 0.0},
-                             {"all", summary_json(all)},
-                             {"generated", summary_json(gen)},
-                             {"presets", summary_json(pre)},
-                             {"paths", per_path}};
+    nlohmann::ordered_json j{
+        {"creature", o.creature},
+        {"brain", brain_name},
+        {"set", o.set},
+        {"body_length_m", body_length(plan)},
+        {"straight_speed_bl_per_s", straight.speed_bl_per_s},
+        {"speed_ratio", straight.speed_bl_per_s > 0.0 ? all.median_speed_bl_per_s / straight.speed_bl_per_s : 0.0},
+        {"all", summary_json(all)},
+        {"generated", summary_json(gen)},
+        {"presets", summary_json(pre)},
+        {"paths", per_path}};
     write_file_atomic(o.json, j.dump(2) + "\n");
   }
   return 0;
@@ -167,12 +170,12 @@ int run_course_command(const CourseCommandOptions& o) {
 
 Command add_course(CLI::App& root) {
   auto o = std::make_shared<CourseCommandOptions>();
-  CLI::App* app = root.add_subcommand(
-      "course",
-      "Run a creature's brain over a fixed set of generated paths in body lengths (turns down to\n"
-      "1 BL radius, corners up to 120 degrees, hairpins, cusps, climbs and dives; the same seeds\n"
-      "every time) and, with --presets, every preset: mean distance, progress, heading failures\n"
-      "and speed along each path, their median and worst, beside the straight-line speed.");
+  CLI::App* app =
+      root.add_subcommand("course",
+                          "Run a creature's brain over a fixed set of generated paths in body lengths (turns down to\n"
+                          "1 BL radius, corners up to 120 degrees, hairpins, cusps, climbs and dives; the same seeds\n"
+                          "every time) and, with --presets, every preset: mean distance, progress, heading failures\n"
+                          "and speed along each path, their median and worst, beside the straight-line speed.");
   app->add_option("--creature", o->creature, "Creature file with a brain (.creature.json)")->required();
   app->add_option("--brain", o->brain, "Name of the brain to use (default: the creature's first)");
   app->add_flag("--stage1", o->stage1, "Ignore the brains: the stage-1 gait alone (a baseline)");

@@ -51,11 +51,11 @@ int run_curriculum(const CurriculumOptions& o) {
 
 Command add_curriculum(CLI::App& root) {
   auto o = std::make_shared<CurriculumOptions>();
-  CLI::App* app = root.add_subcommand(
-      "curriculum",
-      "Write the training paths `train` generates for a seed and generation (turns down to 1 body\n"
-      "length, corners up to 120 degrees, hairpins, climbs and dives), sized for a creature, as\n"
-      "DIR/path-NN.path.json. With a seed no run used they are paths a brain never saw.");
+  CLI::App* app =
+      root.add_subcommand("curriculum",
+                          "Write the training paths `train` generates for a seed and generation (turns down to 1 body\n"
+                          "length, corners up to 120 degrees, hairpins, climbs and dives), sized for a creature, as\n"
+                          "DIR/path-NN.path.json. With a seed no run used they are paths a brain never saw.");
   app->add_option("--creature", o->creature, "Creature whose body length sizes the paths")->required();
   app->add_option("--seed", o->seed, "Run seed (default 1)");
   app->add_option("--generation", o->generation, "Generation (default 0)")->check(CLI::Range(0, 1000000));

@@ -8,16 +8,16 @@
 //      (train's default curriculum takes a few: docs/training.md);
 //   3. follow: the trained creature on a path it never saw, the report printed;
 //   4. export: the result as .glb with its "swim" and "follow" clips.
+#include <spawn.h>
+#include <sys/wait.h>
 #include <cstdio>
 #include <filesystem>
-#include <spawn.h>
 #include <string>
-#include <sys/wait.h>
 #include <vector>
 
+#include "brain/trainer.h"
 #include "commands.h"
 #include "core/atomic_file.h"
-#include "brain/trainer.h"
 #include "core/error.h"
 
 extern char** environ;
@@ -67,15 +67,32 @@ int run_demo(const DemoOptions& o) {
   const std::string threads = std::to_string(o.threads);
   std::printf("Evoquarium demo: stage 1, stage 2, following an unseen path, glTF export -> %s/\n", out.c_str());
 
-  int rc = run_self({"evolve", "--population", std::to_string(o.population), "--generations",
-                     std::to_string(o.generations), "--steps", "800", "--seed", "1", "--threads", threads, "--out",
-                     out + "/stage1"});
+  int rc =
+      run_self({"evolve", "--population", std::to_string(o.population), "--generations", std::to_string(o.generations),
+                "--steps", "800", "--seed", "1", "--threads", threads, "--out", out + "/stage1"});
   if (rc) return rc;
   if ((rc = run_self({"swim", "--creature", out + "/stage1/best.creature.json"}))) return rc;
-  if ((rc = run_self({"train", "--creature", bundled, "--path", train_path, "--curriculum", "0", "--layout", "paper",
-                      "--k4", "0", "--population",
-                      std::to_string(o.train_population), "--generations", std::to_string(o.train_generations),
-                      "--seed", "1", "--threads", threads, "--out", out + "/stage2"})))
+  if ((rc = run_self({"train",
+                      "--creature",
+                      bundled,
+                      "--path",
+                      train_path,
+                      "--curriculum",
+                      "0",
+                      "--layout",
+                      "paper",
+                      "--k4",
+                      "0",
+                      "--population",
+                      std::to_string(o.train_population),
+                      "--generations",
+                      std::to_string(o.train_generations),
+                      "--seed",
+                      "1",
+                      "--threads",
+                      threads,
+                      "--out",
+                      out + "/stage2"})))
     return rc;
   if ((rc = run_self({"follow", "--creature", out + "/stage2/best.creature.json", "--path", unseen_path, "--report",
                       out + "/follow-s-curve.json"})))
@@ -86,12 +103,16 @@ int run_demo(const DemoOptions& o) {
     return rc;
 
   std::printf("\nDone. Everything is in %s/:\n", out.c_str());
-  std::printf("  stage1/              short stage-1 run: best.creature.json, population/, generations.csv, checkpoint\n");
+  std::printf(
+      "  stage1/              short stage-1 run: best.creature.json, population/, generations.csv, checkpoint\n");
   std::printf("  stage2/              brain trained on %s: best.creature.json (body + brain), generations.csv\n",
               fs::path(train_path).filename().c_str());
-  std::printf("  follow-s-curve.json  how it followed %s, a path it never saw\n", fs::path(unseen_path).filename().c_str());
-  std::printf("  creature.glb         glTF 2.0 with the \"swim\" and \"follow\" clips, for Godot, Unity, Blender, three.js\n");
-  std::printf("For the paper's scale: evoquarium evolve --population 300 --generations 100 --steps 1500 --out runs/s1\n");
+  std::printf("  follow-s-curve.json  how it followed %s, a path it never saw\n",
+              fs::path(unseen_path).filename().c_str());
+  std::printf(
+      "  creature.glb         glTF 2.0 with the \"swim\" and \"follow\" clips, for Godot, Unity, Blender, three.js\n");
+  std::printf(
+      "For the paper's scale: evoquarium evolve --population 300 --generations 100 --steps 1500 --out runs/s1\n");
   return 0;
 }
 
@@ -104,10 +125,18 @@ Command add_demo(CLI::App& root) {
       "Headless demo of the whole pipeline in a few minutes: a short stage 1, a brain trained on a preset\n"
       "path, the creature following a path it never saw (report printed), and a glTF export.");
   app->add_option("--out", o->out, "Directory for everything the demo makes")->capture_default_str();
-  app->add_option("--population", o->population, "Stage-1 population")->check(CLI::Range(4, 10000))->capture_default_str();
-  app->add_option("--generations", o->generations, "Stage-1 generations")->check(CLI::Range(1, 10000))->capture_default_str();
-  app->add_option("--train-population", o->train_population, "Stage-2 population")->check(CLI::Range(4, 10000))->capture_default_str();
-  app->add_option("--train-generations", o->train_generations, "Stage-2 generations")->check(CLI::Range(1, 10000))->capture_default_str();
+  app->add_option("--population", o->population, "Stage-1 population")
+      ->check(CLI::Range(4, 10000))
+      ->capture_default_str();
+  app->add_option("--generations", o->generations, "Stage-1 generations")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  app->add_option("--train-population", o->train_population, "Stage-2 population")
+      ->check(CLI::Range(4, 10000))
+      ->capture_default_str();
+  app->add_option("--train-generations", o->train_generations, "Stage-2 generations")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
   app->add_option("--threads", o->threads, "Threads (0: every core)")->check(CLI::Range(0, 1024));
   app->add_option("--assets", o->assets, "The assets/ folder (bundled creature and paths)");
   return {app, [o] { return run_demo(*o); }};

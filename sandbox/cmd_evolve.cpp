@@ -6,8 +6,8 @@
 #include <string>
 
 #include "commands.h"
-#include "distributed.h"
 #include "core/error.h"
+#include "distributed.h"
 #include "evolve/checkpoint.h"
 #include "evolve/evaluator.h"
 #include "evolve/evolution.h"
@@ -60,12 +60,14 @@ int run_evolve(const EvolveOptions& o, const CLI::App* app) {
                s.trial.params.in_body_lengths);
     if (app->count("--drag") && o.drag != s.trial.sim.drag_model)
       throw InputError(input_message(checkpoint, "settings.sim.drag",
-                                     std::string(drag_model_name(s.trial.sim.drag_model)) + " in the checkpoint, --drag " +
-                                         drag_model_name(o.drag) + " given (omit it to resume)"));
+                                     std::string(drag_model_name(s.trial.sim.drag_model)) +
+                                         " in the checkpoint, --drag " + drag_model_name(o.drag) +
+                                         " given (omit it to resume)"));
     if (app->count("--generations")) state.settings.generations = o.generations;
     if (state.generation + 1 > state.settings.generations)
       throw InputError(input_message(checkpoint, "generation",
-                                     std::to_string(state.generation + 1) + " generations already done, --generations " +
+                                     std::to_string(state.generation + 1) +
+                                         " generations already done, --generations " +
                                          std::to_string(state.settings.generations) + " asks for fewer"));
   } else {
     EvolutionSettings s;
@@ -88,7 +90,8 @@ int run_evolve(const EvolveOptions& o, const CLI::App* app) {
 
   const std::unique_ptr<Evaluator> evaluator = make_swim_evaluator(o.threads, o.mpi_timeout);
   const EvolutionSettings& s = state.settings;
-  std::fprintf(stderr, "evolve: population %d, generations %d, %d steps of %.3g s, %s drag, seed %llu, %d threads%s%s -> %s\n",
+  std::fprintf(stderr,
+               "evolve: population %d, generations %d, %d steps of %.3g s, %s drag, seed %llu, %d threads%s%s -> %s\n",
                s.population, s.generations, s.trial.steps, s.trial.sim.dt, drag_model_name(s.trial.sim.drag_model),
                (unsigned long long)s.seed, evaluator->concurrency(),
                mpi_ranks() > 1 ? (" on " + std::to_string(mpi_ranks()) + " MPI ranks").c_str() : "",
@@ -109,7 +112,8 @@ int run_evolve(const EvolveOptions& o, const CLI::App* app) {
   const GenerationStats& last = state.history.back();
   double total = 0.0;
   for (const GenerationStats& g : state.history) total += g.seconds;
-  std::fprintf(stderr, "evolve: best fitness %.4f after %d generations (%.1f s of evolution) -> %s/best.creature.json\n",
+  std::fprintf(stderr,
+               "evolve: best fitness %.4f after %d generations (%.1f s of evolution) -> %s/best.creature.json\n",
                last.best, state.generation + 1, total, o.out.c_str());
   // Fitness is distance; what a viewer sees is speed for the size. The same measurement as
   // `evoquarium swim` (10 s from rest, the run's water), so the numbers can be compared.
@@ -117,7 +121,8 @@ int run_evolve(const EvolveOptions& o, const CLI::App* app) {
   if (!ranked.empty()) {
     const BodyPlan plan = expand(state.population[size_t(ranked[0])].genome);
     const SwimReport r = measure_swim(plan, kSpeedReportSeconds, s.trial.sim);
-    std::fprintf(stderr, "evolve: the best swims %.3f m/s = %.3f body lengths/s (%zu links, %.2f m) over %.0f s from rest%s\n",
+    std::fprintf(stderr,
+                 "evolve: the best swims %.3f m/s = %.3f body lengths/s (%zu links, %.2f m) over %.0f s from rest%s\n",
                  r.speed_m_per_s, r.speed_bl_per_s, plan.parts.size(), r.body_length_m, kSpeedReportSeconds,
                  r.blew_up ? " (the simulation blew up)" : "");
   }
@@ -142,8 +147,11 @@ Command add_evolve(CLI::App& root) {
   app->add_option("--steps", o->steps, "Simulation steps of 0.01 s per evaluation (default 1000; paper 1000-2000)")
       ->check(CLI::Range(1, 10000000));
   app->add_option("--seed", o->seed, "Run seed: the same seed gives the same run on any thread count (default 1)");
-  app->add_option("--threads", o->threads, "Evaluation threads (default 0: every core it may use; under mpirun, of each rank)")->check(CLI::Range(0, 1024));
-  app->add_flag("--phase-offsets", o->phase_offsets, "Evolve a phase shift per motor (paper §9) and a wave gene per recursive node\n"
+  app->add_option("--threads", o->threads,
+                  "Evaluation threads (default 0: every core it may use; under mpirun, of each rank)")
+      ->check(CLI::Range(0, 1024));
+  app->add_flag("--phase-offsets", o->phase_offsets,
+                "Evolve a phase shift per motor (paper §9) and a wave gene per recursive node\n"
                 "(each further copy runs later, so tails can carry a travelling wave); default off");
   app->add_option("--fitness", o->fitness,
                   "Distances in the fitness: metres (the paper's) or body-lengths (f divided by the body\n"

@@ -16,13 +16,13 @@ Command add_export(CLI::App& root) {
     exporter::CreatureExportOptions opt;
   };
   auto o = std::make_shared<Options>();
-  CLI::App* app = root.add_subcommand(
-      "export",
-      "Export a creature as glTF 2.0 (metres, +Y up): a skeleton of joint pivots with a capsule\n"
-      "per body part, and the clips \"swim\" (one controller period, looping in place) and,\n"
-      "with --path, \"follow\" (the run along the path, with root motion).\n"
-      "FILE.glb is binary; FILE.gltf is JSON with the buffer embedded (or FILE.bin with\n"
-      "--side-buffer).");
+  CLI::App* app =
+      root.add_subcommand("export",
+                          "Export a creature as glTF 2.0 (metres, +Y up): a skeleton of joint pivots with a capsule\n"
+                          "per body part, and the clips \"swim\" (one controller period, looping in place) and,\n"
+                          "with --path, \"follow\" (the run along the path, with root motion).\n"
+                          "FILE.glb is binary; FILE.gltf is JSON with the buffer embedded (or FILE.bin with\n"
+                          "--side-buffer).");
   app->add_option("--creature", o->creature, "Creature file (.creature.json)")->required();
   app->add_option("--path", o->opt.path_file, "Path file (.path.json): adds the \"follow\" clip");
   app->add_option("--brain", o->opt.brain, "Which of the creature's brains follows the path (default: the first)");

@@ -73,11 +73,12 @@ int run_follow_command(const FollowOptions& o) {
       {"heading_failure", r.heading_failure()},
   };
   write_file_atomic(o.report, report.dump(2) + "\n");
-  std::printf("follow: %s [%s] on %s: mean distance %.3f m (%.2f BL), max %.3f m, progress %.3f, %.1f s, "
-              "%.2f BL/s along it%s%s\n",
-              o.creature.c_str(), brain_name.c_str(), o.path.c_str(), r.mean_distance,
-              r.mean_distance / body_length, r.max_distance, r.progress, r.seconds, run.speed_bl_per_s,
-              r.heading_failure() ? ", heading failure" : "", r.blew_up() ? ", blew up" : "");
+  std::printf(
+      "follow: %s [%s] on %s: mean distance %.3f m (%.2f BL), max %.3f m, progress %.3f, %.1f s, "
+      "%.2f BL/s along it%s%s\n",
+      o.creature.c_str(), brain_name.c_str(), o.path.c_str(), r.mean_distance, r.mean_distance / body_length,
+      r.max_distance, r.progress, r.seconds, run.speed_bl_per_s, r.heading_failure() ? ", heading failure" : "",
+      r.blew_up() ? ", blew up" : "");
   return 0;
 }
 
@@ -88,20 +89,21 @@ int brain_to_use(const Creature& creature, const std::string& name, const std::s
   if (!name.empty() && index < 0) {
     std::string names;
     for (const BrainRecord& b : creature.brains) names += (names.empty() ? "" : ", ") + b.name;
-    throw InputError(input_message(file, "brains", "no brain named \"" + name + "\" (" +
-                                                       (names.empty() ? "it has none" : "it has " + names) + ")"));
+    throw InputError(
+        input_message(file, "brains",
+                      "no brain named \"" + name + "\" (" + (names.empty() ? "it has none" : "it has " + names) + ")"));
   }
   return index;
 }
 
 Command add_follow(CLI::App& root) {
   auto o = std::make_shared<FollowOptions>();
-  CLI::App* app = root.add_subcommand(
-      "follow",
-      "Make a creature follow a path with one of its brains and report how well it did:\n"
-      "mean_distance_m, max_distance_m, progress (0-1), seconds, speed_bl_per_s (the path's\n"
-      "length reached / seconds / body length), body_length_m, blew_up, heading_failure.\n"
-      "Stops at the path's end.");
+  CLI::App* app =
+      root.add_subcommand("follow",
+                          "Make a creature follow a path with one of its brains and report how well it did:\n"
+                          "mean_distance_m, max_distance_m, progress (0-1), seconds, speed_bl_per_s (the path's\n"
+                          "length reached / seconds / body length), body_length_m, blew_up, heading_failure.\n"
+                          "Stops at the path's end.");
   app->add_option("--creature", o->creature, "Creature file with a brain (.creature.json)")->required();
   app->add_option("--path", o->path, "Path to follow (.path.json)")->required();
   app->add_option("--brain", o->brain, "Name of the brain to use (default: the creature's first)");

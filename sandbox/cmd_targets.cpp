@@ -21,15 +21,16 @@ Command add_targets(CLI::App& root) {
     TargetJumpOptions jumps;
   };
   auto o = std::make_shared<Options>();
-  CLI::App* app = root.add_subcommand(
-      "targets",
-      "Steer a creature's brain to a target that jumps to a random point --distance body lengths\n"
-      "away every --interval seconds; print for each jump the closest it came and whether it came\n"
-      "within --reach body lengths before the next, and how many it reached.");
+  CLI::App* app =
+      root.add_subcommand("targets",
+                          "Steer a creature's brain to a target that jumps to a random point --distance body lengths\n"
+                          "away every --interval seconds; print for each jump the closest it came and whether it came\n"
+                          "within --reach body lengths before the next, and how many it reached.");
   app->add_option("--creature", o->creature, "Creature file with a brain (.creature.json)")->required();
   app->add_option("--brain", o->brain, "Name of the brain to use (default: the creature's first)");
   app->add_option("--jumps", o->jumps.jumps, "How many targets (default 10)")->check(CLI::Range(1, 10000));
-  app->add_option("--interval", o->jumps.interval, "Seconds between jumps (default 10)")->check(finite_range(0.1, 3600.0));
+  app->add_option("--interval", o->jumps.interval, "Seconds between jumps (default 10)")
+      ->check(finite_range(0.1, 3600.0));
   app->add_option("--distance", o->jumps.distance_bl, "Body lengths from the creature to each new target (default 5)")
       ->check(finite_range(0.0, 100.0));
   app->add_option("--reach", o->jumps.reach_bl, "Within this many body lengths a target counts as reached (default 1)")
@@ -51,8 +52,7 @@ Command add_targets(CLI::App& root) {
               if (r.reach_seconds[j] >= 0.0)
                 std::printf("target %zu: within %.2g BL after %.1f s, closest %.2f BL\n", j + 1, o->jumps.reach_bl,
                             r.reach_seconds[j], r.closest_bl[j]);
-              else
-                std::printf("target %zu: not reached, closest %.2f BL\n", j + 1, r.closest_bl[j]);
+              else std::printf("target %zu: not reached, closest %.2f BL\n", j + 1, r.closest_bl[j]);
             }
             std::printf("targets: %s [%s]: reached %d of %zu (%.3g BL away, every %.3g s, within %.3g BL)%s\n",
                         o->creature.c_str(), c.brains[size_t(index)].name.c_str(), r.reached, r.closest_bl.size(),

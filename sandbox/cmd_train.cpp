@@ -13,8 +13,8 @@
 #include "brain/train_files.h"
 #include "brain/train_run.h"
 #include "commands.h"
-#include "distributed.h"
 #include "core/error.h"
+#include "distributed.h"
 #include "genome/creature_file.h"
 #include "genome/expand.h"
 
@@ -26,8 +26,8 @@ namespace {
 // outputs. --curriculum 0 --layout paper --path FILE is the paper's form.
 struct TrainOptions {
   std::string creature, path, out, brain_name = "follow", layout = "bend";
-  int population = TrainSettings{}.population, generations = TrainSettings{}.generations,
-      steps = TrainSettings{}.steps, hidden = 0, threads = 0;
+  int population = TrainSettings{}.population, generations = TrainSettings{}.generations, steps = TrainSettings{}.steps,
+      hidden = 0, threads = 0;
   int curriculum = 3, curriculum_ramp = CurriculumSettings{}.ramp_generations;
   double curriculum_length = CurriculumSettings{}.length_bl;
   uint64_t seed = 1;
@@ -46,8 +46,8 @@ struct TrainOptions {
 };
 
 // With --resume the checkpoint's settings rule; an option given again must agree with them.
-void require_same(const CLI::App* app, const char* option, const std::string& file, const char* field,
-                  long long given, long long saved) {
+void require_same(const CLI::App* app, const char* option, const std::string& file, const char* field, long long given,
+                  long long saved) {
   if (app->count(option) && given != saved)
     throw InputError(input_message(file, std::string("settings.") + field,
                                    std::to_string(saved) + " in the checkpoint, " + option + " " +
@@ -84,10 +84,9 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
                                      std::to_string(s.follow.heading_failure_bl) +
                                          " in the checkpoint, another --heading-failure given (omit it to resume)"));
     const FollowFitnessParams& k = s.follow.fitness;
-    for (auto [option, field, given, saved] : {std::tuple{"--k1", "k1", o.fitness.k1, k.k1},
-                                                std::tuple{"--k2", "k2", o.fitness.k2, k.k2},
-                                                std::tuple{"--k3", "k3", o.fitness.k3, k.k3},
-                                                std::tuple{"--k4", "k4", o.fitness.k4, k.k4}})
+    for (auto [option, field, given, saved] :
+         {std::tuple{"--k1", "k1", o.fitness.k1, k.k1}, std::tuple{"--k2", "k2", o.fitness.k2, k.k2},
+          std::tuple{"--k3", "k3", o.fitness.k3, k.k3}, std::tuple{"--k4", "k4", o.fitness.k4, k.k4}})
       if (app->count(option) && given != saved)
         throw InputError(input_message(checkpoint, std::string("settings.") + field,
                                        std::string("another ") + option + " given (omit it to resume)"));
@@ -126,8 +125,9 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
   if (!curriculum && o.path.empty()) throw InputError("--path: required with --curriculum 0");
   const SimConfig sim = creature_sim(creature);  // in its own water
   const CreatureProbe probe = probe_creature(plan, sim);
-  const Path path = curriculum ? curriculum_paths(st.settings.curriculum, st.settings.seed, 0, probe.body_length).front()
-                               : load_path_for_body(o.path, body_length(plan));  // body lengths: this body's
+  const Path path = curriculum
+                        ? curriculum_paths(st.settings.curriculum, st.settings.seed, 0, probe.body_length).front()
+                        : load_path_for_body(o.path, body_length(plan));  // body lengths: this body's
   const FollowCourse course = make_course(plan, probe, path);
   const uint64_t hash = course_hash(course);
   if (o.resume && saved_hash != hash)
@@ -139,19 +139,19 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
   st.settings.follow.sim.drag_model = creature.drag;
 
   const TrainSettings& s = st.settings;
-  const std::string trained_on =
-      curriculum ? "curriculum: " + std::to_string(s.curriculum.paths) + " generated paths of " +
-                       std::to_string(int(s.curriculum.length_bl)) + " BL a generation, seed " + std::to_string(s.seed)
-                 : std::filesystem::path(o.path).filename().string();
-  std::fprintf(stderr,
-               "train: %s on %s: %d motors, %d hidden units (%zu weights, layout %s), body %.2f m, torso part %d\n"
-               "train: population %d, generations %d, %d steps of %.3g s, heading failure %.3g BL, seed %llu%s%s -> %s\n",
-               o.creature.c_str(), trained_on.c_str(), course.dof, st.hidden,
-               NetworkShape{course.dof, st.hidden, s.layout}.weight_count(), layout_name(s.layout), course.body_length,
-               course.torso, s.population, s.generations, s.steps, s.follow.sim.dt,
-               s.follow.heading_failure_bl,
-               (unsigned long long)s.seed, mpi_ranks() > 1 ? (", " + std::to_string(mpi_ranks()) + " MPI ranks").c_str() : "",
-               o.resume ? " (resumed)" : "", o.out.c_str());
+  const std::string trained_on = curriculum ? "curriculum: " + std::to_string(s.curriculum.paths) +
+                                                  " generated paths of " + std::to_string(int(s.curriculum.length_bl)) +
+                                                  " BL a generation, seed " + std::to_string(s.seed)
+                                            : std::filesystem::path(o.path).filename().string();
+  std::fprintf(
+      stderr,
+      "train: %s on %s: %d motors, %d hidden units (%zu weights, layout %s), body %.2f m, torso part %d\n"
+      "train: population %d, generations %d, %d steps of %.3g s, heading failure %.3g BL, seed %llu%s%s -> %s\n",
+      o.creature.c_str(), trained_on.c_str(), course.dof, st.hidden,
+      NetworkShape{course.dof, st.hidden, s.layout}.weight_count(), layout_name(s.layout), course.body_length,
+      course.torso, s.population, s.generations, s.steps, s.follow.sim.dt, s.follow.heading_failure_bl,
+      (unsigned long long)s.seed, mpi_ranks() > 1 ? (", " + std::to_string(mpi_ranks()) + " MPI ranks").c_str() : "",
+      o.resume ? " (resumed)" : "", o.out.c_str());
   TrainRunOptions ro;
   ro.out_dir = o.out;
   ro.brain_name = o.brain_name;
@@ -175,8 +175,8 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
     std::fprintf(stderr,
                  "train: saved the elite best on %d validation paths: fitness %.4f (%s), mean distance %.2f BL, "
                  "progress %.2f; %.1f s -> %s/best.creature.json (brain \"%s\")\n",
-                 kValidationPaths, v.fitness, group_name(v.group), v.mean_distance / course.body_length, v.progress, wall,
-                 o.out.c_str(), o.brain_name.c_str());
+                 kValidationPaths, v.fitness, group_name(v.group), v.mean_distance / course.body_length, v.progress,
+                 wall, o.out.c_str(), o.brain_name.c_str());
   } else {
     std::fprintf(stderr,
                  "train: best fitness %.4f (%s): mean distance %.2f BL, progress %.2f on the training path; "
@@ -206,19 +206,20 @@ Command add_train(CLI::App& root) {
                   "Generated training paths per generation, new every generation, from the seed (default 3; "
                   "0: train on --path alone, as the paper)")
       ->check(CLI::Range(0, 64));
-  app->add_option("--curriculum-length", o->curriculum_length, "Length of each generated path in body lengths (default 10)")
+  app->add_option("--curriculum-length", o->curriculum_length,
+                  "Length of each generated path in body lengths (default 10)")
       ->check(finite_range(2.0, 1000.0));
   app->add_option("--curriculum-ramp", o->curriculum_ramp,
                   "Generations until the generated paths reach full difficulty (default 15)")
       ->check(CLI::Range(1, 1000000));
-  app->add_option("--layout", o->layout,
-                  "Network outputs: bend (the paper's plus a bend per motor, default) or paper")
+  app->add_option("--layout", o->layout, "Network outputs: bend (the paper's plus a bend per motor, default) or paper")
       ->check(CLI::IsMember({"paper", "bend"}));
   app->add_option("--population", o->population, "Networks per generation (default 120)")->check(CLI::Range(2, 100000));
   app->add_option("--generations", o->generations, "Generations in total (default 40)")->check(CLI::Range(1, 1000000));
   app->add_option("--steps", o->steps, "Simulation steps of 0.01 s per evaluation (default 4000)")
       ->check(CLI::Range(1, 10000000));
-  app->add_option("--hidden", o->hidden, "Hidden units (default 0: two per motor with --layout bend, one with paper)")->check(CLI::Range(0, 128));
+  app->add_option("--hidden", o->hidden, "Hidden units (default 0: two per motor with --layout bend, one with paper)")
+      ->check(CLI::Range(0, 128));
   app->add_option("--heading-failure", o->heading_failure,
                   "Heading failure in training beyond this distance from the path, in body lengths (default 1.5)")
       ->check(finite_range(0.1, 100.0));
@@ -234,7 +235,9 @@ Command add_train(CLI::App& root) {
                   "with k4 = k2 speed counts fully at the path and not at all 1 BL off (default 1.5; 0 the paper's)")
       ->check(finite_range(0.0, 1000.0));
   app->add_option("--seed", o->seed, "Run seed: the same seed gives the same run on any thread count (default 1)");
-  app->add_option("--threads", o->threads, "Evaluation threads (default 0: every core it may use; under mpirun, of each rank)")->check(CLI::Range(0, 1024));
+  app->add_option("--threads", o->threads,
+                  "Evaluation threads (default 0: every core it may use; under mpirun, of each rank)")
+      ->check(CLI::Range(0, 1024));
   app->add_option("--brain-name", o->brain_name, "Name of the brain in the output creature (default \"follow\")");
   app->add_option("--out", o->out, "Output directory")->required();
   app->add_flag("--resume", o->resume, "Continue the run saved in DIR/checkpoint.json");

@@ -19,17 +19,17 @@ struct Command {
   std::function<int()> run;
 };
 
-Command add_demo(CLI::App& root);      // cmd_demo.cpp: the headless demo
-Command add_random(CLI::App& root);    // cmd_random.cpp
-Command add_check(CLI::App& root);     // cmd_check.cpp
-Command add_evolve(CLI::App& root);    // cmd_evolve.cpp: stage-1 evolution
-Command add_swim(CLI::App& root);      // cmd_swim.cpp: swim a creature straight, report its speed
-Command add_export(CLI::App& root);    // cmd_export.cpp: glTF 2.0 export of an animated creature
-Command add_train(CLI::App& root);     // cmd_train.cpp: stage-2 training of a path-following brain
-Command add_follow(CLI::App& root);    // cmd_follow.cpp: follow a path with a brain, report how well
+Command add_demo(CLI::App& root);        // cmd_demo.cpp: the headless demo
+Command add_random(CLI::App& root);      // cmd_random.cpp
+Command add_check(CLI::App& root);       // cmd_check.cpp
+Command add_evolve(CLI::App& root);      // cmd_evolve.cpp: stage-1 evolution
+Command add_swim(CLI::App& root);        // cmd_swim.cpp: swim a creature straight, report its speed
+Command add_export(CLI::App& root);      // cmd_export.cpp: glTF 2.0 export of an animated creature
+Command add_train(CLI::App& root);       // cmd_train.cpp: stage-2 training of a path-following brain
+Command add_follow(CLI::App& root);      // cmd_follow.cpp: follow a path with a brain, report how well
 Command add_curriculum(CLI::App& root);  // cmd_curriculum.cpp: the generated training paths as files
-Command add_course(CLI::App& root);    // cmd_course.cpp: a brain over many paths it never saw
-Command add_targets(CLI::App& root);   // cmd_targets.cpp: a brain steering to a jumping target
+Command add_course(CLI::App& root);      // cmd_course.cpp: a brain over many paths it never saw
+Command add_targets(CLI::App& root);     // cmd_targets.cpp: a brain steering to a jumping target
 
 // The brain --brain NAME asks for, else the first; -1 for a creature without brains. Throws
 // InputError "FILE: brains: no brain named ..." for a name it does not have (cmd_follow.cpp).
@@ -66,8 +66,9 @@ inline void add_drag_option(CLI::App* app, DragModel& drag, bool servo_era = fal
          std::string("Water model: water (the default: cross-flow drag with measured coefficients,\n"
                      "a side-on cylinder, rounded open ends and skin friction) or paper (Shim & Kim's\n"
                      "force, always straight against the motion)") +
-             (servo_era ? "; crossflow and open-ends for servo-era files.\nA creature swims in its own unless this is given"
-                        : ". Creatures remember theirs"))
+             (servo_era
+                  ? "; crossflow and open-ends for servo-era files.\nA creature swims in its own unless this is given"
+                  : ". Creatures remember theirs"))
       ->check(CLI::IsMember(names));
 }
 

@@ -1,9 +1,9 @@
 // The window and the frame loop: GLFW + OpenGL 3.3 core + Dear ImGui. Thin on purpose: the
 // tank (gui_tank.cpp) and the panels (gui_panel_*.cpp) do the work.
 #include <GLFW/glfw3.h>
-#include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
 
 #ifdef __linux__
 #include <sys/resource.h>
@@ -132,7 +132,8 @@ std::optional<Creature> bundled_creature(App& app, bool want_brain) {
   std::vector<std::string> files = files_in(assets_dir() + "/creatures", ".creature.json");
   const std::string featured = std::string(want_brain ? kFeaturedFollower : kFeaturedSwimmer) + ".creature.json";
   auto rank = [&](const std::string& f) { return fs::path(f).filename().string() == featured ? 0 : 1; };
-  std::stable_sort(files.begin(), files.end(), [&](const std::string& a, const std::string& b) { return rank(a) < rank(b); });
+  std::stable_sort(files.begin(), files.end(),
+                   [&](const std::string& a, const std::string& b) { return rank(a) < rank(b); });
   std::optional<Creature> first;
   for (const std::string& f : files) {
     try {
@@ -198,10 +199,8 @@ void open_first_creature(App& app) {
 std::string layout_file() {
   fs::path base;
   // The XDG spec says to ignore a relative XDG_CONFIG_HOME.
-  if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg && fs::path(xdg).is_absolute())
-    base = xdg;
-  else if (const char* home = std::getenv("HOME"); home && *home)
-    base = fs::path(home) / ".config";
+  if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg && fs::path(xdg).is_absolute()) base = xdg;
+  else if (const char* home = std::getenv("HOME"); home && *home) base = fs::path(home) / ".config";
   if (base.empty()) {
     std::fprintf(stderr, "evoquarium: no XDG_CONFIG_HOME or HOME: the panel layout will not be saved\n");
     return {};
@@ -210,8 +209,7 @@ std::string layout_file() {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir, ec)) {
-    std::fprintf(stderr, "evoquarium: cannot create %s: the panel layout will not be saved\n",
-                 dir.c_str());
+    std::fprintf(stderr, "evoquarium: cannot create %s: the panel layout will not be saved\n", dir.c_str());
     return {};
   }
   return (dir / "imgui.ini").string();
@@ -274,8 +272,7 @@ int run(const Options& options) {
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
   // No multisampling: the 3D scene is drawn offscreen (renderer.h) and ImGui needs none.
-  GLFWwindow* window = glfwCreateWindow(options.width, options.height,
-                                        "Evoquarium", nullptr, nullptr);
+  GLFWwindow* window = glfwCreateWindow(options.width, options.height, "Evoquarium", nullptr, nullptr);
   if (!window) {
     std::fprintf(stderr, "evoquarium: cannot create an OpenGL 3.3 core window\n");
     glfwTerminate();
@@ -406,23 +403,23 @@ int run(const Options& options) {
     if (app->renderer && app->renderer->profiled_frames > 0) {
       std::printf("render passes (ms/frame):");
       for (int p = 0; p < Renderer::kPassCount; ++p)
-        std::printf(" %s %.2f", Renderer::pass_name(p),
-                    app->renderer->pass_ms[p] / app->renderer->profiled_frames);
+        std::printf(" %s %.2f", Renderer::pass_name(p), app->renderer->pass_ms[p] / app->renderer->profiled_frames);
       std::printf("\n");
     }
     if (app->frame_times.count() > 0) {
-      std::printf("frames: %d, frame time median %.2f ms, p99 %.2f ms, render scale %.2f%s\n",
-                  app->frame, 1e3 * app->frame_times.median(), 1e3 * app->frame_times.p99(),
-                  app->renderer->settings.render_scale, app->governor ? " (adaptive)" : "");
+      std::printf("frames: %d, frame time median %.2f ms, p99 %.2f ms, render scale %.2f%s\n", app->frame,
+                  1e3 * app->frame_times.median(), 1e3 * app->frame_times.p99(), app->renderer->settings.render_scale,
+                  app->governor ? " (adaptive)" : "");
       if (app->governor && app->governor->changes() > 0) {
         // The frames at the scale it ended on, which the total above mixes with the others.
         const std::vector<double>& all = app->frame_times.samples();
         const size_t n = std::min(all.size(), size_t(app->governor->frames_since_change()));
         const std::vector<double> settled(all.end() - long(n), all.end());
-        std::printf("render scale changed %d times; the last %zu frames at %.2f: median %.2f ms, "
-                    "p99 %.2f ms\n", app->governor->changes(), n,
-                    app->renderer->settings.render_scale, 1e3 * quantile(settled, 0.5),
-                    1e3 * quantile(settled, 0.99));
+        std::printf(
+            "render scale changed %d times; the last %zu frames at %.2f: median %.2f ms, "
+            "p99 %.2f ms\n",
+            app->governor->changes(), n, app->renderer->settings.render_scale, 1e3 * quantile(settled, 0.5),
+            1e3 * quantile(settled, 0.99));
       }
     }
     if (app->run) app->run->stop();

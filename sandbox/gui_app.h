@@ -52,8 +52,8 @@ void wait_for_jobs();
 void start_in_background(const std::function<void()>& f, int nice);
 // Measured under Mesa's llvmpipe on 2 busy cores (population 60): frames 100 -> 55 ms median
 // at nice 5, evolution ~45 % slower; at nice 10 it nearly stopped (5 evaluations/s).
-inline constexpr int kEvolutionNice = 5;   // evolution and training runs
-inline constexpr int kMeasureNice = 10;    // the Population table's speed column
+inline constexpr int kEvolutionNice = 5;  // evolution and training runs
+inline constexpr int kMeasureNice = 10;   // the Population table's speed column
 
 template <class F>
 auto start_job(F f) -> std::future<decltype(f())> {
@@ -74,9 +74,7 @@ struct Pending {
   std::future<T> future;
   std::string what;
   bool active() const { return future.valid(); }
-  bool ready() const {
-    return future.valid() && future.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
-  }
+  bool ready() const { return future.valid() && future.wait_for(std::chrono::seconds(0)) == std::future_status::ready; }
 };
 
 // The bundled creatures the sandbox opens on (assets/creatures/<name>.creature.json): the
@@ -102,9 +100,9 @@ struct App {
   std::unique_ptr<Renderer> renderer;
   OrbitCamera camera;
   bool follow_camera = true;
-  bool framed = false;         // the camera has been framed on a creature once
+  bool framed = false;  // the camera has been framed on a creature once
   RenderScene scene;
-  double clock = 0.0;          // wall seconds since start
+  double clock = 0.0;  // wall seconds since start
   double frame_dt = 0.0;
   // The tank's clock: what the creatures swim and the water moves by. Each frame advances it by
   // the frame's wall time (at most 0.1 s), or, while recording, by exactly 1 / fps (tank_step).
@@ -114,8 +112,8 @@ struct App {
   // Sets renderer->settings.render_scale from the frame times; empty: the scale is pinned
   // (EVQ_RENDER_SCALE, or an automated run that did not ask for it: see adapt_resolution).
   std::optional<ResolutionGovernor> governor;
-  float sim_speed = 1.0f;      // playback rate of the live creature
-  bool hide_ui = false;        // H: only the tank and the overlay (for the stage)
+  float sim_speed = 1.0f;  // playback rate of the live creature
+  bool hide_ui = false;    // H: only the tank and the overlay (for the stage)
 
   // Evolution (Evolution and Population panels).
   EvolutionSettings settings = sandbox_evolution_defaults();
@@ -123,37 +121,37 @@ struct App {
   std::unique_ptr<EvolutionRun> run;
   std::shared_ptr<const EvolutionSnapshot> snapshot;      // shown (edited after a run ends)
   std::shared_ptr<const EvolutionSnapshot> run_snapshot;  // the run's, as last polled
-  int snapshot_generation = -2;          // of the rows below
+  int snapshot_generation = -2;                           // of the rows below
   std::vector<PopulationRow> rows;
   int sort_column = 0;
   bool sort_ascending = true;
   std::unique_ptr<SpeedMeter> speed_meter;
-  bool watch_best = true;                // the best of each generation swims, until one is picked
+  bool watch_best = true;  // the best of each generation swims, until one is picked
   // Where stage-1 runs are saved: each Start makes <out-dir>/evolution-NNN and the run writes its
   // checkpoint there after every generation (nothing is lost when the sandbox closes);
   // Continue reads the folder named here.
   char run_dir[512] = "";
-  int stage = 1;                         // which stage the Evolution panel shows and runs
+  int stage = 1;  // which stage the Evolution panel shows and runs
 
   // The generation in the tank (gui_tank_generation.cpp): while a stage-1 run's creature is
   // on stage, the best tank_count of the generation shown swim together in lanes.
   int tank_count = 16;
   std::unique_ptr<TankGeneration> tank;
-  std::vector<uint64_t> tank_ids;                // the entrants last handed to it, in lane order
-  std::shared_ptr<const TankFrame> tank_frame;   // its poses as drawn this frame
-  bool tank_shown = false;                       // the last frame showed the generation
-  bool tank_following = false;                   // follow_camera as it was last frame
-  float tank_framed_radius = 0.0f;               // of the group when the camera last framed it
-  int tank_hovered = -1;                         // member under the pointer (-1: none)
+  std::vector<uint64_t> tank_ids;               // the entrants last handed to it, in lane order
+  std::shared_ptr<const TankFrame> tank_frame;  // its poses as drawn this frame
+  bool tank_shown = false;                      // the last frame showed the generation
+  bool tank_following = false;                  // follow_camera as it was last frame
+  float tank_framed_radius = 0.0f;              // of the group when the camera last framed it
+  int tank_hovered = -1;                        // member under the pointer (-1: none)
 
   // Stage 2 (Stages panel; its run shows in the Evolution panel as stage 2).
   TrainSettings train_settings;
   std::unique_ptr<TrainingRun> training;
   std::shared_ptr<const TrainingSnapshot> training_snapshot;
-  Creature training_creature;            // the body being trained, as it was at the start
+  Creature training_creature;  // the body being trained, as it was at the start
   uint64_t training_creature_id = 0;
   std::string training_brain_name = "follow";
-  bool training_collected = false;       // its brain was added to the creature
+  bool training_collected = false;  // its brain was added to the creature
   // The stage-2 twin of run_dir: each Train makes <out-dir>/training-NNN, which the run writes
   // after every generation as `evoquarium train --out` does; Continue reads the folder named here.
   char train_dir[512] = "";
@@ -161,13 +159,13 @@ struct App {
   // The creature on stage: what swims in the tank, what Stages trains and Export writes.
   Creature creature;
   bool has_creature = false;
-  uint64_t creature_id = 0;              // individual id (0: not from the current run)
+  uint64_t creature_id = 0;  // individual id (0: not from the current run)
   // The speed meter's key for the creature on stage: its id, or for a file (id 0) a hash of its
   // text with the top bit set, so it never meets a generation's ids.
   uint64_t stage_speed_key = 0;
   std::string creature_label;
-  int brain_index = -1;                  // -1: stage-1 gait, else creature.brains[i]
-  bool follow_path = false;              // swim along the path (stage 2) or straight (stage 1)
+  int brain_index = -1;      // -1: stage-1 gait, else creature.brains[i]
+  bool follow_path = false;  // swim along the path (stage 2) or straight (stage 1)
   std::shared_ptr<LiveCreature> live;
   Pending<std::shared_ptr<LiveCreature>> pending_live;
 
@@ -179,7 +177,7 @@ struct App {
   std::shared_ptr<const PointerSwim::Frame> pointer_frame;  // the latest read
   std::shared_ptr<SimThread<PathRace>> race;
   std::shared_ptr<const PathRace::Frame> race_frame;
-  std::string pending_mode;                                 // what is being set up, if anything
+  std::string pending_mode;  // what is being set up, if anything
 
   // The unattended demo loop (gui_demo_loop.cpp; --demo without --script).
   std::shared_ptr<DemoLoop> demo;
@@ -198,7 +196,7 @@ struct App {
   // Export.
   std::string export_file;
   bool export_skinned = false;
-  Pending<std::string> pending_export;    // the written path, or throws
+  Pending<std::string> pending_export;  // the written path, or throws
 
   // Recording (gui_record.cpp): the video being written, one frame per frame drawn.
   std::unique_ptr<VideoWriter> recorder;
@@ -215,8 +213,8 @@ struct App {
   std::string message;
   bool message_error = false;
   double message_time = -1e9;
-  std::vector<std::string> log;           // every message, for scripts and tests
-  int errors = 0;                         // how many of them were errors
+  std::vector<std::string> log;  // every message, for scripts and tests
+  int errors = 0;                // how many of them were errors
 
   void say(const std::string& text, bool error = false);
 };
@@ -231,8 +229,8 @@ void adapt_resolution(App& app, bool on);
 std::string new_run_folder(const App& app, const std::string& stem, std::string* why);
 
 // gui_tank.cpp
-void update_tank(App& app);               // live creature, camera follow, scene
-void handle_tank_mouse(App& app);         // orbit, zoom, path sketching (when ImGui lets go)
+void update_tank(App& app);        // live creature, camera follow, scene
+void handle_tank_mouse(App& app);  // orbit, zoom, path sketching (when ImGui lets go)
 // Puts `c` on stage (stage 1, or following the path when follow_path is set).
 void set_creature(App& app, const Creature& c, uint64_t id, const std::string& label);
 // Loads a path file into the editor (and onto the follower); false (and said) on bad input.
@@ -240,7 +238,7 @@ void set_creature(App& app, const Creature& c, uint64_t id, const std::string& l
 bool load_path_file(App& app, const std::string& file);
 // Loads a creature file onto the stage; one with brains follows the path with its first.
 void open_creature_file(App& app, const std::string& file);
-void restart_live(App& app);              // rebuilds the live creature from the current state
+void restart_live(App& app);  // rebuilds the live creature from the current state
 std::optional<Path> current_path(const App& app);
 
 // gui_tank_generation.cpp
@@ -285,17 +283,17 @@ bool can_race(const App& app);            // that, and a path
 // Switch the behaviour on (false, and said as an error, when it cannot be).
 bool start_pointer_mode(App& app);
 bool start_race(App& app);
-void leave_tank_modes(App& app);          // stops both (restart_live then shows the live creature)
-void restart_tank_sim(App& app);          // (re)starts the pointer or race thread for the stage
-void stop_tank_sims(App& app);            // retires both threads, off the render thread
+void leave_tank_modes(App& app);  // stops both (restart_live then shows the live creature)
+void restart_tank_sim(App& app);  // (re)starts the pointer or race thread for the stage
+void stop_tank_sims(App& app);    // retires both threads, off the render thread
 // The target: where the pointer touches the water at the creature's depth (scene/pointer_pick.h).
 double pointer_depth(const App& app);
 void set_pointer_target(App& app, const glm::dvec3& target);
 bool pointer_mouse(App& app, bool over_ui);  // true when it took the left button
 void fill_tank_modes(App& app, RenderScene& scene);
-void race_labels(const App& app);            // each racer's name and progress over it
-void frame_race(RenderScene& scene);         // the camera hint takes in every racer
-void tank_modes_panel(App& app);             // the Stages panel's lines about them
+void race_labels(const App& app);     // each racer's name and progress over it
+void frame_race(RenderScene& scene);  // the camera hint takes in every racer
+void tank_modes_panel(App& app);      // the Stages panel's lines about them
 
 // gui_demo_loop.cpp: with --demo (and no --script), advances the loop and draws its caption.
 void demo_loop_frame(App& app);
@@ -308,7 +306,7 @@ void evolution_panel(App& app);
 void population_panel(App& app);
 void poll_evolution(App& app);
 void stages_panel(App& app);
-void start_training_run(App& app);  // stage 2 on the creature on stage and the path
+void start_training_run(App& app);     // stage 2 on the creature on stage and the path
 void continue_training_run(App& app);  // stage 2 carried on from the folder in train_dir
 void poll_stages(App& app);
 void path_panel(App& app);

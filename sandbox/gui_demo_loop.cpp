@@ -8,12 +8,12 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
+#include <unistd.h>
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <optional>
-#include <unistd.h>
 
 #include "core/error.h"
 #include "genome/creature_file.h"
@@ -69,10 +69,12 @@ class DemoLoop {
         const int done = app_.snapshot ? int(app_.snapshot->history.size()) : 0;
         char buf[200];
         if (done > 0)
-          std::snprintf(buf, sizeof buf, "Stage 1: random bodies evolve to swim. Generation %d of %d; the best swims %.2f BL/s",
-                        done, settings_.generations, app_.snapshot->history.back().best_bl_per_s);
+          std::snprintf(buf, sizeof buf,
+                        "Stage 1: random bodies evolve to swim. Generation %d of %d; the best swims %.2f BL/s", done,
+                        settings_.generations, app_.snapshot->history.back().best_bl_per_s);
         else
-          std::snprintf(buf, sizeof buf, "Stage 1: %d random bodies try to swim; the fastest for their size breed", settings_.population);
+          std::snprintf(buf, sizeof buf, "Stage 1: %d random bodies try to swim; the fastest for their size breed",
+                        settings_.population);
         caption_ = buf;
         // Its length, but at least one generation (there must be a best to take).
         if (s == RunStatus::Finished || s == RunStatus::Failed || (done > 0 && in_phase >= length)) {
@@ -96,7 +98,8 @@ class DemoLoop {
           }
           set_pointer_target(app_, wander_->at(app_.clock - wander_start_));
           char buf[200];
-          std::snprintf(buf, sizeof buf, "Follow the pointer: the brain chases a target wandering the tank, %.1f BL away now",
+          std::snprintf(buf, sizeof buf,
+                        "Follow the pointer: the brain chases a target wandering the tank, %.1f BL away now",
                         app_.pointer_frame->distance_bl);
           caption_ = buf;
         }

@@ -36,12 +36,11 @@ void status_overlay(App& app) {
     ImGui::SetWindowFontScale(1.0f);
     if (app.has_creature) {
       const char* mode = app.follow_pointer ? "following the pointer"
-                         : app.racing         ? "racing its brains on the path"
+                         : app.racing       ? "racing its brains on the path"
                          : app.live && app.live->following()
                              ? (app.brain_index >= 0 ? "following the path" : "on the path, no brain")
                              : "swimming";
-      ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.55f, 0.95f), "%s  -  %s",
-                         app.creature_label.c_str(), mode);
+      ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.55f, 0.95f), "%s  -  %s", app.creature_label.c_str(), mode);
     }
   }
   ImGui::End();
@@ -54,9 +53,8 @@ void status_overlay(App& app) {
       const float a = float(std::clamp(8.0 - age, 0.0, 1.0));
       // A long message wraps inside the gap between the side panels instead of running under them.
       ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + std::max(360.0f, w - 820.0f));
-      ImGui::TextColored(app.message_error ? ImVec4(1.0f, 0.55f, 0.45f, a)
-                                           : ImVec4(0.80f, 0.95f, 1.0f, a),
-                         "%s", app.message.c_str());
+      ImGui::TextColored(app.message_error ? ImVec4(1.0f, 0.55f, 0.45f, a) : ImVec4(0.80f, 0.95f, 1.0f, a), "%s",
+                         app.message.c_str());
       ImGui::PopTextWrapPos();
     }
     const double mean = app.frame_times.recent_mean(60);

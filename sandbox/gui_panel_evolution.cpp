@@ -26,9 +26,9 @@ constexpr float kMinPlotHeight = 80.0f;
 
 bool active(RunStatus s) { return s == RunStatus::Running || s == RunStatus::Paused; }
 
-void run_buttons(RunStatus status, bool can_start, const char* start_label,
-                 const std::function<void()>& start, const std::function<void()>& pause,
-                 const std::function<void()>& resume, const std::function<void()>& stop) {
+void run_buttons(RunStatus status, bool can_start, const char* start_label, const std::function<void()>& start,
+                 const std::function<void()>& pause, const std::function<void()>& resume,
+                 const std::function<void()>& stop) {
   ImGui::BeginDisabled(active(status) || !can_start);
   if (ImGui::Button(start_label, ImVec2(96, 0))) start();
   probe("Evolution/Start");
@@ -70,10 +70,11 @@ void water_combo(DragModel* water) {
   }
   probe("Evolution/water");
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("water: the default. Cross-flow drag with measured coefficients: a cylinder\n"
-                      "side-on (C_D 1.2), rounded open ends, skin friction along the body.\n"
-                      "paper: Shim & Kim's drag, always straight against the motion.\n"
-                      "Both with muscles: torque falls with joint speed, power is limited.");
+    ImGui::SetTooltip(
+        "water: the default. Cross-flow drag with measured coefficients: a cylinder\n"
+        "side-on (C_D 1.2), rounded open ends, skin friction along the body.\n"
+        "paper: Shim & Kim's drag, always straight against the motion.\n"
+        "Both with muscles: torque falls with joint speed, power is limited.");
 }
 
 void progress_line(const RunProgress& p, int generations) {
@@ -130,8 +131,9 @@ void saved_run_fields(char* dir, size_t size, RunStatus status, const std::funct
   ImGui::SetNextItemWidth(-92);
   ImGui::InputText("##run_dir", dir, size);
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("The folder this run saves to after every generation (checkpoint.json,\n"
-                      "generations.csv, best.creature.json). Continue carries on the run saved there.");
+    ImGui::SetTooltip(
+        "The folder this run saves to after every generation (checkpoint.json,\n"
+        "generations.csv, best.creature.json). Continue carries on the run saved there.");
   ImGui::SameLine();
   ImGui::BeginDisabled(!dir[0]);
   if (ImGui::Button("Continue", ImVec2(84, 0))) carry_on();
@@ -145,12 +147,13 @@ void tank_count_field(App& app) {
   ImGui::SetNextItemWidth(96);
   ImGui::InputInt("in the tank", &app.tank_count, 4);
   probe("Evolution/in the tank");
-  const int population = app.snapshot && !app.snapshot->population.empty()
-                             ? int(app.snapshot->population.size()) : app.settings.population;
+  const int population = app.snapshot && !app.snapshot->population.empty() ? int(app.snapshot->population.size())
+                                                                           : app.settings.population;
   app.tank_count = std::clamp(app.tank_count, 1, std::max(1, population));
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("The best this many of the generation shown swim together in the tank,\n"
-                      "each in its own lane. Hover one for its rank, click it to put it on stage.");
+    ImGui::SetTooltip(
+        "The best this many of the generation shown swim together in the tank,\n"
+        "each in its own lane. Hover one for its rank, click it to put it on stage.");
 }
 
 void stage1(App& app) {
@@ -161,17 +164,19 @@ void stage1(App& app) {
   run_fields(&s.population, &app.threads, &s.generations, &s.seed, &s.trial.steps);
   ImGui::Checkbox("phase genes", &s.phase_offsets);
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("Per-motor phase offsets (paper section 9) and a wave gene that delays each\n"
-                      "further copy of a recursive node, so tails can carry a travelling wave.\n"
-                      "Off is paper-faithful: every joint in step. On by default: a first run\n"
-                      "(60 x 40 x 600) breeds a median 0.44 BL/s with both boxes ticked, 0.20 with neither.");
+    ImGui::SetTooltip(
+        "Per-motor phase offsets (paper section 9) and a wave gene that delays each\n"
+        "further copy of a recursive node, so tails can carry a travelling wave.\n"
+        "Off is paper-faithful: every joint in step. On by default: a first run\n"
+        "(60 x 40 x 600) breeds a median 0.44 BL/s with both boxes ticked, 0.20 with neither.");
   water_combo(&s.trial.sim.drag_model);
   ImGui::SameLine();
   ImGui::Checkbox("per body length", &s.trial.params.in_body_lengths);
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("Fitness in body lengths instead of metres: rewards speed for the size\n"
-                      "(the BL/s shown), not big bodies. Off is the paper's fitness.\n"
-                      "On by default (see phase genes).");
+    ImGui::SetTooltip(
+        "Fitness in body lengths instead of metres: rewards speed for the size\n"
+        "(the BL/s shown), not big bodies. Off is the paper's fitness.\n"
+        "On by default (see phase genes).");
   ImGui::PopItemWidth();
   ImGui::EndDisabled();
   s.population = std::clamp(s.population, 2, 5000);
@@ -188,8 +193,8 @@ void stage1(App& app) {
         if (!dir.empty()) std::snprintf(app.run_dir, sizeof app.run_dir, "%s", dir.c_str());
         launch_run(app, start_evolution(s), dir);
         const std::string what = "evolution started: population " + std::to_string(s.population) + ", " +
-                                 std::to_string(s.generations) + " generations, seed " + std::to_string(s.seed) +
-                                 ", " + drag_model_name(s.trial.sim.drag_model) + " water";
+                                 std::to_string(s.generations) + " generations, seed " + std::to_string(s.seed) + ", " +
+                                 drag_model_name(s.trial.sim.drag_model) + " water";
         if (not_saved.empty()) app.say(what + ", saved to " + dir);
         else app.say(what + "; not saved: " + not_saved, true);
       },
@@ -212,21 +217,22 @@ void stage1(App& app) {
       series[1].values.push_back(float(g.mean));
       series[2].values.push_back(float(g.min));
     }
-  plot_lines("fitness1", series, std::max(kMinPlotHeight, ImGui::GetContentRegionAvail().y - 26.0f),
-             "generation");
+  plot_lines("fitness1", series, std::max(kMinPlotHeight, ImGui::GetContentRegionAvail().y - 26.0f), "generation");
   if (app.snapshot && !app.snapshot->history.empty()) {
     const GenerationStats& g = app.snapshot->history.back();
     ImGui::TextDisabled("best %.2f (%.2f BL/s)  mean %.2f  %.0f evals/s", g.best, g.best_bl_per_s, g.mean,
                         g.evals_per_s);
     if (ImGui::IsItemHovered())
-      ImGui::SetTooltip("The best swims %.3f body lengths/s (10 s from rest, as evoquarium swim).\n"
-                        "%d blew up, %d cut off at a quarter of the trial.\n"
-                        "%d simulated, %d reused: offspring that grew a body already simulated\n"
-                        "last generation take its score (the same bits) instead of swimming again.",
-                        g.best_bl_per_s, g.blowups, g.cutoffs, g.evaluations, g.reused);
+      ImGui::SetTooltip(
+          "The best swims %.3f body lengths/s (10 s from rest, as evoquarium swim).\n"
+          "%d blew up, %d cut off at a quarter of the trial.\n"
+          "%d simulated, %d reused: offspring that grew a body already simulated\n"
+          "last generation take its score (the same bits) instead of swimming again.",
+          g.best_bl_per_s, g.blowups, g.cutoffs, g.evaluations, g.reused);
   } else {
-    ImGui::TextDisabled(app.settings.trial.params.in_body_lengths ? "fitness: distance swum in body lengths (higher is better)"
-                                                                : "fitness: distance swum in metres (higher is better)");
+    ImGui::TextDisabled(app.settings.trial.params.in_body_lengths
+                            ? "fitness: distance swum in body lengths (higher is better)"
+                            : "fitness: distance swum in metres (higher is better)");
   }
 }
 
@@ -248,8 +254,7 @@ void stage2(App& app) {
   const bool has_path = current_path(app).has_value();
   run_buttons(
       status, app.has_creature && has_path && validate_train_settings(s).empty(), "Train",
-      [&] { start_training_run(app); }, [&] { app.training->pause(); },
-      [&] { app.training->resume(); },
+      [&] { start_training_run(app); }, [&] { app.training->pause(); }, [&] { app.training->resume(); },
       [&] {
         app.training->stop();
         app.say("training stopped: the best brain so far is kept");
@@ -269,17 +274,17 @@ void stage2(App& app) {
       series[1].values.push_back(float(std::min(g.mean, 1e4)));
       series[2].values.push_back(float(std::min(g.median, 1e4)));
     }
-  plot_lines("fitness2", series, std::max(kMinPlotHeight, ImGui::GetContentRegionAvail().y - 26.0f),
-             "generation");
+  plot_lines("fitness2", series, std::max(kMinPlotHeight, ImGui::GetContentRegionAvail().y - 26.0f), "generation");
   if (app.training_snapshot && !app.training_snapshot->history.empty()) {
     const TrainGenerationStats& g = app.training_snapshot->history.back();
     // Short enough for the panel; the failures are in the tooltip, as in stage 1.
     ImGui::TextDisabled("best %.2f  %.2f BL off the path  %.0f%% along", g.best, g.best_mean_distance_bl,
                         100.0 * g.best_progress);
     if (ImGui::IsItemHovered())
-      ImGui::SetTooltip("The best brain kept %.2f body lengths from the path on average and covered\n"
-                        "%.0f%% of it. This generation %d lost the path (heading failure), %d blew up.",
-                        g.best_mean_distance_bl, 100.0 * g.best_progress, g.heading_failures, g.blowups);
+      ImGui::SetTooltip(
+          "The best brain kept %.2f body lengths from the path on average and covered\n"
+          "%.0f%% of it. This generation %d lost the path (heading failure), %d blew up.",
+          g.best_mean_distance_bl, 100.0 * g.best_progress, g.heading_failures, g.blowups);
   } else {
     ImGui::TextDisabled("fitness: distance to the path, minus speed along it (lower is better)");
   }

@@ -28,8 +28,7 @@ void export_panel(App& app) {
   ImGui::InputText("##export_file", file, sizeof file);
   app.export_file = file;
   ImGui::Checkbox("skinned mesh", &app.export_skinned);
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("One smooth mesh skinned to the joints, instead of rigid capsules.");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("One smooth mesh skinned to the joints, instead of rigid capsules.");
   const bool brain = app.brain_index >= 0 && app.brain_index < int(app.creature.brains.size());
   const std::optional<Path> path = current_path(app);
   const bool follow_clip = app.follow_path && brain && path;
@@ -54,9 +53,8 @@ void export_panel(App& app) {
       app.pending_export.future = start_job([c, out, o] {
         const exporter::CreatureExportReport r = exporter::export_creature(c, out, o);
         char buf[200];
-        std::snprintf(buf, sizeof buf, "exported %s: %d parts, swim %d keys%s, %zu bytes",
-                      out.c_str(), r.parts, r.swim_keys,
-                      r.follow_keys ? (", follow " + std::to_string(r.follow_keys) + " keys").c_str() : "",
+        std::snprintf(buf, sizeof buf, "exported %s: %d parts, swim %d keys%s, %zu bytes", out.c_str(), r.parts,
+                      r.swim_keys, r.follow_keys ? (", follow " + std::to_string(r.follow_keys) + " keys").c_str() : "",
                       r.bytes);
         return std::string(buf);
       });

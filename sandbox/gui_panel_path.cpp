@@ -24,9 +24,10 @@ void path_panel(App& app) {
   ImGui::Checkbox("Draw on the water", &app.editing_path);
   probe("Path/Edit");
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("Left-drag on empty water: sketch a new path.\n"
-                      "Drag a point: move it.  Right-click (or Ctrl-click) a point: delete it.\n"
-                      "Right-drag: orbit the camera.");
+    ImGui::SetTooltip(
+        "Left-drag on empty water: sketch a new path.\n"
+        "Drag a point: move it.  Right-click (or Ctrl-click) a point: delete it.\n"
+        "Right-drag: orbit the camera.");
   ImGui::SameLine();
   ImGui::SetNextItemWidth(90);
   float depth = app.path.height;  // Ctrl-click lets the user type any text here
@@ -42,8 +43,7 @@ void path_panel(App& app) {
     if (app.follow_path) restart_live(app);
   }
   ImGui::SameLine();
-  ImGui::TextDisabled("%zu points, %.1f m%s", app.path.points().size(),
-                      double(PathEditor::length(app.path.points())),
+  ImGui::TextDisabled("%zu points, %.1f m%s", app.path.points().size(), double(PathEditor::length(app.path.points())),
                       app.path_units == PathUnits::BodyLengths ? " (in body lengths)" : "");
 
   section("Presets");
@@ -58,8 +58,7 @@ void path_panel(App& app) {
   section("File");
   static char file[256] = "";
   if (!file[0])
-    std::snprintf(file, sizeof file, "%s",
-                  (fs::path(app.options.out_dir) / "sketch.path.json").string().c_str());
+    std::snprintf(file, sizeof file, "%s", (fs::path(app.options.out_dir) / "sketch.path.json").string().c_str());
   ImGui::SetNextItemWidth(-110);
   ImGui::InputText("##path_file", file, sizeof file);
   ImGui::SameLine();

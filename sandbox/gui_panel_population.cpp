@@ -15,11 +15,11 @@ namespace evo::gui {
 
 void select_population_row(App& app, const PopulationRow& r) {
   if (!app.snapshot) return;
-  const Creature c = snapshot_creature(*app.snapshot, r.slot, "gen" + std::to_string(app.snapshot->generation) +
-                                                                  "_rank" + std::to_string(r.rank + 1));
+  const Creature c = snapshot_creature(
+      *app.snapshot, r.slot, "gen" + std::to_string(app.snapshot->generation) + "_rank" + std::to_string(r.rank + 1));
   app.watch_best = false;
-  set_creature(app, c, r.id, "rank " + std::to_string(r.rank + 1) + " of generation " +
-                                 std::to_string(app.snapshot->generation));
+  set_creature(app, c, r.id,
+               "rank " + std::to_string(r.rank + 1) + " of generation " + std::to_string(app.snapshot->generation));
   app.speed_meter->request(r.id, c.genome, c.physics, c.drag, true);
 }
 
@@ -40,13 +40,11 @@ void edit_selected(App& app, PopulationEdit edit, bool running) {
   if (!done) return;
   switch (edit) {
     case PopulationEdit::Keep:
-      app.say("kept " + app.creature_label +
-              (running ? "" : ": \"Save kept\" writes it to " + app.options.out_dir));
+      app.say("kept " + app.creature_label + (running ? "" : ": \"Save kept\" writes it to " + app.options.out_dir));
       break;
     case PopulationEdit::Unkeep: app.say("unkept " + app.creature_label); break;
     case PopulationEdit::Discard:
-      app.say("discarded " + app.creature_label +
-              (running ? ": replaced in the next generation" : ""));
+      app.say("discarded " + app.creature_label + (running ? ": replaced in the next generation" : ""));
       break;
   }
 }
@@ -60,8 +58,8 @@ void save_kept(App& app) {
     std::filesystem::create_directories(dir, ec);
     if (ec) throw InputError(input_message(dir.string(), "", "cannot create: " + ec.message()));
     for (const Creature& c : kept) save_creature((dir / (c.name + ".creature.json")).string(), c);
-    app.say("saved " + std::to_string(kept.size()) + " kept creature" +
-            (kept.size() == 1 ? "" : "s") + " to " + dir.string());
+    app.say("saved " + std::to_string(kept.size()) + " kept creature" + (kept.size() == 1 ? "" : "s") + " to " +
+            dir.string());
   } catch (const InputError& e) {
     app.say(e.what(), true);
   }
@@ -88,8 +86,7 @@ void population_panel(App& app) {
     }
 
   const int selected = find_row(app.rows, app.creature_id);
-  const bool running = app.run && (app.run->status() == RunStatus::Running ||
-                                   app.run->status() == RunStatus::Paused);
+  const bool running = app.run && (app.run->status() == RunStatus::Running || app.run->status() == RunStatus::Paused);
   ImGui::BeginDisabled(selected < 0 || !app.snapshot);
   const bool pinned = selected >= 0 && app.rows[size_t(selected)].pinned;
   if (ImGui::Button(pinned ? "Unkeep" : "Keep", ImVec2(70, 0)) && selected >= 0)
@@ -99,8 +96,7 @@ void population_panel(App& app) {
     ImGui::SetTooltip(running ? "Kept: an elite in every generation, never mutated."
                               : "Kept: marked *, for \"Save kept\".");
   ImGui::SameLine();
-  if (ImGui::Button("Discard", ImVec2(70, 0)) && selected >= 0)
-    edit_selected(app, PopulationEdit::Discard, running);
+  if (ImGui::Button("Discard", ImVec2(70, 0)) && selected >= 0) edit_selected(app, PopulationEdit::Discard, running);
   probe("Population/Discard");
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
     ImGui::SetTooltip(running ? "Replaced in the next generation." : "Off the table.");
@@ -120,9 +116,9 @@ void population_panel(App& app) {
   probe("Population/Watch best");
   ImGui::EndDisabled();
 
-  const ImGuiTableFlags flags = ImGuiTableFlags_Sortable | ImGuiTableFlags_RowBg |
-                                ImGuiTableFlags_ScrollY | ImGuiTableFlags_BordersInnerV |
-                                ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_Resizable;
+  const ImGuiTableFlags flags = ImGuiTableFlags_Sortable | ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY |
+                                ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchProp |
+                                ImGuiTableFlags_Resizable;
   if (ImGui::BeginTable("population", 6, flags)) {
     ImGui::TableSetupScrollFreeze(0, 1);
     ImGui::TableSetupColumn("rank", ImGuiTableColumnFlags_DefaultSort, 0.8f);

@@ -42,9 +42,8 @@ void collect_brain(App& app) {
     restart_live(app);
   }
   char buf[160];
-  std::snprintf(buf, sizeof buf, "brain \"%s\" trained on %s: fitness %.2f, %.0f%% of the path",
-                b.name.c_str(), b.trained_on.c_str(), b.fitness,
-                100.0 * t.best_result.progress);
+  std::snprintf(buf, sizeof buf, "brain \"%s\" trained on %s: fitness %.2f, %.0f%% of the path", b.name.c_str(),
+                b.trained_on.c_str(), b.fitness, 100.0 * t.best_result.progress);
   // The run saved its files after every generation, as `evoquarium train --out`.
   const std::string& dir = app.training->job().out_dir;
   if (dir.empty()) app.say(buf);
@@ -142,17 +141,16 @@ void stages_panel(App& app) {
     app.speed_meter->request(app.stage_speed_key, app.creature.genome, app.creature.physics, app.creature.drag, true);
     measured = app.speed_meter->get(app.stage_speed_key);
   }
-  if (!measured)
-    ImGui::TextDisabled("%zu links, %d DOF, measuring its speed...", plan.parts.size(), plan.dof());
+  if (!measured) ImGui::TextDisabled("%zu links, %d DOF, measuring its speed...", plan.parts.size(), plan.dof());
   else if (measured->has_work)
     ImGui::TextDisabled("%zu links, %d DOF, %.2f BL/s, CoT %.2f", plan.parts.size(), plan.dof(),
                         measured->speed_bl_per_s, measured->cost_of_transport);
-  else
-    ImGui::TextDisabled("%zu links, %d DOF, %.2f BL/s", plan.parts.size(), plan.dof(), measured->speed_bl_per_s);
+  else ImGui::TextDisabled("%zu links, %d DOF, %.2f BL/s", plan.parts.size(), plan.dof(), measured->speed_bl_per_s);
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("Stage-1 fitness %.3f. Body lengths per second and cost of transport (muscle\n"
-                      "work / (weight x distance); lower is more efficient) over 10 s from rest.",
-                      app.creature.fitness);
+    ImGui::SetTooltip(
+        "Stage-1 fitness %.3f. Body lengths per second and cost of transport (muscle\n"
+        "work / (weight x distance); lower is more efficient) over 10 s from rest.",
+        app.creature.fitness);
   if (app.creature.physics == Physics::Servo)  // it swims here in the physics it was bred in
     ImGui::TextDisabled("servo-era creature, evolved in %s water", drag_model_name(app.creature.drag));
   else if (app.creature.drag != SimConfig{}.drag_model)
@@ -161,8 +159,7 @@ void stages_panel(App& app) {
   section("Creature");
   static char file[256] = "";
   if (!file[0])
-    std::snprintf(file, sizeof file, "%s",
-                  (fs::path(app.options.out_dir) / "kept.creature.json").string().c_str());
+    std::snprintf(file, sizeof file, "%s", (fs::path(app.options.out_dir) / "kept.creature.json").string().c_str());
   ImGui::SetNextItemWidth(-70);
   ImGui::InputText("##creature_file", file, sizeof file);
   ImGui::SameLine();
@@ -227,16 +224,19 @@ void stages_panel(App& app) {
     ImGui::TextDisabled("(needs a brain)");
     probe("Stages/Pointer needs a brain");
     if (ImGui::IsItemHovered())
-      ImGui::SetTooltip("This creature has no brain to steer with, to the pointer or in a race.\n"
-                        "Train one below (Stage 2), or open a creature with brains (the bundled *-follow).");
+      ImGui::SetTooltip(
+          "This creature has no brain to steer with, to the pointer or in a race.\n"
+          "Train one below (Stage 2), or open a creature with brains (the bundled *-follow).");
   } else {
     ImGui::BeginDisabled(!has_path);
     if (ImGui::RadioButton("Race its brains", app.racing) && !app.racing) start_race(app);
     probe("Stages/Race");
     ImGui::EndDisabled();
     if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-      ImGui::SetTooltip("Every brain of the creature, and the stage-1 gait, follow the path side by side,\n"
-                        "each in its own lane 2.5 body lengths apart%s.", has_path ? "" : " (draw a path first)");
+      ImGui::SetTooltip(
+          "Every brain of the creature, and the stage-1 gait, follow the path side by side,\n"
+          "each in its own lane 2.5 body lengths apart%s.",
+          has_path ? "" : " (draw a path first)");
   }
   if ((app.follow_path && !app.racing) || app.follow_pointer) {
     ImGui::Indent();
@@ -270,8 +270,8 @@ void stages_panel(App& app) {
   ImGui::InputText("name", name, sizeof name);
   app.training_brain_name = name[0] ? name : "follow";
   ImGui::SameLine();
-  const bool training = app.training && (app.training->status() == RunStatus::Running ||
-                                         app.training->status() == RunStatus::Paused);
+  const bool training =
+      app.training && (app.training->status() == RunStatus::Running || app.training->status() == RunStatus::Paused);
   ImGui::BeginDisabled(training || !has_path);
   if (ImGui::Button("Train on this path")) start_training_run(app);
   probe("Stages/Train");

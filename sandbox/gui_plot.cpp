@@ -22,8 +22,7 @@ void section(const char* title) {
   ImGui::Separator();
 }
 
-void plot_lines(const char* id, const std::vector<PlotSeries>& series, float height,
-                const char* x_label) {
+void plot_lines(const char* id, const std::vector<PlotSeries>& series, float height, const char* x_label) {
   ImGui::PushID(id);
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const float width = std::max(ImGui::GetContentRegionAvail().x, 50.0f);
@@ -38,19 +37,24 @@ void plot_lines(const char* id, const std::vector<PlotSeries>& series, float hei
   for (const PlotSeries& s : series) {
     n = std::max(n, s.values.size());
     for (float v : s.values)
-      if (std::isfinite(v)) { lo = std::min(lo, v); hi = std::max(hi, v); }
+      if (std::isfinite(v)) {
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+      }
   }
   const float pad_l = 44.0f, pad_r = 8.0f, pad_t = 20.0f, pad_b = 18.0f;
   const ImVec2 pa(a.x + pad_l, a.y + pad_t), pb(b.x - pad_r, b.y - pad_b);
   if (n == 0 || lo > hi) {
     const char* t = "no generations yet";
     const ImVec2 ts = ImGui::CalcTextSize(t);
-    dl->AddText(ImVec2(0.5f * (a.x + b.x - ts.x), 0.5f * (a.y + b.y - ts.y)),
-                IM_COL32(140, 170, 180, 255), t);
+    dl->AddText(ImVec2(0.5f * (a.x + b.x - ts.x), 0.5f * (a.y + b.y - ts.y)), IM_COL32(140, 170, 180, 255), t);
     ImGui::PopID();
     return;
   }
-  if (hi - lo < 1e-6f) { hi += 0.5f; lo -= 0.5f; }
+  if (hi - lo < 1e-6f) {
+    hi += 0.5f;
+    lo -= 0.5f;
+  }
   const float margin = 0.06f * (hi - lo);
   lo -= margin;
   hi += margin;
@@ -103,8 +107,7 @@ void plot_lines(const char* id, const std::vector<PlotSeries>& series, float hei
     ImGui::Text("%s %d", x_label, gi);
     for (const PlotSeries& s : series)
       if (gi < int(s.values.size()))
-        ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(s.colour), "%s  %.4g", s.name,
-                           double(s.values[size_t(gi)]));
+        ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(s.colour), "%s  %.4g", s.name, double(s.values[size_t(gi)]));
     ImGui::EndTooltip();
   }
   ImGui::PopID();

@@ -17,7 +17,6 @@ struct PlotSeries {
 // A section title inside a panel: accent-coloured text over a rule.
 void section(const char* title);
 
-void plot_lines(const char* id, const std::vector<PlotSeries>& series, float height,
-                const char* x_label);
+void plot_lines(const char* id, const std::vector<PlotSeries>& series, float height, const char* x_label);
 
 }  // namespace evo::gui

@@ -114,7 +114,8 @@ void restart_tank_sim(App& app) {
   try {
     if (app.follow_pointer) {
       const int index = std::clamp(app.brain_index, 0, int(app.creature.brains.size()) - 1);
-      const Network brain = network_from_record(app.creature.brains[size_t(index)], plan.dof(), app.creature.name, index);
+      const Network brain =
+          network_from_record(app.creature.brains[size_t(index)], plan.dof(), app.creature.name, index);
       // It starts where the creature on stage was (the tank's middle when none swam yet).
       glm::dvec3 start(app.camera.target.x, app.path.height, app.camera.target.z);
       if (app.live) start = app.live->centre_of_mass();
@@ -130,9 +131,8 @@ void restart_tank_sim(App& app) {
         entrants.push_back({app.creature.brains[size_t(i)].name,
                             network_from_record(app.creature.brains[size_t(i)], plan.dof(), app.creature.name, i)});
       entrants.push_back({"no brain (stage-1 gait)", std::nullopt});  // the baseline
-      app.race = std::make_shared<SimThread<PathRace>>([plan, p = *path, entrants, params] {
-        return std::make_unique<PathRace>(plan, p, entrants, params);
-      });
+      app.race = std::make_shared<SimThread<PathRace>>(
+          [plan, p = *path, entrants, params] { return std::make_unique<PathRace>(plan, p, entrants, params); });
       app.pending_mode = "placing the racers on the path";
     }
   } catch (const InputError& e) {
@@ -158,9 +158,8 @@ bool pointer_mouse(App& app, bool over_ui) {
   ImGuiIO& io = ImGui::GetIO();
   // Held or clicked on the water: the target follows the pointer while the button is down.
   if (!over_ui && ImGui::IsMouseDown(0)) {
-    if (const std::optional<glm::vec3> hit = pointer_on_water(app.camera, io.MousePos.x, io.MousePos.y,
-                                                              io.DisplaySize.x, io.DisplaySize.y,
-                                                              float(pointer_depth(app))))
+    if (const std::optional<glm::vec3> hit = pointer_on_water(
+            app.camera, io.MousePos.x, io.MousePos.y, io.DisplaySize.x, io.DisplaySize.y, float(pointer_depth(app))))
       set_pointer_target(app, glm::dvec3(*hit));
   }
   return true;
@@ -217,12 +216,13 @@ void race_labels(const App& app) {
   ImDrawList* draw = ImGui::GetBackgroundDrawList();
   for (const PathRace::Lane& l : f.lanes) {
     glm::vec2 px;
-    if (!project_to_pixel(app.camera, glm::vec3(l.centre_of_mass), io.DisplaySize.x, io.DisplaySize.y, &px))
-      continue;
+    if (!project_to_pixel(app.camera, glm::vec3(l.centre_of_mass), io.DisplaySize.x, io.DisplaySize.y, &px)) continue;
     char text[160];
     if (l.blew_up) std::snprintf(text, sizeof text, "%s: blew up", l.label.c_str());
-    else if (l.finish_seconds >= 0.0) std::snprintf(text, sizeof text, "%s: done in %.1f s", l.label.c_str(), l.finish_seconds);
-    else std::snprintf(text, sizeof text, "%s: %.0f%%, %.2f BL off", l.label.c_str(), 100.0 * l.progress, l.distance_bl);
+    else if (l.finish_seconds >= 0.0)
+      std::snprintf(text, sizeof text, "%s: done in %.1f s", l.label.c_str(), l.finish_seconds);
+    else
+      std::snprintf(text, sizeof text, "%s: %.0f%%, %.2f BL off", l.label.c_str(), 100.0 * l.progress, l.distance_bl);
     const ImVec2 size = ImGui::CalcTextSize(text);
     const ImVec2 at(px.x - 0.5f * size.x, px.y - 46.0f);
     draw->AddRectFilled(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + size.x + 4, at.y + size.y + 2),
@@ -244,7 +244,8 @@ void tank_modes_panel(App& app) {
       const ImVec4 c(l.colour.x, l.colour.y, l.colour.z, 1.0f);
       if (l.blew_up) ImGui::TextColored(c, "%s: blew up", l.label.c_str());
       else if (l.finish_seconds >= 0.0) ImGui::TextColored(c, "%s: done in %.1f s", l.label.c_str(), l.finish_seconds);
-      else ImGui::TextColored(c, "%s: %.0f%%, %.2f BL off its lane", l.label.c_str(), 100.0 * l.progress, l.distance_bl);
+      else
+        ImGui::TextColored(c, "%s: %.0f%%, %.2f BL off its lane", l.label.c_str(), 100.0 * l.progress, l.distance_bl);
     }
   }
   if (!app.pending_mode.empty() && (app.follow_pointer || app.racing))

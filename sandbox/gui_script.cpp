@@ -49,8 +49,7 @@ double number(const std::string& s) {
 
 void probe(const std::string& name) {
   // Only what a user could click: scrolled out of its window, a widget is not there.
-  if (ImGui::IsItemVisible())
-    probes()[name] = Rect{ImGui::GetItemRectMin(), ImGui::GetItemRectMax(), probe_frame};
+  if (ImGui::IsItemVisible()) probes()[name] = Rect{ImGui::GetItemRectMin(), ImGui::GetItemRectMax(), probe_frame};
 }
 
 double script_quantity(const App& app, const std::string& name) {
@@ -74,8 +73,7 @@ double script_quantity(const App& app, const std::string& name) {
   if (name == "kept" || name == "removed") {
     if (!app.snapshot) return 0.0;
     int n = 0;
-    for (const Individual& i : app.snapshot->population)
-      n += name == "kept" ? i.pinned : i.removed;
+    for (const Individual& i : app.snapshot->population) n += name == "kept" ? i.pinned : i.removed;
     return n;
   }
   if (name == "busy")  // jobs under way: a follower being placed, an export
@@ -88,12 +86,12 @@ double script_quantity(const App& app, const std::string& name) {
   if (name == "errors") return app.errors;  // messages said as errors
   // The generation in the tank: how many swim, the rank (1 = best) under the pointer and on
   // stage (0: none).
-  if (name == "tank_creatures")
-    return app.tank_shown && app.tank_frame ? double(app.tank_frame->members.size()) : 0.0;
+  if (name == "tank_creatures") return app.tank_shown && app.tank_frame ? double(app.tank_frame->members.size()) : 0.0;
   if (name == "tank_count") return app.tank_count;
   if (name == "tank_hovered_rank")
     return app.tank_frame && app.tank_hovered >= 0 && app.tank_hovered < int(app.tank_frame->members.size())
-               ? app.tank_frame->members[size_t(app.tank_hovered)].rank + 1 : 0.0;
+               ? app.tank_frame->members[size_t(app.tank_hovered)].rank + 1
+               : 0.0;
   if (name == "selected_rank") {
     const int row = find_row(app.rows, app.creature_id);
     return row >= 0 ? app.rows[size_t(row)].rank + 1 : 0.0;
@@ -111,8 +109,9 @@ double script_quantity(const App& app, const std::string& name) {
   if (name == "running") return app.run && app.run->status() == RunStatus::Running ? 1.0 : 0.0;
   if (name == "paused") return app.run && app.run->status() == RunStatus::Paused ? 1.0 : 0.0;
   if (name == "training")  // a stage-2 run under way (running or paused)
-    return app.training && (app.training->status() == RunStatus::Running ||
-                            app.training->status() == RunStatus::Paused) ? 1.0 : 0.0;
+    return app.training && (app.training->status() == RunStatus::Running || app.training->status() == RunStatus::Paused)
+               ? 1.0
+               : 0.0;
   throw std::invalid_argument("unknown quantity " + name);
 }
 
@@ -121,9 +120,9 @@ Script::Script(const std::string& file) : file_(file) {
   std::string line;
   int line_no = 0;
   static const std::map<std::string, std::pair<size_t, size_t>> arity = {
-      {"frames", {1, 1}},       {"click", {1, 1}},  {"wait_for", {1, 2}}, {"wait_until", {3, 4}},
-      {"drag_floor", {4, 400}}, {"expect", {3, 3}}, {"say", {0, 400}},    {"screenshot", {1, 1}},
-      {"set", {2, 2}},          {"record", {1, 3}}, {"drop", {1, 400}}, {"point_floor", {2, 2}},
+      {"frames", {1, 1}},       {"click", {1, 1}},      {"wait_for", {1, 2}},      {"wait_until", {3, 4}},
+      {"drag_floor", {4, 400}}, {"expect", {3, 3}},     {"say", {0, 400}},         {"screenshot", {1, 1}},
+      {"set", {2, 2}},          {"record", {1, 3}},     {"drop", {1, 400}},        {"point_floor", {2, 2}},
       {"hover_tank", {1, 1}},   {"click_tank", {1, 1}}, {"measure_frames", {1, 1}}};
   while (std::getline(in, line)) {
     ++line_no;
@@ -136,8 +135,8 @@ Script::Script(const std::string& file) : file_(file) {
     // "click" names may contain spaces: everything after the command is the name.
     if ((s.op == "click" || s.op == "wait_for") && s.args.size() > 1) {
       std::string joined;
-      size_t n = s.op == "wait_for" && s.args.size() > 1 && std::isdigit(s.args.back()[0])
-                     ? s.args.size() - 1 : s.args.size();
+      size_t n =
+          s.op == "wait_for" && s.args.size() > 1 && std::isdigit(s.args.back()[0]) ? s.args.size() - 1 : s.args.size();
       for (size_t i = 0; i < n; ++i) joined += (i ? " " : "") + s.args[i];
       std::vector<std::string> rest(s.args.begin() + long(n), s.args.end());
       s.args = {joined};
@@ -148,8 +147,7 @@ Script::Script(const std::string& file) : file_(file) {
       throw InputError(input_message(file, "line " + std::to_string(line_no), "unknown step " + s.op));
     if (s.args.size() < it->second.first || s.args.size() > it->second.second ||
         (s.op == "drag_floor" && s.args.size() % 2 != 0))
-      throw InputError(input_message(file, "line " + std::to_string(line_no),
-                                     "wrong number of arguments for " + s.op));
+      throw InputError(input_message(file, "line " + std::to_string(line_no), "wrong number of arguments for " + s.op));
     steps_.push_back(std::move(s));
   }
 }
@@ -180,8 +178,7 @@ void Script::inject(App& app, ImGuiIO& io) {
         if (waited > 5.0) fail(s, "no widget \"" + s.args[0] + "\" on screen");
         return;
       }
-      const ImVec2 c(0.5f * (it->second.min.x + it->second.max.x),
-                     0.5f * (it->second.min.y + it->second.max.y));
+      const ImVec2 c(0.5f * (it->second.min.x + it->second.max.x), 0.5f * (it->second.min.y + it->second.max.y));
       io.MousePos = c;
       // Three frames: hover, press, release (ImGui's Button fires on the release).
       io.MouseDown[0] = phase_ == 1;
@@ -195,8 +192,7 @@ void Script::inject(App& app, ImGuiIO& io) {
       const double limit = s.args.size() > 3 ? number(s.args[3]) : 60.0;
       if (compare(script_quantity(app, s.args[0]), s.args[1], number(s.args[2]))) next();
       else if (waited > limit)
-        fail(s, "timed out: " + s.args[0] + " is " +
-                    std::to_string(script_quantity(app, s.args[0])));
+        fail(s, "timed out: " + s.args[0] + " is " + std::to_string(script_quantity(app, s.args[0])));
     } else if (s.op == "drag_floor") {
       if (phase_ == 0) {
         // World points on the drawing plane -> pixels, 4 frames per segment.
@@ -249,8 +245,8 @@ void Script::inject(App& app, ImGuiIO& io) {
       if (phase_++ >= n) {
         const std::vector<double>& all = app.frame_times.samples();
         const std::vector<double> measured(all.begin() + long(std::min(measure_from_, all.size())), all.end());
-        std::printf("measured %zu frames: median %.2f ms, p99 %.2f ms, render scale %.2f\n",
-                    measured.size(), 1e3 * quantile(measured, 0.5), 1e3 * quantile(measured, 0.99),
+        std::printf("measured %zu frames: median %.2f ms, p99 %.2f ms, render scale %.2f\n", measured.size(),
+                    1e3 * quantile(measured, 0.5), 1e3 * quantile(measured, 0.99),
                     app.renderer ? app.renderer->settings.render_scale : 0.0f);
         std::fflush(stdout);
         next();
@@ -278,8 +274,7 @@ void Script::inject(App& app, ImGuiIO& io) {
     } else if (s.op == "expect") {
       const double v = script_quantity(app, s.args[0]);
       if (!compare(v, s.args[1], number(s.args[2])))
-        fail(s, "expected " + s.args[0] + " " + s.args[1] + " " + s.args[2] + ", got " +
-                    std::to_string(v));
+        fail(s, "expected " + s.args[0] + " " + s.args[1] + " " + s.args[2] + ", got " + std::to_string(v));
       else next();
     } else if (s.op == "set" && s.args[0] == "water") {  // a name: water or paper
       DragModel water = app.settings.trial.sim.drag_model;
@@ -341,8 +336,7 @@ void Script::after_frame() {
   if (pending_screenshot_.empty()) return;
   ImGuiIO& io = ImGui::GetIO();
   const ImVec2 fb = io.DisplayFramebufferScale;
-  save_png(pending_screenshot_, read_framebuffer(int(io.DisplaySize.x * fb.x),
-                                                 int(io.DisplaySize.y * fb.y)));
+  save_png(pending_screenshot_, read_framebuffer(int(io.DisplaySize.x * fb.x), int(io.DisplaySize.y * fb.y)));
   std::printf("screenshot: %s\n", pending_screenshot_.c_str());
   pending_screenshot_.clear();
 }

@@ -76,8 +76,8 @@ class Script {
   int phase_ = 0;             // progress inside the current step
   double step_start_ = -1.0;  // wall time the current step began
   std::vector<ImVec2> drag_points_;
-  glm::vec3 point_{0.0f};     // point_floor's world point
-  size_t measure_from_ = 0;   // measure_frames: the frame-time sample it began at
+  glm::vec3 point_{0.0f};    // point_floor's world point
+  size_t measure_from_ = 0;  // measure_frames: the frame-time sample it began at
   bool failed_ = false;
   std::string error_;
   std::string pending_screenshot_;

@@ -50,8 +50,8 @@ void restart_live(App& app) {
   std::optional<Network> brain;
   if (app.brain_index >= 0 && app.brain_index < int(app.creature.brains.size())) {
     try {
-      brain = network_from_record(app.creature.brains[size_t(app.brain_index)], plan.dof(),
-                                  app.creature.name, app.brain_index);
+      brain = network_from_record(app.creature.brains[size_t(app.brain_index)], plan.dof(), app.creature.name,
+                                  app.brain_index);
     } catch (const InputError& e) {
       app.say(e.what(), true);
     }
@@ -189,8 +189,7 @@ void update_tank(App& app) {
     if (generation && app.tank_frame) {  // the lanes, end to end, stay clear of weed
       const TankLayout& t = app.tank_frame->layout;
       for (size_t i = 0; i < t.centres.size(); ++i)
-        for (float x : {-0.5f, 0.0f, 0.5f})
-          clear.push_back(t.centres[i] + glm::vec3(x * t.lane_length(i), 0.0f, 0.0f));
+        for (float x : {-0.5f, 0.0f, 0.5f}) clear.push_back(t.centres[i] + glm::vec3(x * t.lane_length(i), 0.0f, 0.0f));
     }
     append_decor(app.camera.target, s.floor_y, s.time, clear, DecorSettings{}, &s.capsules);
   }

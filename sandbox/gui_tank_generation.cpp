@@ -23,8 +23,8 @@ std::vector<const PopulationRow*> tank_rows(const App& app) {
             [](const PopulationRow* a, const PopulationRow* b) { return a->rank < b->rank; });
   const size_t n = size_t(std::clamp(app.tank_count, 1, std::max(1, int(by_rank.size()))));
   if (by_rank.size() > n) {
-    const auto selected = std::find_if(by_rank.begin(), by_rank.end(),
-                                       [&](const PopulationRow* r) { return r->id == app.creature_id; });
+    const auto selected =
+        std::find_if(by_rank.begin(), by_rank.end(), [&](const PopulationRow* r) { return r->id == app.creature_id; });
     if (selected != by_rank.end() && selected - by_rank.begin() >= long(n)) by_rank[n - 1] = *selected;
     by_rank.resize(n);
   }
@@ -66,10 +66,10 @@ int selected_member(const App& app) {
 }  // namespace
 
 bool tank_shows_generation(const App& app) {
-  const bool training = app.training && (app.training->status() == RunStatus::Running ||
-                                         app.training->status() == RunStatus::Paused);
-  return app.snapshot && !app.rows.empty() && app.has_creature && app.creature_id != 0 &&
-         !app.follow_path && !training && app.tank_count > 0;
+  const bool training =
+      app.training && (app.training->status() == RunStatus::Running || app.training->status() == RunStatus::Paused);
+  return app.snapshot && !app.rows.empty() && app.has_creature && app.creature_id != 0 && !app.follow_path &&
+         !training && app.tank_count > 0;
 }
 
 int tank_member_of_rank(const App& app, int rank) {
@@ -86,7 +86,7 @@ void update_tank_generation(App& app, float dt) {
   RenderScene& s = app.scene;
   const bool entering = !app.tank_shown;
   app.tank_shown = true;
-  if (entering) app.follow_camera = false;  // the group first; F follows the one on stage
+  if (entering) app.follow_camera = false;                         // the group first; F follows the one on stage
   if (!app.tank_frame || app.tank_frame->members.empty()) return;  // the first set being built
   const TankFrame& f = *app.tank_frame;
   const int first = int(s.creatures.size());

@@ -20,8 +20,9 @@
 namespace {
 
 int run_command(int argc, char** argv) {
-  CLI::App app{"Evoquarium: virtual sea creatures that evolve to swim, then learn to follow any path.\n"
-               "Run with no command to open the sandbox (or, with no display, the headless demo)."};
+  CLI::App app{
+      "Evoquarium: virtual sea creatures that evolve to swim, then learn to follow any path.\n"
+      "Run with no command to open the sandbox (or, with no display, the headless demo)."};
   app.require_subcommand(0, 1);
   // Top-level flags: the windowed sandbox (ignored when a subcommand is given).
   struct {
@@ -49,11 +50,15 @@ int run_command(int argc, char** argv) {
   app.add_option("--out-dir", gui_flags.out_dir,
                  "Where the sandbox saves its runs (evolution-NNN/, training-NNN/), exports, paths, creatures")
       ->capture_default_str();
-  app.add_option("--size", [&](const CLI::results_t& r) {
-        return r.size() == 2 && CLI::detail::lexical_cast(r[0], gui_flags.width) &&
-               CLI::detail::lexical_cast(r[1], gui_flags.height) && gui_flags.width >= 64 &&
-               gui_flags.height >= 64 && gui_flags.width <= 8192 && gui_flags.height <= 8192;
-      }, "Window size in pixels, W H (default 1280 720)")->expected(2);
+  app.add_option(
+         "--size",
+         [&](const CLI::results_t& r) {
+           return r.size() == 2 && CLI::detail::lexical_cast(r[0], gui_flags.width) &&
+                  CLI::detail::lexical_cast(r[1], gui_flags.height) && gui_flags.width >= 64 &&
+                  gui_flags.height >= 64 && gui_flags.width <= 8192 && gui_flags.height <= 8192;
+         },
+         "Window size in pixels, W H (default 1280 720)")
+      ->expected(2);
   app.add_option("--record", gui_flags.record,
                  "Record the sandbox into FILE.mp4 (H.264) from the first frame until it closes");
   app.add_flag("--record-ui", gui_flags.record_ui,
@@ -65,17 +70,9 @@ int run_command(int argc, char** argv) {
   app.add_option("files", gui_flags.files,
                  "Creature (*.creature.json) and path (*.path.json) files to open in the sandbox, in order");
   std::vector<evo::cli::Command> commands = {
-      evo::cli::add_demo(app),
-      evo::cli::add_random(app),
-      evo::cli::add_check(app),
-      evo::cli::add_evolve(app),
-      evo::cli::add_swim(app),
-      evo::cli::add_export(app),
-      evo::cli::add_train(app),
-      evo::cli::add_follow(app),
-      evo::cli::add_curriculum(app),
-      evo::cli::add_course(app),
-      evo::cli::add_targets(app),
+      evo::cli::add_demo(app),       evo::cli::add_random(app), evo::cli::add_check(app),   evo::cli::add_evolve(app),
+      evo::cli::add_swim(app),       evo::cli::add_export(app), evo::cli::add_train(app),   evo::cli::add_follow(app),
+      evo::cli::add_curriculum(app), evo::cli::add_course(app), evo::cli::add_targets(app),
   };
   try {
     app.parse(argc, argv);

@@ -1,8 +1,8 @@
 #pragma once
 // Shared by the tests that run programs: a shell command's exit code and its output.
+#include <sys/wait.h>
 #include <cstdio>
 #include <string>
-#include <sys/wait.h>
 
 namespace evo::test {
 

@@ -3,11 +3,11 @@
 // directory, removed with the object, so a test run leaves nothing behind, also when an
 // assertion ends the test early. ctest runs tests as separate processes, possibly at once,
 // so the name carries the process id, and a counter for several in one test.
+#include <unistd.h>
 #include <atomic>
 #include <filesystem>
 #include <string>
 #include <system_error>
-#include <unistd.h>
 
 namespace evo::test {
 

@@ -33,8 +33,8 @@ class BrainEvaluator {
 class ThreadBrainEvaluator final : public BrainEvaluator {
  public:
   explicit ThreadBrainEvaluator(ThreadPool& pool) : pool_(pool) {}
-  std::vector<FollowResult> evaluate(const std::vector<const std::vector<double>*>& weights,
-                                     const FollowCourse& course, const BrainTrial& trial,
+  std::vector<FollowResult> evaluate(const std::vector<const std::vector<double>*>& weights, const FollowCourse& course,
+                                     const BrainTrial& trial,
                                      const std::function<void(size_t done)>& on_progress = {}) override;
 
  private:

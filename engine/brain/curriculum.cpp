@@ -81,8 +81,7 @@ double curriculum_difficulty(const CurriculumSettings& c, int generation) {
   return std::clamp(double(generation + 1) / double(std::max(1, c.ramp_generations)), 0.0, 1.0);
 }
 
-std::vector<glm::dvec3> generated_path_points_bl(uint64_t seed, int generation, int index, double d,
-                                                 double length_bl) {
+std::vector<glm::dvec3> generated_path_points_bl(uint64_t seed, int generation, int index, double d, double length_bl) {
   d = std::clamp(d, 0.0, 1.0);
   Rng rng(stream_seed(seed ^ kCurriculumStream, uint64_t(generation), uint64_t(index)));
   const double r_min = 4.0 - 3.0 * d;
@@ -103,9 +102,8 @@ std::vector<glm::dvec3> generated_path_points_bl(uint64_t seed, int generation, 
     } else if (pick < 0.8 && d >= 0.5) {  // hairpin
       b.arc(rng.uniform(r_min, r_min + 0.5), side * kPi, b.pitch());
     } else {  // climb or dive (or level out)
-      const double pitch = std::abs(b.pitch()) > 0.5 * max_pitch && rng.chance(0.5)
-                               ? 0.0
-                               : rng.uniform(-max_pitch, max_pitch);
+      const double pitch =
+          std::abs(b.pitch()) > 0.5 * max_pitch && rng.chance(0.5) ? 0.0 : rng.uniform(-max_pitch, max_pitch);
       b.arc(std::max(2.0, r_min), 0.0, pitch);
     }
     b.straight(after);
@@ -113,12 +111,12 @@ std::vector<glm::dvec3> generated_path_points_bl(uint64_t seed, int generation, 
   return b.points();
 }
 
-Path generated_path(uint64_t seed, int generation, int index, double difficulty, double length_bl,
-                    double body_length) {
+Path generated_path(uint64_t seed, int generation, int index, double difficulty, double length_bl, double body_length) {
   std::vector<glm::dvec3> p = generated_path_points_bl(seed, generation, index, difficulty, length_bl);
   for (glm::dvec3& q : p) q *= body_length;
-  return make_path(p, "generated path", "generated: seed " + std::to_string(seed) + ", generation " +
-                                            std::to_string(generation) + ", path " + std::to_string(index));
+  return make_path(p, "generated path",
+                   "generated: seed " + std::to_string(seed) + ", generation " + std::to_string(generation) +
+                       ", path " + std::to_string(index));
 }
 
 std::vector<Path> curriculum_paths(const CurriculumSettings& c, uint64_t seed, int generation, double body_length) {

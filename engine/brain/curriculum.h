@@ -47,8 +47,7 @@ std::vector<glm::dvec3> generated_path_points_bl(uint64_t seed, int generation, 
                                                  double length_bl);
 
 // The same as a Path in metres, for a creature `body_length` metres long.
-Path generated_path(uint64_t seed, int generation, int index, double difficulty, double length_bl,
-                    double body_length);
+Path generated_path(uint64_t seed, int generation, int index, double difficulty, double length_bl, double body_length);
 
 // The training paths of generation g of a run with seed `seed`.
 std::vector<Path> curriculum_paths(const CurriculumSettings& c, uint64_t seed, int generation, double body_length);

@@ -39,7 +39,10 @@ FollowCourse make_course(const BodyPlan& rest_plan, const Path& path, const SimC
 }
 
 PathFollower::PathFollower(const FollowCourse& course, const Network* brain, const FollowParams& params)
-    : course_(course), brain_(brain), params_(params), swimmer_(course.plan, params.sim),
+    : course_(course),
+      brain_(brain),
+      params_(params),
+      swimmer_(course.plan, params.sim),
       base_period_(course.plan.period),
       tracker_(course.path, {course.body_length, params.lookahead_time, params.min_lookahead_bl},
                swimmer_.centre_of_mass(), swimmer_.centre_of_mass_velocity()) {
@@ -77,7 +80,8 @@ void PathFollower::compute_motor_targets() {
       const double phase = plan.phase_offsets ? p.motor[size_t(d)].phase : 0.0;
       const double warp = command_.warp[k];
       const double u = controller_value(p.motor[size_t(d)].curve, time_warp(tau, warp) + phase);
-      targets_[k] = swimmer_.motor_sign(int(k)) * p.range[size_t(d)] * rate * command_.scale[k] * u * time_warp_rate(tau, warp);
+      targets_[k] =
+          swimmer_.motor_sign(int(k)) * p.range[size_t(d)] * rate * command_.scale[k] * u * time_warp_rate(tau, warp);
       if (!command_.bend.empty()) targets_[k] += p.range[size_t(d)] * rate * command_.bend[k];  // network.h
     }
   }

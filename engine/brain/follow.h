@@ -5,8 +5,8 @@
 // phase τ = (t - t_0)/D:
 //   ω_k(t) = m_k · r_k · (2π/D) · s_k · U_k(w(τ, p_k) + φ_k) · w'(τ, p_k)
 // (m the DOF's mirror sign, Swimmer::motor_sign; r joint range; φ the stage-1 phase gene if
-// the body uses it). With s = 1, p = 0 and D = D0 this is exactly the stage-1 drive (Swimmer::drive_controllers); the warp
-// factor w' makes the joint's angle follow the warped stage-1 motion (brain/warp.h).
+// the body uses it). With s = 1, p = 0 and D = D0 this is exactly the stage-1 drive (Swimmer::drive_controllers); the
+// warp factor w' makes the joint's angle follow the warped stage-1 motion (brain/warp.h).
 //
 // Decisions where the paper is silent:
 // - The network runs once at the start of each cycle, fed back the outputs that drove the
@@ -25,16 +25,16 @@
 #include "brain/network.h"
 #include "brain/path.h"
 #include "brain/target.h"
-#include "brain/tracker.h"
 #include "brain/torso.h"
+#include "brain/tracker.h"
 #include "sim/swimmer.h"
 
 namespace evo {
 
 struct FollowParams {
   SimConfig sim;
-  double lookahead_time = 1.0;      // s: the plane through the tip of v·1 s (paper)
-  double min_lookahead_bl = 1.0;    // body lengths (brain/target.h)
+  double lookahead_time = 1.0;    // s: the plane through the tip of v·1 s (paper)
+  double min_lookahead_bl = 1.0;  // body lengths (brain/target.h)
   // Heading failure beyond this distance from the path. Two body lengths: a creature that
   // far off has lost the path (a turn of a 1-2 m swimmer is a few body lengths wide), and the
   // aim is to stay within half a body length.
@@ -45,9 +45,9 @@ struct FollowParams {
 // A creature set up on a path, shared read-only by every run on it.
 struct FollowCourse {
   Path path;
-  BodyPlan plan;            // placed at the path's start, forward along the first segment
+  BodyPlan plan;  // placed at the path's start, forward along the first segment
   int torso = 0;
-  double body_length = 1.0; // m
+  double body_length = 1.0;  // m
   int dof = 0;
   // What placing the creature on another path needs (course_on_path).
   BodyPlan rest_plan;
@@ -75,15 +75,15 @@ class PathFollower {
   const PathPoint& closest() const { return tracker_.closest(); }  // d_min = closest().distance
   const HeadingTarget& target() const { return tracker_.target(); }
   const CycleCommand& command() const { return command_; }
-  const std::vector<double>& outputs() const { return outputs_; } // last network outputs
+  const std::vector<double>& outputs() const { return outputs_; }  // last network outputs
   // Motor targets of the current step (tests: a bend output's push).
   const std::vector<double>& motor_targets() const { return targets_; }
   int cycles() const { return cycles_; }
   double progress() const { return tracker_.progress(); }
   bool reached_end() const { return tracker_.reached_end(); }
   // Terms of S(t) for the last step.
-  double along_speed() const { return tracker_.along_speed(); }                 // v_t, m/s
-  double target_acceleration() const { return tracker_.target_acceleration(); } // a_T, m/s²
+  double along_speed() const { return tracker_.along_speed(); }                  // v_t, m/s
+  double target_acceleration() const { return tracker_.target_acceleration(); }  // a_T, m/s²
   // Steering to a point instead of the path's heading target (brain/target_follower.h): from
   // the next cycle on the network is fed `point` (world, m) as T; nullopt: the path's again.
   void steer_to(const std::optional<glm::dvec3>& point) { steer_point_ = point; }
@@ -118,11 +118,11 @@ struct FollowRunOptions {
 struct FollowResult {
   double fitness = 0.0;
   FollowGroup group = FollowGroup::Normal;
-  double seconds = 0.0;          // simulated time t_a
+  double seconds = 0.0;  // simulated time t_a
   int steps = 0;
-  double mean_distance = 0.0;    // m, time average of d_min
-  double max_distance = 0.0;     // m
-  double progress = 0.0;         // share of the path's length reached, 0-1
+  double mean_distance = 0.0;  // m, time average of d_min
+  double max_distance = 0.0;   // m
+  double progress = 0.0;       // share of the path's length reached, 0-1
   bool reached_end = false;
   // Farther than the heading-failure distance at some time after t_c, where it was not
   // checked: the run stays Normal but did not keep to the path all along (brain/trainer.h).

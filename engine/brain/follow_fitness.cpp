@@ -13,8 +13,7 @@ const char* group_name(FollowGroup g) {
   return "?";
 }
 
-double instantaneous_fitness(const FollowFitnessParams& k, double d_min, double v_t, double a_t,
-                             double body_length) {
+double instantaneous_fitness(const FollowFitnessParams& k, double d_min, double v_t, double a_t, double body_length) {
   const double paper = k.k1 * d_min - k.k2 * v_t - k.k3 * a_t;
   if (k.k4 == 0.0) return paper;
   return paper + k.k4 * std::max(v_t, 0.0) * std::min(d_min / body_length, 1.0);

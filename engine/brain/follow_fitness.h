@@ -34,13 +34,13 @@
 namespace evo {
 
 struct FollowFitnessParams {
-  double k1 = 0.1;   // distance weight (paper, Table 1)
-  double k2 = 2.0;   // speed-along-the-path weight
-  double k3 = 1.0;   // acceleration-towards-the-target weight
-  double k4 = 0.0;   // speed along the path discounted by distance (above; not the paper's)
-  double heading_penalty = 1.0e4;   // P
+  double k1 = 0.1;                      // distance weight (paper, Table 1)
+  double k2 = 2.0;                      // speed-along-the-path weight
+  double k3 = 1.0;                      // acceleration-towards-the-target weight
+  double k4 = 0.0;                      // speed along the path discounted by distance (above; not the paper's)
+  double heading_penalty = 1.0e4;       // P
   double early_failure_weight = 100.0;  // K: a heading failure adds K (1 - t_a/T)
-  double blowup_penalty = 1.0e5;    // Q
+  double blowup_penalty = 1.0e5;        // Q
 };
 
 inline constexpr double kFailureMeanClamp = 1.0e3;

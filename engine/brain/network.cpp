@@ -46,8 +46,8 @@ void Network::evaluate(const double* in, double* out) const {
   }
 }
 
-void network_inputs(const double velocity_bl[3], const double target_bl[3],
-                    const std::vector<double>& previous_outputs, std::vector<double>& x) {
+void network_inputs(const double velocity_bl[3], const double target_bl[3], const std::vector<double>& previous_outputs,
+                    std::vector<double>& x) {
   x.clear();
   x.insert(x.end(), velocity_bl, velocity_bl + 3);
   x.insert(x.end(), target_bl, target_bl + 3);

@@ -40,23 +40,23 @@
 namespace evo {
 
 inline constexpr int kMaxHiddenUnits = 128;
-inline constexpr double kMaxBrainWeight = 1.0e3;   // |w|: beyond this a weight is garbage
-inline constexpr double kPeriodRange = 1.5;        // D = D0 · 1.5^o
-inline constexpr double kMinCyclePeriod = 0.3;     // s, Table 1
-inline constexpr double kMaxCyclePeriod = 1.2;     // s, Table 1
+inline constexpr double kMaxBrainWeight = 1.0e3;  // |w|: beyond this a weight is garbage
+inline constexpr double kPeriodRange = 1.5;       // D = D0 · 1.5^o
+inline constexpr double kMinCyclePeriod = 0.3;    // s, Table 1
+inline constexpr double kMaxCyclePeriod = 1.2;    // s, Table 1
 
 // Bipolar sigmoid 2/(1+e^-x) - 1 (= tanh(x/2)), values in (-1, 1).
 double bipolar_sigmoid(double x);
 
 // Which outputs a brain has. The paper's is what every brain without a "layout" field has.
 enum class BrainLayout { Paper = 0, Bend = 1 };
-const char* layout_name(BrainLayout l);             // "paper", "bend"
+const char* layout_name(BrainLayout l);  // "paper", "bend"
 // "" (absent) and "paper" are Paper; false for an unknown name.
 bool layout_from_name(const std::string& name, BrainLayout* out);
 
 struct NetworkShape {
-  int dof = 1;      // N
-  int hidden = 1;   // H
+  int dof = 1;     // N
+  int hidden = 1;  // H
   BrainLayout layout = BrainLayout::Paper;
   int outputs() const { return 2 * dof + 1 + (layout == BrainLayout::Bend ? dof : 0); }
   int inputs() const { return outputs() + 7; }
@@ -81,15 +81,15 @@ class Network {
 
 // Fills the input vector x (layout above) from scaled velocity, scaled target and the
 // previous outputs (2N + 1 values).
-void network_inputs(const double velocity_bl[3], const double target_bl[3],
-                    const std::vector<double>& previous_outputs, std::vector<double>& x);
+void network_inputs(const double velocity_bl[3], const double target_bl[3], const std::vector<double>& previous_outputs,
+                    std::vector<double>& x);
 
 // What a cycle runs with, decoded from the outputs.
 struct CycleCommand {
-  std::vector<double> scale;   // s per motor
-  std::vector<double> warp;    // p per motor
-  double period = 0.8;         // D, s
-  std::vector<double> bend;    // b per motor (layout bend), empty in the paper's layout
+  std::vector<double> scale;  // s per motor
+  std::vector<double> warp;   // p per motor
+  double period = 0.8;        // D, s
+  std::vector<double> bend;   // b per motor (layout bend), empty in the paper's layout
 };
 // outputs.size() says the layout: 2N + 1 the paper's, 3N + 1 with bends.
 CycleCommand decode_outputs(const std::vector<double>& outputs, int dof, double base_period);

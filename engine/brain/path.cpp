@@ -36,25 +36,23 @@ PathPoint closest_on_segment(const Path& path, int k, const glm::dvec3& p, doubl
 
 }  // namespace
 
-const char* path_units_name(PathUnits units) {
-  return units == PathUnits::BodyLengths ? "body_lengths" : "metres";
-}
+const char* path_units_name(PathUnits units) { return units == PathUnits::BodyLengths ? "body_lengths" : "metres"; }
 
-glm::dvec3 Path::direction(int k) const {
-  return (points[size_t(k) + 1] - points[size_t(k)]) / segment_length(k);
-}
+glm::dvec3 Path::direction(int k) const { return (points[size_t(k) + 1] - points[size_t(k)]) / segment_length(k); }
 
 Path make_path(const std::vector<glm::dvec3>& points, const std::string& source, const std::string& name) {
   if (points.size() > kMaxPathPoints)
-    throw InputError(input_message(source, "points", std::to_string(points.size()) + " points, at most " +
-                                                          std::to_string(kMaxPathPoints) + " allowed"));
+    throw InputError(input_message(
+        source, "points",
+        std::to_string(points.size()) + " points, at most " + std::to_string(kMaxPathPoints) + " allowed"));
   Path path;
   path.name = name;
   for (size_t i = 0; i < points.size(); ++i) {
     const glm::dvec3& q = points[i];
     for (int c = 0; c < 3; ++c) {
       if (!std::isfinite(q[c]))
-        throw InputError(input_message(source, index_field(index_field("points", i), size_t(c)), "not a finite number"));
+        throw InputError(
+            input_message(source, index_field(index_field("points", i), size_t(c)), "not a finite number"));
       if (std::abs(q[c]) > kMaxPathCoordinate)
         throw InputError(input_message(source, index_field(index_field("points", i), size_t(c)),
                                        "beyond ±" + std::to_string(int(kMaxPathCoordinate)) + " m"));
@@ -63,8 +61,8 @@ Path make_path(const std::vector<glm::dvec3>& points, const std::string& source,
     path.points.push_back(q);
   }
   if (path.points.size() < 2)
-    throw InputError(input_message(source, "points", "a path needs at least 2 distinct points, got " +
-                                                          std::to_string(path.points.size())));
+    throw InputError(input_message(
+        source, "points", "a path needs at least 2 distinct points, got " + std::to_string(path.points.size())));
   path.arc.resize(path.points.size());
   path.arc[0] = 0.0;
   for (size_t i = 1; i < path.points.size(); ++i)
@@ -85,27 +83,30 @@ Path path_from_json_text(const std::string& text, const std::string& source) {
   }
   PathUnits units = PathUnits::Metres;
   if (const auto u = doc.find("units"); u != doc.end()) {
-    if (!u->is_string()) throw InputError(input_message(source, "units", "not a string (\"metres\" or \"body_lengths\")"));
+    if (!u->is_string())
+      throw InputError(input_message(source, "units", "not a string (\"metres\" or \"body_lengths\")"));
     const std::string text_units = u->get<std::string>();
     if (text_units == "body_lengths") units = PathUnits::BodyLengths;
     else if (text_units != "metres")
-      throw InputError(input_message(source, "units", nlohmann::json(text_units).dump() +
-                                                          " is not \"metres\" or \"body_lengths\""));
+      throw InputError(
+          input_message(source, "units", nlohmann::json(text_units).dump() + " is not \"metres\" or \"body_lengths\""));
   }
   const auto it = doc.find("points");
   if (it == doc.end()) throw InputError(input_message(source, "points", "missing"));
   if (!it->is_array()) throw InputError(input_message(source, "points", "not an array of [x, y, z]"));
   if (it->size() > kMaxPathPoints)
-    throw InputError(input_message(source, "points", std::to_string(it->size()) + " points, at most " +
-                                                          std::to_string(kMaxPathPoints) + " allowed"));
+    throw InputError(
+        input_message(source, "points",
+                      std::to_string(it->size()) + " points, at most " + std::to_string(kMaxPathPoints) + " allowed"));
   std::vector<glm::dvec3> points;
   points.reserve(it->size());
   for (size_t i = 0; i < it->size(); ++i) {
     const nlohmann::ordered_json& p = (*it)[i];
     const std::string field = index_field("points", i);
     if (!p.is_array() || p.size() != 3)
-      throw InputError(input_message(source, field, p.is_array() ? "expected [x, y, z], got " + std::to_string(p.size()) + " values"
-                                                                 : "expected [x, y, z]"));
+      throw InputError(input_message(
+          source, field,
+          p.is_array() ? "expected [x, y, z], got " + std::to_string(p.size()) + " values" : "expected [x, y, z]"));
     glm::dvec3 q;
     for (size_t c = 0; c < 3; ++c) {
       if (!p[c].is_number()) throw InputError(input_message(source, index_field(field, c), "not a number"));
@@ -118,9 +119,7 @@ Path path_from_json_text(const std::string& text, const std::string& source) {
   return path;
 }
 
-Path load_path(const std::string& file) {
-  return path_from_json_text(read_file(file, kMaxPathFileBytes), file);
-}
+Path load_path(const std::string& file) { return path_from_json_text(read_file(file, kMaxPathFileBytes), file); }
 
 std::string path_to_json_text(const Path& path) {
   // One point per line; numbers as nlohmann writes them (they read back bit for bit).
@@ -145,8 +144,8 @@ Path scale_to_body(const Path& path, double body_length, const std::string& sour
   if (!std::isfinite(body_length) || body_length <= 0.0) {
     char got[64];
     std::snprintf(got, sizeof got, "%g", body_length);
-    throw InputError(input_message(source, "units", "body_lengths needs a creature's body length, got " +
-                                                        std::string(got)));
+    throw InputError(
+        input_message(source, "units", "body_lengths needs a creature's body length, got " + std::string(got)));
   }
   if (body_length == path.unit_m) return path;
   // One multiplication per coordinate (the file's coordinates times body_length when unscaled):
@@ -204,8 +203,6 @@ PathPoint point_at_arc(const Path& path, double arc) {
   return r;
 }
 
-double path_progress(const Path& path, double arc) {
-  return std::clamp(arc / path.length(), 0.0, 1.0);
-}
+double path_progress(const Path& path, double arc) { return std::clamp(arc / path.length(), 0.0, 1.0); }
 
 }  // namespace evo

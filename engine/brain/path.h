@@ -23,9 +23,9 @@ namespace evo {
 // follow in a sensible time; a coordinate beyond 1 km is a unit mistake, and the simulation
 // treats 10 km from the origin as a blow-up).
 inline constexpr size_t kMaxPathPoints = 100000;
-inline constexpr double kMaxPathCoordinate = 1000.0;   // m, |x|, |y|, |z|
+inline constexpr double kMaxPathCoordinate = 1000.0;  // m, |x|, |y|, |z|
 // Consecutive points closer than this are one point: a zero-length segment has no direction.
-inline constexpr double kPathPointMerge = 1e-6;        // m
+inline constexpr double kPathPointMerge = 1e-6;  // m
 
 // What one unit of a path file's coordinates is.
 enum class PathUnits { Metres, BodyLengths };
@@ -60,8 +60,7 @@ struct PathPoint {
 // Builds a path from points: merges consecutive duplicates, checks values. Throws InputError
 // "SOURCE: points: ..." when fewer than 2 distinct points remain or a value is not finite or
 // out of range.
-Path make_path(const std::vector<glm::dvec3>& points, const std::string& source = "path",
-               const std::string& name = "");
+Path make_path(const std::vector<glm::dvec3>& points, const std::string& source = "path", const std::string& name = "");
 
 // Throws InputError "FILE: FIELD: problem" (one line) for anything malformed: not JSON, not an
 // object, no "points", a point that is not 3 numbers, non-finite or huge values, fewer than 2

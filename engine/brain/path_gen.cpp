@@ -32,7 +32,8 @@ class Turtle {
     const glm::dvec3 p0 = p_;
     for (int i = 1; i <= n; ++i) {
       const double y = y0 + angle * i / n;
-      points_.push_back(p0 + glm::dvec3(r * (std::cos(y0) - std::cos(y)) / s, 0.0, r * (std::sin(y) - std::sin(y0)) / s));
+      points_.push_back(p0 +
+                        glm::dvec3(r * (std::cos(y0) - std::cos(y)) / s, 0.0, r * (std::sin(y) - std::sin(y0)) / s));
     }
     yaw_ = y0 + angle;
     p_ = points_.back();

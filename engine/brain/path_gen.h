@@ -50,7 +50,7 @@ struct PathPiece {
 };
 
 struct GeneratedPath {
-  Path path;                     // units BodyLengths, unscaled (scale_to_body before following)
+  Path path;  // units BodyLengths, unscaled (scale_to_body before following)
   uint64_t seed = 0;
   std::vector<PathPiece> pieces;
   std::vector<int> corner_points;  // indices of the sharp vertices (corners and cusps)

@@ -24,15 +24,14 @@ namespace evo {
 inline constexpr double kTargetSearchFactor = 4.0;
 
 struct HeadingTarget {
-  PathPoint point;        // T on the path (distance: from the centre of mass)
-  double lookahead = 0.0; // distance of the plane ahead of the centre of mass along n, m
-  bool at_end = false;    // the path ended before the plane: T is the end point
+  PathPoint point;         // T on the path (distance: from the centre of mass)
+  double lookahead = 0.0;  // distance of the plane ahead of the centre of mass along n, m
+  bool at_end = false;     // the path ended before the plane: T is the end point
 };
 
 // `closest`: the closest point of the path to `com` (global or tracked, see path.h);
 // `velocity`: the centre of mass velocity, m/s.
 HeadingTarget heading_target(const Path& path, const PathPoint& closest, const glm::dvec3& com,
-                             const glm::dvec3& velocity, double min_lookahead,
-                             double lookahead_time = 1.0);
+                             const glm::dvec3& velocity, double min_lookahead, double lookahead_time = 1.0);
 
 }  // namespace evo

@@ -10,7 +10,8 @@ TargetFollower::TargetFollower(const BodyPlan& rest_plan, const CreatureProbe& p
                                const TargetSteering& steering)
     : course_(make_course(rest_plan, probe,
                           make_path({start, start + glm::normalize(heading) * (10.0 * probe.body_length)}, "target"))),
-      params_(params), steering_(steering),
+      params_(params),
+      steering_(steering),
       target_(start + glm::normalize(heading) * (params.min_lookahead_bl * probe.body_length)),
       follower_(std::make_unique<PathFollower>(course_, brain, params)) {}
 

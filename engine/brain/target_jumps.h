@@ -12,10 +12,10 @@ namespace evo {
 
 struct TargetJumpOptions {
   int jumps = 10;
-  double interval = 10.0;     // s between jumps
-  double distance_bl = 5.0;   // from the centre of mass at the jump
+  double interval = 10.0;    // s between jumps
+  double distance_bl = 5.0;  // from the centre of mass at the jump
   double reach_bl = 1.0;
-  bool horizontal = false;    // targets on the creature's level only (else anywhere on a sphere)
+  bool horizontal = false;  // targets on the creature's level only (else anywhere on a sphere)
   uint64_t seed = 1;
   TargetSteering steering;
 };

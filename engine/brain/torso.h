@@ -30,5 +30,4 @@ struct CreatureProbe {
 // measured until then is used.
 CreatureProbe probe_creature(const BodyPlan& plan, const SimConfig& sim = {}, double seconds = kProbeSeconds);
 
-
 }  // namespace evo

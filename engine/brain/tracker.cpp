@@ -26,8 +26,8 @@ void PathTracker::update(const glm::dvec3& com, const glm::dvec3& v, double dt) 
   closest_ = closest_point_in_arc_range(path_, com, closest_.arc - window, closest_.arc + window);
   max_arc_ = std::max(max_arc_, closest_.arc);
   along_speed_ = glm::dot(v, path_.direction(closest_.segment));
-  target_ = heading_target(path_, closest_, com, v, params_.min_lookahead_bl * params_.body_length,
-                           params_.lookahead_time);
+  target_ =
+      heading_target(path_, closest_, com, v, params_.min_lookahead_bl * params_.body_length, params_.lookahead_time);
   com_ = com;
   velocity_ = v;
 }

@@ -29,12 +29,12 @@ class PathTracker {
   // The state after a step of `dt` seconds: the new centre of mass and its velocity.
   void update(const glm::dvec3& com, const glm::dvec3& v, double dt);
 
-  const PathPoint& closest() const { return closest_; }           // d_min = closest().distance
+  const PathPoint& closest() const { return closest_; }  // d_min = closest().distance
   const HeadingTarget& target() const { return target_; }
   const glm::dvec3& com() const { return com_; }
   const glm::dvec3& velocity() const { return velocity_; }
-  double along_speed() const { return along_speed_; }               // v_t, m/s
-  double target_acceleration() const { return target_acceleration_; } // a_T, m/s²
+  double along_speed() const { return along_speed_; }                  // v_t, m/s
+  double target_acceleration() const { return target_acceleration_; }  // a_T, m/s²
   double progress() const { return path_progress(path_, max_arc_); }
   // The closest point is the path's last point: the centre of mass is at or past the end.
   bool reached_end() const { return closest_.segment == path_.segments() - 1 && closest_.t >= 1.0; }

@@ -97,10 +97,14 @@ TrainSettings settings_from(const Field& j) {
 }
 
 Json result_json(const FollowResult& r) {
-  return Json{{"fitness", r.fitness},           {"group", int(r.group)},
-              {"seconds", r.seconds},           {"steps", r.steps},
-              {"mean_distance", r.mean_distance}, {"max_distance", r.max_distance},
-              {"progress", r.progress},         {"reached_end", r.reached_end},
+  return Json{{"fitness", r.fitness},
+              {"group", int(r.group)},
+              {"seconds", r.seconds},
+              {"steps", r.steps},
+              {"mean_distance", r.mean_distance},
+              {"max_distance", r.max_distance},
+              {"progress", r.progress},
+              {"reached_end", r.reached_end},
               {"strayed", r.strayed}};
 }
 
@@ -277,7 +281,8 @@ std::string train_generations_csv(const std::vector<TrainGenerationStats>& histo
     out += std::to_string(g.generation) + "," + number_text(g.best) + "," + number_text(g.mean) + "," +
            number_text(g.median) + "," + std::to_string(g.normal) + "," + std::to_string(g.heading_failures) + "," +
            std::to_string(g.blowups) + "," + number_text(g.check_time) + "," + number_text(g.best_mean_distance_bl) +
-           "," + number_text(g.best_progress) + "," + std::to_string(g.evaluations) + "," + std::to_string(g.stayed) + "\n";
+           "," + number_text(g.best_progress) + "," + std::to_string(g.evaluations) + "," + std::to_string(g.stayed) +
+           "\n";
   }
   return out;
 }
@@ -302,10 +307,8 @@ int find_brain(const Creature& c, const std::string& name) {
 
 Creature creature_with_brain(Creature base, const BrainRecord& brain) {
   const int i = find_brain(base, brain.name);
-  if (i >= 0)
-    base.brains[size_t(i)] = brain;
-  else
-    base.brains.push_back(brain);
+  if (i >= 0) base.brains[size_t(i)] = brain;
+  else base.brains.push_back(brain);
   return base;
 }
 
@@ -317,7 +320,8 @@ void write_train_files(const std::string& dir, const TrainState& st, uint64_t ha
   write_file_atomic(dir + "/checkpoint.json", train_checkpoint_to_json_text(st, hash));
   write_file_atomic(dir + "/generations.csv", train_generations_csv(st.history));
   if (!st.population.empty() && st.generation >= 0)
-    save_creature(dir + "/best.creature.json", creature_with_brain(base, best_brain_record(st, brain_name, trained_on)));
+    save_creature(dir + "/best.creature.json",
+                  creature_with_brain(base, best_brain_record(st, brain_name, trained_on)));
 }
 
 }  // namespace evo

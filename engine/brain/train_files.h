@@ -35,8 +35,7 @@ uint64_t brain_population_hash(const std::vector<BrainIndividual>& pop);
 
 std::string train_checkpoint_to_json_text(const TrainState& st, uint64_t course_hash);
 // Throws InputError "SOURCE: FIELD: problem". `course_hash` receives the stored hash.
-TrainState train_checkpoint_from_json_text(const std::string& text, const std::string& source,
-                                           uint64_t* course_hash);
+TrainState train_checkpoint_from_json_text(const std::string& text, const std::string& source, uint64_t* course_hash);
 TrainState load_train_checkpoint(const std::string& file, uint64_t* course_hash);
 
 inline constexpr const char* kTrainCsvHeader =

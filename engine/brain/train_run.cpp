@@ -20,7 +20,8 @@ void run_training(TrainState& st, const FollowCourse& course, const Creature& ba
   const uint64_t hash = course_hash(course);
   std::unique_ptr<ProgressBar> bar;
   if (o.show_progress)
-    bar = std::make_unique<ProgressBar>("train", double(st.settings.generations), double(st.generation + 1), o.progress_out);
+    bar = std::make_unique<ProgressBar>("train", double(st.settings.generations), double(st.generation + 1),
+                                        o.progress_out);
   std::string status;
   auto save = [&] {
     if (!o.out_dir.empty()) write_train_files(o.out_dir, st, hash, base, o.brain_name, o.trained_on);
@@ -34,9 +35,9 @@ void run_training(TrainState& st, const FollowCourse& course, const Creature& ba
       if (o.on_evaluated) o.on_evaluated(done, total);
     });
     char buf[160];
-    std::snprintf(buf, sizeof buf, "best %.2f  normal %d (stayed %d)/%d  t_c %.1fs  d %.2f BL  progress %.2f", stats.best,
-                  stats.normal, stats.stayed, st.settings.population, stats.check_time, stats.best_mean_distance_bl,
-                  stats.best_progress);
+    std::snprintf(buf, sizeof buf, "best %.2f  normal %d (stayed %d)/%d  t_c %.1fs  d %.2f BL  progress %.2f",
+                  stats.best, stats.normal, stats.stayed, st.settings.population, stats.check_time,
+                  stats.best_mean_distance_bl, stats.best_progress);
     status = buf;
     save();
     if (bar) bar->update(g + 1, status);

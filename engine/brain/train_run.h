@@ -17,18 +17,18 @@
 namespace evo {
 
 struct TrainRunOptions {
-  std::string out_dir;               // empty: no files
+  std::string out_dir;  // empty: no files
   std::string brain_name = "follow";
-  std::string trained_on;            // recorded in the brain (the path's file name)
-  int threads = 0;                   // 0: every core
+  std::string trained_on;               // recorded in the brain (the path's file name)
+  int threads = 0;                      // 0: every core
   BrainEvaluator* evaluator = nullptr;  // evaluates the generations if set (then `threads` is unused)
   bool show_progress = true;
   std::FILE* progress_out = stderr;
 
   // For a host that steers and watches the run (each may be empty).
-  std::function<bool()> proceed;                      // before each generation: false ends the run there
-  std::function<void(size_t, size_t)> on_evaluated;   // after each evaluation; throwing abandons the generation
-  std::function<void(const TrainState&)> on_saved;    // after each generation's files (and the champion's)
+  std::function<bool()> proceed;                     // before each generation: false ends the run there
+  std::function<void(size_t, size_t)> on_evaluated;  // after each evaluation; throwing abandons the generation
+  std::function<void(const TrainState&)> on_saved;   // after each generation's files (and the champion's)
 };
 
 // Runs `st` to the end on `course`; `base` is the creature the brain is added to (replacing

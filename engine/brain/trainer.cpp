@@ -78,9 +78,8 @@ void mutate_weights(std::vector<double>& w, Rng& rng, double rate, double sigma)
 std::vector<int> rank_brains(const std::vector<BrainIndividual>& pop) {
   std::vector<int> ranked(pop.size());
   for (size_t i = 0; i < pop.size(); ++i) ranked[i] = int(i);
-  std::stable_sort(ranked.begin(), ranked.end(), [&](int a, int b) {
-    return pop[size_t(a)].result.fitness < pop[size_t(b)].result.fitness;
-  });
+  std::stable_sort(ranked.begin(), ranked.end(),
+                   [&](int a, int b) { return pop[size_t(a)].result.fitness < pop[size_t(b)].result.fitness; });
   return ranked;
 }
 

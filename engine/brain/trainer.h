@@ -58,17 +58,17 @@ struct TrainSettings {
   // so it has few turns to learn from (measured: docs/stage2.md, Defaults).
   int population = 120;
   int generations = 40;
-  int steps = 4000;              // 40 s at dt = 0.01 s
+  int steps = 4000;  // 40 s at dt = 0.01 s
   uint64_t seed = 1;
-  int hidden = 0;                // H; 0 means N (the body's degrees of freedom)
-  double alpha = 0.25;           // t_c(0) = α T
+  int hidden = 0;       // H; 0 means N (the body's degrees of freedom)
+  double alpha = 0.25;  // t_c(0) = α T
   double elite_fraction = 0.2;
   double tournament_win = 0.9;
-  double reproduction = 0.4;     // share of the offspring; the rest is crossover
+  double reproduction = 0.4;  // share of the offspring; the rest is crossover
   int max_crossover_points = 4;
-  double mutation_rate = 0.1;    // per weight
+  double mutation_rate = 0.1;  // per weight
   double mutation_sigma = 0.2;
-  double init_sigma = 0.1;   // small: generation 0 stays near the stage-1 gait (fewer instant heading failures)
+  double init_sigma = 0.1;  // small: generation 0 stays near the stage-1 gait (fewer instant heading failures)
   FollowParams follow = training_follow_params();
   // Beyond the paper (brain/curriculum.h, brain/network.h): generated paths instead of the
   // one given, and the bend outputs. Off here (the paper's form); `train` turns them on.
@@ -92,23 +92,23 @@ struct TrainGenerationStats {
   int generation = 0;
   double best = 0.0, mean = 0.0, median = 0.0;  // fitness (lower is better)
   int normal = 0, heading_failures = 0, blowups = 0;
-  int stayed = 0;                               // normal and never farther than the threshold: N_g
-  double check_time = 0.0;                      // t_c this generation ran with, s
-  double best_mean_distance_bl = 0.0;           // the best individual's, in body lengths
+  int stayed = 0;                      // normal and never farther than the threshold: N_g
+  double check_time = 0.0;             // t_c this generation ran with, s
+  double best_mean_distance_bl = 0.0;  // the best individual's, in body lengths
   double best_progress = 0.0;
-  int evaluations = 0;                          // simulations actually run
+  int evaluations = 0;  // simulations actually run
 };
 
 struct TrainState {
   TrainSettings settings;
   int dof = 0, hidden = 0;
-  int generation = -1;                 // last completed generation; -1 before the first
-  double check_time = 0.0;             // t_c for the next generation
+  int generation = -1;                      // last completed generation; -1 before the first
+  double check_time = 0.0;                  // t_c for the next generation
   std::vector<BrainIndividual> population;  // the last completed generation, evaluated
   std::vector<TrainGenerationStats> history;
   // The brain to save: set by choose_champion (not stored: recomputed), -1 means best().
   int champion = -1;
-  FollowResult champion_validation;   // its runs on the validation paths, combined
+  FollowResult champion_validation;  // its runs on the validation paths, combined
   bool finished() const { return generation + 1 >= settings.generations; }
   const BrainIndividual& best() const;  // of the last completed generation
   const BrainIndividual& saved() const { return champion >= 0 ? population[size_t(champion)] : best(); }

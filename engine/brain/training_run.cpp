@@ -93,7 +93,9 @@ TrainingRun::TrainingRun(TrainingJob job)
 // Joined before the members the worker uses are destroyed.
 TrainingRun::~TrainingRun() { run_.join(); }
 
-void TrainingRun::start() { run_.start([this] { worker(); }); }
+void TrainingRun::start() {
+  run_.start([this] { worker(); });
+}
 void TrainingRun::pause() { run_.pause(); }
 void TrainingRun::resume() { run_.resume(); }
 void TrainingRun::stop() { run_.stop(); }
@@ -117,12 +119,12 @@ void TrainingRun::worker() {
     const BodyPlan plan = expand(job_.creature.genome);
     const CreatureProbe probe = probe_creature(plan, creature_sim(job_.creature));
     const TrainSettings& s = state_.settings;
-    const Path path = s.curriculum.active() ? curriculum_paths(s.curriculum, s.seed, 0, probe.body_length).front()
-                                            : job_.path;
+    const Path path =
+        s.curriculum.active() ? curriculum_paths(s.curriculum, s.seed, 0, probe.body_length).front() : job_.path;
     const FollowCourse course = make_course(plan, probe, path);
     if (job_.course_hash && *job_.course_hash != course_hash(course))
-      throw InputError(input_message(job_.checkpoint_file, "course_hash",
-                                     "the checkpoint was made with another creature or path"));
+      throw InputError(
+          input_message(job_.checkpoint_file, "course_hash", "the checkpoint was made with another creature or path"));
     run_.show(make_snapshot(state_, job_, course.body_length));  // a carried-on run's generations so far
 
     TrainRunOptions o;
@@ -133,7 +135,9 @@ void TrainingRun::worker() {
     o.show_progress = false;
     o.proceed = [this] { return run_.proceed(); };
     o.on_evaluated = [this](size_t done, size_t total) { run_.evaluated(done, total); };
-    o.on_saved = [&](const TrainState& st) { run_.publish(make_snapshot(st, job_, course.body_length), st.generation); };
+    o.on_saved = [&](const TrainState& st) {
+      run_.publish(make_snapshot(st, job_, course.body_length), st.generation);
+    };
     try {
       run_training(state_, course, job_.creature, o);
     } catch (const RunCancelled&) {

@@ -20,25 +20,25 @@ namespace evo {
 
 // What the GUI draws: one completed generation, immutable once published.
 struct TrainingSnapshot {
-  int generation = -1;                      // last completed generation
+  int generation = -1;  // last completed generation
   int generations = 0;
   int dof = 0, hidden = 0;
   // The brain the run saves (best_brain_record: the champion, else the best of the
   // generation), named and described as in best.creature.json.
   BrainRecord brain;
-  FollowResult best_result;                 // that brain's result
+  FollowResult best_result;  // that brain's result
   std::vector<TrainGenerationStats> history;
   double body_length = 1.0;
 };
 
 // A stage-2 run: what it trains, on what, and where it saves.
 struct TrainingJob {
-  TrainState state;          // start_training(settings, dof), or a checkpoint to carry on
-  Creature creature;         // the body, swimming in its own physics and water; the brain is added to it
-  Path path;                 // the training path; with a curriculum, generation 0's first generated one instead
-  std::string out_dir;       // empty: no files
+  TrainState state;     // start_training(settings, dof), or a checkpoint to carry on
+  Creature creature;    // the body, swimming in its own physics and water; the brain is added to it
+  Path path;            // the training path; with a curriculum, generation 0's first generated one instead
+  std::string out_dir;  // empty: no files
   std::string brain_name = "follow";  // replaces a brain of that name (docs/stage2.md, Training files)
-  std::string trained_on;    // recorded in the brain
+  std::string trained_on;             // recorded in the brain
   int threads = 1;
   // A carried-on checkpoint's course hash and file: on another creature or path the run fails
   // with "FILE: course_hash: ...".
@@ -76,7 +76,7 @@ class TrainingRun {
   // Stop abandons the generation under way (the state, the files and the snapshot stay at
   // the last completed one) and ends the worker. Idempotent.
   void stop();
-  void wait();   // until the worker has ended (finished, stopped or failed)
+  void wait();  // until the worker has ended (finished, stopped or failed)
 
   std::shared_ptr<const TrainingSnapshot> snapshot() const;  // null before the first generation
   RunStatus status() const;

@@ -16,7 +16,7 @@ namespace evo {
 inline constexpr double kMaxWarp = 0.9;
 
 double clamp_warp(double p);
-double time_warp(double tau, double p);        // w(τ), τ in [0, 1]
-double time_warp_rate(double tau, double p);   // w'(τ)
+double time_warp(double tau, double p);       // w(τ), τ in [0, 1]
+double time_warp_rate(double tau, double p);  // w'(τ)
 
 }  // namespace evo

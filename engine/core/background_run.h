@@ -27,9 +27,9 @@ const char* run_status_name(RunStatus s);
 // Progress inside the generation under way (changes with every evaluation).
 struct RunProgress {
   RunStatus status = RunStatus::Idle;
-  int generation = 0;        // the generation being made
+  int generation = 0;  // the generation being made
   size_t evaluated = 0, to_evaluate = 0;
-  std::string error;         // set when status is Failed
+  std::string error;  // set when status is Failed
   // For the time left: seconds spent running (pauses excluded), and the generations already
   // done when the run started (a resumed run), which were not made at this run's pace.
   double running_seconds = 0.0;
@@ -75,8 +75,8 @@ class RunControl {
   // Stop ends the worker at its next proceed() or evaluated(), also while paused; before
   // start() it ends the run at once (Stopped). Idempotent.
   void stop();
-  void wait();   // until the worker has ended (returns at once if it never started)
-  void join();   // stop, then join the worker thread; the host's destructor calls it first
+  void wait();  // until the worker has ended (returns at once if it never started)
+  void join();  // stop, then join the worker thread; the host's destructor calls it first
   RunStatus status() const;
   RunProgress progress() const;
   bool ended() const;

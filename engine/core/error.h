@@ -13,8 +13,7 @@ class InputError : public std::runtime_error {
 };
 
 // "file: field: problem" with empty parts left out.
-inline std::string input_message(const std::string& file, const std::string& field,
-                                 const std::string& problem) {
+inline std::string input_message(const std::string& file, const std::string& field, const std::string& problem) {
   std::string m;
   if (!file.empty()) m += file + ": ";
   if (!field.empty()) m += field + ": ";

@@ -1,9 +1,9 @@
 #include "core/progress.h"
 
-#include <algorithm>
-#include <cmath>
 #include <sys/ioctl.h>
 #include <unistd.h>
+#include <algorithm>
+#include <cmath>
 
 namespace evo {
 
@@ -11,12 +11,9 @@ std::string format_duration(double s) {
   if (!std::isfinite(s) || s < 0.0) return "?";
   const long t = std::lround(s);
   char buf[32];
-  if (t < 60)
-    std::snprintf(buf, sizeof buf, "%lds", t);
-  else if (t < 3600)
-    std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
-  else
-    std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, (t % 3600) / 60);
+  if (t < 60) std::snprintf(buf, sizeof buf, "%lds", t);
+  else if (t < 3600) std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
+  else std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, (t % 3600) / 60);
   return buf;
 }
 
@@ -26,8 +23,8 @@ double estimate_remaining(double elapsed, double start, double done, double tota
   return std::max(0.0, total - done) * elapsed / made;
 }
 
-std::string progress_line(const std::string& label, double done, double total, double eta,
-                          const std::string& status, int width) {
+std::string progress_line(const std::string& label, double done, double total, double eta, const std::string& status,
+                          int width) {
   const double frac = total > 0.0 ? std::clamp(done / total, 0.0, 1.0) : 1.0;
   const int filled = int(std::floor(frac * width + 1e-9));
   std::string line = label;
@@ -37,18 +34,21 @@ std::string progress_line(const std::string& label, double done, double total, d
   line.append(size_t(width - filled), '.');
   line += ']';
   char buf[96];
-  std::snprintf(buf, sizeof buf, " %ld/%ld %3d%% ETA %s", long(std::floor(done + 1e-9)),
-                long(std::lround(total)), int(std::floor(frac * 100.0 + 1e-9)),
-                format_duration(eta).c_str());
+  std::snprintf(buf, sizeof buf, " %ld/%ld %3d%% ETA %s", long(std::floor(done + 1e-9)), long(std::lround(total)),
+                int(std::floor(frac * 100.0 + 1e-9)), format_duration(eta).c_str());
   line += buf;
   if (!status.empty()) line += "  " + status;
   return line;
 }
 
 ProgressBar::ProgressBar(std::string label, double total, double start, std::FILE* out, Mode mode)
-    : label_(std::move(label)), total_(total), start_(start), out_(out),
+    : label_(std::move(label)),
+      total_(total),
+      start_(start),
+      out_(out),
       terminal_(mode == Mode::Terminal || (mode == Mode::Auto && ::isatty(::fileno(out)))),
-      printed_units_(long(std::floor(start))), t0_(std::chrono::steady_clock::now()) {}
+      printed_units_(long(std::floor(start))),
+      t0_(std::chrono::steady_clock::now()) {}
 
 ProgressBar::~ProgressBar() { finish(); }
 
@@ -56,9 +56,7 @@ double ProgressBar::elapsed() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
 }
 
-double ProgressBar::eta_seconds(double done) const {
-  return estimate_remaining(elapsed(), start_, done, total_);
-}
+double ProgressBar::eta_seconds(double done) const { return estimate_remaining(elapsed(), start_, done, total_); }
 
 void ProgressBar::update(double done, const std::string& status) {
   const double now = elapsed();

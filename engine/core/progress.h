@@ -14,8 +14,7 @@ class ProgressBar {
 
   // `total` units (e.g. generations); `start` units already done before this run (a resumed
   // run), which the ETA does not count as work done at this run's speed.
-  ProgressBar(std::string label, double total, double start = 0.0, std::FILE* out = stderr,
-              Mode mode = Mode::Auto);
+  ProgressBar(std::string label, double total, double start = 0.0, std::FILE* out = stderr, Mode mode = Mode::Auto);
   ~ProgressBar();  // ends the line in place on a terminal
 
   // `done` units are complete (fractions allowed: 3.5 = half way through the fourth unit);
@@ -50,7 +49,7 @@ double estimate_remaining(double elapsed, double start, double done, double tota
 
 // One progress line: "label [#####.....]  12/100  12%  ETA 3m05s  status", the bar `width`
 // characters wide.
-std::string progress_line(const std::string& label, double done, double total, double eta,
-                          const std::string& status, int width = 30);
+std::string progress_line(const std::string& label, double done, double total, double eta, const std::string& status,
+                          int width = 30);
 
 }  // namespace evo

@@ -27,13 +27,20 @@ class Rng {
   explicit Rng(uint64_t seed = 1) { reseed(seed); }
   void reseed(uint64_t seed) {
     uint64_t x = seed;
-    for (auto& w : s_) { x = splitmix64(x); w = x; }
+    for (auto& w : s_) {
+      x = splitmix64(x);
+      w = x;
+    }
   }
   uint64_t next() {
     const uint64_t result = rotl(s_[1] * 5, 7) * 9;
     const uint64_t t = s_[1] << 17;
-    s_[2] ^= s_[0]; s_[3] ^= s_[1]; s_[1] ^= s_[2]; s_[0] ^= s_[3];
-    s_[2] ^= t; s_[3] = rotl(s_[3], 45);
+    s_[2] ^= s_[0];
+    s_[3] ^= s_[1];
+    s_[1] ^= s_[2];
+    s_[0] ^= s_[3];
+    s_[2] ^= t;
+    s_[3] = rotl(s_[3], 45);
     return result;
   }
   // Uniform in [0, 1) with 53 random bits.

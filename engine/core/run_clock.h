@@ -17,7 +17,7 @@ class RunClock {
  private:
   double banked_ = 0.0;  // seconds of earlier running stretches
   bool running_ = false;
-  Time since_{};         // start of the current stretch, while running
+  Time since_{};  // start of the current stretch, while running
 };
 
 }  // namespace evo

@@ -43,8 +43,8 @@ class ThreadPool {
   std::condition_variable work_done_;
   const std::function<void(size_t)>* fn_ = nullptr;
   size_t count_ = 0;
-  size_t next_ = 0;       // next item to hand out
-  size_t finished_ = 0;   // items completed (or skipped after an error)
+  size_t next_ = 0;      // next item to hand out
+  size_t finished_ = 0;  // items completed (or skipped after an error)
   bool stopping_ = false;
   std::exception_ptr error_;
 };

@@ -1,10 +1,10 @@
 #include "dist/build_identity.h"
 
+#include <dlfcn.h>
 #include <cfloat>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <dlfcn.h>
 #include <sstream>
 
 #include <ode/ode.h>
@@ -25,9 +25,9 @@ std::string object_file(const void* address) {
 std::string machine() {
   const uint16_t probe = 1;
   std::ostringstream s;
-  s << (*reinterpret_cast<const unsigned char*>(&probe) == 1 ? "little" : "big") << "-endian, pointer "
-    << sizeof(void*) << ", long double " << sizeof(long double) << ", double mantissa " << DBL_MANT_DIG
-    << ", FLT_EVAL_METHOD " << FLT_EVAL_METHOD;
+  s << (*reinterpret_cast<const unsigned char*>(&probe) == 1 ? "little" : "big") << "-endian, pointer " << sizeof(void*)
+    << ", long double " << sizeof(long double) << ", double mantissa " << DBL_MANT_DIG << ", FLT_EVAL_METHOD "
+    << FLT_EVAL_METHOD;
   return s.str();
 }
 
@@ -79,7 +79,8 @@ BuildIdentity BuildIdentity::decode(const std::string& text) {
 std::string identity_difference(const BuildIdentity& here, const BuildIdentity& there) {
   for (size_t i = 0; i < here.fields.size(); ++i) {
     const auto& [name, value] = here.fields[i];
-    const std::string other = i < there.fields.size() && there.fields[i].first == name ? there.fields[i].second : "missing";
+    const std::string other =
+        i < there.fields.size() && there.fields[i].first == name ? there.fields[i].second : "missing";
     if (value != other) return name + " " + value + " here, " + other + " there";
   }
   if (there.fields.size() != here.fields.size()) return "identity fields differ in number";

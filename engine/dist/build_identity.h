@@ -12,7 +12,7 @@ namespace evo::dist {
 
 struct BuildIdentity {
   std::vector<std::pair<std::string, std::string>> fields;  // name, value; in the order compared
-  std::string encode() const;                                // "name=value\n" per field
+  std::string encode() const;                               // "name=value\n" per field
   static BuildIdentity decode(const std::string& text);
 };
 

@@ -24,7 +24,8 @@ std::string encode_weights(const std::vector<double>& w) {
 std::vector<double> decode_weights(const std::string& bytes) {
   WireReader in(bytes);
   const uint64_t n = in.pod<uint64_t>();
-  if (n != (bytes.size() - sizeof(uint64_t)) / sizeof(double)) throw std::runtime_error("weights of unexpected size arrived");
+  if (n != (bytes.size() - sizeof(uint64_t)) / sizeof(double))
+    throw std::runtime_error("weights of unexpected size arrived");
   std::vector<double> w(static_cast<size_t>(n));
   for (double& x : w) x = in.pod<double>();
   return w;

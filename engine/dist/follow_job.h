@@ -22,8 +22,8 @@ class MpiBrainEvaluator final : public BrainEvaluator {
  public:
   // `creature` and `path` are what `course` (passed to evaluate) was made of.
   MpiBrainEvaluator(TaskFarm& farm, const Creature& creature, const Path& path);
-  std::vector<FollowResult> evaluate(const std::vector<const std::vector<double>*>& weights,
-                                     const FollowCourse& course, const BrainTrial& trial,
+  std::vector<FollowResult> evaluate(const std::vector<const std::vector<double>*>& weights, const FollowCourse& course,
+                                     const BrainTrial& trial,
                                      const std::function<void(size_t done)>& on_progress = {}) override;
 
  private:

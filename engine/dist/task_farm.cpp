@@ -14,9 +14,7 @@ namespace evo::dist {
 namespace {
 constexpr double kPollSeconds = 0.0005;  // the loop's period when nothing happens
 
-double now_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+double now_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 }  // namespace
 
 TaskFarm::TaskFarm(MpiSession& session, int threads, double timeout_s)

@@ -27,8 +27,7 @@ Transport::~Transport() { abandon(); }
 void Transport::send(int dest, int tag, std::string bytes) {
   pending_.push_back(Pending{std::move(bytes)});
   Pending& p = pending_.back();
-  check_mpi(MPI_Isend(p.bytes.data(), int(p.bytes.size()), MPI_BYTE, dest, tag, MPI_COMM_WORLD, &p.request),
-            "sending");
+  check_mpi(MPI_Isend(p.bytes.data(), int(p.bytes.size()), MPI_BYTE, dest, tag, MPI_COMM_WORLD, &p.request), "sending");
 }
 
 bool Transport::progress() {
@@ -60,9 +59,9 @@ bool Transport::receive(Message* m, int source) {
   m->source = status.MPI_SOURCE;
   m->tag = status.MPI_TAG;
   m->bytes.assign(size_t(count), '\0');
-  check_mpi(MPI_Recv(m->bytes.data(), count, MPI_BYTE, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD,
-                     MPI_STATUS_IGNORE),
-            "receiving");
+  check_mpi(
+      MPI_Recv(m->bytes.data(), count, MPI_BYTE, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE),
+      "receiving");
   return true;
 }
 

@@ -92,8 +92,7 @@ EvolutionSettings settings_from(const Field& j) {
   if (const auto speed = sim.find("max_joint_speed")) c.max_joint_speed = speed->number();
   if (const auto drag = sim.find("drag")) {
     const std::string name = drag->string();
-    if (!parse_drag_model(name, &c.drag_model))
-      drag->fail("\"" + name + "\" is not " + drag_model_choices());
+    if (!parse_drag_model(name, &c.drag_model)) drag->fail("\"" + name + "\" is not " + drag_model_choices());
   }
   const Field stepper = sim["stepper"];
   const std::string name = stepper.string();
@@ -112,9 +111,15 @@ EvolutionSettings settings_from(const Field& j) {
 }
 
 json stats_json(const GenerationStats& g) {
-  return json{{"generation", g.generation}, {"best", g.best},   {"mean", g.mean},
-              {"min", g.min},               {"blowups", g.blowups}, {"cutoffs", g.cutoffs},
-              {"evaluations", g.evaluations}, {"reused", g.reused}, {"best_bl_per_s", g.best_bl_per_s},
+  return json{{"generation", g.generation},
+              {"best", g.best},
+              {"mean", g.mean},
+              {"min", g.min},
+              {"blowups", g.blowups},
+              {"cutoffs", g.cutoffs},
+              {"evaluations", g.evaluations},
+              {"reused", g.reused},
+              {"best_bl_per_s", g.best_bl_per_s},
               {"evals_per_s", g.evals_per_s},
               {"seconds", g.seconds}};
 }
@@ -166,24 +171,29 @@ json check_fitness_json(const SwimScore& s) {
 std::string checkpoint_to_json_text(const EvolutionState& st) {
   json pop = json::array();
   for (const Individual& ind : st.population) {
-    pop.push_back(json{{"id", ind.id},
-                       {"pinned", ind.pinned},
-                       {"removed", ind.removed},
-                       {"origin", origin_name(ind.origin)},
-                       {"parent_a", ind.parent_a},
-                       {"parent_b", ind.parent_b},
-                       {"evaluated", ind.evaluated},
-                       {"fitness", ind.score.fitness},
-                       {"blew_up", ind.score.blew_up},
-                       {"cut_off", ind.score.cut_off},
-                       {"steps", ind.score.steps},
-                       {"check_fitness", check_fitness_json(ind.score)},
-                       {"creature", json(creature_to_json(individual_creature(ind, st.generation, st.settings.trial.sim)))}});
+    pop.push_back(
+        json{{"id", ind.id},
+             {"pinned", ind.pinned},
+             {"removed", ind.removed},
+             {"origin", origin_name(ind.origin)},
+             {"parent_a", ind.parent_a},
+             {"parent_b", ind.parent_b},
+             {"evaluated", ind.evaluated},
+             {"fitness", ind.score.fitness},
+             {"blew_up", ind.score.blew_up},
+             {"cut_off", ind.score.cut_off},
+             {"steps", ind.score.steps},
+             {"check_fitness", check_fitness_json(ind.score)},
+             {"creature", json(creature_to_json(individual_creature(ind, st.generation, st.settings.trial.sim)))}});
   }
   json hist = json::array();
   for (const GenerationStats& g : st.history) hist.push_back(stats_json(g));
-  const json j{{"format", kFormat},        {"version", kCheckpointVersion}, {"settings", settings_json(st.settings)},
-               {"generation", st.generation}, {"population", pop},          {"history", hist}};
+  const json j{{"format", kFormat},
+               {"version", kCheckpointVersion},
+               {"settings", settings_json(st.settings)},
+               {"generation", st.generation},
+               {"population", pop},
+               {"history", hist}};
   return j.dump(1) + "\n";
 }
 
@@ -246,9 +256,8 @@ std::string generations_csv(const std::vector<GenerationStats>& history) {
   std::string out = std::string(kGenerationsCsvHeader) + "\n";
   char row[256];
   for (const GenerationStats& g : history) {
-    std::snprintf(row, sizeof row, "%d,%.9g,%.9g,%.9g,%d,%d,%.4g,%.4g,%d,%d,%.6g\n", g.generation, g.best,
-                  g.mean, g.min, g.blowups, g.cutoffs, g.evals_per_s, g.seconds, g.evaluations, g.reused,
-                  g.best_bl_per_s);
+    std::snprintf(row, sizeof row, "%d,%.9g,%.9g,%.9g,%d,%d,%.4g,%.4g,%d,%d,%.6g\n", g.generation, g.best, g.mean,
+                  g.min, g.blowups, g.cutoffs, g.evals_per_s, g.seconds, g.evaluations, g.reused, g.best_bl_per_s);
     out += row;
   }
   return out;
@@ -281,7 +290,8 @@ void write_population_files(const std::string& dir, const EvolutionState& st, in
   for (int k = 0; k < n; ++k) {
     char name[32];
     std::snprintf(name, sizeof name, "/%03d.creature.json", k);
-    const Creature c = individual_creature(st.population[size_t(ranked[size_t(k)])], st.generation, st.settings.trial.sim);
+    const Creature c =
+        individual_creature(st.population[size_t(ranked[size_t(k)])], st.generation, st.settings.trial.sim);
     save_creature(pdir + name, c);
   }
 }

@@ -7,14 +7,11 @@
 
 namespace evo {
 
-SwimScore evaluate_genome(const Genome& g, const SwimTrial& trial) {
-  return swim_trial(expand(g), trial);
-}
+SwimScore evaluate_genome(const Genome& g, const SwimTrial& trial) { return swim_trial(expand(g), trial); }
 
 ThreadEvaluator::ThreadEvaluator(int threads) : pool_(threads, [] { ensure_ode_thread(); }) {}
 
-std::vector<SwimScore> ThreadEvaluator::evaluate(const std::vector<const Genome*>& genomes,
-                                                 const SwimTrial& trial,
+std::vector<SwimScore> ThreadEvaluator::evaluate(const std::vector<const Genome*>& genomes, const SwimTrial& trial,
                                                  const std::function<void(size_t)>& on_progress) {
   std::vector<SwimScore> scores(genomes.size());
   std::mutex progress_mutex;

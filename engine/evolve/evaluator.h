@@ -22,8 +22,7 @@ class Evaluator {
   virtual ~Evaluator() = default;
   // Scores genomes[i] into result[i]. `on_progress(done)` (optional) is called after each
   // finished evaluation, never concurrently with itself.
-  virtual std::vector<SwimScore> evaluate(const std::vector<const Genome*>& genomes,
-                                          const SwimTrial& trial,
+  virtual std::vector<SwimScore> evaluate(const std::vector<const Genome*>& genomes, const SwimTrial& trial,
                                           const std::function<void(size_t done)>& on_progress = {}) = 0;
   virtual int concurrency() const = 0;
 };

@@ -21,19 +21,24 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 std::string validate_settings(const EvolutionSettings& s) {
   auto bad = [](const char* field, const std::string& what) { return std::string(field) + ": " + what; };
-  if (s.population < 2 || s.population > 100000) return bad("population", std::to_string(s.population) + " is outside [2, 100000]");
-  if (s.generations < 1 || s.generations > 1000000) return bad("generations", std::to_string(s.generations) + " is outside [1, 1000000]");
-  if (s.trial.steps < 1 || s.trial.steps > 10000000) return bad("steps", std::to_string(s.trial.steps) + " is outside [1, 10000000]");
+  if (s.population < 2 || s.population > 100000)
+    return bad("population", std::to_string(s.population) + " is outside [2, 100000]");
+  if (s.generations < 1 || s.generations > 1000000)
+    return bad("generations", std::to_string(s.generations) + " is outside [1, 1000000]");
+  if (s.trial.steps < 1 || s.trial.steps > 10000000)
+    return bad("steps", std::to_string(s.trial.steps) + " is outside [1, 10000000]");
   if (!(s.trial.sim.dt > 0.0 && s.trial.sim.dt <= 0.1)) return bad("dt", "must be in (0, 0.1] s");
   if (!in01(s.trial.cutoff_fraction)) return bad("cutoff_fraction", "must be in [0, 1]");
   if (!(s.cutoff_ratio >= 0.0 && s.cutoff_ratio <= 1.0)) return bad("cutoff_ratio", "must be in [0, 1]");
-  if (!(std::isfinite(s.trial.params.k_a) && std::isfinite(s.trial.params.k_b))) return bad("k_a", "fitness weights must be finite");
+  if (!(std::isfinite(s.trial.params.k_a) && std::isfinite(s.trial.params.k_b)))
+    return bad("k_a", "fitness weights must be finite");
   const SelectionSettings& q = s.selection;
   if (!in01(q.elite_fraction)) return bad("elite_fraction", "must be in [0, 1]");
   if (!in01(q.tournament_win)) return bad("tournament_win", "must be in [0, 1]");
   if (!in01(q.reproduction) || !in01(q.crossover) || q.reproduction + q.crossover > 1.0)
     return bad("reproduction", "reproduction and crossover shares must be in [0, 1] and sum to at most 1");
-  if (!(q.mutation_strength >= 0.0 && q.mutation_strength <= 100.0)) return bad("mutation_strength", "must be in [0, 100]");
+  if (!(q.mutation_strength >= 0.0 && q.mutation_strength <= 100.0))
+    return bad("mutation_strength", "must be in [0, 100]");
   return "";
 }
 
@@ -79,9 +84,8 @@ GenerationStats run_generation(EvolutionState& state, Evaluator& evaluator,
   const auto t0 = std::chrono::steady_clock::now();
   const EvolutionSettings& s = state.settings;
   const int gen = state.generation + 1;
-  std::vector<Individual> next =
-      gen == 0 ? initial_population(s.population, s.seed, s.phase_offsets)
-               : next_generation(state.population, s.seed, gen, s.selection);
+  std::vector<Individual> next = gen == 0 ? initial_population(s.population, s.seed, s.phase_offsets)
+                                          : next_generation(state.population, s.seed, gen, s.selection);
 
   SwimTrial trial = s.trial;
   trial.cutoff_threshold = gen == 0 ? 0.0 : cutoff_threshold(state.population, s.cutoff_ratio);
@@ -132,8 +136,7 @@ GenerationStats run_generation(EvolutionState& state, Evaluator& evaluator,
   if (!state.history.empty() && !ranked.empty() && !was.empty() &&
       next[size_t(ranked[0])].id == state.population[size_t(was[0])].id)
     g.best_bl_per_s = state.history.back().best_bl_per_s;
-  else
-    g.best_bl_per_s = best_speed_bl_per_s(next, s.trial.sim);
+  else g.best_bl_per_s = best_speed_bl_per_s(next, s.trial.sim);
   g.seconds = seconds_since(t0);
   state.population = std::move(next);
   state.generation = gen;

@@ -19,9 +19,9 @@ struct EvolutionSettings {
   int population = 60;
   int generations = 40;
   uint64_t seed = 1;
-  bool phase_offsets = false;   // paper §9 phase-shift genes (off: paper-faithful)
-  SwimTrial trial;              // steps, physics, fitness weights; the threshold is set per generation
-  double cutoff_ratio = 0.2;    // quarter-time cut-off below 1/5 of the reference (paper)
+  bool phase_offsets = false;  // paper §9 phase-shift genes (off: paper-faithful)
+  SwimTrial trial;             // steps, physics, fitness weights; the threshold is set per generation
+  double cutoff_ratio = 0.2;   // quarter-time cut-off below 1/5 of the reference (paper)
   SelectionSettings selection;
 };
 
@@ -38,15 +38,15 @@ struct GenerationStats {
   // The best's speed as `evoquarium swim` measures it (kSpeedReportSeconds from rest, the
   // run's water), body lengths/s: fitness is distance, this is what a viewer sees.
   double best_bl_per_s = 0.0;
-  double evals_per_s = 0.0;                  // evaluations / evaluation wall time
-  double seconds = 0.0;                      // wall time of the generation
+  double evals_per_s = 0.0;  // evaluations / evaluation wall time
+  double seconds = 0.0;      // wall time of the generation
 };
 
 struct EvolutionState {
   EvolutionSettings settings;
-  int generation = -1;                  // last completed generation; -1 before the first
-  std::vector<Individual> population;   // that generation, evaluated
-  std::vector<GenerationStats> history; // one entry per completed generation
+  int generation = -1;                   // last completed generation; -1 before the first
+  std::vector<Individual> population;    // that generation, evaluated
+  std::vector<GenerationStats> history;  // one entry per completed generation
   bool finished() const { return generation + 1 >= settings.generations; }
 };
 

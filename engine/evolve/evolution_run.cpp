@@ -44,13 +44,17 @@ std::shared_ptr<EvolutionSnapshot> make_snapshot(const EvolutionState& st) {
 }  // namespace
 
 EvolutionRun::EvolutionRun(EvolutionState state, int threads, std::string out_dir)
-    : state_(std::move(state)), threads_(threads), out_dir_(std::move(out_dir)),
+    : state_(std::move(state)),
+      threads_(threads),
+      out_dir_(std::move(out_dir)),
       run_(make_snapshot(state_), state_.generation + 1) {}
 
 // Joined before the members the worker uses are destroyed.
 EvolutionRun::~EvolutionRun() { run_.join(); }
 
-void EvolutionRun::start() { run_.start([this] { worker(); }); }
+void EvolutionRun::start() {
+  run_.start([this] { worker(); });
+}
 void EvolutionRun::pause() { run_.pause(); }
 void EvolutionRun::resume() { run_.resume(); }
 void EvolutionRun::stop() { run_.stop(); }

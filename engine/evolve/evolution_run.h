@@ -19,10 +19,10 @@ namespace evo {
 
 // What the GUI draws: one completed generation, immutable once published.
 struct EvolutionSnapshot {
-  int generation = -1;                  // last completed generation
-  int generations = 0;                  // the target
-  std::vector<Individual> population;   // that generation, in slot order
-  std::vector<int> rank;                // rank[i] of population[i]: 0 = best; -1 = removed
+  int generation = -1;                 // last completed generation
+  int generations = 0;                 // the target
+  std::vector<Individual> population;  // that generation, in slot order
+  std::vector<int> rank;               // rank[i] of population[i]: 0 = best; -1 = removed
   std::vector<GenerationStats> history;
   // The run's physics and water (settings.trial.sim): its creatures swim in them wherever shown.
   Physics physics = Physics::Muscle;
@@ -43,7 +43,7 @@ class EvolutionRun {
   EvolutionRun(const EvolutionRun&) = delete;
   EvolutionRun& operator=(const EvolutionRun&) = delete;
 
-  void start();   // starts the worker (once)
+  void start();  // starts the worker (once)
   // Pause holds the run after the evaluations under way finish (within one simulation, not
   // one generation); resume continues it.
   void pause();
@@ -51,7 +51,7 @@ class EvolutionRun {
   // Stop abandons the generation under way (the state stays at the last completed one, as
   // the checkpoint) and ends the worker. Idempotent.
   void stop();
-  void wait();    // until the worker has ended (finished, stopped or failed)
+  void wait();  // until the worker has ended (finished, stopped or failed)
 
   // Requests for individuals of the current population, by id; applied before the next
   // generation is made. remove(): not a parent, not kept, replaced by a new individual.
@@ -67,7 +67,10 @@ class EvolutionRun {
   EvolutionState final_state() const;
 
  private:
-  struct Request { uint64_t id; enum { Remove, Keep, Unkeep } what; };
+  struct Request {
+    uint64_t id;
+    enum { Remove, Keep, Unkeep } what;
+  };
   void worker();
   void publish();
   // Applies queued requests to state_.population; `previous` (the generation the requests
@@ -76,7 +79,7 @@ class EvolutionRun {
   bool request(const Request& r);
   static void apply_request(const Request& r, std::vector<Individual>& pop);
 
-  EvolutionState state_;  // worker-only while running
+  EvolutionState state_;              // worker-only while running
   std::vector<Individual> previous_;  // worker-only: the generation the latest requests were made on
   int threads_;
   std::string out_dir_;

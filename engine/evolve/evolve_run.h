@@ -19,9 +19,9 @@ struct EvolveRunOptions {
   std::FILE* progress_out = stderr;
 
   // For a host that steers and watches the run (each may be empty).
-  std::function<bool()> proceed;                     // before each generation: false ends the run there
-  std::function<void(size_t, size_t)> on_evaluated;  // after each evaluation; throwing abandons the generation
-  std::function<void()> on_generation;               // after each generation, before its files (edits go in them)
+  std::function<bool()> proceed;                        // before each generation: false ends the run there
+  std::function<void(size_t, size_t)> on_evaluated;     // after each evaluation; throwing abandons the generation
+  std::function<void()> on_generation;                  // after each generation, before its files (edits go in them)
   std::function<void(const EvolutionState&)> on_saved;  // after each generation's files
 };
 

@@ -4,8 +4,8 @@
 // point beyond N, a phase gene with phase offsets off), so in paper-scale runs a tenth (open
 // ends) to a third (the default water) of the offspring grow exactly the body of an
 // individual of the previous generation (measured: docs/stage1.md). The simulation is
-// deterministic, so the earlier score is the score; only the quarter-time cut-off, whose threshold changes from generation
-// to generation, has to be replayed. Reusing changes no result, bit for bit.
+// deterministic, so the earlier score is the score; only the quarter-time cut-off, whose threshold changes from
+// generation to generation, has to be replayed. Reusing changes no result, bit for bit.
 #include <string>
 
 #include "evolve/swim_fitness.h"

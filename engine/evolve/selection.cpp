@@ -64,8 +64,8 @@ std::vector<Individual> initial_population(int n, uint64_t seed, bool phase_offs
   return pop;
 }
 
-std::vector<Individual> next_generation(const std::vector<Individual>& pop, uint64_t seed,
-                                        int generation, const SelectionSettings& s) {
+std::vector<Individual> next_generation(const std::vector<Individual>& pop, uint64_t seed, int generation,
+                                        const SelectionSettings& s) {
   const int n = int(pop.size());
   const std::vector<int> ranked = rank_population(pop);
 

@@ -12,11 +12,11 @@
 namespace evo {
 
 struct SelectionSettings {
-  double elite_fraction = 0.2;    // top 20% copied unchanged (paper)
-  double tournament_win = 0.9;    // size-2 tournament: the better wins with this probability
-  double reproduction = 0.4;      // shares of the offspring (paper: 40/30/30); grafting gets
-  double crossover = 0.3;         //   the rest
-  double mutation_strength = 1.0; // passed to mutate()
+  double elite_fraction = 0.2;     // top 20% copied unchanged (paper)
+  double tournament_win = 0.9;     // size-2 tournament: the better wins with this probability
+  double reproduction = 0.4;       // shares of the offspring (paper: 40/30/30); grafting gets
+  double crossover = 0.3;          //   the rest
+  double mutation_strength = 1.0;  // passed to mutate()
 };
 
 // Eligible individuals (not removed), best first: higher fitness first, ties by lower index,
@@ -29,7 +29,9 @@ int elite_count(int n, double fraction);
 // Offspring counts per operator for m slots: reproduction round(0.4 m), crossover
 // round(0.3 m), grafting the rest. Exact counts (not a random draw per child) keep the
 // paper's proportions in every generation, even a small one.
-struct OperatorCounts { int reproduction = 0, crossover = 0, graft = 0; };
+struct OperatorCounts {
+  int reproduction = 0, crossover = 0, graft = 0;
+};
 OperatorCounts operator_counts(int m, const SelectionSettings& s);
 
 // A size-2 tournament over `ranked` (indices, best first): two different entries uniformly at
@@ -46,8 +48,8 @@ int tournament(const std::vector<int>& ranked, Rng& rng, double p_win);
 // Removed individuals are neither elites nor parents. If every individual was removed, the
 // offspring slots get random genomes. Offspring ids are make_individual_id(generation, slot)
 // and their scores are unset (evaluated = false).
-std::vector<Individual> next_generation(const std::vector<Individual>& pop, uint64_t seed,
-                                        int generation, const SelectionSettings& s);
+std::vector<Individual> next_generation(const std::vector<Individual>& pop, uint64_t seed, int generation,
+                                        const SelectionSettings& s);
 
 // Generation 0: n random genomes, slot i from stream_seed(seed, 0, i).
 std::vector<Individual> initial_population(int n, uint64_t seed, bool phase_offsets);

@@ -17,9 +17,7 @@ void SwimFitnessMeter::add(const glm::dvec3& p) {
   last_ = p;
 }
 
-double SwimFitnessMeter::value() const {
-  return params_.k_a * path_ + params_.k_b * glm::length(last_ - start_);
-}
+double SwimFitnessMeter::value() const { return params_.k_a * path_ + params_.k_b * glm::length(last_ - start_); }
 
 double swim_fitness(const std::vector<glm::dvec3>& trajectory, SwimFitnessParams params) {
   if (trajectory.size() < 2) return 0.0;
@@ -28,9 +26,7 @@ double swim_fitness(const std::vector<glm::dvec3>& trajectory, SwimFitnessParams
   return m.value();
 }
 
-int cutoff_step(const SwimTrial& trial) {
-  return std::max(1, int(std::ceil(trial.steps * trial.cutoff_fraction)));
-}
+int cutoff_step(const SwimTrial& trial) { return std::max(1, int(std::ceil(trial.steps * trial.cutoff_fraction))); }
 
 SwimScore swim_trial(const BodyPlan& plan, const SwimTrial& trial) {
   Swimmer swimmer(plan, trial.sim);

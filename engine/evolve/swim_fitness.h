@@ -14,8 +14,8 @@
 namespace evo {
 
 struct SwimFitnessParams {
-  double k_a = 0.5;   // weight of the path length (paper)
-  double k_b = 1.0;   // weight of the net displacement (paper)
+  double k_a = 0.5;  // weight of the path length (paper)
+  double k_b = 1.0;  // weight of the net displacement (paper)
   // Distances in body lengths instead of metres (f divided by the body length). Not the
   // paper's: in metres a big body outswims a small one that is faster for its size, and what
   // a viewer sees and the aims ask for is body lengths a second (docs/stage1.md, Fitness).
@@ -42,8 +42,8 @@ class SwimFitnessMeter {
 double swim_fitness(const std::vector<glm::dvec3>& trajectory, SwimFitnessParams params = {});
 
 struct SwimTrial {
-  int steps = 600;           // simulation steps (paper: 1000-2000)
-  SimConfig sim;             // time step, stepper, blow-up limits
+  int steps = 600;  // simulation steps (paper: 1000-2000)
+  SimConfig sim;    // time step, stepper, blow-up limits
   SwimFitnessParams params;
   // Quarter-time cut-off (paper §6, docs/stage1.md): once cutoff_fraction of the steps are
   // done, a creature whose fitness so far is below `cutoff_threshold` stops there. <= 0
@@ -53,10 +53,10 @@ struct SwimTrial {
 };
 
 struct SwimScore {
-  double fitness = 0.0;   // 0 after a blow-up; the fitness so far when cut off
+  double fitness = 0.0;  // 0 after a blow-up; the fitness so far when cut off
   bool blew_up = false;
   bool cut_off = false;
-  int steps = 0;          // steps actually simulated
+  int steps = 0;  // steps actually simulated
   // f after cutoff_step() steps, the value the cut-off compares (NaN if the run ended before);
   // recorded whatever the threshold, so a later generation can replay the cut-off (score_reuse.h).
   double check_fitness = std::numeric_limits<double>::quiet_NaN();
@@ -81,13 +81,13 @@ inline constexpr double kSpeedReportSeconds = 10.0;
 inline constexpr double kGravity = 9.81;
 
 struct SwimReport {
-  double seconds = 0.0;         // simulated (less than asked if it blew up)
-  double distance_m = 0.0;      // |p_end - p_start|
-  double path_m = 0.0;          // Σ |p_i - p_{i-1}|
-  double speed_m_per_s = 0.0;   // distance_m / seconds
-  double body_length_m = 0.0;   // body_length(plan)
+  double seconds = 0.0;        // simulated (less than asked if it blew up)
+  double distance_m = 0.0;     // |p_end - p_start|
+  double path_m = 0.0;         // Σ |p_i - p_{i-1}|
+  double speed_m_per_s = 0.0;  // distance_m / seconds
+  double body_length_m = 0.0;  // body_length(plan)
   double speed_bl_per_s = 0.0;
-  double fitness = 0.0;         // stage-1 f over the same run (0 after a blow-up)
+  double fitness = 0.0;  // stage-1 f over the same run (0 after a blow-up)
   bool blew_up = false;
   glm::dvec3 displacement_m{0.0};  // p_end - p_start in the root part's starting frame
   double mass_kg = 0.0;
@@ -101,7 +101,6 @@ struct SwimReport {
   double torso_roll_deg = 0.0;
   double torso_yaw_deg = 0.0;
 };
-SwimReport measure_swim(const BodyPlan& plan, double seconds, const SimConfig& sim = {},
-                        SwimFitnessParams params = {});
+SwimReport measure_swim(const BodyPlan& plan, double seconds, const SimConfig& sim = {}, SwimFitnessParams params = {});
 
 }  // namespace evo

@@ -23,8 +23,9 @@ namespace {
 // not a silent stage-1 swim past the path: the clip is called "follow".
 int choose_brain(const Creature& c, const std::string& name, const std::string& source) {
   if (c.brains.empty())
-    throw InputError(input_message(source, "brains", "the creature has no brain to follow a path with "
-                                                     "(train one: evoquarium train)"));
+    throw InputError(input_message(source, "brains",
+                                   "the creature has no brain to follow a path with "
+                                   "(train one: evoquarium train)"));
   if (name.empty()) return 0;
   const int index = find_brain(c, name);
   if (index < 0) {
@@ -76,9 +77,8 @@ CreatureExportReport export_creature(const Creature& creature, const std::string
     const FollowCourse course = make_course(plan, probe, *path);
     FollowSampling fs;
     fs.fps = options.fps;
-    fs.seconds = options.follow_seconds > 0.0
-                     ? options.follow_seconds
-                     : follow_seconds_limit(path->length(), probe.speed);
+    fs.seconds =
+        options.follow_seconds > 0.0 ? options.follow_seconds : follow_seconds_limit(path->length(), probe.speed);
     const FollowSample follow = sample_follow(course, &*brain, params, fs);
     clips.push_back(follow.clip);
     report.follow_keys = int(follow.clip.times.size());
@@ -94,7 +94,8 @@ CreatureExportReport export_creature(const Creature& creature, const std::string
 
   std::error_code ec;
   report.bytes = size_t(std::filesystem::file_size(out, ec));
-  if (side) report.bytes += size_t(std::filesystem::file_size(std::filesystem::path(out).replace_extension(".bin"), ec));
+  if (side)
+    report.bytes += size_t(std::filesystem::file_size(std::filesystem::path(out).replace_extension(".bin"), ec));
   return report;
 }
 

@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
 #include <glm/mat4x4.hpp>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -40,8 +40,8 @@ int add_view(tinygltf::Model& m, const void* data, size_t bytes, int target, con
   return int(m.bufferViews.size()) - 1;
 }
 
-int add_accessor(tinygltf::Model& m, int view, int component, int type, size_t count,
-                 const std::string& name, std::vector<double> lo = {}, std::vector<double> hi = {}) {
+int add_accessor(tinygltf::Model& m, int view, int component, int type, size_t count, const std::string& name,
+                 std::vector<double> lo = {}, std::vector<double> hi = {}) {
   tinygltf::Accessor a;
   a.name = name;
   a.bufferView = view;
@@ -65,23 +65,21 @@ int add_vec3(tinygltf::Model& m, const std::vector<glm::vec3>& v, int target, co
     lo = {a.x, a.y, a.z};
     hi = {b.x, b.y, b.z};
   }
-  return add_accessor(m, view, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, v.size(), name,
-                      lo, hi);
+  return add_accessor(m, view, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, v.size(), name, lo, hi);
 }
 
-int add_indices(tinygltf::Model& m, const std::vector<uint32_t>& idx, size_t vertex_count,
-                const std::string& name) {
+int add_indices(tinygltf::Model& m, const std::vector<uint32_t>& idx, size_t vertex_count, const std::string& name) {
   const auto [lo_it, hi_it] = std::minmax_element(idx.begin(), idx.end());
   const double bottom = idx.empty() ? 0.0 : double(*lo_it), top = idx.empty() ? 0.0 : double(*hi_it);
   if (vertex_count <= 65535) {
     std::vector<uint16_t> small(idx.begin(), idx.end());
     const int view = add_view(m, small.data(), small.size() * 2, kElementArrayBuffer, name);
-    return add_accessor(m, view, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_SCALAR,
-                        idx.size(), name, {bottom}, {top});
+    return add_accessor(m, view, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_SCALAR, idx.size(), name,
+                        {bottom}, {top});
   }
   const int view = add_view(m, idx.data(), idx.size() * 4, kElementArrayBuffer, name);
-  return add_accessor(m, view, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
-                      idx.size(), name, {bottom}, {top});
+  return add_accessor(m, view, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, idx.size(), name, {bottom},
+                      {top});
 }
 
 std::vector<double> quat_xyzw(const glm::dquat& q) { return {q.x, q.y, q.z, q.w}; }
@@ -139,11 +137,10 @@ void add_skin(tinygltf::Model& m, const Rig& rig, const ExportOptions& opt) {
   const int pos = add_vec3(m, sm.mesh.positions, kArrayBuffer, rig.name + "_positions", true);
   const int nrm = add_vec3(m, sm.mesh.normals, kArrayBuffer, rig.name + "_normals", false);
   const int jv = add_view(m, sm.joints.data(), vc * 4, kArrayBuffer, rig.name + "_joints");
-  const int jnt = add_accessor(m, jv, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_TYPE_VEC4, vc,
-                               rig.name + "_joints");
+  const int jnt =
+      add_accessor(m, jv, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_TYPE_VEC4, vc, rig.name + "_joints");
   const int wv = add_view(m, sm.weights.data(), vc * sizeof(glm::vec4), kArrayBuffer, rig.name + "_weights");
-  const int wgt = add_accessor(m, wv, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, vc,
-                               rig.name + "_weights");
+  const int wgt = add_accessor(m, wv, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, vc, rig.name + "_weights");
 
   // One mesh; one primitive per part (sharing the vertex data) so each part keeps its material.
   tinygltf::Mesh mesh;
@@ -172,8 +169,8 @@ void add_skin(tinygltf::Model& m, const Rig& rig, const ExportOptions& opt) {
   const int iv = add_view(m, ibm.data(), ibm.size() * sizeof(glm::mat4), 0, rig.name + "_inverse_bind");
   tinygltf::Skin skin;
   skin.name = rig.name + "_skin";
-  skin.inverseBindMatrices = add_accessor(m, iv, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_MAT4,
-                                          ibm.size(), skin.name + "_inverse_bind");
+  skin.inverseBindMatrices =
+      add_accessor(m, iv, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_MAT4, ibm.size(), skin.name + "_inverse_bind");
   skin.skeleton = pivot_node(0);
   for (int i = 0; i < n; ++i) skin.joints.push_back(pivot_node(i));
   m.skins.push_back(skin);
@@ -191,8 +188,8 @@ void add_clip(tinygltf::Model& m, const Rig& rig, const Clip& clip) {
   std::vector<float> t(clip.times.begin(), clip.times.end());
   const float t0 = t.front(), t1 = t.back();
   const int tv = add_view(m, t.data(), t.size() * 4, 0, clip.name + "_time");
-  const int input = add_accessor(m, tv, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, keys,
-                                 clip.name + "_time", {t0}, {t1});
+  const int input =
+      add_accessor(m, tv, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, keys, clip.name + "_time", {t0}, {t1});
   for (size_t i = 0; i < n; ++i) {
     std::vector<glm::vec3> tr(keys);
     std::vector<glm::vec4> rot(keys);
@@ -209,10 +206,9 @@ void add_clip(tinygltf::Model& m, const Rig& rig, const Clip& clip) {
     const std::string base = clip.name + "_" + rig.parts[i].name;
     const int trv = add_view(m, tr.data(), keys * sizeof(glm::vec3), 0, base + "_translation");
     const int rov = add_view(m, rot.data(), keys * sizeof(glm::vec4), 0, base + "_rotation");
-    const int tra = add_accessor(m, trv, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, keys,
-                                 base + "_translation");
-    const int roa = add_accessor(m, rov, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, keys,
-                                 base + "_rotation");
+    const int tra =
+        add_accessor(m, trv, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, keys, base + "_translation");
+    const int roa = add_accessor(m, rov, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, keys, base + "_rotation");
     for (auto [accessor, path] : {std::pair{tra, "translation"}, std::pair{roa, "rotation"}}) {
       tinygltf::AnimationSampler s;
       s.input = input;

@@ -23,9 +23,9 @@ namespace evo::exporter {
 
 struct ExportOptions {
   bool skinned = false;
-  int capsule_segments = 16;   // around each capsule
-  int capsule_rings = 6;       // per hemisphere
-  double skin_cell = 0.0;      // skinned variant's grid cell, m (0: from the smallest radius)
+  int capsule_segments = 16;  // around each capsule
+  int capsule_rings = 6;      // per hemisphere
+  double skin_cell = 0.0;     // skinned variant's grid cell, m (0: from the smallest radius)
 };
 
 // Node indices of the layout above.
@@ -33,8 +33,7 @@ inline int pivot_node(int part) { return 1 + part; }
 inline int capsule_node(int part, int part_count) { return 1 + part_count + part; }
 
 // Builds the model. Throws std::invalid_argument when validate(rig, clips) finds a problem.
-tinygltf::Model build_model(const Rig& rig, const std::vector<Clip>& clips,
-                            const ExportOptions& options = {});
+tinygltf::Model build_model(const Rig& rig, const std::vector<Clip>& clips, const ExportOptions& options = {});
 
 // How a path is written, from its extension (case-insensitive): ".glb" binary; ".gltf" JSON
 // with the buffer embedded as a data URI, or (side_buffer) in FILE.bin beside it. Throws

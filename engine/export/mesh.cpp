@@ -47,8 +47,7 @@ TriangleMesh make_capsule(double radius, double length, int segments, int rings)
       const uint32_t a = at(row, j), b = at(row, j + 1), c = at(row + 1, j), d = at(row + 1, j + 1);
       m.indices.insert(m.indices.end(), {a, b, d, a, d, c});
     }
-  for (uint32_t j = 0; j < seg; ++j)
-    m.indices.insert(m.indices.end(), {top, at(rows - 1, j), at(rows - 1, j + 1)});
+  for (uint32_t j = 0; j < seg; ++j) m.indices.insert(m.indices.end(), {top, at(rows - 1, j), at(rows - 1, j + 1)});
   return m;
 }
 

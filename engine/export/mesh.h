@@ -10,8 +10,8 @@ namespace evo::exporter {
 
 struct TriangleMesh {
   std::vector<glm::vec3> positions;
-  std::vector<glm::vec3> normals;    // unit, one per position
-  std::vector<uint32_t> indices;     // three per triangle, counter-clockwise seen from outside
+  std::vector<glm::vec3> normals;  // unit, one per position
+  std::vector<uint32_t> indices;   // three per triangle, counter-clockwise seen from outside
 };
 
 // A capsule around the local z axis, centred on the origin: a cylinder of length `length`

@@ -88,7 +88,9 @@ SkinnedMesh make_skinned_mesh(const Rig& rig, double cell) {
   // Surface nets: one vertex per cell the surface crosses, at the mean of the crossings on
   // the cell's edges, then pulled onto the surface along the gradient.
   const glm::ivec3 cells = dim - 1;
-  auto cidx = [&](int i, int j, int k) { return (size_t(k) * size_t(cells.y) + size_t(j)) * size_t(cells.x) + size_t(i); };
+  auto cidx = [&](int i, int j, int k) {
+    return (size_t(k) * size_t(cells.y) + size_t(j)) * size_t(cells.x) + size_t(i);
+  };
   std::vector<int32_t> vertex_of(size_t(cells.x) * size_t(cells.y) * size_t(cells.z), -1);
   static const int kCorner[8][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0},
                                     {0, 0, 1}, {1, 0, 1}, {0, 1, 1}, {1, 1, 1}};
@@ -138,9 +140,7 @@ SkinnedMesh make_skinned_mesh(const Rig& rig, double cell) {
         for (int i = 0; i < dim.x; ++i) {
           glm::ivec3 g0(i, j, k);
           // The four cells around the edge must exist.
-          if (g0[axis] >= cells[axis] || g0[u] < 1 || g0[w] < 1 || g0[u] >= cells[u] ||
-              g0[w] >= cells[w])
-            continue;
+          if (g0[axis] >= cells[axis] || g0[u] < 1 || g0[w] < 1 || g0[u] >= cells[u] || g0[w] >= cells[w]) continue;
           glm::ivec3 g1 = g0;
           g1[axis] += 1;
           const double a = f[pidx(g0.x, g0.y, g0.z)], b = f[pidx(g1.x, g1.y, g1.z)];
@@ -159,9 +159,8 @@ SkinnedMesh make_skinned_mesh(const Rig& rig, double cell) {
           if (!ok) continue;
           // c[0..3] circle the edge counter-clockwise seen from +axis; flip when outside is -axis.
           if (b < 0.0) std::swap(q[1], q[3]);
-          out.mesh.indices.insert(out.mesh.indices.end(),
-                                  {uint32_t(q[0]), uint32_t(q[1]), uint32_t(q[2]),
-                                   uint32_t(q[0]), uint32_t(q[2]), uint32_t(q[3])});
+          out.mesh.indices.insert(out.mesh.indices.end(), {uint32_t(q[0]), uint32_t(q[1]), uint32_t(q[2]),
+                                                           uint32_t(q[0]), uint32_t(q[2]), uint32_t(q[3])});
         }
   }
 

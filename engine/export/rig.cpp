@@ -87,8 +87,7 @@ std::string validate(const Rig& rig, const std::vector<Clip>& clips) {
     if (c.name.empty()) return "clip with an empty name";
     if (c.times.size() < 2) return where + "needs at least two keys";
     if (c.poses.size() != c.times.size()) return where + "poses and times differ in count";
-    if (!c.to_clip.empty() && c.to_clip.size() != c.times.size())
-      return where + "to_clip and times differ in count";
+    if (!c.to_clip.empty() && c.to_clip.size() != c.times.size()) return where + "to_clip and times differ in count";
     for (size_t k = 0; k < c.times.size(); ++k) {
       if (!std::isfinite(c.times[k])) return where + "non-finite time";
       if (k > 0 && !(c.times[k] > c.times[k - 1])) return where + "times must increase";

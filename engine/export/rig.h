@@ -41,8 +41,8 @@ inline Rigid operator*(const Rigid& a, const Rigid& b) {
 using PartPose = Rigid;
 
 struct RigPart {
-  std::string name;        // unique in the rig, e.g. "part_3"
-  int parent = -1;         // index into Rig::parts, -1 for the root (parts[0])
+  std::string name;  // unique in the rig, e.g. "part_3"
+  int parent = -1;   // index into Rig::parts, -1 for the root (parts[0])
   int genome_node = 0;
   double length = 0.5;     // cylinder length without caps, m
   double radius = 0.15;    // m
@@ -57,8 +57,8 @@ struct Rig {
 };
 
 struct Clip {
-  std::string name;               // "swim", "follow"
-  std::vector<double> times;      // key times, s, from 0, strictly increasing
+  std::string name;           // "swim", "follow"
+  std::vector<double> times;  // key times, s, from 0, strictly increasing
   // poses[k][i]: part i at times[k], in the clip's frame (see the top of this file).
   std::vector<std::vector<PartPose>> poses;
   // to_clip[k] maps simulation-world coordinates at times[k] to the clip's frame (identity

@@ -148,7 +148,7 @@ SwimSample sample_swim(const BodyPlan& plan, const SwimSampling& options) {
   const Rigid g_local = b0.inverse() * torso_frame(last);
   glm::dquat g_rot = g_local.rotation;
   if (g_rot.w < 0.0) g_rot = -g_rot;  // the short way round
-  auto undo_motion = [&](int k) {      // G(s)^-1 in world coordinates, s = k / last
+  auto undo_motion = [&](int k) {     // G(s)^-1 in world coordinates, s = k / last
     const double s = double(k) / last;
     const Rigid gs{glm::slerp(glm::dquat(1, 0, 0, 0), g_rot, s), g_local.translation * s};
     return (b0 * gs * b0.inverse()).inverse();

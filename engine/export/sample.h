@@ -11,10 +11,10 @@
 namespace evo::exporter {
 
 struct SwimSampling {
-  double fps = 30.0;           // wanted key rate; the actual rate is a whole number of steps
-  int settle_periods = 4;      // simulated before sampling, so the gait has settled
-  double max_dt = 0.01;        // the simulation's usual step (SimConfig::dt)
-  int cycles = 0;              // periods in the loop; 0 = the shortest that closes (see below)
+  double fps = 30.0;       // wanted key rate; the actual rate is a whole number of steps
+  int settle_periods = 4;  // simulated before sampling, so the gait has settled
+  double max_dt = 0.01;    // the simulation's usual step (SimConfig::dt)
+  int cycles = 0;          // periods in the loop; 0 = the shortest that closes (see below)
   // The loop may start at any key of this many periods after settling (0: at the first): an
   // irregular gait (motors saturated against the water) closes far better from some starts.
   int search_periods = 12;
@@ -30,9 +30,9 @@ inline constexpr int kMaxSwimCycles = 4;
 inline constexpr double kSwimClosureSlack = 1e-4;
 
 struct SwimSample {
-  Clip clip;                   // "swim": keys 0..N over exactly `cycles` periods, key N == key 0
-  int cycles = 1;              // periods in the loop (1 unless the gait repeats only every 2D+)
-  int torso = 0;               // brain/torso.h: closest on average to the centre of mass
+  Clip clip;       // "swim": keys 0..N over exactly `cycles` periods, key N == key 0
+  int cycles = 1;  // periods in the loop (1 unless the gait repeats only every 2D+)
+  int torso = 0;   // brain/torso.h: closest on average to the centre of mass
   // How the simulation ran, so a caller can replay it: keys are the states after
   // first_step + k * stride steps of a Swimmer(plan, config) driven by drive_controllers().
   SimConfig config;

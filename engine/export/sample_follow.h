@@ -13,7 +13,7 @@ struct FollowSampling {
 };
 
 struct FollowSample {
-  Clip clip;              // "follow"; to_clip is the identity for every key
+  Clip clip;  // "follow"; to_clip is the identity for every key
   // keys[k] was taken after steps[k] steps of PathFollower(course, brain, params).
   std::vector<int> steps;
   bool reached_end = false;
@@ -22,7 +22,7 @@ struct FollowSample {
 
 // Runs the follower and samples it. A heading failure does not stop the run (the clip shows
 // the creature losing the path); a blow-up throws std::runtime_error.
-FollowSample sample_follow(const FollowCourse& course, const Network* brain,
-                           const FollowParams& params = {}, const FollowSampling& options = {});
+FollowSample sample_follow(const FollowCourse& course, const Network* brain, const FollowParams& params = {},
+                           const FollowSampling& options = {});
 
 }  // namespace evo::exporter

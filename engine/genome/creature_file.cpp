@@ -57,11 +57,11 @@ class Reader {
   void expect_type(const Json& v, Json::value_t type, const std::string& at) const {
     const bool ok = type == Json::value_t::number_float ? v.is_number() : v.type() == type;
     if (!ok) {
-      const char* want = type == Json::value_t::number_float  ? "a number"
-                         : type == Json::value_t::string      ? "a string"
-                         : type == Json::value_t::boolean     ? "true or false"
-                         : type == Json::value_t::array       ? "an array"
-                                                              : "an object";
+      const char* want = type == Json::value_t::number_float ? "a number"
+                         : type == Json::value_t::string     ? "a string"
+                         : type == Json::value_t::boolean    ? "true or false"
+                         : type == Json::value_t::array      ? "an array"
+                                                             : "an object";
       fail(at, std::string("must be ") + want + ", not " + (v.is_number() ? "a number" : v.type_name()));
     }
   }
@@ -94,12 +94,14 @@ class Reader {
   int integer(const Json& obj, const char* key, const std::string& path, int lo, int hi) const {
     const std::string at = join(path, key);
     const Json& v = field(obj, key, path);
-    if (!v.is_number_integer()) fail(at, v.is_number() ? "must be a whole number" : "must be a whole number, not " + std::string(v.type_name()));
+    if (!v.is_number_integer())
+      fail(at, v.is_number() ? "must be a whole number" : "must be a whole number, not " + std::string(v.type_name()));
     // Unsigned values beyond int64 and huge signed ones are both out of range.
     const bool big = v.is_number_unsigned() && v.get<uint64_t>() > uint64_t(std::numeric_limits<int64_t>::max());
     const int64_t i = big ? std::numeric_limits<int64_t>::max() : v.get<int64_t>();
     if (i < lo || i > hi)
-      fail(at, (big ? v.dump() : std::to_string(i)) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+      fail(at, (big ? v.dump() : std::to_string(i)) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                   "]");
     return int(i);
   }
 
@@ -136,13 +138,15 @@ MotorProgram read_motor(const Reader& r, const Json& v, const std::string& at) {
   const Json& pts = r.array(v, "points", at, kMinControlPoints, kMaxControlPoints, "points");
   m.curve.count = int(pts.size());
   m.curve.points.fill(0.0);
-  for (size_t j = 0; j < pts.size(); ++j) m.curve.points[j] = r.number(pts[j], at + ".points[" + std::to_string(j) + "]");
+  for (size_t j = 0; j < pts.size(); ++j)
+    m.curve.points[j] = r.number(pts[j], at + ".points[" + std::to_string(j) + "]");
   m.phase = r.number(v, "phase", at);
   return m;
 }
 
 NodeGene read_node(const Reader& r, const Json& v, const std::string& at) {
-  r.only_fields(r.object(v, at), at, {"length", "radius", "joint", "joint_range", "recursion_limit", "motors", "copy_phase"});
+  r.only_fields(r.object(v, at), at,
+                {"length", "radius", "joint", "joint_range", "recursion_limit", "motors", "copy_phase"});
   NodeGene n;
   n.length = r.number(v, "length", at);
   n.radius = r.number(v, "radius", at);
@@ -163,8 +167,9 @@ NodeGene read_node(const Reader& r, const Json& v, const std::string& at) {
 }
 
 EdgeGene read_edge(const Reader& r, const Json& v, const std::string& at, int node_count) {
-  r.only_fields(r.object(v, at), at,
-                {"from", "to", "attach", "theta", "phi", "delta", "length_scale", "radius_scale", "reflect", "terminal_only"});
+  r.only_fields(
+      r.object(v, at), at,
+      {"from", "to", "attach", "theta", "phi", "delta", "length_scale", "radius_scale", "reflect", "terminal_only"});
   EdgeGene e;
   e.from = r.integer(v, "from", at, 0, node_count - 1);
   e.to = r.integer(v, "to", at, 0, node_count - 1);
@@ -189,8 +194,10 @@ Genome read_genome(const Reader& r, const Json& v) {
   g.root = r.integer(v, "root", at, 0, n - 1);
   g.period = r.number(v, "period", at);
   g.phase_offsets = r.boolean(v, "phase_offsets", at);
-  for (int i = 0; i < n; ++i) g.nodes.push_back(read_node(r, nodes[size_t(i)], at + ".nodes[" + std::to_string(i) + "]"));
-  for (size_t i = 0; i < edges.size(); ++i) g.edges.push_back(read_edge(r, edges[i], at + ".edges[" + std::to_string(i) + "]", n));
+  for (int i = 0; i < n; ++i)
+    g.nodes.push_back(read_node(r, nodes[size_t(i)], at + ".nodes[" + std::to_string(i) + "]"));
+  for (size_t i = 0; i < edges.size(); ++i)
+    g.edges.push_back(read_edge(r, edges[i], at + ".edges[" + std::to_string(i) + "]", n));
   // Types are right; now every range, reachability and the 3-10 links of the body.
   if (const std::string problem = validate_genome(g); !problem.empty()) r.fail("", "genome." + problem);
   return g;
@@ -228,7 +235,8 @@ void write_pretty(const Json& v, int indent, std::string& out) {
     }
     out.append(size_t(indent), ' ');
     out += '}';
-  } else if (v.is_array() && !v.empty() && !std::all_of(v.begin(), v.end(), [](const Json& x) { return x.is_primitive(); })) {
+  } else if (v.is_array() && !v.empty() &&
+             !std::all_of(v.begin(), v.end(), [](const Json& x) { return x.is_primitive(); })) {
     out += "[\n";
     for (size_t i = 0; i < v.size(); ++i) {
       out += pad;
@@ -263,7 +271,8 @@ Creature creature_from_json_text(const std::string& text, const std::string& sou
   JsonParseResult parsed = parse_json_guarded(text);
   if (!parsed.ok) r.fail(parsed.field, parsed.problem);
   const Json& doc = parsed.value;
-  if (!doc.is_object()) r.fail("", std::string("not a creature file: the top level is ") + doc.type_name() + ", not an object");
+  if (!doc.is_object())
+    r.fail("", std::string("not a creature file: the top level is ") + doc.type_name() + ", not an object");
 
   // Format and version first: a different file kind or a newer version should say so, not
   // report the first field this version does not know.
@@ -304,7 +313,8 @@ Creature creature_from_json_text(const std::string& text, const std::string& sou
       const std::string at = "brains[" + std::to_string(i) + "]";
       BrainRecord b = read_brain(r, brains[i], at);
       for (size_t k = 0; k < c.brains.size(); ++k)
-        if (c.brains[k].name == b.name) r.fail(at + ".name", in_quotes(b.name) + " is already the name of brains[" + std::to_string(k) + "]");
+        if (c.brains[k].name == b.name)
+          r.fail(at + ".name", in_quotes(b.name) + " is already the name of brains[" + std::to_string(k) + "]");
       c.brains.push_back(std::move(b));
     }
   }
@@ -356,11 +366,8 @@ nlohmann::ordered_json creature_to_json(const Creature& c) {
     doc["physics"] = physics_name(c.physics);
     doc["drag"] = drag_model_name(c.drag);
   }
-  doc["genome"] = Json{{"root", g.root},
-                       {"period", g.period},
-                       {"phase_offsets", g.phase_offsets},
-                       {"nodes", nodes},
-                       {"edges", edges}};
+  doc["genome"] = Json{
+      {"root", g.root}, {"period", g.period}, {"phase_offsets", g.phase_offsets}, {"nodes", nodes}, {"edges", edges}};
   doc["brains"] = brains;
   return doc;
 }

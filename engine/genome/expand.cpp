@@ -89,8 +89,9 @@ BodyPlan expand(const Genome& g) {
       if (e.from != cur.node || e.to < 0 || e.to >= int(g.nodes.size())) continue;
       if (e.terminal_only && !at_last_copy) continue;
       if (cur.counts[size_t(e.to)] >= g.nodes[size_t(e.to)].recursion_limit) continue;
-      Pending next{e.to, index, &e, cur.counts, cur.length_scale * e.length_scale,
-                   cur.radius_scale * e.radius_scale, cur.mirror};
+      Pending next{
+          e.to,      index, &e, cur.counts, cur.length_scale * e.length_scale, cur.radius_scale * e.radius_scale,
+          cur.mirror};
       next.counts[size_t(e.to)] += 1;
       queue.push_back(next);
       if (e.reflect) {

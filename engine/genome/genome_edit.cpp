@@ -157,7 +157,8 @@ void clamp_to_limits(Genome& g) {
     n.copy_phase = wrap_phase(n.copy_phase);
   }
   const int count = int(g.nodes.size());
-  std::erase_if(g.edges, [count](const EdgeGene& e) { return e.from < 0 || e.from >= count || e.to < 0 || e.to >= count; });
+  std::erase_if(g.edges,
+                [count](const EdgeGene& e) { return e.from < 0 || e.from >= count || e.to < 0 || e.to >= count; });
   for (EdgeGene& e : g.edges) {
     e.attach = clamp_real(e.attach, 0.0, 1.0);
     e.theta = wrap_angle(e.theta);

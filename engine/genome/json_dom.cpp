@@ -64,7 +64,8 @@ class GuardedBuilder {
   // position is reported separately, so keep only the reason.
   static std::string reason(const std::string& what) {
     std::string s = what;
-    if (const size_t b = s.find("] "); s.rfind("[json.exception", 0) == 0 && b != std::string::npos) s = s.substr(b + 2);
+    if (const size_t b = s.find("] "); s.rfind("[json.exception", 0) == 0 && b != std::string::npos)
+      s = s.substr(b + 2);
     if (s.rfind("parse error", 0) == 0)
       if (const size_t c = s.find(": "); c != std::string::npos) s = s.substr(c + 2);
     return printable(s, 120);

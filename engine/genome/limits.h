@@ -5,16 +5,16 @@ namespace evo::limits {
 
 inline constexpr double kPi = 3.14159265358979323846;
 
-inline constexpr int kMinLinks = 3;              // Table 1
-inline constexpr int kMaxLinks = 10;             // Table 1
-inline constexpr double kMinLength = 0.2;        // Table 1, m
-inline constexpr double kMaxLength = 1.0;        // Table 1, m
-inline constexpr double kMinRadius = 0.1;        // Table 1, m
-inline constexpr double kMaxRadius = 0.4;        // Table 1, m
+inline constexpr int kMinLinks = 3;        // Table 1
+inline constexpr int kMaxLinks = 10;       // Table 1
+inline constexpr double kMinLength = 0.2;  // Table 1, m
+inline constexpr double kMaxLength = 1.0;  // Table 1, m
+inline constexpr double kMinRadius = 0.1;  // Table 1, m
+inline constexpr double kMaxRadius = 0.4;  // Table 1, m
 // θ, φ, δ start at 0; the upper bound is lost in print. 2π covers every orientation.
 inline constexpr double kMaxAngle = 2.0 * kPi;
-inline constexpr double kMinPeriod = 0.3;        // paper §4, s
-inline constexpr double kMaxPeriod = 1.2;        // paper §4, s
+inline constexpr double kMinPeriod = 0.3;  // paper §4, s
+inline constexpr double kMaxPeriod = 1.2;  // paper §4, s
 // Joint range per DOF (not in the paper): beyond π/2 limbs fold into their parent; below
 // 0.1 rad a joint does nothing useful.
 inline constexpr double kMinJointRange = 0.1;

@@ -17,8 +17,7 @@ constexpr double kStepFraction = 0.1;
 // the genome size so that a big genome does not change more than a small one).
 constexpr double kParameterChanges = 1.5;
 // Chance of each structural change at strength 1.
-constexpr double kAddNode = 0.05, kRemoveNode = 0.05, kAddEdge = 0.05, kRemoveEdge = 0.05,
-                 kRedirectEdge = 0.05;
+constexpr double kAddNode = 0.05, kRemoveNode = 0.05, kAddEdge = 0.05, kRemoveEdge = 0.05, kRedirectEdge = 0.05;
 
 // Visits every parameter in a fixed order. In counting mode it only counts; otherwise each
 // parameter changes with probability p, or exactly the parameter number `forced`.
@@ -89,7 +88,8 @@ void visit_parameters(Genome& g, ParameterPass& pass) {
     pass.integer(n.recursion_limit, kMinRecursion, kMaxRecursion);
     // The root's joint and motors are used only if some edge copies the root as a child;
     // otherwise changing them would be a mutation that changes nothing.
-    const bool has_joint = i != g.root || std::any_of(g.edges.begin(), g.edges.end(), [&](const EdgeGene& e) { return e.to == i; });
+    const bool has_joint =
+        i != g.root || std::any_of(g.edges.begin(), g.edges.end(), [&](const EdgeGene& e) { return e.to == i; });
     if (!has_joint) continue;
     pass.joint(n.joint);
     for (int d = 0; d < dof_count(n.joint); ++d) {

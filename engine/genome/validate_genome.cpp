@@ -14,8 +14,8 @@ namespace evo {
 namespace {
 
 std::string outside(const std::string& field, double v, double lo, double hi, bool hi_open = false) {
-  return field + ": " + format_number(v) + " is outside [" + format_number(lo) + ", " +
-         format_number(hi) + (hi_open ? ")" : "]");
+  return field + ": " + format_number(v) + " is outside [" + format_number(lo) + ", " + format_number(hi) +
+         (hi_open ? ")" : "]");
 }
 
 // NaN fails every comparison, so !(lo <= v && v <= hi) also rejects it.
@@ -36,8 +36,8 @@ std::string check_node(const NodeGene& n, const std::string& at) {
     const std::string m = at + ".motors[" + std::to_string(k) + "]";
     const ControllerCurve& c = n.motor[k].curve;
     if (c.count < kMinControlPoints || c.count > kMaxControlPoints)
-      return m + ".points: " + std::to_string(c.count) + " points, need " + std::to_string(kMinControlPoints) +
-             " to " + std::to_string(kMaxControlPoints);
+      return m + ".points: " + std::to_string(c.count) + " points, need " + std::to_string(kMinControlPoints) + " to " +
+             std::to_string(kMaxControlPoints);
     for (int j = 0; j < c.count; ++j)
       if (!inside(c.points[size_t(j)], -1.0, 1.0))
         return outside(m + ".points[" + std::to_string(j) + "]", c.points[size_t(j)], -1.0, 1.0);
@@ -57,8 +57,10 @@ std::string check_edge(const EdgeGene& e, const std::string& at, int node_count)
   if (!inside(e.theta, 0.0, kMaxAngle)) return outside(at + ".theta", e.theta, 0.0, kMaxAngle);
   if (!inside(e.phi, 0.0, kMaxAngle)) return outside(at + ".phi", e.phi, 0.0, kMaxAngle);
   if (!inside(e.delta, 0.0, kMaxAngle)) return outside(at + ".delta", e.delta, 0.0, kMaxAngle);
-  if (!inside(e.length_scale, kMinScale, kMaxScale)) return outside(at + ".length_scale", e.length_scale, kMinScale, kMaxScale);
-  if (!inside(e.radius_scale, kMinScale, kMaxScale)) return outside(at + ".radius_scale", e.radius_scale, kMinScale, kMaxScale);
+  if (!inside(e.length_scale, kMinScale, kMaxScale))
+    return outside(at + ".length_scale", e.length_scale, kMinScale, kMaxScale);
+  if (!inside(e.radius_scale, kMinScale, kMaxScale))
+    return outside(at + ".radius_scale", e.radius_scale, kMinScale, kMaxScale);
   return "";
 }
 

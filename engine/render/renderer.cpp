@@ -17,11 +17,11 @@
 namespace evo {
 
 namespace {
-constexpr int kFloatsPerInstance = 20;  // five vec4 attributes, see capsule_vs.glsl
-constexpr int kMaxCasters = 16;          // matches sand_fs.glsl
-constexpr float kSandRadius = 150.0f;    // m: past the fog (transmittance e^-8 there)
-constexpr GLuint kInstanceAttribute = 2; // first of the five per-instance attributes
-constexpr float kCoarseBelowPixels = 5.0f; // a capsule's radius on screen, in scene pixels
+constexpr int kFloatsPerInstance = 20;      // five vec4 attributes, see capsule_vs.glsl
+constexpr int kMaxCasters = 16;             // matches sand_fs.glsl
+constexpr float kSandRadius = 150.0f;       // m: past the fog (transmittance e^-8 there)
+constexpr GLuint kInstanceAttribute = 2;    // first of the five per-instance attributes
+constexpr float kCoarseBelowPixels = 5.0f;  // a capsule's radius on screen, in scene pixels
 }  // namespace
 
 const char* Renderer::pass_name(int pass) {
@@ -102,8 +102,8 @@ void Renderer::make_lod(Lod* lod, int segments, int rings) {
   glBindVertexArray(lod->vao);
   glGenBuffers(1, &lod->vbo);
   glBindBuffer(GL_ARRAY_BUFFER, lod->vbo);
-  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.vertices.size() * sizeof(CapsuleVertex)),
-               mesh.vertices.data(), GL_STATIC_DRAW);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.vertices.size() * sizeof(CapsuleVertex)), mesh.vertices.data(),
+               GL_STATIC_DRAW);
   glEnableVertexAttribArray(0);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(CapsuleVertex), nullptr);
   glEnableVertexAttribArray(1);
@@ -111,15 +111,14 @@ void Renderer::make_lod(Lod* lod, int segments, int rings) {
                         reinterpret_cast<void*>(offsetof(CapsuleVertex, end)));
   glGenBuffers(1, &lod->ibo);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, lod->ibo);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * sizeof(uint32_t)),
-               mesh.indices.data(), GL_STATIC_DRAW);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * sizeof(uint32_t)), mesh.indices.data(),
+               GL_STATIC_DRAW);
   glBindVertexArray(0);
 }
 
 namespace {
 // A static mesh of 2D vertices with indices, as one vertex array.
-void upload_grid(const std::vector<float>& v, const std::vector<uint32_t>& idx, GLuint* vao,
-                 GLuint* vbo, GLuint* ibo) {
+void upload_grid(const std::vector<float>& v, const std::vector<uint32_t>& idx, GLuint* vao, GLuint* vbo, GLuint* ibo) {
   glGenVertexArrays(1, vao);
   glBindVertexArray(*vao);
   glGenBuffers(1, vbo);
@@ -129,8 +128,7 @@ void upload_grid(const std::vector<float>& v, const std::vector<uint32_t>& idx, 
   glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
   glGenBuffers(1, ibo);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, *ibo);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(idx.size() * sizeof(uint32_t)), idx.data(),
-               GL_STATIC_DRAW);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(idx.size() * sizeof(uint32_t)), idx.data(), GL_STATIC_DRAW);
   glBindVertexArray(0);
 }
 
@@ -138,16 +136,16 @@ void upload_grid(const std::vector<float>& v, const std::vector<uint32_t>& idx, 
 // radius) on the plane y = floor_y as view_proj sees them; false if it is empty. Each circle
 // is taken as a 16-gon around it, whose projection holds the circle's; one reaching behind
 // the camera gives the whole viewport.
-bool screen_rect(const std::vector<glm::vec3>& circles, float floor_y, const glm::mat4& view_proj,
-                 int width, int height, glm::ivec4* rect) {
+bool screen_rect(const std::vector<glm::vec3>& circles, float floor_y, const glm::mat4& view_proj, int width,
+                 int height, glm::ivec4* rect) {
   constexpr int kSides = 16;
   const float out = 1.0f / std::cos(3.14159265f / kSides);  // the 16-gon's corner radius
   glm::vec2 lo(1e30f), hi(-1e30f);
   for (const glm::vec3& c : circles)
     for (int k = 0; k < kSides; ++k) {
       const float a = 6.2831853f * float(k) / kSides;
-      const glm::vec4 clip = view_proj * glm::vec4(c.x + out * c.z * std::cos(a), floor_y,
-                                                   c.y + out * c.z * std::sin(a), 1.0f);
+      const glm::vec4 clip =
+          view_proj * glm::vec4(c.x + out * c.z * std::cos(a), floor_y, c.y + out * c.z * std::sin(a), 1.0f);
       if (clip.w < 1e-3f) {
         *rect = glm::ivec4(0, 0, width, height);
         return true;
@@ -217,8 +215,8 @@ void Renderer::bake_textures() {
   glGenTextures(1, &caustics_tex_);
   glBindTexture(GL_TEXTURE_3D, caustics_tex_);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage3D(GL_TEXTURE_3D, 0, GL_R8, caustics.size, caustics.size, caustics.frames, 0, GL_RED,
-               GL_UNSIGNED_BYTE, caustics.texels.data());
+  glTexImage3D(GL_TEXTURE_3D, 0, GL_R8, caustics.size, caustics.size, caustics.frames, 0, GL_RED, GL_UNSIGNED_BYTE,
+               caustics.texels.data());
   // No mipmaps: trilinear filtering of a 3D texture is 16 texel reads on a software
   // renderer; the fog hides the far caustics' aliasing.
   glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
@@ -231,8 +229,7 @@ void Renderer::bake_textures() {
     glBindTexture(GL_TEXTURE_2D, *id);
     const GLenum format = t.channels == 4 ? GL_RGBA : GL_RED;
     const GLint internal = t.channels == 4 ? GL_RGBA8 : GL_R8;
-    glTexImage2D(GL_TEXTURE_2D, 0, internal, t.size, t.size, 0, format, GL_UNSIGNED_BYTE,
-                 t.texels.data());
+    glTexImage2D(GL_TEXTURE_2D, 0, internal, t.size, t.size, 0, format, GL_UNSIGNED_BYTE, t.texels.data());
     glGenerateMipmap(GL_TEXTURE_2D);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
@@ -270,8 +267,8 @@ void Renderer::ensure_target(int width, int height) {
   fbo_h_ = height;
 }
 
-void Renderer::bind_common(const ShaderProgram& p, const glm::mat4& view_proj,
-                           const glm::vec3& eye, float time, float surface_y) const {
+void Renderer::bind_common(const ShaderProgram& p, const glm::mat4& view_proj, const glm::vec3& eye, float time,
+                           float surface_y) const {
   p.use();
   glUniform1f(p.uniform("u_time"), time);
   glUniform3fv(p.uniform("u_eye"), 1, glm::value_ptr(eye));
@@ -338,8 +335,7 @@ std::vector<glm::vec3> Renderer::set_near_sand(const RenderScene& scene, const O
   glm::vec4 ring(0.0f);
   for (const SceneCreature& sc : scene.creatures)
     if (sc.selected) {
-      ring = glm::vec4(sc.centre_of_mass.x, scene.floor_y, sc.centre_of_mass.z,
-                       std::max(0.6f * sc.extent, 0.3f));
+      ring = glm::vec4(sc.centre_of_mass.x, scene.floor_y, sc.centre_of_mass.z, std::max(0.6f * sc.extent, 0.3f));
       // Its glow, exp(-5 d) * 0.05, is under one 8-bit step 0.8 m off the line.
       circles.emplace_back(ring.x, ring.z, ring.w + 0.8f);
       break;
@@ -350,23 +346,20 @@ std::vector<glm::vec3> Renderer::set_near_sand(const RenderScene& scene, const O
   return circles;
 }
 
-void Renderer::draw_capsules(const Lod& lod, const std::vector<SceneCapsule>& capsules,
-                             const RenderScene& scene) {
+void Renderer::draw_capsules(const Lod& lod, const std::vector<SceneCapsule>& capsules, const RenderScene& scene) {
   if (capsules.empty()) return;
   staging_.resize(capsules.size() * kFloatsPerInstance);
   float* f = staging_.data();
   for (const SceneCapsule& c : capsules) {
     const glm::vec3 x = c.rotation[0], y = c.rotation[1], z = c.rotation[2];
     // In a crowd the selected creature's rim brightens (capsule_fs.glsl); alone it needs none.
-    const bool selected = scene.creatures.size() > 1 && c.creature >= 0 &&
-                          c.creature < int(scene.creatures.size()) &&
+    const bool selected = scene.creatures.size() > 1 && c.creature >= 0 && c.creature < int(scene.creatures.size()) &&
                           scene.creatures[size_t(c.creature)].selected;
-    const float v[kFloatsPerInstance] = {
-        c.centre.x, c.centre.y, c.centre.z, c.radius,
-        x.x, x.y, x.z, c.length,
-        y.x, y.y, y.z, c.torso ? 1.0f : 0.0f,
-        z.x, z.y, z.z, c.emissive,
-        c.colour.x, c.colour.y, c.colour.z, selected ? 1.0f : 0.0f};
+    const float v[kFloatsPerInstance] = {c.centre.x, c.centre.y, c.centre.z, c.radius,
+                                         x.x,        x.y,        x.z,        c.length,
+                                         y.x,        y.y,        y.z,        c.torso ? 1.0f : 0.0f,
+                                         z.x,        z.y,        z.z,        c.emissive,
+                                         c.colour.x, c.colour.y, c.colour.z, selected ? 1.0f : 0.0f};
     std::copy(v, v + kFloatsPerInstance, f);
     f += kFloatsPerInstance;
   }
@@ -381,13 +374,11 @@ void Renderer::draw_capsules(const Lod& lod, const std::vector<SceneCapsule>& ca
   glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(bytes), staging_.data());
   for (GLuint k = 0; k < 5; ++k) {
     glEnableVertexAttribArray(kInstanceAttribute + k);
-    glVertexAttribPointer(kInstanceAttribute + k, 4, GL_FLOAT, GL_FALSE,
-                          kFloatsPerInstance * sizeof(float),
+    glVertexAttribPointer(kInstanceAttribute + k, 4, GL_FLOAT, GL_FALSE, kFloatsPerInstance * sizeof(float),
                           reinterpret_cast<void*>(size_t(k) * 4 * sizeof(float)));
     glVertexAttribDivisor(kInstanceAttribute + k, 1);
   }
-  glDrawElementsInstanced(GL_TRIANGLES, lod.indices, GL_UNSIGNED_INT, nullptr,
-                          GLsizei(capsules.size()));
+  glDrawElementsInstanced(GL_TRIANGLES, lod.indices, GL_UNSIGNED_INT, nullptr, GLsizei(capsules.size()));
 }
 
 void Renderer::draw(const RenderScene& scene, const OrbitCamera& camera, int width, int height) {
@@ -435,8 +426,8 @@ void Renderer::draw(const RenderScene& scene, const OrbitCamera& camera, int wid
   // a part under kCoarseBelowPixels in radius has too few pixels to show the finer facets.
   const float pixels_per_radian = float(height) / camera.fov_y;
   for (const SceneCapsule& c : scene.capsules) {
-    const bool small = scene.creatures.size() > 1 &&
-                       c.radius * pixels_per_radian < kCoarseBelowPixels * glm::distance(c.centre, eye);
+    const bool small =
+        scene.creatures.size() > 1 && c.radius * pixels_per_radian < kCoarseBelowPixels * glm::distance(c.centre, eye);
     (c.creature >= 0 && !small ? creatures_ : scenery_).push_back(c);
   }
   append_decorations(scene, &scenery_);
@@ -475,8 +466,7 @@ void Renderer::draw(const RenderScene& scene, const OrbitCamera& camera, int wid
   glDepthMask(GL_FALSE);
   bind_common(programs_.water, view_proj, eye, scene.time, surface_y);
   const glm::mat4 inv_view_proj = glm::inverse(view_proj);
-  glUniformMatrix4fv(programs_.water.uniform("u_inv_view_proj"), 1, GL_FALSE,
-                     glm::value_ptr(inv_view_proj));
+  glUniformMatrix4fv(programs_.water.uniform("u_inv_view_proj"), 1, GL_FALSE, glm::value_ptr(inv_view_proj));
   glBindVertexArray(water_vao_);
   glDrawElements(GL_TRIANGLES, water_indices_, GL_UNSIGNED_INT, nullptr);
   glDepthFunc(GL_LESS);

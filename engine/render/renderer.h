@@ -67,13 +67,12 @@ class Renderer {
   void make_lod(Lod* lod, int segments, int rings);
   void make_grids();
   void bake_textures();
-  void bind_common(const ShaderProgram& p, const glm::mat4& view_proj, const glm::vec3& eye,
-                   float time, float surface_y) const;
+  void bind_common(const ShaderProgram& p, const glm::mat4& view_proj, const glm::vec3& eye, float time,
+                   float surface_y) const;
   // Sets the near-sand program's casters and ring (that program in use); returns the circles
   // on the sand (xz centre, radius) outside which they change nothing.
   std::vector<glm::vec3> set_near_sand(const RenderScene& scene, const OrbitCamera& camera);
-  void draw_capsules(const Lod& lod, const std::vector<SceneCapsule>& capsules,
-                     const RenderScene& scene);
+  void draw_capsules(const Lod& lod, const std::vector<SceneCapsule>& capsules, const RenderScene& scene);
   void ensure_target(int width, int height);
 
   std::string dir_;

@@ -35,14 +35,12 @@ void read_back_buffer_rgba(int width, int height, std::vector<uint8_t>* out) {
 }
 
 void save_png(const std::string& path, const Image& image) {
-  if (image.width <= 0 || image.height <= 0)
-    throw InputError(input_message(path, "", "empty image"));
+  if (image.width <= 0 || image.height <= 0) throw InputError(input_message(path, "", "empty image"));
   std::string bytes;
   auto sink = [](void* ctx, void* data, int size) {
     static_cast<std::string*>(ctx)->append(static_cast<const char*>(data), size_t(size));
   };
-  if (!stbi_write_png_to_func(sink, &bytes, image.width, image.height, 3, image.rgb.data(),
-                              image.width * 3))
+  if (!stbi_write_png_to_func(sink, &bytes, image.width, image.height, 3, image.rgb.data(), image.width * 3))
     throw InputError(input_message(path, "", "PNG encoding failed"));
   write_file_atomic(path, bytes);
 }

@@ -78,8 +78,7 @@ std::string load_shader_source(const std::string& dir, const std::string& file) 
     if (pos != std::string::npos && line.find_first_not_of(" \t") == pos) {
       const auto q0 = line.find('"', pos), q1 = line.rfind('"');
       if (q0 == std::string::npos || q1 <= q0)
-        throw InputError(input_message(file, "line " + std::to_string(line_no),
-                                       "#include needs a quoted file name"));
+        throw InputError(input_message(file, "line " + std::to_string(line_no), "#include needs a quoted file name"));
       out << read_file(dir + "/" + line.substr(q0 + 1, q1 - q0 - 1), 1u << 20) << "\n";
       // Keep the driver's line numbers pointing into this file.
       out << "#line " << (line_no + 1) << "\n";
@@ -94,8 +93,7 @@ ShaderProgram::~ShaderProgram() {
   if (id_) glDeleteProgram(id_);
 }
 
-void ShaderProgram::load(const std::string& dir, const std::string& vertex_file,
-                         const std::string& fragment_file) {
+void ShaderProgram::load(const std::string& dir, const std::string& vertex_file, const std::string& fragment_file) {
   const GLuint vs = compile(GL_VERTEX_SHADER, load_shader_source(dir, vertex_file), vertex_file);
   GLuint fs_id = 0;
   try {
@@ -118,8 +116,7 @@ void ShaderProgram::load(const std::string& dir, const std::string& vertex_file,
     std::string log(size_t(std::max(len, 1)), '\0');
     glGetProgramInfoLog(p, len, nullptr, log.data());
     glDeleteProgram(p);
-    throw InputError(input_message(vertex_file + " + " + fragment_file, "link",
-                                   first_error_line(log)));
+    throw InputError(input_message(vertex_file + " + " + fragment_file, "link", first_error_line(log)));
   }
   if (id_) glDeleteProgram(id_);
   id_ = p;

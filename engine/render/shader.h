@@ -23,8 +23,7 @@ class ShaderProgram {
 
   // Compiles and links dir/vertex_file and dir/fragment_file. Throws InputError with the
   // file name and the driver's first error line on failure.
-  void load(const std::string& dir, const std::string& vertex_file,
-            const std::string& fragment_file);
+  void load(const std::string& dir, const std::string& vertex_file, const std::string& fragment_file);
   GLuint id() const { return id_; }
   void swap(ShaderProgram& other) { std::swap(id_, other.id_); }
   void use() const;

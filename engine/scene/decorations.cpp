@@ -15,8 +15,8 @@ glm::mat3 frame_along(const glm::vec3& axis) {
   return glm::mat3(x, y, z);
 }
 
-SceneCapsule segment_capsule(const glm::vec3& a, const glm::vec3& b, float radius,
-                             const glm::vec3& colour, float emissive) {
+SceneCapsule segment_capsule(const glm::vec3& a, const glm::vec3& b, float radius, const glm::vec3& colour,
+                             float emissive) {
   SceneCapsule c;
   const glm::vec3 d = b - a;
   const float len = glm::length(d);
@@ -46,8 +46,7 @@ void append_decorations(const RenderScene& scene, std::vector<SceneCapsule>* out
   }
   if (scene.has_target) {
     const float pulse = 1.0f + 0.18f * std::sin(scene.time * 6.0f);
-    out->push_back(segment_capsule(scene.target, scene.target, kTargetRadius * pulse,
-                                   kTargetColour, 1.0f));
+    out->push_back(segment_capsule(scene.target, scene.target, kTargetRadius * pulse, kTargetColour, 1.0f));
     const glm::vec3 foot{scene.target.x, scene.floor_y, scene.target.z};
     if (scene.target.y > scene.floor_y + 2.0f * kTargetRadius)
       out->push_back(segment_capsule(foot, scene.target, 0.008f, kTargetColour, 0.5f));

@@ -22,8 +22,8 @@ inline const glm::vec3 kTargetColour{1.0f, 0.30f, 0.55f};
 glm::mat3 frame_along(const glm::vec3& axis);
 
 // One capsule from a to b (a sphere when they coincide).
-SceneCapsule segment_capsule(const glm::vec3& a, const glm::vec3& b, float radius,
-                             const glm::vec3& colour, float emissive);
+SceneCapsule segment_capsule(const glm::vec3& a, const glm::vec3& b, float radius, const glm::vec3& colour,
+                             float emissive);
 
 // Appends the path (one thin capsule per segment), a handle per point when editing (the
 // highlighted one larger and orange), and the target: a pulsing sphere with a faint line

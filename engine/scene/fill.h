@@ -15,9 +15,9 @@ namespace evo {
 
 struct CreatureLook {
   glm::vec3 base_colour{0.95f, 0.45f, 0.25f};
-  int torso_part = 0;                 // drawn with eyes and a stripe; -1 marks none
-  float yaw = 0.0f;                   // rad about +Y, turning the body about the world origin...
-  glm::vec3 offset{0.0f};             // ...then added to every position (to place it in the tank)
+  int torso_part = 0;      // drawn with eyes and a stripe; -1 marks none
+  float yaw = 0.0f;        // rad about +Y, turning the body about the world origin...
+  glm::vec3 offset{0.0f};  // ...then added to every position (to place it in the tank)
   bool selected = false;
 };
 

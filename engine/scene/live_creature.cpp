@@ -12,8 +12,8 @@ LiveCreature::LiveCreature(const BodyPlan& plan, uint64_t colour_id, const SimCo
   swimmer_ = std::make_unique<Swimmer>(rest_plan_, sim_);
 }
 
-LiveCreature::LiveCreature(const BodyPlan& plan, const Path& path, std::optional<Network> brain,
-                           uint64_t colour_id, const FollowParams& params)
+LiveCreature::LiveCreature(const BodyPlan& plan, const Path& path, std::optional<Network> brain, uint64_t colour_id,
+                           const FollowParams& params)
     : rest_plan_(plan), sim_(params.sim), params_(params), brain_(std::move(brain)) {
   course_ = std::make_unique<FollowCourse>(make_course(rest_plan_, path, sim_));
   look_.base_colour = creature_colour(colour_id);
@@ -23,9 +23,7 @@ LiveCreature::LiveCreature(const BodyPlan& plan, const Path& path, std::optional
 
 LiveCreature::~LiveCreature() = default;
 
-const Swimmer& LiveCreature::swimmer() const {
-  return follower_ ? follower_->swimmer() : *swimmer_;
-}
+const Swimmer& LiveCreature::swimmer() const { return follower_ ? follower_->swimmer() : *swimmer_; }
 
 void LiveCreature::restart() {
   ++restarts_;
@@ -71,9 +69,7 @@ void LiveCreature::fill(RenderScene& scene, bool selected) const {
   }
 }
 
-double LiveCreature::path_distance() const {
-  return follower_ ? follower_->closest().distance : 0.0;
-}
+double LiveCreature::path_distance() const { return follower_ ? follower_->closest().distance : 0.0; }
 
 double LiveCreature::path_progress() const { return follower_ ? follower_->progress() : 0.0; }
 

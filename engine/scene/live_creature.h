@@ -27,8 +27,8 @@ class LiveCreature {
   // Stage 2: placed at the path's start and driven by `brain` (nullopt: the stage-1 gait
   // unmodulated). Probes the body first (brain/torso.h): a few thousand simulation steps, so
   // build it off the render thread.
-  LiveCreature(const BodyPlan& plan, const Path& path, std::optional<Network> brain,
-               uint64_t colour_id, const FollowParams& params = {});
+  LiveCreature(const BodyPlan& plan, const Path& path, std::optional<Network> brain, uint64_t colour_id,
+               const FollowParams& params = {});
   ~LiveCreature();
   LiveCreature(const LiveCreature&) = delete;
   LiveCreature& operator=(const LiveCreature&) = delete;
@@ -57,11 +57,11 @@ class LiveCreature {
   SimConfig sim_;
   FollowParams params_;
   CreatureLook look_;
-  std::unique_ptr<Swimmer> swimmer_;           // stage 1
-  std::unique_ptr<FollowCourse> course_;       // stage 2 (the follower keeps a reference)
+  std::unique_ptr<Swimmer> swimmer_;      // stage 1
+  std::unique_ptr<FollowCourse> course_;  // stage 2 (the follower keeps a reference)
   std::optional<Network> brain_;
   std::unique_ptr<PathFollower> follower_;
-  StepClock clock_;                            // wall time not yet simulated
+  StepClock clock_;  // wall time not yet simulated
   int restarts_ = 0;
 };
 

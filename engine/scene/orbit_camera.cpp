@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include <glm/gtc/matrix_transform.hpp>
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 
 namespace evo {
 
@@ -68,10 +68,8 @@ bool intersect_plane_y(const Ray& ray, float height, glm::vec3* hit) {
   return true;
 }
 
-bool project_to_pixel(const OrbitCamera& camera, const glm::vec3& world, float width,
-                      float height, glm::vec2* pixel) {
-  const glm::vec4 clip =
-      camera.projection(width / std::max(height, 1.0f)) * camera.view() * glm::vec4(world, 1.0f);
+bool project_to_pixel(const OrbitCamera& camera, const glm::vec3& world, float width, float height, glm::vec2* pixel) {
+  const glm::vec4 clip = camera.projection(width / std::max(height, 1.0f)) * camera.view() * glm::vec4(world, 1.0f);
   if (clip.w <= 1e-6f) return false;
   const glm::vec3 ndc = glm::vec3(clip) / clip.w;
   pixel->x = (ndc.x + 1.0f) * 0.5f * width - 0.5f;

@@ -17,14 +17,14 @@ class OrbitCamera {
  public:
   // Limits: never under the target's horizon by more than a little, never straight overhead
   // (the up vector would flip), never inside a creature or out past the fog.
-  static constexpr float kMinPitch = -0.35f, kMaxPitch = 1.45f;   // rad
+  static constexpr float kMinPitch = -0.35f, kMaxPitch = 1.45f;  // rad
   static constexpr float kMinDistance = 0.8f, kMaxDistance = 60.0f;
 
   glm::vec3 target{0.0f};
-  float yaw = 0.6f;        // rad, about +Y; 0 looks along -Z
-  float pitch = 0.35f;     // rad, positive looks down on the target
-  float distance = 6.0f;   // m
-  float fov_y = 0.87f;     // rad (50 degrees)
+  float yaw = 0.6f;       // rad, about +Y; 0 looks along -Z
+  float pitch = 0.35f;    // rad, positive looks down on the target
+  float distance = 6.0f;  // m
+  float fov_y = 0.87f;    // rad (50 degrees)
   float near_plane = 0.05f, far_plane = 200.0f;
 
   glm::vec3 eye() const;
@@ -50,7 +50,6 @@ class OrbitCamera {
 bool intersect_plane_y(const Ray& ray, float height, glm::vec3* hit);
 
 // Where `world` lands in a width x height viewport (py from the top); false behind the camera.
-bool project_to_pixel(const OrbitCamera& camera, const glm::vec3& world, float width,
-                      float height, glm::vec2* pixel);
+bool project_to_pixel(const OrbitCamera& camera, const glm::vec3& world, float width, float height, glm::vec2* pixel);
 
 }  // namespace evo

@@ -8,9 +8,7 @@
 namespace evo {
 
 namespace {
-float horizontal_distance(const glm::vec3& a, const glm::vec3& b) {
-  return std::hypot(a.x - b.x, a.z - b.z);
-}
+float horizontal_distance(const glm::vec3& a, const glm::vec3& b) { return std::hypot(a.x - b.x, a.z - b.z); }
 }  // namespace
 
 void PathEditor::set_height(float h) {
@@ -79,8 +77,7 @@ void PathEditor::drag(const glm::vec3& hit) {
 void PathEditor::release() {
   if (sketching_) {
     // The stroke ends where the button came up, unless that is almost the last point.
-    if (horizontal_distance(sketch_.back(), last_hit_) >= 0.25f * spacing)
-      sketch_.push_back(last_hit_);
+    if (horizontal_distance(sketch_.back(), last_hit_) >= 0.25f * spacing) sketch_.push_back(last_hit_);
     if (sketch_.size() >= 2) points_ = sketch_;
     sketch_.clear();
     sketching_ = false;

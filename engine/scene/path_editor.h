@@ -12,13 +12,17 @@ class PathEditor {
  public:
   static constexpr float kMinHeight = -20.0f, kMaxHeight = 20.0f;  // the depth field's range, m
 
-  float height = 0.0f;       // y of the drawing plane, m
-  float spacing = 0.6f;      // a sketch adds a point once the cursor is this far from the last
-  float pick_radius = 0.35f; // how close (m, horizontally) the cursor must be to grab a point
+  float height = 0.0f;        // y of the drawing plane, m
+  float spacing = 0.6f;       // a sketch adds a point once the cursor is this far from the last
+  float pick_radius = 0.35f;  // how close (m, horizontally) the cursor must be to grab a point
 
   const std::vector<glm::vec3>& points() const { return points_; }
   void set_points(const std::vector<glm::vec3>& p);
-  void clear() { points_.clear(); hovered_ = dragged_ = -1; sketching_ = false; }
+  void clear() {
+    points_.clear();
+    hovered_ = dragged_ = -1;
+    sketching_ = false;
+  }
   // The depth field's value: clamped to its range; NaN and infinities are refused (the old
   // height stays). ImGui clamps a typed value by comparing, which NaN passes.
   void set_height(float h);

@@ -40,8 +40,8 @@ struct PathRace::Runner {
   bool done() const { return blew_up || finish >= 0.0; }
 };
 
-PathRace::PathRace(const BodyPlan& plan, const Path& path, std::vector<RaceEntrant> entrants, const FollowParams& params,
-                   double spacing_bl)
+PathRace::PathRace(const BodyPlan& plan, const Path& path, std::vector<RaceEntrant> entrants,
+                   const FollowParams& params, double spacing_bl)
     : params_(params) {
   const CreatureProbe probe = probe_creature(plan, params.sim);
   const FollowCourse base = make_course(plan, probe, path);
@@ -63,8 +63,8 @@ PathRace::PathRace(const BodyPlan& plan, const Path& path, std::vector<RaceEntra
       const int stride = std::max(1, int(lane.points.size()) / kLaneSegments);
       for (size_t k = 0; k + 1 < lane.points.size(); k += size_t(stride)) {
         const size_t e = std::min(k + size_t(stride), lane.points.size() - 1);
-        r->lane_marks.push_back(segment_capsule(glm::vec3(lane.points[k]), glm::vec3(lane.points[e]),
-                                                0.6f * kPathRadius, r->colour, 0.6f));
+        r->lane_marks.push_back(
+            segment_capsule(glm::vec3(lane.points[k]), glm::vec3(lane.points[e]), 0.6f * kPathRadius, r->colour, 0.6f));
       }
     }
     lanes_.push_back(std::move(r));

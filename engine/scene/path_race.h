@@ -41,7 +41,7 @@ class PathRace {
     bool blew_up = false;
   };
   struct Frame {
-    RenderScene scene;   // the lanes' creatures and their lanes' paths (thin, in their colours)
+    RenderScene scene;  // the lanes' creatures and their lanes' paths (thin, in their colours)
     std::vector<Lane> lanes;
     double seconds = 0.0;        // into the heat
     double limit_seconds = 0.0;  // the heat's time limit

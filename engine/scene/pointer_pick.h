@@ -17,7 +17,7 @@ inline constexpr float kMaxPointerReach = OrbitCamera::kMaxDistance;
 
 // The point of the plane y = depth under pixel (px, py) of a width x height viewport (py from
 // the top); nullopt when the ray runs parallel to it, away from it, or past kMaxPointerReach.
-std::optional<glm::vec3> pointer_on_water(const OrbitCamera& camera, float px, float py, float width,
-                                          float height, float depth);
+std::optional<glm::vec3> pointer_on_water(const OrbitCamera& camera, float px, float py, float width, float height,
+                                          float depth);
 
 }  // namespace evo

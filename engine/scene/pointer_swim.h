@@ -22,12 +22,12 @@ namespace evo {
 class PointerSwim {
  public:
   struct Frame {
-    RenderScene scene;                // the creature; has_target and target: the pointer's target
+    RenderScene scene;  // the creature; has_target and target: the pointer's target
     glm::dvec3 centre_of_mass{0.0};
     glm::dvec3 target{0.0};
-    double distance_bl = 0.0;         // from the centre of mass to the target, body lengths
-    double body_length = 1.0;         // m
-    double sim_time = 0.0;            // s since the last (re)start
+    double distance_bl = 0.0;  // from the centre of mass to the target, body lengths
+    double body_length = 1.0;  // m
+    double sim_time = 0.0;     // s since the last (re)start
     int restarts = 0;
   };
 

@@ -62,8 +62,8 @@ int find_row(const std::vector<PopulationRow>& rows, uint64_t id) {
   return -1;
 }
 
-std::shared_ptr<const EvolutionSnapshot> edit_population(const EvolutionSnapshot& shown,
-                                                         uint64_t id, PopulationEdit edit) {
+std::shared_ptr<const EvolutionSnapshot> edit_population(const EvolutionSnapshot& shown, uint64_t id,
+                                                         PopulationEdit edit) {
   auto found = std::find_if(shown.population.begin(), shown.population.end(),
                             [&](const Individual& i) { return i.id == id && !i.removed; });
   if (found == shown.population.end()) return nullptr;
@@ -90,8 +90,8 @@ std::vector<Creature> kept_creatures(const EvolutionSnapshot& shown) {
   std::vector<Creature> out;
   for (const PopulationRow& r : population_rows(shown))
     if (r.pinned)
-      out.push_back(snapshot_creature(shown, r.slot, "gen" + std::to_string(shown.generation) + "_rank" +
-                                                         std::to_string(r.rank + 1)));
+      out.push_back(snapshot_creature(shown, r.slot,
+                                      "gen" + std::to_string(shown.generation) + "_rank" + std::to_string(r.rank + 1)));
   return out;
 }
 

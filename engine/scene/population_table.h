@@ -13,12 +13,12 @@ namespace evo {
 
 struct PopulationRow {
   uint64_t id = 0;
-  int slot = 0;              // index in the snapshot's population
-  int rank = 0;              // 0 = best; removed individuals are not listed
+  int slot = 0;  // index in the snapshot's population
+  int rank = 0;  // 0 = best; removed individuals are not listed
   double fitness = 0.0;
   int links = 0;
   int dof = 0;
-  std::optional<double> speed_bl;  // body lengths per second, once measured
+  std::optional<double> speed_bl;           // body lengths per second, once measured
   std::optional<double> cost_of_transport;  // W⁺ / (m g d), once measured (muscle physics)
   bool pinned = false;
   bool blew_up = false;
@@ -42,8 +42,8 @@ enum class PopulationEdit { Keep, Unkeep, Discard };
 // (`*`; kept_creatures() gives them for saving), Unkeep clears the mark. A new snapshot,
 // ranked again (rank_snapshot); nullptr when no individual shown has `id` (a discarded
 // one is no longer shown).
-std::shared_ptr<const EvolutionSnapshot> edit_population(const EvolutionSnapshot& shown,
-                                                         uint64_t id, PopulationEdit edit);
+std::shared_ptr<const EvolutionSnapshot> edit_population(const EvolutionSnapshot& shown, uint64_t id,
+                                                         PopulationEdit edit);
 
 // Individual `slot` as a creature named `name`: its genome, fitness and the run's water.
 Creature snapshot_creature(const EvolutionSnapshot& shown, int slot, const std::string& name);

@@ -77,7 +77,12 @@ Texture3D bake_caustics(int size, int frames, int cells, uint64_t seed) {
             const double qx = px[size_t(wj * cells + wi)] + (ci - wi);
             const double qy = py[size_t(wj * cells + wi)] + (cj - wj);
             const double d = std::hypot(qx - cx, qy - cy);
-            if (d < f1) { f2 = f1; f1 = d; } else if (d < f2) { f2 = d; }
+            if (d < f1) {
+              f2 = f1;
+              f1 = d;
+            } else if (d < f2) {
+              f2 = d;
+            }
           }
         const double edge = f2 - f1;
         // Sharp bright filaments with a softer glow around them.
@@ -115,7 +120,9 @@ Texture2D bake_sand(int size, uint64_t seed) {
       const double dz = (at(x, y + 1) - at(x, y - 1)) * 0.5 * strength;
       double nx = -dx, ny = 1.0, nz = -dz;
       const double len = std::sqrt(nx * nx + ny * ny + nz * nz);
-      nx /= len; ny /= len; nz /= len;
+      nx /= len;
+      ny /= len;
+      nz /= len;
       const double u = double(x) / size, v = double(y) / size;
       const double grain = unit(cell_hash(x, y, size, seed + 30), 1);
       const double patches = fbm(u, v, 3, seed + 40);
@@ -136,8 +143,7 @@ Texture2D bake_noise(int size, int cells, uint64_t seed) {
   t.texels.resize(size_t(size) * size_t(size));
   for (int y = 0; y < size; ++y)
     for (int x = 0; x < size; ++x)
-      t.texels[size_t(y) * size_t(size) + size_t(x)] =
-          to_byte(fbm(double(x) / size, double(y) / size, cells, seed));
+      t.texels[size_t(y) * size_t(size) + size_t(x)] = to_byte(fbm(double(x) / size, double(y) / size, cells, seed));
   return t;
 }
 

@@ -8,15 +8,15 @@
 namespace evo {
 
 struct Texture2D {
-  int size = 0;                   // width = height
+  int size = 0;  // width = height
   int channels = 1;
-  std::vector<uint8_t> texels;    // row-major, `channels` bytes a texel
+  std::vector<uint8_t> texels;  // row-major, `channels` bytes a texel
 };
 
 struct Texture3D {
-  int size = 0;                   // width = height
-  int frames = 0;                 // depth: animation frames of one loop
-  std::vector<uint8_t> texels;    // one byte a texel, frame-major
+  int size = 0;                 // width = height
+  int frames = 0;               // depth: animation frames of one loop
+  std::vector<uint8_t> texels;  // one byte a texel, frame-major
 };
 
 // Caustic network: bright lines where light gathers, on the borders of `cells` x `cells`

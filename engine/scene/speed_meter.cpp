@@ -5,8 +5,7 @@
 
 namespace evo {
 
-SpeedMeter::SpeedMeter(SimConfig sim, double seconds)
-    : sim_(sim), seconds_(seconds), thread_([this] { worker(); }) {}
+SpeedMeter::SpeedMeter(SimConfig sim, double seconds) : sim_(sim), seconds_(seconds), thread_([this] { worker(); }) {}
 
 SpeedMeter::~SpeedMeter() {
   {

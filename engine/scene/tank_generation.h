@@ -27,11 +27,11 @@ namespace evo {
 inline constexpr double kTankWarmupSeconds = 2.0;
 
 struct TankEntrant {
-  uint64_t id = 0;        // the individual (its colour too)
-  int rank = 0;           // in its generation, 0 = best
+  uint64_t id = 0;  // the individual (its colour too)
+  int rank = 0;     // in its generation, 0 = best
   double fitness = 0.0;
   Genome genome;
-  SimConfig sim;          // its run's physics and water
+  SimConfig sim;  // its run's physics and water
 };
 
 struct TankMember {

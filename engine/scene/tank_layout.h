@@ -23,8 +23,8 @@ struct TankLayout {
   std::vector<float> extents;      // lane i's body extent, m: the largest in its row
   float lane_length(size_t lane) const { return kLaneLengthExtents * extents[lane]; }  // along x
   float lane_width(size_t lane) const { return kLaneWidthExtents * extents[lane]; }    // along z
-  glm::vec3 middle{0.0f};       // of the whole grid
-  float radius = 0.0f;          // of a circle on the floor around middle that holds every lane
+  glm::vec3 middle{0.0f};                                                              // of the whole grid
+  float radius = 0.0f;  // of a circle on the floor around middle that holds every lane
 };
 
 // Lanes for creatures whose bounding spheres are `extents` metres, in lane order. The grid

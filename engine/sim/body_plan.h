@@ -22,8 +22,8 @@ enum class JointType : uint8_t { Hinge = 1, Universal = 2 };
 
 inline int dof_count(JointType j) { return int(j); }
 
-inline constexpr double kWaterDensity = 1000.0;   // ρ, kg/m³ (Shim & Kim §5)
-inline constexpr double kBodyDensity = 1000.0;    // equal to water: neutral buoyancy
+inline constexpr double kWaterDensity = 1000.0;  // ρ, kg/m³ (Shim & Kim §5)
+inline constexpr double kBodyDensity = 1000.0;   // equal to water: neutral buoyancy
 
 // Motor strength rule (the paper gives none). Sims 1994 made strength proportional to the
 // larger cross-section of the two parts a joint connects. A torque also needs a lever arm,
@@ -42,19 +42,19 @@ struct MotorProgram {
 };
 
 struct PartPlan {
-  int parent = -1;          // index of the parent part, -1 for the root (parts[0])
-  int genome_node = 0;      // the genome node this part was copied from
-  int depth = 0;            // distance from the root in the tree
-  double length = 0.5;      // L, cylinder length without caps, m
-  double radius = 0.15;     // R, m
-  glm::dvec3 start{0.0};    // rest pose (world): the start of the axis (z = 0 end)
-  glm::dmat3 rotation{1.0}; // rest pose (world): columns are the part's x, y, z axes
+  int parent = -1;           // index of the parent part, -1 for the root (parts[0])
+  int genome_node = 0;       // the genome node this part was copied from
+  int depth = 0;             // distance from the root in the tree
+  double length = 0.5;       // L, cylinder length without caps, m
+  double radius = 0.15;      // R, m
+  glm::dvec3 start{0.0};     // rest pose (world): the start of the axis (z = 0 end)
+  glm::dmat3 rotation{1.0};  // rest pose (world): columns are the part's x, y, z axes
   // The joint to the parent, anchored at `start` (unused for the root).
   JointType joint = JointType::Hinge;
   std::array<double, 2> range{0.5, 0.5};  // ± stop per degree of freedom, rad
   std::array<MotorProgram, 2> motor{};    // per degree of freedom
-  double mirror_sign = 1.0;  // -1 on a reflected copy: its motors run mirrored
-  double max_torque = 0.0;   // per motor, N·m (kMuscleStress rule)
+  double mirror_sign = 1.0;               // -1 on a reflected copy: its motors run mirrored
+  double max_torque = 0.0;                // per motor, N·m (kMuscleStress rule)
 
   glm::dvec3 axis() const { return rotation[2]; }
   glm::dvec3 end() const { return start + rotation[2] * length; }

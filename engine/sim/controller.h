@@ -14,7 +14,7 @@ inline constexpr int kMinControlPoints = 2;
 inline constexpr int kMaxControlPoints = 6;
 
 struct ControllerCurve {
-  int count = 2;                                  // N, 2..6
+  int count = 2;                                   // N, 2..6
   std::array<double, kMaxControlPoints> points{};  // p_0..p_{N-1}, each in [-1, 1]
 };
 

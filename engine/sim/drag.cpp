@@ -59,9 +59,11 @@ glm::dvec3 drag_force_water(const CapsuleShape& c, const glm::dvec3& axis, const
 
 glm::dvec3 drag_torque_coefficients_water(const CapsuleShape& c, double rho) {
   const double R = c.radius, L = c.length;
-  const double t = kSideOnCylinder * drag_torque_body_transverse(c, rho) + kSideOnSphere * drag_torque_caps_transverse(c, rho);
+  const double t =
+      kSideOnCylinder * drag_torque_body_transverse(c, rho) + kSideOnSphere * drag_torque_caps_transverse(c, rho);
   const double R4 = R * R * R * R;
-  const double z = rho * kSkinFriction * (2.0 * kPi * R4 * L + (c.start_open + c.end_open) * (3.0 * kPi * kPi / 8.0) * R4 * R);
+  const double z =
+      rho * kSkinFriction * (2.0 * kPi * R4 * L + (c.start_open + c.end_open) * (3.0 * kPi * kPi / 8.0) * R4 * R);
   return {t, t, z};
 }
 

@@ -1,10 +1,10 @@
 #include "sim/ode_context.h"
 
+#include <ode/ode.h>
 #include <atomic>
 #include <cstdarg>
 #include <cstdio>
 #include <mutex>
-#include <ode/ode.h>
 
 namespace evo {
 

@@ -69,10 +69,10 @@ struct SimConfig {
   // set where dt resolves a stroke (0.15 rad a step): docs/physics.md, Joint speed.
   double max_joint_speed = 15.0;
   // Blow-up limits: beyond these the integration has failed (real swimmers are far slower).
-  double max_speed = 50.0;           // m/s, any part
-  double max_spin = 200.0;           // rad/s, any part
-  double max_distance = 1.0e4;       // m from the origin
-  double max_joint_separation = 0.5; // m: a joint's two anchors drifting apart means failure
+  double max_speed = 50.0;            // m/s, any part
+  double max_spin = 200.0;            // rad/s, any part
+  double max_distance = 1.0e4;        // m from the origin
+  double max_joint_separation = 0.5;  // m: a joint's two anchors drifting apart means failure
 };
 
 }  // namespace evo

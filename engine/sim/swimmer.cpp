@@ -1,9 +1,9 @@
 #include "sim/swimmer.h"
 
+#include <ode/ode.h>
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
-#include <ode/ode.h>
 
 #include "sim/drag.h"
 #include "sim/ode_context.h"
@@ -49,7 +49,7 @@ struct Swimmer::Ode {
   // threads corrupt it (crashes in dWorldStep/dWorldDestroy). One per world avoids that.
   dThreadingImplementationID threading = nullptr;
   std::vector<dBodyID> bodies;
-  std::vector<dJointID> joints;  // joints[i] connects part i to its parent; joints[0] unused
+  std::vector<dJointID> joints;          // joints[i] connects part i to its parent; joints[0] unused
   std::vector<dJointFeedback> feedback;  // muscle physics: the forces each joint applied
   ~Ode() {
     if (contacts) dJointGroupDestroy(contacts);
@@ -58,8 +58,8 @@ struct Swimmer::Ode {
   }
 };
 
-double segment_distance(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& q0,
-                        const glm::dvec3& q1, glm::dvec3* a, glm::dvec3* b) {
+double segment_distance(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& q0, const glm::dvec3& q1,
+                        glm::dvec3* a, glm::dvec3* b) {
   // Closest points of two segments (the standard clamped solution of the 2x2 system).
   const glm::dvec3 d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
   const double aa = glm::dot(d1, d1), ee = glm::dot(d2, d2), f = glm::dot(d2, r);
@@ -423,9 +423,9 @@ void Swimmer::collide() {
     const glm::dvec3 ha = a.rotation[2] * (0.5 * pa.length), hb = b.rotation[2] * (0.5 * pb.length);
     glm::dvec3 ca, cb;
     // Share s of an axis sits at position + (2s - 1) × half-axis (exactly ∓ half-axis at 0, 1).
-    const double d =
-        segment_distance(a.position + (2.0 * pair.a_lo - 1.0) * ha, a.position + (2.0 * pair.a_hi - 1.0) * ha,
-                         b.position + (2.0 * pair.b_lo - 1.0) * hb, b.position + (2.0 * pair.b_hi - 1.0) * hb, &ca, &cb);
+    const double d = segment_distance(
+        a.position + (2.0 * pair.a_lo - 1.0) * ha, a.position + (2.0 * pair.a_hi - 1.0) * ha,
+        b.position + (2.0 * pair.b_lo - 1.0) * hb, b.position + (2.0 * pair.b_hi - 1.0) * hb, &ca, &cb);
     const double depth = pair.reach - d;
     if (depth <= 0.0 || d < 1e-9) continue;
     const glm::dvec3 n = (ca - cb) / d;  // from b towards a, as ODE wants for body1 = a
@@ -447,8 +447,12 @@ void Swimmer::collide() {
       c.surface.soft_cfm = 1e-4;
     }
     const glm::dvec3 pos = 0.5 * (ca + cb);
-    c.geom.pos[0] = pos.x; c.geom.pos[1] = pos.y; c.geom.pos[2] = pos.z;
-    c.geom.normal[0] = n.x; c.geom.normal[1] = n.y; c.geom.normal[2] = n.z;
+    c.geom.pos[0] = pos.x;
+    c.geom.pos[1] = pos.y;
+    c.geom.pos[2] = pos.z;
+    c.geom.normal[0] = n.x;
+    c.geom.normal[1] = n.y;
+    c.geom.normal[2] = n.z;
     c.geom.depth = depth;
     dJointID cj = dJointCreateContact(ode_->world, ode_->contacts, &c);
     dJointAttach(cj, ode_->bodies[size_t(i)], ode_->bodies[size_t(j)]);
@@ -458,13 +462,14 @@ void Swimmer::collide() {
 void Swimmer::check_blowup() {
   for (size_t i = 0; i < plan_.parts.size(); ++i) {
     const PartState s = part(int(i));
-    if (!finite3(s.position) || !finite3(s.velocity) || !finite3(s.angular_velocity) ||
-        !finite3(s.rotation[0]) || !finite3(s.rotation[2])) {
+    if (!finite3(s.position) || !finite3(s.velocity) || !finite3(s.angular_velocity) || !finite3(s.rotation[0]) ||
+        !finite3(s.rotation[2])) {
       blowup_reason_ = "non-finite state of part " + std::to_string(i);
     } else if (glm::length(s.velocity) > config_.max_speed) {
       blowup_reason_ = "part " + std::to_string(i) + " faster than " + std::to_string(config_.max_speed) + " m/s";
     } else if (glm::length(s.angular_velocity) > config_.max_spin) {
-      blowup_reason_ = "part " + std::to_string(i) + " spins faster than " + std::to_string(config_.max_spin) + " rad/s";
+      blowup_reason_ =
+          "part " + std::to_string(i) + " spins faster than " + std::to_string(config_.max_spin) + " rad/s";
     } else if (glm::length(s.position) > config_.max_distance) {
       blowup_reason_ = "part " + std::to_string(i) + " is beyond " + std::to_string(config_.max_distance) + " m";
     } else if (i > 0) {
@@ -500,10 +505,8 @@ bool Swimmer::step() {
   if (config_.physics == Physics::Muscle) apply_muscles();
   if (!contact_pairs_.empty()) collide();
   try {
-    if (config_.stepper == Stepper::Step)
-      dWorldStep(ode_->world, config_.dt);
-    else
-      dWorldQuickStep(ode_->world, config_.dt);
+    if (config_.stepper == Stepper::Step) dWorldStep(ode_->world, config_.dt);
+    else dWorldQuickStep(ode_->world, config_.dt);
   } catch (const OdeFailure& f) {
     blown_up_ = true;
     blowup_reason_ = f.message;
@@ -560,8 +563,6 @@ void Swimmer::set_part_velocity(int i, const glm::dvec3& v, const glm::dvec3& w)
   external_change_ = true;
 }
 
-void Swimmer::add_part_force(int i, const glm::dvec3& f) {
-  dBodyAddForce(ode_->bodies[size_t(i)], f.x, f.y, f.z);
-}
+void Swimmer::add_part_force(int i, const glm::dvec3& f) { dBodyAddForce(ode_->bodies[size_t(i)], f.x, f.y, f.z); }
 
 }  // namespace evo

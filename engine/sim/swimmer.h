@@ -18,8 +18,8 @@
 namespace evo {
 
 struct PartState {
-  glm::dvec3 position{0.0};   // centre of the capsule, world
-  glm::dmat3 rotation{1.0};   // columns: the part's x, y, z axes, world
+  glm::dvec3 position{0.0};  // centre of the capsule, world
+  glm::dmat3 rotation{1.0};  // columns: the part's x, y, z axes, world
   glm::dvec3 velocity{0.0};
   glm::dvec3 angular_velocity{0.0};
 };
@@ -98,7 +98,7 @@ class Swimmer {
   std::unique_ptr<Ode> ode_;
   std::vector<double> masses_;
   std::vector<CapsuleShape> shapes_;  // per part, with its open ends for the drag model
-  std::vector<glm::dvec3> inertia_;  // principal moments (local x, y, z) per part
+  std::vector<glm::dvec3> inertia_;   // principal moments (local x, y, z) per part
   // Each part's velocities at the start of the previous step (world), for the mid-step drag.
   std::vector<glm::dvec3> last_velocity_, last_spin_;
   std::vector<glm::dvec3> torque_coefficients_;  // per part: T_i = -k_i ω_i|ω_i|, local axes
@@ -111,12 +111,12 @@ class Swimmer {
     double reach = 0.0;                                     // contact below this distance, m
   };
   std::vector<ContactPair> contact_pairs_;
-  std::vector<double> targets_;  // drive_controllers' scratch, one per DOF (no allocation per step)
-  std::vector<double> motor_sign_;    // per DOF
-  std::vector<double> command_;       // muscle physics: clipped targets, per DOF
-  std::vector<double> activation_;    // muscle physics: the torque limit after activation, N·m
-  std::vector<double> joint_power_;   // muscle physics: power each joint put in last step, W
-  std::vector<MuscleSpec> muscles_;   // muscle physics: per DOF
+  std::vector<double> targets_;      // drive_controllers' scratch, one per DOF (no allocation per step)
+  std::vector<double> motor_sign_;   // per DOF
+  std::vector<double> command_;      // muscle physics: clipped targets, per DOF
+  std::vector<double> activation_;   // muscle physics: the torque limit after activation, N·m
+  std::vector<double> joint_power_;  // muscle physics: power each joint put in last step, W
+  std::vector<MuscleSpec> muscles_;  // muscle physics: per DOF
   double positive_work_ = 0.0;
   double total_mass_ = 0.0;
   int dof_ = 0;
@@ -128,7 +128,7 @@ class Swimmer {
 };
 
 // Distance between segments [p0,p1] and [q0,q1]; closest points returned through a and b.
-double segment_distance(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& q0,
-                        const glm::dvec3& q1, glm::dvec3* a, glm::dvec3* b);
+double segment_distance(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& q0, const glm::dvec3& q1,
+                        glm::dvec3* a, glm::dvec3* b);
 
 }  // namespace evo

@@ -64,7 +64,8 @@ TEST(RunCourse, IsEachPathRunAsFollowRunsItWhateverTheThreadCount) {
     EXPECT_EQ(one[i].run.result.mean_distance, three[i].run.result.mean_distance) << i;  // bit for bit
     EXPECT_EQ(one[i].run.result.progress, three[i].run.result.progress) << i;
     // The same run as follow's, on the path scaled to the body.
-    const PathRun direct = run_path(plan, probe, scale_to_body(paths[i].path, probe.body_length, "p"), &net, params, 15.0);
+    const PathRun direct =
+        run_path(plan, probe, scale_to_body(paths[i].path, probe.body_length, "p"), &net, params, 15.0);
     EXPECT_EQ(one[i].run.result.mean_distance, direct.result.mean_distance) << i;
     EXPECT_EQ(one[i].run.speed_bl_per_s, direct.speed_bl_per_s) << i;
   }

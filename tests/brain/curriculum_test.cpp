@@ -1,8 +1,8 @@
 #include "brain/curriculum.h"
 
+#include <gtest/gtest.h>
 #include <cmath>
 #include <glm/geometric.hpp>
-#include <gtest/gtest.h>
 
 namespace evo {
 namespace {

@@ -1,7 +1,7 @@
 #include "brain/follow_fitness.h"
 
-#include <cmath>
 #include <gtest/gtest.h>
+#include <cmath>
 
 #include "brain/tracker.h"
 

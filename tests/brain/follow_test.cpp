@@ -1,10 +1,10 @@
 #include "brain/follow.h"
 
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 
-#include "brain_fixtures.h"
 #include "brain/train_files.h"
+#include "brain_fixtures.h"
 
 namespace evo {
 namespace {
@@ -36,8 +36,8 @@ TEST(PathFollower, ABendOutputAddsAConstantPushToItsMotorsTarget) {
   const Network bent(shape, w);
   const Network zero(shape, std::vector<double>(shape.weight_count(), 0.0));
   PathFollower a(course, &bent, test::darter_params()), b(course, &zero, test::darter_params());
-  const double push = bipolar_sigmoid(2.0) * course.plan.parts[1].range[0] * 2.0 * 3.14159265358979323846 /
-                      course.plan.period;
+  const double push =
+      bipolar_sigmoid(2.0) * course.plan.parts[1].range[0] * 2.0 * 3.14159265358979323846 / course.plan.period;
   double mean_angle_a = 0.0, mean_angle_b = 0.0;
   for (int i = 0; i < 400; ++i) {
     ASSERT_TRUE(a.step());

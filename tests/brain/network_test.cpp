@@ -1,7 +1,7 @@
 #include "brain/network.h"
 
-#include <cmath>
 #include <gtest/gtest.h>
+#include <cmath>
 
 #include "core/error.h"
 

@@ -1,9 +1,9 @@
 #include "brain/path_gen.h"
 
+#include <gtest/gtest.h>
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
-#include <gtest/gtest.h>
 
 #include "brain/course.h"
 
@@ -61,11 +61,13 @@ TEST(PathGenerator, TheBenchmarkPathsHaveTightTurnsCornersHairpinsCuspsAndClimbs
         EXPECT_LE(a, g.max_corner_deg + 1e-9);
         sharpest = std::max(sharpest, a);
       } else {
-        tightest = std::min(tightest, circumradius(p.points[size_t(k) - 1], p.points[size_t(k)], p.points[size_t(k) + 1]));
+        tightest =
+            std::min(tightest, circumradius(p.points[size_t(k) - 1], p.points[size_t(k)], p.points[size_t(k) + 1]));
       }
     }
     for (const glm::dvec3& q : p.points) deepest = std::max(deepest, std::abs(q.y));
-    for (int k = 0; k < p.segments(); ++k) steepest = std::max(steepest, std::asin(std::abs(p.direction(k).y)) * 180.0 / kPi);
+    for (int k = 0; k < p.segments(); ++k)
+      steepest = std::max(steepest, std::asin(std::abs(p.direction(k).y)) * 180.0 / kPi);
     for (const PathPiece& piece : gp.pieces) {
       corners += piece.kind == PieceKind::Corner;
       cusps += piece.kind == PieceKind::Cusp;
@@ -74,15 +76,15 @@ TEST(PathGenerator, TheBenchmarkPathsHaveTightTurnsCornersHairpinsCuspsAndClimbs
       tight_turns += piece.kind == PieceKind::Turn && piece.radius_bl < 1.5;
     }
   }
-  EXPECT_NEAR(tightest, g.min_radius_bl, 0.05);    // turns down to a body length, none tighter
+  EXPECT_NEAR(tightest, g.min_radius_bl, 0.05);  // turns down to a body length, none tighter
   EXPECT_GE(tightest, g.min_radius_bl - 1e-9);
-  EXPECT_GT(sharpest, 115.0);                       // corners up to 120 degrees
+  EXPECT_GT(sharpest, 115.0);  // corners up to 120 degrees
   EXPECT_GT(corners, 20);
   EXPECT_GT(cusps, 10);
   EXPECT_GT(hairpins, 10);
   EXPECT_GT(tight_turns, 3);
   EXPECT_GT(climbs, 10);
-  EXPECT_GT(deepest, 3.0);                          // in 3D, within the depth band
+  EXPECT_GT(deepest, 3.0);  // in 3D, within the depth band
   EXPECT_LE(deepest, kPathGenMaxDepthBl + 1e-9);
   EXPECT_GT(steepest, 30.0);
   EXPECT_LE(steepest, g.max_slope_deg + 1e-9);
@@ -97,7 +99,8 @@ TEST(PathGenerator, AHairpinTurnsBackWithinItsRadius) {
       const Path& p = gp.path;
       const glm::dvec3 in = p.direction(gp.pieces[k].first_point - 1), out = p.direction(gp.pieces[k + 1].first_point);
       EXPECT_NEAR(glm::dot(in, out), -1.0, 1e-9);
-      const glm::dvec3 gap = p.points[size_t(gp.pieces[k + 1].first_point)] - p.points[size_t(gp.pieces[k].first_point)];
+      const glm::dvec3 gap =
+          p.points[size_t(gp.pieces[k + 1].first_point)] - p.points[size_t(gp.pieces[k].first_point)];
       EXPECT_NEAR(glm::length(gap), 2.0 * gp.pieces[k].radius_bl, 1e-9);  // the legs a diameter apart
       return;
     }

@@ -14,7 +14,7 @@ TEST(SpeedAlongPath, IsTheArcReachedPerSecondPerBodyLength) {
   r.seconds = 10.0;
   EXPECT_DOUBLE_EQ(speed_along_path_bl(r, 40.0, 2.0), 1.0);  // 20 m in 10 s is 2 m/s: 1 BL/s
   r.seconds = 0.0;
-  EXPECT_EQ(speed_along_path_bl(r, 40.0, 2.0), 0.0);         // no time simulated: no speed
+  EXPECT_EQ(speed_along_path_bl(r, 40.0, 2.0), 0.0);  // no time simulated: no speed
 }
 
 TEST(FollowSecondsLimit, IsThreeTimesTheGaitTimeWithin20And600Seconds) {

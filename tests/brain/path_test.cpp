@@ -1,12 +1,12 @@
 #include "brain/path.h"
 
+#include <gtest/gtest.h>
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <numeric>
 #include <filesystem>
 #include <glm/geometric.hpp>
-#include <gtest/gtest.h>
+#include <numeric>
 
 #include "brain_fixtures.h"
 #include "core/error.h"
@@ -28,12 +28,14 @@ TEST(PathFile, ValidationNamesFileAndField) {
   EXPECT_EQ(load_error("[1, 2]"), "p.path.json: expected a JSON object {\"points\": [...]}");
   EXPECT_EQ(load_error("{}"), "p.path.json: points: missing");
   EXPECT_EQ(load_error(R"({"points": 3})"), "p.path.json: points: not an array of [x, y, z]");
-  EXPECT_EQ(load_error(R"({"points": [[0,0,0]]})"), "p.path.json: points: a path needs at least 2 distinct points, got 1");
+  EXPECT_EQ(load_error(R"({"points": [[0,0,0]]})"),
+            "p.path.json: points: a path needs at least 2 distinct points, got 1");
   EXPECT_EQ(load_error(R"({"points": [[1,2,3],[1,2,3]]})"),
             "p.path.json: points: a path needs at least 2 distinct points, got 1");
   EXPECT_EQ(load_error(R"({"points": [[0,0,0],[1,"a",0]]})"), "p.path.json: points[1][1]: not a number");
   EXPECT_EQ(load_error(R"({"points": [[0,0,0],[1,0]]})"), "p.path.json: points[1]: expected [x, y, z], got 2 values");
-  EXPECT_EQ(load_error(R"({"points": [[0,0,0],[1,0,0,0]]})"), "p.path.json: points[1]: expected [x, y, z], got 4 values");
+  EXPECT_EQ(load_error(R"({"points": [[0,0,0],[1,0,0,0]]})"),
+            "p.path.json: points[1]: expected [x, y, z], got 4 values");
   EXPECT_EQ(load_error(R"({"points": [[0,0,0],5]})"), "p.path.json: points[1]: expected [x, y, z]");
   EXPECT_EQ(load_error(R"({"points": [[0,0,0],[1e999,0,0]]})"),
             "p.path.json: points[1][0]: syntax error at line 1, column 26: number overflow parsing '1e999'");
@@ -53,9 +55,7 @@ TEST(PathFile, ValidationNamesFileAndField) {
     EXPECT_EQ(e.find('\n'), std::string::npos) << e;
 }
 
-TEST(PathFile, MissingFileIsAnInputError) {
-  EXPECT_THROW(load_path("/nonexistent/x.path.json"), InputError);
-}
+TEST(PathFile, MissingFileIsAnInputError) { EXPECT_THROW(load_path("/nonexistent/x.path.json"), InputError); }
 
 TEST(PathFile, RoundTripAndDuplicateMerging) {
   const Path p = make_path({{0, 0, 0}, {0, 0, 0}, {0.1, 1.0 / 3.0, 2}, {3, 4, 2}}, "t", "my path");
@@ -73,8 +73,8 @@ TEST(PathUnits, MetresByDefaultBodyLengthsWhenTheFileSaysSo) {
   EXPECT_EQ(path_from_json_text(R"({"units": "metres", )" + pts + "}", "p").units, PathUnits::Metres);
   const Path bl = path_from_json_text(R"({"units": "body_lengths", )" + pts + "}", "p");
   EXPECT_EQ(bl.units, PathUnits::BodyLengths);
-  EXPECT_EQ(bl.unit_m, 1.0);             // not scaled to a creature yet
-  EXPECT_DOUBLE_EQ(bl.length(), 5.0);    // body lengths
+  EXPECT_EQ(bl.unit_m, 1.0);           // not scaled to a creature yet
+  EXPECT_DOUBLE_EQ(bl.length(), 5.0);  // body lengths
   EXPECT_STREQ(path_units_name(bl.units), "body_lengths");
   EXPECT_EQ(load_error(R"({"units": "feet", )" + pts + "}"),
             R"(p.path.json: units: "feet" is not "metres" or "body_lengths")");
@@ -205,8 +205,8 @@ TEST(PathPresets, AllLoadAndAreSizedForMetreLongCreatures) {
     ++count;
   }
   EXPECT_GE(count, 13);
-  for (const char* name : {"straight", "train-wave", "train-turns", "s-curve", "spiral", "heart", "circle",
-                           "lane-change", "zigzag"})
+  for (const char* name :
+       {"straight", "train-wave", "train-turns", "s-curve", "spiral", "heart", "circle", "lane-change", "zigzag"})
     EXPECT_NO_THROW(test::preset(name));
   // The training path turns both ways, by well over a right angle each (left and right
   // about +Y: the sign of the turn between consecutive segments).
@@ -217,7 +217,7 @@ TEST(PathPresets, AllLoadAndAreSizedForMetreLongCreatures) {
     const double turn = std::atan2(glm::cross(a, b).y, glm::dot(a, b)) * 180.0 / M_PI;
     (turn > 0.0 ? left : right) += turn;
   }
-  EXPECT_GT(left, 180.0);  // 70 + 80 + 120 degrees
+  EXPECT_GT(left, 180.0);    // 70 + 80 + 120 degrees
   EXPECT_LT(right, -180.0);  // 110 + 90 degrees
 }
 
@@ -249,8 +249,8 @@ TEST(PathPresets, TheTightOnesAreInBodyLengthsWithRealCornersAndTurns) {
     EXPECT_EQ(p.points.front().y, 0.0) << name;  // on one level
   }
   // The metre presets stay metres: the bundled brains were trained and measured on them.
-  for (const char* name : {"straight", "train-wave", "train-turns", "s-curve", "spiral", "heart", "circle",
-                           "lane-change", "zigzag"})
+  for (const char* name :
+       {"straight", "train-wave", "train-turns", "s-curve", "spiral", "heart", "circle", "lane-change", "zigzag"})
     EXPECT_EQ(test::preset(name).units, PathUnits::Metres) << name;
   // The square: four sharp right angles, nothing else bends.
   const std::vector<double> square = turns_deg(test::preset("square"));

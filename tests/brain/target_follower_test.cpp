@@ -1,8 +1,8 @@
 #include "brain/target_follower.h"
 
+#include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
-#include <gtest/gtest.h>
 
 #include "brain/target_jumps.h"
 #include "brain/train_files.h"
@@ -46,7 +46,7 @@ TEST(TargetFollower, MovingTheTargetChangesWhatTheNetworkSees) {
   const std::vector<double>& a = ahead.follower().inputs();
   const std::vector<double>& b = aside.follower().inputs();
   for (int i = 0; i < 3; ++i) {
-    EXPECT_EQ(a[size_t(i)], b[size_t(i)]);  // the same swim so far: the same velocity
+    EXPECT_EQ(a[size_t(i)], b[size_t(i)]);             // the same swim so far: the same velocity
     EXPECT_NEAR(a[size_t(3 + i)], t_ahead[i], 1e-12);  // T: the steer point, in the torso frame
     EXPECT_NEAR(b[size_t(3 + i)], t_aside[i], 1e-12);
   }

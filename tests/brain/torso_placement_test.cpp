@@ -1,7 +1,7 @@
+#include <gtest/gtest.h>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
-#include <gtest/gtest.h>
 
 #include "brain/placement.h"
 #include "brain/torso.h"
@@ -38,8 +38,11 @@ TEST(Torso, ClosestOnAverageToTheCentreOfMass) {
 }
 
 TEST(Placement, RotationBetween) {
-  const glm::dvec3 pairs[][2] = {{{0, 0, 1}, {1, 0, 0}}, {{0, 0, 1}, {0, 0, 1}}, {{0, 0, 1}, {0, 0, -1}},
-                                 {{1, 2, 3}, {-3, 0.5, 2}}, {{1, 0, 0}, {-1, 0, 0}}};
+  const glm::dvec3 pairs[][2] = {{{0, 0, 1}, {1, 0, 0}},
+                                 {{0, 0, 1}, {0, 0, 1}},
+                                 {{0, 0, 1}, {0, 0, -1}},
+                                 {{1, 2, 3}, {-3, 0.5, 2}},
+                                 {{1, 0, 0}, {-1, 0, 0}}};
   for (const auto& pr : pairs) {
     const glm::dmat3 r = rotation_between(pr[0], pr[1]);
     const glm::dvec3 got = r * glm::normalize(pr[0]);

@@ -1,8 +1,8 @@
 #include "brain/trainer.h"
 
+#include <gtest/gtest.h>
 #include <cstdio>
 #include <cstring>
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "brain/train_files.h"
@@ -12,8 +12,8 @@
 #include "core/error.h"
 #include "core/thread_pool.h"
 #include "evolve/evolve_fixtures.h"
-#include "sim/ode_context.h"
 #include "scratch_dir.h"
+#include "sim/ode_context.h"
 
 namespace evo {
 namespace {
@@ -166,7 +166,8 @@ TEST(Trainer, ACurriculumRunSavesTheEliteBestOnValidationPaths) {
   const auto v = validation_paths(s, course.body_length);
   ASSERT_EQ(v.size(), size_t(kValidationPaths));
   for (int g = 0; g < 30; ++g)
-    for (const Path& p : curriculum_paths(s.curriculum, s.seed, g, course.body_length)) EXPECT_NE(p.points, v[0].points);
+    for (const Path& p : curriculum_paths(s.curriculum, s.seed, g, course.body_length))
+      EXPECT_NE(p.points, v[0].points);
   TrainState st = start_training(s, course.dof);
   run_generations(st, course, 2);
   EXPECT_EQ(st.champion, -1);
@@ -184,8 +185,8 @@ TEST(Trainer, ACurriculumRunSavesTheEliteBestOnValidationPaths) {
   for (int e : {ranked[0], ranked[1]}) {
     std::vector<FollowResult> runs;
     for (const Path& p : v)
-      runs.push_back(evaluate_brain(st.population[size_t(e)].weights, st.hidden, course_on_path(course, p), s,
-                                    s.run_seconds()));
+      runs.push_back(
+          evaluate_brain(st.population[size_t(e)].weights, st.hidden, course_on_path(course, p), s, s.run_seconds()));
     EXPECT_GE(combine_results(runs).fitness, fitness);
   }
   EXPECT_EQ(best_brain_record(st, "b", "").weights, st.population[size_t(champion)].weights);
@@ -336,9 +337,9 @@ TEST(Trainer, ATinyBudgetBeatsAnUntrainedBrainOnUnseenPathsForEverySeed) {
     const Network trained({train.dof, st.hidden}, st.best().weights);
     for (size_t k = 0; k < unseen.size(); ++k) {
       const FollowResult after = run_follow(unseen[k], &trained, test::darter_params(), o);
-      std::printf("seed %d path %zu: fitness %.2f -> %.2f, progress %.3f -> %.3f, seconds %.1f -> %.1f\n",
-                  int(seed), k, before[k].fitness, after.fitness, before[k].progress, after.progress,
-                  before[k].seconds, after.seconds);
+      std::printf("seed %d path %zu: fitness %.2f -> %.2f, progress %.3f -> %.3f, seconds %.1f -> %.1f\n", int(seed), k,
+                  before[k].fitness, after.fitness, before[k].progress, after.progress, before[k].seconds,
+                  after.seconds);
       // Measured (seeds 1-3, 6 generations): progress 0.327 -> 0.379-0.409.
       EXPECT_LT(after.fitness, before[k].fitness) << "seed " << seed << ", path " << k;
       EXPECT_GT(after.progress, before[k].progress + 0.03) << "seed " << seed << ", path " << k;

@@ -159,8 +159,8 @@ TEST(TrainingRun, CarryingOnRefusesAFinishedRunAnotherPathAndAFolderWithoutTheRu
     continue_training_job(dir.str(), 1, straight());
     FAIL() << "a finished run carried on";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("checkpoint.json: generation: 1 generations already done"),
-              std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("checkpoint.json: generation: 1 generations already done"), std::string::npos)
+        << e.what();
   }
   {
     // On another path than it was trained on: a one-line error naming the checkpoint.

@@ -162,7 +162,7 @@ TEST(BackgroundRun, StoppedBeforeItStartsItNeverRuns) {
   EXPECT_EQ(r.run.status(), RunStatus::Stopped);
   EXPECT_TRUE(r.run.ended());
   r.run.wait();  // returns at once
-  r.start();  // too late: no worker
+  r.start();     // too late: no worker
   r.gate.release(3);
   r.run.join();
   EXPECT_EQ(r.run.status(), RunStatus::Stopped);

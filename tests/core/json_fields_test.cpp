@@ -86,7 +86,8 @@ TEST(JsonFields, OutOfRangeGivesTheValueAndTheBounds) {
   EXPECT_EQ(error_of([&] { doc["settings"]["sim"]["steps"].integer(1, 100); }),
             "c.json: settings.sim.steps: 0 is outside [1, 100]");
   // Doubles print as std::to_string does.
-  EXPECT_EQ(error_of([&] { doc["ratio"].number(0.5, 1.0); }), "c.json: ratio: 0.250000 is outside [0.500000, 1.000000]");
+  EXPECT_EQ(error_of([&] { doc["ratio"].number(0.5, 1.0); }),
+            "c.json: ratio: 0.250000 is outside [0.500000, 1.000000]");
   EXPECT_EQ(error_of([&] { doc["seed"].integer(0, 10); }), "c.json: seed: too large");
   EXPECT_EQ(error_of([&] { doc["population"].array_size(1); }), "c.json: population: 2 entries, at most 1");
 }

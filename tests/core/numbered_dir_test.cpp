@@ -1,7 +1,7 @@
 #include "core/numbered_dir.h"
 
-#include <filesystem>
 #include <gtest/gtest.h>
+#include <filesystem>
 
 #include "core/error.h"
 #include "scratch_dir.h"

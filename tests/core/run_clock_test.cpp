@@ -7,7 +7,9 @@ namespace {
 
 TEST(RunClock, CountsOnlyTheTimeSpentRunning) {
   const RunClock::Time t0{};
-  auto at = [&](double s) { return t0 + std::chrono::duration_cast<RunClock::Time::duration>(std::chrono::duration<double>(s)); };
+  auto at = [&](double s) {
+    return t0 + std::chrono::duration_cast<RunClock::Time::duration>(std::chrono::duration<double>(s));
+  };
   RunClock c;
   EXPECT_EQ(c.seconds(at(5.0)), 0.0);  // never started
   c.set_running(true, at(1.0));

@@ -2,10 +2,10 @@
 
 #include <atomic>
 #include <chrono>
-#include <thread>
 #include <mutex>
 #include <set>
 #include <stdexcept>
+#include <thread>
 
 #include <gtest/gtest.h>
 #include <sched.h>
@@ -34,7 +34,8 @@ TEST(ThreadPool, UsesSeveralThreadsAndRunsTheStartHookInEach) {
   pool.parallel_for(60, [&](size_t) {
     const int now = inside.fetch_add(1) + 1;
     int seen = most.load();
-    while (now > seen && !most.compare_exchange_weak(seen, now)) {}
+    while (now > seen && !most.compare_exchange_weak(seen, now)) {
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
     inside.fetch_sub(1);
     std::lock_guard<std::mutex> lock(m);
@@ -66,8 +67,12 @@ TEST(ThreadPool, RethrowsTheFirstErrorAndStaysUsable) {
 TEST(ThreadPool, SerialisesConcurrentCallers) {
   ThreadPool pool(2);
   std::atomic<int> total{0};
-  std::thread a([&] { for (int k = 0; k < 20; ++k) pool.parallel_for(10, [&](size_t) { total.fetch_add(1); }); });
-  std::thread b([&] { for (int k = 0; k < 20; ++k) pool.parallel_for(5, [&](size_t) { total.fetch_add(1); }); });
+  std::thread a([&] {
+    for (int k = 0; k < 20; ++k) pool.parallel_for(10, [&](size_t) { total.fetch_add(1); });
+  });
+  std::thread b([&] {
+    for (int k = 0; k < 20; ++k) pool.parallel_for(5, [&](size_t) { total.fetch_add(1); });
+  });
   a.join();
   b.join();
   EXPECT_EQ(total.load(), 20 * 10 + 20 * 5);

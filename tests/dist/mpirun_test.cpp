@@ -14,8 +14,8 @@
 #include <vector>
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <sys/wait.h>
+#include <nlohmann/json.hpp>
 
 #include "core/atomic_file.h"
 #include "evolve/checkpoint.h"
@@ -72,7 +72,8 @@ struct EvolveFiles {
 EvolveFiles evolve_files(const std::string& dir) {
   EvolveFiles f;
   f.best = evo::read_file(dir + "/best.creature.json");
-  if (fs::exists(dir + "/population/000.creature.json")) f.first_of_population = evo::read_file(dir + "/population/000.creature.json");
+  if (fs::exists(dir + "/population/000.creature.json"))
+    f.first_of_population = evo::read_file(dir + "/population/000.creature.json");
   f.csv = csv_without_timing(evo::read_file(dir + "/generations.csv"));
   const evo::EvolutionState st = evo::load_checkpoint(dir + "/checkpoint.json");
   f.population = evo::population_hash(st.population);
@@ -260,8 +261,8 @@ TEST(MpirunIdentity, AWorkerOfAnotherBuildStopsTheJobInOneLineBeforeAnyWork) {
   if (!have_mpirun() || !fs::exists(EVQ_DIST_PEER)) GTEST_SKIP() << "evoquarium, its peer or mpirun missing";
   const evo::test::ScratchDir d("mpi_identity");
   const std::string dir = d.file("run");
-  const Result r = run(mpiexec() + "-np 1 " + evq() +
-                       " evolve --population 4 --generations 1 --steps 10 --out " + dir + " : -np 1 " + EVQ_DIST_PEER);
+  const Result r = run(mpiexec() + "-np 1 " + evq() + " evolve --population 4 --generations 1 --steps 10 --out " + dir +
+                       " : -np 1 " + EVQ_DIST_PEER);
   EXPECT_NE(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("evoquarium: rank 1 on "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("runs another build than rank 0 on "), std::string::npos) << r.out;

@@ -42,7 +42,7 @@ void expect_consistent(const EvolutionSnapshot& s, int n) {
     }
   }
   EXPECT_EQ(ranks.size(), size_t(n - std::count_if(s.population.begin(), s.population.end(),
-                                                     [](const Individual& i) { return i.removed; })));
+                                                   [](const Individual& i) { return i.removed; })));
   if (!ranks.empty()) {
     EXPECT_EQ(*ranks.begin(), 0);
     EXPECT_EQ(*ranks.rbegin(), int(ranks.size()) - 1);
@@ -148,12 +148,14 @@ TEST(BackgroundEvolution, AKeepJustBeforeAStopIsInTheFinalStateAndTheSavedRun) {
   run.start();
   ASSERT_TRUE(wait_for([&] { return run.snapshot()->generation >= 0; }));
   const auto snap = run.snapshot();
-  const uint64_t id = snap->population[size_t(std::find(snap->rank.begin(), snap->rank.end(), 11) - snap->rank.begin())].id;
+  const uint64_t id =
+      snap->population[size_t(std::find(snap->rank.begin(), snap->rank.end(), 11) - snap->rank.begin())].id;
   ASSERT_TRUE(run.keep(id));  // the worst, so no elite copy carries the pin by chance
   run.stop();
   run.wait();
   auto pinned = [&](const EvolutionState& st) {
-    return std::any_of(st.population.begin(), st.population.end(), [&](const Individual& i) { return i.id == id && i.pinned; });
+    return std::any_of(st.population.begin(), st.population.end(),
+                       [&](const Individual& i) { return i.id == id && i.pinned; });
   };
   const EvolutionState st = run.final_state();
   EXPECT_TRUE(pinned(st));

@@ -12,9 +12,9 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "evolve/checkpoint.h"
+#include "evolve_fixtures.h"
 #include "genome/creature_file.h"
 #include "genome/expand.h"
-#include "evolve_fixtures.h"
 #include "scratch_dir.h"
 
 namespace evo {
@@ -183,7 +183,8 @@ TEST(Evolution, CheckpointRoundTripsExactly) {
   // Checkpoints from before the choices ran servo physics in the cross-flow model, with the
   // paper's fitness in metres.
   std::string old = text;
-  for (const std::string field : {"\"physics\": \"servo\",", "\"drag\": \"open-ends\",", "\"max_joint_speed\": 15.0,"}) {
+  for (const std::string field :
+       {"\"physics\": \"servo\",", "\"drag\": \"open-ends\",", "\"max_joint_speed\": 15.0,"}) {
     const size_t at = old.rfind(field);  // in the settings, after the creature documents
     ASSERT_NE(at, std::string::npos) << field;
     old.erase(at, field.size());
@@ -251,8 +252,10 @@ TEST(Evolution, BadCheckpointsGiveOneLineErrors) {
   expect_error(replace("\n  \"steps\": 50", "\n  \"steps\": \"many\""), "settings.steps: expected an integer");
   expect_error(replace("\"id\": 0", "\"id\": -4"), "population[0].id: expected a non-negative integer");
   expect_error(replace("\"stepper\": \"step\"", "\"stepper\": \"rk4\""), "settings.sim.stepper");
-  expect_error(replace_in_settings("\"drag\": \"water\"", "\"drag\": \"syrup\""), "settings.sim.drag: \"syrup\" is not");
-  expect_error(replace_in_settings("\"physics\": \"muscle\"", "\"physics\": \"steam\""), "settings.sim.physics: \"steam\" is not");
+  expect_error(replace_in_settings("\"drag\": \"water\"", "\"drag\": \"syrup\""),
+               "settings.sim.drag: \"syrup\" is not");
+  expect_error(replace_in_settings("\"physics\": \"muscle\"", "\"physics\": \"steam\""),
+               "settings.sim.physics: \"steam\" is not");
   expect_error(replace("\"generation\": 0,", "\"generation\": 5,"), "generation: 5 is outside");
   expect_error(replace("\"pinned\": false", "\"pinned\": 3"), "population[0].pinned: expected true or false");
   expect_error(replace("\"origin\": \"random\"", "\"origin\": \"magic\""), "population[0].origin");

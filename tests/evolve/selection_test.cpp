@@ -147,8 +147,8 @@ TEST(Selection, RemovedAreReplacedAndPinnedSurvive) {
   std::vector<Individual> pop = scored_population(n, 9);
   const std::vector<int> ranked = rank_population(pop);
   const int best = ranked[0], worst = ranked.back();
-  pop[size_t(best)].removed = true;   // the user discards the best
-  pop[size_t(worst)].pinned = true;   // and keeps the worst
+  pop[size_t(best)].removed = true;  // the user discards the best
+  pop[size_t(worst)].pinned = true;  // and keeps the worst
   const auto next = next_generation(pop, 3, 1, SelectionSettings{});
   std::set<uint64_t> parents;
   for (const Individual& c : next) {

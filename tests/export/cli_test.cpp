@@ -2,18 +2,18 @@
 // (tools/validate-gltf.js, node); bad input gives one line and no file.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <sys/wait.h>
 
+#include <tiny_gltf.h>
 #include "core/atomic_file.h"
 #include "export_fixtures.h"
 #include "genome/creature_file.h"
 #include "scratch_dir.h"
-#include <tiny_gltf.h>
 
 namespace evo {
 namespace {
@@ -111,11 +111,13 @@ TEST_F(ExportCli, BadInputGivesOneLineAndNoFile) {
   const std::string garbage = dir_.file("garbage.creature.json");
   write_file_atomic(garbage, "{\"format\": \"evoquarium-creature\", \"version\": 1, \"genome\": 7}");
   const int before = dir_.entries() + 2;  // + the two path files written below
-  expect_one_line_error(run(std::string(EVQ_BINARY) + " export --creature " + quote(garbage) + " --out " +
-                                quote(dir_.file("x.glb")), dir_),
-                        "garbage.creature.json");
+  expect_one_line_error(
+      run(std::string(EVQ_BINARY) + " export --creature " + quote(garbage) + " --out " + quote(dir_.file("x.glb")),
+          dir_),
+      "garbage.creature.json");
   expect_one_line_error(run(std::string(EVQ_BINARY) + " export --creature " + quote(dir_.file("none.json")) +
-                                " --out " + quote(dir_.file("x.glb")), dir_),
+                                " --out " + quote(dir_.file("x.glb")),
+                            dir_),
                         "none.json");
   expect_one_line_error(export_to("--out " + quote(dir_.file("no_such_dir/x.glb"))), "x.glb");
   expect_one_line_error(export_to("--out " + quote(dir_.file("x.fbx"))), "x.fbx");
@@ -123,7 +125,8 @@ TEST_F(ExportCli, BadInputGivesOneLineAndNoFile) {
   const std::string bad_path = dir_.file("bad.path.json"), good_path = dir_.file("good.path.json");
   write_file_atomic(bad_path, "{\"points\": [[0, 0, 0]]}");
   write_file_atomic(good_path, "{\"points\": [[0, 0, 0], [1, 0, 0]]}");
-  expect_one_line_error(export_to("--path " + quote(bad_path) + " --out " + quote(dir_.file("x.glb"))), "bad.path.json");
+  expect_one_line_error(export_to("--path " + quote(bad_path) + " --out " + quote(dir_.file("x.glb"))),
+                        "bad.path.json");
   expect_one_line_error(export_to("--path " + quote(good_path) + " --out " + quote(dir_.file("x.glb"))), "brain");
   EXPECT_EQ(dir_.entries(), before);
 }

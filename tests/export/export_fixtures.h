@@ -75,5 +75,4 @@ inline Creature fish_with_brain() {
   return c;
 }
 
-
 }  // namespace evo::test

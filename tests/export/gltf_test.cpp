@@ -65,8 +65,7 @@ std::vector<Rigid> animated_world(const tinygltf::Model& m, const tinygltf::Anim
       local[size_t(part)].translation = glm::dvec3(v[3 * k], v[3 * k + 1], v[3 * k + 2]);
     else if (c.target_path == "rotation")
       local[size_t(part)].rotation = glm::dquat(v[4 * k + 3], v[4 * k], v[4 * k + 1], v[4 * k + 2]);
-    else
-      ADD_FAILURE() << "unexpected channel " << c.target_path;
+    else ADD_FAILURE() << "unexpected channel " << c.target_path;
   }
   std::vector<Rigid> world(n);
   for (size_t i = 0; i < n; ++i)
@@ -75,7 +74,8 @@ std::vector<Rigid> animated_world(const tinygltf::Model& m, const tinygltf::Anim
 }
 
 // Keys read back (times, and world poses composed from the pivots' local TRS) are the clip's.
-void expect_clip_round_trip(const tinygltf::Model& m, const tinygltf::Animation& anim, const Clip& clip, const Rig& rig) {
+void expect_clip_round_trip(const tinygltf::Model& m, const tinygltf::Animation& anim, const Clip& clip,
+                            const Rig& rig) {
   const size_t n = rig.parts.size(), keys = clip.times.size();
   EXPECT_EQ(anim.name, clip.name);
   EXPECT_EQ(anim.channels.size(), 2 * n);  // translation and rotation of every pivot

@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <map>
 #include <glm/geometric.hpp>
+#include <map>
 
 #include "export/mesh.h"
 #include "export/mesh_skin.h"
@@ -13,7 +13,9 @@
 namespace evo::exporter {
 namespace {
 
-glm::dvec3 corner(const TriangleMesh& m, size_t t, int c) { return glm::dvec3(m.positions[m.indices[3 * t + size_t(c)]]); }
+glm::dvec3 corner(const TriangleMesh& m, size_t t, int c) {
+  return glm::dvec3(m.positions[m.indices[3 * t + size_t(c)]]);
+}
 
 glm::dvec3 face_normal(const TriangleMesh& m, size_t t) {
   return glm::cross(corner(m, t, 1) - corner(m, t, 0), corner(m, t, 2) - corner(m, t, 0));

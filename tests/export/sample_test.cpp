@@ -4,8 +4,8 @@
 #include <glm/geometric.hpp>
 
 #include "brain/torso.h"
-#include "export/sample.h"
 #include "darter_snapshot.h"
+#include "export/sample.h"
 #include "export_fixtures.h"
 #include "genome/creature_file.h"
 #include "genome/expand.h"
@@ -92,7 +92,8 @@ TEST_F(SwimSampleTest, KeysAreTheSimulationsPosesInTheCreaturesFrame) {
     // Relative poses do not depend on the frame: exactly the simulation's.
     for (size_t i = 1; i < world.size(); ++i) {
       const int p = plan_->parts[i].parent;
-      EXPECT_LT(pose_gap(world[size_t(p)].inverse() * world[i], c.poses[k][size_t(p)].inverse() * c.poses[k][i]), 1e-12);
+      EXPECT_LT(pose_gap(world[size_t(p)].inverse() * world[i], c.poses[k][size_t(p)].inverse() * c.poses[k][i]),
+                1e-12);
     }
   }
 }

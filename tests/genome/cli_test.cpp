@@ -1,11 +1,11 @@
 // The command line as a user runs it: `evoquarium random` and `evoquarium check`.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <sys/wait.h>
 
 #include "core/atomic_file.h"
 #include "genome/creature_file.h"

@@ -2,11 +2,11 @@
 // file and the field for every kind of bad file.
 #include "genome/creature_file.h"
 
+#include <gtest/gtest.h>
 #include <cmath>
 #include <fstream>
-#include <iterator>
 #include <functional>
-#include <gtest/gtest.h>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "core/atomic_file.h"
@@ -90,7 +90,8 @@ TEST(CreatureFile, SaveAndLoadThroughAFile) {
     save_creature(path, bad);
     FAIL() << "saved an invalid creature";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("genome.nodes[0].radius: 0.9 is outside [0.1, 0.4]"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("genome.nodes[0].radius: 0.9 is outside [0.1, 0.4]"), std::string::npos)
+        << e.what();
   }
   expect_same_creature(c, load_creature(path));
   Creature nan_weight = c;
@@ -228,7 +229,8 @@ TEST(CreatureFileErrors, EmptyNotJsonNotAnObject) {
   expect_text_error("{\"format\": \"evoquarium-creature\",\n  \"version\": 1,\n  \"name\": \"x\" \"fitness\": 1}",
                     ": syntax error at line 3, column ");
   expect_text_error("{\"format\": \"evoquarium-creature\", \"version\": 1", "syntax error at line 1");
-  expect_text_error("{\"genome\": {\"nodes\": [{\"length\": 0.5,}]}}", "genome.nodes[0]: syntax error at line 1, column 38");
+  expect_text_error("{\"genome\": {\"nodes\": [{\"length\": 0.5,}]}}",
+                    "genome.nodes[0]: syntax error at line 1, column 38");
   expect_text_error("{\"name\": \"x\", \"name\": \"y\"}", "name: duplicate field");
 }
 
@@ -244,7 +246,10 @@ TEST(CreatureFileErrors, BinaryGarbage) {
     ASSERT_EQ(msg.find('\n'), std::string::npos) << k;
     for (const char ch : msg) ASSERT_TRUE(ch >= 0x20 && ch < 0x7f) << k << ": " << msg;
   }
-  expect_text_error(std::string("\x7f" "ELF\x02\x01\x01\0\0\0", 10), "syntax error at line 1, column 1");
+  expect_text_error(std::string("\x7f"
+                                "ELF\x02\x01\x01\0\0\0",
+                                10),
+                    "syntax error at line 1, column 1");
 }
 
 TEST(CreatureFileErrors, DeepNestingIsRefusedQuickly) {
@@ -267,13 +272,19 @@ TEST(CreatureFileErrors, MissingFieldsAndWrongTypes) {
   expect_error([](Json& d) { d["genome"]["nodes"][0].erase("radius"); }, "genome.nodes[0].radius: missing");
   expect_error([](Json& d) { d.erase("genome"); }, "genome: missing");
   expect_error([](Json& d) { d["genome"]["edges"][0].erase("reflect"); }, "genome.edges[0].reflect: missing");
-  expect_error([](Json& d) { d["genome"]["nodes"][0]["radius"] = "big"; }, "genome.nodes[0].radius: must be a number, not string");
-  expect_error([](Json& d) { d["genome"]["nodes"][0]["radius"] = nullptr; }, "genome.nodes[0].radius: must be a number, not null");
-  expect_error([](Json& d) { d["genome"]["phase_offsets"] = 1; }, "genome.phase_offsets: must be true or false, not a number");
+  expect_error([](Json& d) { d["genome"]["nodes"][0]["radius"] = "big"; },
+               "genome.nodes[0].radius: must be a number, not string");
+  expect_error([](Json& d) { d["genome"]["nodes"][0]["radius"] = nullptr; },
+               "genome.nodes[0].radius: must be a number, not null");
+  expect_error([](Json& d) { d["genome"]["phase_offsets"] = 1; },
+               "genome.phase_offsets: must be true or false, not a number");
   expect_error([](Json& d) { d["genome"]["nodes"] = Json::object(); }, "genome.nodes: must be an array, not object");
-  expect_error([](Json& d) { d["genome"]["nodes"][0]["joint"] = "ball"; }, "genome.nodes[0].joint: \"ball\" is not \"hinge\" or \"universal\"");
-  expect_error([](Json& d) { d["genome"]["nodes"][0]["recursion_limit"] = 1.5; }, "genome.nodes[0].recursion_limit: must be a whole number");
-  expect_error([](Json& d) { d["genome"]["nodes"][0]["joint_range"] = {0.5}; }, "genome.nodes[0].joint_range: 1 values, need 2");
+  expect_error([](Json& d) { d["genome"]["nodes"][0]["joint"] = "ball"; },
+               "genome.nodes[0].joint: \"ball\" is not \"hinge\" or \"universal\"");
+  expect_error([](Json& d) { d["genome"]["nodes"][0]["recursion_limit"] = 1.5; },
+               "genome.nodes[0].recursion_limit: must be a whole number");
+  expect_error([](Json& d) { d["genome"]["nodes"][0]["joint_range"] = {0.5}; },
+               "genome.nodes[0].joint_range: 1 values, need 2");
   expect_error([](Json& d) { d["genome"]["nodes"][0]["motors"][1]["points"] = {0.5, 0.1, 0, 0, 0, 0, 0}; },
                "genome.nodes[0].motors[1].points: 7 points, need 2 to 6");
   expect_error([](Json& d) { d["genome"]["nodes"][0]["lenght"] = 0.5; }, "genome.nodes[0].lenght: unknown field");
@@ -281,66 +292,85 @@ TEST(CreatureFileErrors, MissingFieldsAndWrongTypes) {
 }
 
 TEST(CreatureFileErrors, OutOfRangeAndNonFinite) {
-  expect_error([](Json& d) { d["genome"]["nodes"][0]["radius"] = 0.9; }, "genome.nodes[0].radius: 0.9 is outside [0.1, 0.4]");
-  expect_error([](Json& d) { d["genome"]["nodes"][0]["length"] = 1e300; }, "genome.nodes[0].length: 1e+300 is outside [0.2, 1]");
+  expect_error([](Json& d) { d["genome"]["nodes"][0]["radius"] = 0.9; },
+               "genome.nodes[0].radius: 0.9 is outside [0.1, 0.4]");
+  expect_error([](Json& d) { d["genome"]["nodes"][0]["length"] = 1e300; },
+               "genome.nodes[0].length: 1e+300 is outside [0.2, 1]");
   expect_error([](Json& d) { d["genome"]["period"] = 0.1; }, "genome.period: 0.1 is outside [0.3, 1.2]");
-  expect_error([](Json& d) { d["genome"]["nodes"][0]["copy_phase"] = 1.5; }, "genome.nodes[0].copy_phase: 1.5 is outside [0, 1)");
+  expect_error([](Json& d) { d["genome"]["nodes"][0]["copy_phase"] = 1.5; },
+               "genome.nodes[0].copy_phase: 1.5 is outside [0, 1)");
   expect_error([](Json& d) { d["genome"]["nodes"][0]["copy_phase"] = "wave"; }, "genome.nodes[0].copy_phase");
-  expect_error([](Json& d) { d["genome"]["edges"][0]["attach"] = -0.5; }, "genome.edges[0].attach: -0.5 is outside [0, 1]");
+  expect_error([](Json& d) { d["genome"]["edges"][0]["attach"] = -0.5; },
+               "genome.edges[0].attach: -0.5 is outside [0, 1]");
   expect_error([](Json& d) { d["genome"]["nodes"][0]["motors"][0]["points"][1] = 1.5; },
                "genome.nodes[0].motors[0].points[1]: 1.5 is outside [-1, 1]");
   expect_error([](Json& d) { d["genome"]["edges"][0]["to"] = 99; }, "genome.edges[0].to: 99 is outside [0, ");
   expect_error([](Json& d) { d["genome"]["root"] = -1; }, "genome.root: -1 is outside [0, ");
-  expect_error([](Json& d) { d["genome"]["root"] = 18446744073709551615ull; }, "genome.root: 18446744073709551615 is outside [0, ");
+  expect_error([](Json& d) { d["genome"]["root"] = 18446744073709551615ull; },
+               "genome.root: 18446744073709551615 is outside [0, ");
   // JSON has no NaN or infinity; an overflowing literal is how a file says it.
   expect_text_error(
       "{\"format\": \"evoquarium-creature\", \"version\": 1, \"genome\": {\"nodes\": [{\"radius\": 1e999}]}}",
       "genome.nodes[0].radius: syntax error at line 1, column 85: number overflow parsing '1e999'");
-  expect_text_error("{\"format\": \"evoquarium-creature\", \"version\": 1, \"fitness\": -1e400}", "fitness: syntax error");
+  expect_text_error("{\"format\": \"evoquarium-creature\", \"version\": 1, \"fitness\": -1e400}",
+                    "fitness: syntax error");
 }
 
 TEST(CreatureFileErrors, AbsurdStructure) {
   expect_error([](Json& d) { d["genome"]["nodes"][0]["recursion_limit"] = 1000000000; },
                "genome.nodes[0].recursion_limit: 1000000000 is outside [1, 4]");
-  expect_error([](Json& d) {
-    Json& nodes = d["genome"]["nodes"];
-    while (nodes.size() < 11) nodes.push_back(nodes[0]);
-  }, "genome.nodes: 11 nodes, need 1 to 10");
-  expect_error([](Json& d) {
-    Json& edges = d["genome"]["edges"];
-    while (edges.size() < 21) edges.push_back(edges[0]);
-  }, "genome.edges: 21 edges, need 0 to 20");
+  expect_error(
+      [](Json& d) {
+        Json& nodes = d["genome"]["nodes"];
+        while (nodes.size() < 11) nodes.push_back(nodes[0]);
+      },
+      "genome.nodes: 11 nodes, need 1 to 10");
+  expect_error(
+      [](Json& d) {
+        Json& edges = d["genome"]["edges"];
+        while (edges.size() < 21) edges.push_back(edges[0]);
+      },
+      "genome.edges: 21 edges, need 0 to 20");
   expect_error([](Json& d) { d["genome"]["nodes"] = Json::array(); }, "genome.nodes: 0 nodes, need 1 to 10");
   expect_error([](Json& d) { d["genome"]["edges"] = Json::array(); }, "genome.nodes[1]: not reachable from the root");
-  expect_error([](Json& d) {
-    d["genome"]["nodes"] = Json::array({d["genome"]["nodes"][0]});
-    d["genome"]["edges"] = Json::array();
-  }, "genome.edges: the genome expands to 1 links, need at least 3");
+  expect_error(
+      [](Json& d) {
+        d["genome"]["nodes"] = Json::array({d["genome"]["nodes"][0]});
+        d["genome"]["edges"] = Json::array();
+      },
+      "genome.edges: the genome expands to 1 links, need at least 3");
 }
 
 TEST(CreatureFileErrors, Brains) {
-  expect_error([](Json& d) { d["brains"].push_back(d["brains"][0]); }, "brains[1].name: \"follow\" is already the name of brains[0]");
-  expect_text_error(
-      "{\"format\": \"evoquarium-creature\", \"version\": 1, \"brains\": [{\"weights\": [0.5, 1e999]}]}",
-      "brains[0].weights[1]: syntax error");
-  expect_error([](Json& d) { d["brains"][0]["weights"][2] = "x"; }, "brains[0].weights[2]: must be a number, not string");
-  expect_error([](Json& d) { d["brains"][0]["weights"][2] = nullptr; }, "brains[0].weights[2]: must be a number, not null");
+  expect_error([](Json& d) { d["brains"].push_back(d["brains"][0]); },
+               "brains[1].name: \"follow\" is already the name of brains[0]");
+  expect_text_error("{\"format\": \"evoquarium-creature\", \"version\": 1, \"brains\": [{\"weights\": [0.5, 1e999]}]}",
+                    "brains[0].weights[1]: syntax error");
+  expect_error([](Json& d) { d["brains"][0]["weights"][2] = "x"; },
+               "brains[0].weights[2]: must be a number, not string");
+  expect_error([](Json& d) { d["brains"][0]["weights"][2] = nullptr; },
+               "brains[0].weights[2]: must be a number, not null");
   expect_error([](Json& d) { d["brains"][0]["name"] = ""; }, "brains[0].name: must not be empty");
   expect_error([](Json& d) { d["brains"][0]["hidden"] = -3; }, "brains[0].hidden: -3 is outside [0, 4096]");
   expect_error([](Json& d) { d["brains"] = Json::object(); }, "brains: must be an array, not object");
 }
 
 TEST(CreatureFileErrors, UnknownWater) {
-  expect_error([](Json& d) { d["drag"] = "honey"; }, "drag: \"honey\" is not \"water\", \"paper\", \"crossflow\" or \"open-ends\"");
+  expect_error([](Json& d) { d["drag"] = "honey"; },
+               "drag: \"honey\" is not \"water\", \"paper\", \"crossflow\" or \"open-ends\"");
   expect_error([](Json& d) { d["drag"] = 2; }, "drag: must be a string");
 }
 
 TEST(CreatureFileErrors, WatersAndPhysicsThatDoNotGoTogether) {
   expect_error([](Json& d) { d["drag"] = "crossflow"; }, "drag: \"crossflow\" is a servo-era water");
-  expect_error([](Json& d) { d["physics"] = "servo"; d["drag"] = "water"; }, "drag: \"water\" needs \"physics\": \"muscle\"");
+  expect_error(
+      [](Json& d) {
+        d["physics"] = "servo";
+        d["drag"] = "water";
+      },
+      "drag: \"water\" needs \"physics\": \"muscle\"");
   expect_error([](Json& d) { d["physics"] = "steam"; }, "physics: \"steam\" is not \"muscle\" or \"servo\"");
 }
-
 
 TEST(CreatureFileErrors, MissingFileNamesIt) {
   try {

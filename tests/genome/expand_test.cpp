@@ -2,8 +2,8 @@
 // out by hand.
 #include "genome/expand.h"
 
-#include <cmath>
 #include <gtest/gtest.h>
+#include <cmath>
 
 #include "genome/operators.h"
 #include "genome_test_util.h"

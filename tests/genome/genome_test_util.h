@@ -13,8 +13,8 @@ inline bool same_motor(const MotorProgram& a, const MotorProgram& b) {
 
 inline bool same_node(const NodeGene& a, const NodeGene& b) {
   return a.length == b.length && a.radius == b.radius && a.joint == b.joint && a.joint_range == b.joint_range &&
-         a.recursion_limit == b.recursion_limit && same_motor(a.motor[0], b.motor[0]) && same_motor(a.motor[1], b.motor[1]) &&
-         a.copy_phase == b.copy_phase;
+         a.recursion_limit == b.recursion_limit && same_motor(a.motor[0], b.motor[0]) &&
+         same_motor(a.motor[1], b.motor[1]) && a.copy_phase == b.copy_phase;
 }
 
 inline bool same_edge(const EdgeGene& a, const EdgeGene& b) {

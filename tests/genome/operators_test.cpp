@@ -3,9 +3,9 @@
 // in ODE and swim 2 s without blowing up).
 #include "genome/operators.h"
 
+#include <gtest/gtest.h>
 #include <chrono>
 #include <cstdio>
-#include <gtest/gtest.h>
 #include <set>
 
 #include "genome/expand.h"
@@ -185,10 +185,13 @@ int changed_values(const Genome& a, const Genome& b) {
   int n = (a.period != b.period);
   for (size_t i = 0; i < a.nodes.size(); ++i) {
     const NodeGene &x = a.nodes[i], &y = b.nodes[i];
-    n += (x.length != y.length) + (x.radius != y.radius) + (x.joint != y.joint) + (x.recursion_limit != y.recursion_limit);
+    n += (x.length != y.length) + (x.radius != y.radius) + (x.joint != y.joint) +
+         (x.recursion_limit != y.recursion_limit);
     for (int d = 0; d < 2; ++d) {
-      n += (x.joint_range[size_t(d)] != y.joint_range[size_t(d)]) + (x.motor[size_t(d)].curve.count != y.motor[size_t(d)].curve.count);
-      for (int j = 0; j < kMaxControlPoints; ++j) n += x.motor[size_t(d)].curve.points[size_t(j)] != y.motor[size_t(d)].curve.points[size_t(j)];
+      n += (x.joint_range[size_t(d)] != y.joint_range[size_t(d)]) +
+           (x.motor[size_t(d)].curve.count != y.motor[size_t(d)].curve.count);
+      for (int j = 0; j < kMaxControlPoints; ++j)
+        n += x.motor[size_t(d)].curve.points[size_t(j)] != y.motor[size_t(d)].curve.points[size_t(j)];
     }
   }
   for (size_t i = 0; i < a.edges.size(); ++i) n += !test::same_edge(a.edges[i], b.edges[i]);

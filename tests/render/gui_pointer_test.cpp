@@ -2,11 +2,11 @@
 // virtual X display (xvfb-run, Mesa's llvmpipe), driven by scripts written here (the body
 // length of the bundled follower sets the distances) or by --demo itself.
 
+#include <gtest/gtest.h>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <gtest/gtest.h>
 #include <regex>
 #include <string>
 #include <vector>
@@ -50,20 +50,22 @@ TEST(GuiPointer, TheBundledFollowerSwimsToWhereThePointerTouchesTheWater) {
   std::snprintf(point, sizeof point, "point_floor %.4f %.4f\n", -std::sin(yaw) * 3.0 * bl, -std::cos(yaw) * 3.0 * bl);
   const std::string shot = (scratch.path() / "pointer.png").string();
   const std::string script = write_script(scratch.path(),
-      "frames 3\n"
-      "click Stages/Bundled\n"
-      "click Stages/bundled paddler-follow\n"
-      "expect brains >= 1\n"
-      "click Stages/Pointer\n"
-      "wait_until following_pointer == 1 60\n"
-      "frames 20\n" +
-      std::string(point) +
-      "frames 5\n"
-      "expect target_distance_bl > 2.5\n"
-      "wait_until target_distance_bl < 1.5 120\n"
-      "screenshot " + shot + "\n"
-      "expect following_pointer == 1\n"
-      "expect errors == 0\n");
+                                          "frames 3\n"
+                                          "click Stages/Bundled\n"
+                                          "click Stages/bundled paddler-follow\n"
+                                          "expect brains >= 1\n"
+                                          "click Stages/Pointer\n"
+                                          "wait_until following_pointer == 1 60\n"
+                                          "frames 20\n" +
+                                              std::string(point) +
+                                              "frames 5\n"
+                                              "expect target_distance_bl > 2.5\n"
+                                              "wait_until target_distance_bl < 1.5 120\n"
+                                              "screenshot " +
+                                              shot +
+                                              "\n"
+                                              "expect following_pointer == 1\n"
+                                              "expect errors == 0\n");
   const CommandResult r = run_window("--script " + script + " --out-dir " + scratch.str());
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("follow the pointer: click or hold on the water"), std::string::npos) << r.out;
@@ -73,16 +75,16 @@ TEST(GuiPointer, TheBundledFollowerSwimsToWhereThePointerTouchesTheWater) {
 TEST(GuiPointer, ACreatureWithoutABrainIsRefusedThePointerAndSaysWhy) {
   const evo::test::ScratchDir scratch("gui_pointer_nobrain");
   const std::string script = write_script(scratch.path(),
-      "frames 3\n"
-      "click Stages/Bundled\n"
-      "click Stages/bundled darter\n"
-      "expect brains == 0\n"
-      "wait_for Stages/Pointer needs a brain 10\n"
-      "click Stages/Pointer\n"   // greyed: the click does nothing
-      "frames 5\n"
-      "expect following_pointer == 0\n"
-      "expect has_creature == 1\n"
-      "expect errors == 0\n");
+                                          "frames 3\n"
+                                          "click Stages/Bundled\n"
+                                          "click Stages/bundled darter\n"
+                                          "expect brains == 0\n"
+                                          "wait_for Stages/Pointer needs a brain 10\n"
+                                          "click Stages/Pointer\n"  // greyed: the click does nothing
+                                          "frames 5\n"
+                                          "expect following_pointer == 0\n"
+                                          "expect has_creature == 1\n"
+                                          "expect errors == 0\n");
   const CommandResult r = run_window("--script " + script + " --out-dir " + scratch.str());
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_EQ(r.out.find("follow the pointer: click"), std::string::npos) << r.out;
@@ -92,18 +94,20 @@ TEST(GuiPointer, ARaceRunsEveryBrainAndTheGaitSideBySideOnThePath) {
   const evo::test::ScratchDir scratch("gui_race");
   const std::string shot = (scratch.path() / "race.png").string();
   const std::string script = write_script(scratch.path(),
-      "frames 3\n"
-      "click Stages/Bundled\n"
-      "click Stages/bundled paddler-follow\n"
-      "click Path/preset s-curve\n"
-      "expect path_points >= 2\n"
-      "expect brains >= 1\n"
-      "click Stages/Race\n"
-      "wait_until race_followers == 2 60\n"   // its one brain and the stage-1 gait
-      "frames 60\n"
-      "screenshot " + shot + "\n"
-      "expect race_followers == 2\n"
-      "expect errors == 0\n");
+                                          "frames 3\n"
+                                          "click Stages/Bundled\n"
+                                          "click Stages/bundled paddler-follow\n"
+                                          "click Path/preset s-curve\n"
+                                          "expect path_points >= 2\n"
+                                          "expect brains >= 1\n"
+                                          "click Stages/Race\n"
+                                          "wait_until race_followers == 2 60\n"  // its one brain and the stage-1 gait
+                                          "frames 60\n"
+                                          "screenshot " +
+                                              shot +
+                                              "\n"
+                                              "expect race_followers == 2\n"
+                                              "expect errors == 0\n");
   const CommandResult r = run_window("--script " + script + " --out-dir " + scratch.str());
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("race: 1 brain(s) and the stage-1 gait on path"), std::string::npos) << r.out;
@@ -113,8 +117,8 @@ TEST(GuiPointer, ARaceRunsEveryBrainAndTheGaitSideBySideOnThePath) {
 TEST(GuiPointer, TheDemoLoopsWithoutItsMemoryGrowing) {
   const evo::test::ScratchDir scratch("gui_demo_loop");
   const int loops = 8;
-  const CommandResult r = run_window("--demo --demo-loops " + std::to_string(loops) +
-                                     " --demo-seconds 2 --out-dir " + scratch.str());
+  const CommandResult r =
+      run_window("--demo --demo-loops " + std::to_string(loops) + " --demo-seconds 2 --out-dir " + scratch.str());
   ASSERT_EQ(r.code, 0) << r.out;
   const std::regex line("demo: loop ([0-9]+) done, resident ([0-9.]+) MiB");
   std::vector<double> resident;
@@ -133,7 +137,7 @@ TEST(GuiPointer, TheDemoLoopsWithoutItsMemoryGrowing) {
   EXPECT_NE(r.out.find("demo: evolution of 30 bodies, seed 8"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("follow the pointer: click or hold"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("evoquarium: "), std::string::npos) << r.out;  // no error said
-  EXPECT_FALSE(fs::exists(scratch.path() / "evolution-001"));  // the demo saves no runs
+  EXPECT_FALSE(fs::exists(scratch.path() / "evolution-001"));         // the demo saves no runs
 }
 
 }  // namespace

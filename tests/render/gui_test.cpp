@@ -3,6 +3,7 @@
 // workflow. Each test starts the real evoquarium binary; xvfb-run -a picks a free display, so
 // tests can run in parallel.
 
+#include <gtest/gtest.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -10,7 +11,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <gtest/gtest.h>
 #include <string>
 #include <vector>
 
@@ -89,7 +89,8 @@ TEST(Gui, TheTankLooksLikeWaterWithSandAndACreatureInTheMiddle) {
   const fs::path shot = dir / "tank.png";
   // No --demo: the bundled creature swims straight, with no path (whose yellow would count
   // as creature below). Its colour is creature_colour(0), a coral.
-  const CommandResult r = run_in_window(under_xvfb("--frames 45 --out-dir " + dir.string() + " --screenshot " + shot.string()));
+  const CommandResult r =
+      run_in_window(under_xvfb("--frames 45 --out-dir " + dir.string() + " --screenshot " + shot.string()));
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("frame time median"), std::string::npos) << r.out;
   const Picture img = load_png(shot);
@@ -141,8 +142,8 @@ TEST(Gui, TheTankShowsTheGenerationAndAClickOnOnePutsItOnStage) {
   const fs::path& dir = scratch.path();
   const fs::path shot = dir / "tank.png";
   const std::string script = std::string(EVQ_SOURCE_DIR) + "/tests/render/tank.script";
-  const CommandResult r = run_in_window(under_xvfb("--script " + script + " --out-dir " + dir.string() +
-                                  " --screenshot " + shot.string()));
+  const CommandResult r =
+      run_in_window(under_xvfb("--script " + script + " --out-dir " + dir.string() + " --screenshot " + shot.string()));
   // The script's expects hold: 16 swim, hovering rank 5 finds it, a click on it puts it on
   // stage (its Population row selected) and Keep applies to it.
   ASSERT_EQ(r.code, 0) << r.out;
@@ -202,9 +203,9 @@ TEST(Gui, AScriptedSessionClicksThroughTheWholeWorkflow) {
   const std::string script = std::string(EVQ_SOURCE_DIR) + "/tests/render/workflow.script";
   // A quarter-resolution scene (the UI stays full size): the session is about the clicks, and
   // the software renderer's time goes to evolution and training instead.
-  const CommandResult r = run_in_window("EVQ_RENDER_SCALE=0.25 " +
-                       under_xvfb("--script " + script + " --out-dir " + dir.string() +
-                                  " --screenshot " + shot.string()));
+  const CommandResult r =
+      run_in_window("EVQ_RENDER_SCALE=0.25 " +
+                    under_xvfb("--script " + script + " --out-dir " + dir.string() + " --screenshot " + shot.string()));
   ASSERT_EQ(r.code, 0) << r.out;
   // What the clicks did, as the sandbox reported it.
   EXPECT_NE(r.out.find("evolution started: population 16"), std::string::npos) << r.out;
@@ -221,7 +222,9 @@ TEST(Gui, AScriptedSessionClicksThroughTheWholeWorkflow) {
   EXPECT_GE(run.generation, 1);
   EXPECT_EQ(run.settings.trial.sim.drag_model, evo::DragModel::Paper);
   EXPECT_EQ(run.settings.trial.sim.physics, evo::Physics::Muscle);
-  EXPECT_EQ(std::count_if(run.population.begin(), run.population.end(), [](const evo::Individual& i) { return i.pinned; }), 1);
+  EXPECT_EQ(
+      std::count_if(run.population.begin(), run.population.end(), [](const evo::Individual& i) { return i.pinned; }),
+      1);
   EXPECT_NE(r.out.find("training a brain"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("brain \"follow\" trained on sketch"), std::string::npos) << r.out;
   // The trained creature was saved as soon as training ended, with the run's statistics.
@@ -244,12 +247,14 @@ TEST(Gui, AnEvolutionIsSavedAsItGoesAndContinuesWhereItStopped) {
   const evo::test::ScratchDir scratch("gui_continue");
   const fs::path& dir = scratch.path();
   const std::string script = std::string(EVQ_SOURCE_DIR) + "/tests/render/continue.script";
-  const CommandResult r = run_in_window("EVQ_RENDER_SCALE=0.25 " + under_xvfb("--script " + script + " --out-dir " + dir.string()));
+  const CommandResult r =
+      run_in_window("EVQ_RENDER_SCALE=0.25 " + under_xvfb("--script " + script + " --out-dir " + dir.string()));
   ASSERT_EQ(r.code, 0) << r.out;
   const fs::path run_dir = dir / "evolution-001";
   EXPECT_NE(r.out.find("saved to " + run_dir.string()), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("evolution continued after generation 2 of " + run_dir.string() + ", up to 5"),
-            std::string::npos) << r.out;
+            std::string::npos)
+      << r.out;
   EXPECT_NE(r.out.find("no-such-run/checkpoint.json: cannot read"), std::string::npos) << r.out;
   // The saved run is the five generations: three, then two more on the same state.
   const evo::EvolutionState st = evo::load_checkpoint((run_dir / "checkpoint.json").string());
@@ -272,13 +277,14 @@ TEST(Gui, AStageTwoRunIsSavedAsItGoesAndContinuesWhereItStopped) {
   const fs::path& dir = scratch.path();
   const fs::path shot = dir / "end.png";
   const std::string script = std::string(EVQ_SOURCE_DIR) + "/tests/render/continue_training.script";
-  const CommandResult r = run_in_window("EVQ_RENDER_SCALE=0.25 " + under_xvfb("--script " + script + " --out-dir " + dir.string() +
-                                                             " --screenshot " + shot.string()));
+  const CommandResult r =
+      run_in_window("EVQ_RENDER_SCALE=0.25 " +
+                    under_xvfb("--script " + script + " --out-dir " + dir.string() + " --screenshot " + shot.string()));
   ASSERT_EQ(r.code, 0) << r.out;
   const fs::path run_dir = dir / "training-001";
   EXPECT_NE(r.out.find("brain \"follow\" trained on circle"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("training continued after generation 1 of " + run_dir.string() + ", up to 4"),
-            std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("training continued after generation 1 of " + run_dir.string() + ", up to 4"), std::string::npos)
+      << r.out;
   EXPECT_NE(r.out.find("no-such-run/checkpoint.json: cannot read"), std::string::npos) << r.out;
   // The saved run is the four generations: two, then two more on the same state.
   const evo::TrainState st = evo::load_train_checkpoint((run_dir / "checkpoint.json").string(), nullptr);

@@ -12,7 +12,6 @@
 #include <string>
 #include <vector>
 
-
 #include "picture.h"
 #include "scratch_dir.h"
 #include "window_run.h"

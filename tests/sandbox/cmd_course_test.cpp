@@ -1,12 +1,12 @@
 // `evoquarium course` as a user runs it: a tiny set with the bundled follower, and bad input.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <sys/wait.h>
 
 #include "core/atomic_file.h"
 #include "scratch_dir.h"
@@ -23,7 +23,8 @@ struct Outcome {
 
 Outcome course(const test::ScratchDir& dir, const std::string& args) {
   const std::string out = dir.file("out.txt"), err = dir.file("err.txt");
-  const int status = std::system((std::string(EVQ_BINARY) + " course " + args + " > '" + out + "' 2> '" + err + "'").c_str());
+  const int status =
+      std::system((std::string(EVQ_BINARY) + " course " + args + " > '" + out + "' 2> '" + err + "'").c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(out), read_file(err)};
 }
 
@@ -61,7 +62,10 @@ TEST(CourseCommand, RunsTheBundledFollowerOverGeneratedPathsAndPresets) {
   EXPECT_NE(r.out.find("generated    3 paths"), std::string::npos) << r.out;
   // The same command again with one thread: the same numbers.
   const std::string json1 = dir.file("c1.json");
-  ASSERT_EQ(course(dir, "--creature '" + creature + "' --paths 3 --presets --seconds 20 --threads 1 --json '" + json1 + "'").code, 0);
+  ASSERT_EQ(
+      course(dir, "--creature '" + creature + "' --paths 3 --presets --seconds 20 --threads 1 --json '" + json1 + "'")
+          .code,
+      0);
   EXPECT_EQ(read_file(json1), read_file(json));
 }
 
@@ -83,7 +87,7 @@ TEST(CourseCommand, BadInputIsOneLineAndExitTwo) {
   write_file_atomic(dir.file("p/bad.path.json"), R"({"units": "inches", "points": [[0,0,0],[1,0,0]]})");
   one_line_error(course(dir, follower + "--paths 0 --presets --presets-dir '" + dir.file("p") + "'"),
                  "bad.path.json: units: \"inches\" is not \"metres\" or \"body_lengths\"");
-  EXPECT_NE(course(dir, follower + "--paths 1001").code, 0);   // out of range
+  EXPECT_NE(course(dir, follower + "--paths 1001").code, 0);  // out of range
   EXPECT_NE(course(dir, follower + "--seconds nan").code, 0);
   EXPECT_FALSE(std::filesystem::exists(dir.file("missing")));
 }

@@ -1,9 +1,9 @@
 // The headless demo runs the whole pipeline and leaves every product where it says.
+#include <gtest/gtest.h>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -25,8 +25,8 @@ TEST(DemoCommand, RunsStageOneStageTwoFollowAndExport) {
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   std::ifstream report(dir / "follow-s-curve.json");
   const nlohmann::json r = nlohmann::json::parse(report);
-  for (const char* k : {"mean_distance_m", "max_distance_m", "progress", "seconds", "body_length_m", "blew_up",
-                        "heading_failure"})
+  for (const char* k :
+       {"mean_distance_m", "max_distance_m", "progress", "seconds", "body_length_m", "blew_up", "heading_failure"})
     EXPECT_TRUE(r.contains(k)) << k;
   EXPECT_GE(r["progress"].get<double>(), 0.0);
   EXPECT_LE(r["progress"].get<double>(), 1.0);

@@ -20,7 +20,6 @@ using Result = evo::test::CommandResult;
 // Runs evoquarium with `args`.
 Result run(const std::string& args) { return evo::test::run_command(std::string(EVQ_BINARY) + " " + args); }
 
-
 TEST(EvolveCommand, WritesTheRunAndResumesExactly) {
   if (!std::filesystem::exists(EVQ_BINARY)) GTEST_SKIP() << "evoquarium not built";
   const evo::test::ScratchDir d("cmd_evolve");
@@ -33,7 +32,9 @@ TEST(EvolveCommand, WritesTheRunAndResumesExactly) {
                         "population/001.creature.json"})
     EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(a) / f)) << f;
   const std::string csv = evo::read_file(a + "/generations.csv");
-  EXPECT_EQ(csv.rfind("generation,best,mean,min,blowups,cutoffs,evals_per_s,seconds,evaluations,reused,best_bl_per_s\n", 0), 0u);
+  EXPECT_EQ(
+      csv.rfind("generation,best,mean,min,blowups,cutoffs,evals_per_s,seconds,evaluations,reused,best_bl_per_s\n", 0),
+      0u);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
 
   // Two generations, then resumed to three on one thread: the same best creature, bit for bit.
@@ -46,7 +47,8 @@ TEST(EvolveCommand, WritesTheRunAndResumesExactly) {
   r = run("swim --json --creature " + a + "/best.creature.json");
   ASSERT_EQ(r.code, 0) << r.out;
   char said[64];
-  std::snprintf(said, sizeof said, "= %.3f body lengths/s", nlohmann::json::parse(r.out)["speed_bl_per_s"].get<double>());
+  std::snprintf(said, sizeof said, "= %.3f body lengths/s",
+                nlohmann::json::parse(r.out)["speed_bl_per_s"].get<double>());
   EXPECT_NE(evolve_out.find(said), std::string::npos) << said << "\n" << evolve_out;
 
   r = run("swim --seconds 2 --json --creature " + a + "/best.creature.json");
@@ -55,7 +57,8 @@ TEST(EvolveCommand, WritesTheRunAndResumesExactly) {
   for (const char* k : {"distance_m", "speed_m_per_s", "body_length_m", "speed_bl_per_s", "blew_up"})
     EXPECT_TRUE(j.contains(k)) << k;
   EXPECT_NEAR(j["speed_m_per_s"].get<double>(), j["distance_m"].get<double>() / 2.0, 1e-9);
-  EXPECT_NEAR(j["speed_bl_per_s"].get<double>(), j["speed_m_per_s"].get<double>() / j["body_length_m"].get<double>(), 1e-9);
+  EXPECT_NEAR(j["speed_bl_per_s"].get<double>(), j["speed_m_per_s"].get<double>() / j["body_length_m"].get<double>(),
+              1e-9);
   EXPECT_EQ(j["dt"].get<double>(), 0.01);
 
   // A finer step for checking convergence: the same simulated time in 4x the steps.

@@ -1,12 +1,12 @@
 // `evoquarium follow` as a user runs it: the report file and the printed summary.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <cstdlib>
-#include <gtest/gtest.h>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <sys/wait.h>
 
 #include "core/atomic_file.h"
 #include "genome/creature_file.h"
@@ -30,8 +30,8 @@ TEST(FollowCommand, ReportsTheSpeedAlongThePathInBodyLengthsPerSecond) {
   const double bl = body_length(expand(load_creature(creature).genome));
   EXPECT_DOUBLE_EQ(r["body_length_m"].get<double>(), bl);
   const double speed = r["speed_bl_per_s"].get<double>();
-  EXPECT_DOUBLE_EQ(speed, r["progress"].get<double>() * r["path_length_m"].get<double>() /
-                              r["seconds"].get<double>() / bl);
+  EXPECT_DOUBLE_EQ(speed,
+                   r["progress"].get<double>() * r["path_length_m"].get<double>() / r["seconds"].get<double>() / bl);
   EXPECT_GT(speed, 0.1);  // it did swim along the path
   char printed[32];
   std::snprintf(printed, sizeof printed, "%.2f BL/s along it", speed);
@@ -58,7 +58,8 @@ TEST(FollowCommand, ScalesAPathInBodyLengthsToTheCreature) {
   EXPECT_NEAR(r["path_length_m"].get<double>(), (12.0 + std::sqrt(80.0)) * bl, 1e-9);
   std::filesystem::remove(report);
   EXPECT_EQ(follow(feet), 2);
-  EXPECT_EQ(read_file(dir.file("err.txt")), "evoquarium: " + feet + ": units: \"feet\" is not \"metres\" or \"body_lengths\"\n");
+  EXPECT_EQ(read_file(dir.file("err.txt")),
+            "evoquarium: " + feet + ": units: \"feet\" is not \"metres\" or \"body_lengths\"\n");
   EXPECT_FALSE(std::filesystem::exists(report));
 }
 

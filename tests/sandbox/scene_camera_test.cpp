@@ -1,8 +1,8 @@
 // The orbit camera's maths: picking rays, projection, limits, frame-rate independent follow.
 #include "scene/orbit_camera.h"
 
-#include <cmath>
 #include <gtest/gtest.h>
+#include <cmath>
 #include <glm/geometric.hpp>
 
 namespace evo {
@@ -70,8 +70,8 @@ TEST(OrbitCamera, FollowIsExponentialAndIndependentOfTheFrameRate) {
   OrbitCamera fast, slow;
   const glm::vec3 goal{10.0f, 0.0f, 0.0f};
   for (int i = 0; i < 120; ++i) fast.follow(goal, 1.0f / 120.0f, 0.5f);  // 1 s at 120 Hz
-  for (int i = 0; i < 10; ++i) slow.follow(goal, 0.1f, 0.5f);             // 1 s at 10 Hz
-  const float expected = 10.0f * (1.0f - std::exp(-2.0f));                 // 1 s = 2 tau
+  for (int i = 0; i < 10; ++i) slow.follow(goal, 0.1f, 0.5f);            // 1 s at 10 Hz
+  const float expected = 10.0f * (1.0f - std::exp(-2.0f));               // 1 s = 2 tau
   EXPECT_NEAR(fast.target.x, expected, 1e-3f);
   EXPECT_NEAR(slow.target.x, expected, 1e-3f);
 }

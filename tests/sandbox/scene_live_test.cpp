@@ -1,7 +1,7 @@
 // Live swimming paced by the wall clock and background speed measurement: the non-GL
 // machinery behind the sandbox's tank and panels (stage 2's background run: tests/brain).
-#include <chrono>
 #include <gtest/gtest.h>
+#include <chrono>
 #include <thread>
 
 #include "brain/path.h"
@@ -20,7 +20,7 @@ TEST(LiveCreature, StepsAsManyFixedStepsAsTheWallClockAsks) {
   EXPECT_EQ(live.advance(0.5, 1.0, 1000), 50);   // dt = 0.01 s
   EXPECT_EQ(live.advance(0.004, 1.0, 1000), 0);  // less than a step: carried over
   EXPECT_EQ(live.advance(0.006, 1.0, 1000), 1);
-  EXPECT_EQ(live.advance(0.1, 2.0, 1000), 20);   // double speed
+  EXPECT_EQ(live.advance(0.1, 2.0, 1000), 20);  // double speed
   EXPECT_NEAR(live.sim_time(), 0.71, 1e-9);
   // A stall does not make the next frames catch up: the excess beyond the budget is dropped.
   EXPECT_EQ(live.advance(10.0, 1.0, 40), 40);
@@ -52,7 +52,7 @@ TEST(LiveCreature, FollowingShowsThePathAndATargetAheadAndRestartsAtTheEnd) {
   live.fill(scene, false);
   ASSERT_EQ(scene.path.points.size(), 2u);
   EXPECT_TRUE(scene.has_target);
-  EXPECT_GT(scene.target.x, 0.0f);  // ahead along the path
+  EXPECT_GT(scene.target.x, 0.0f);               // ahead along the path
   EXPECT_NEAR(live.path_distance(), 0.0, 0.05);  // placed on the start
   // A 1 m path is done within 60 s of swimming; then it starts over.
   for (int i = 0; i < 600 && live.restarts() == 0; ++i) live.advance(0.1, 1.0, 1000);

@@ -1,6 +1,6 @@
 // Colours, baked textures, decorations and scenery: the pure parts of the look.
-#include <cmath>
 #include <gtest/gtest.h>
+#include <cmath>
 #include <glm/geometric.hpp>
 
 #include "scene/decorations.h"
@@ -65,8 +65,7 @@ TEST(Procedural, TexturesTileAcrossTheirEdges) {
 
   const Texture2D sand = bake_sand(64, 5);
   for (int ch : {0, 3})
-    EXPECT_LT(column_diff(sand.texels, 64, 4, 63, 0, ch),
-              3.0 * column_diff(sand.texels, 64, 4, 30, 31, ch) + 2.0);
+    EXPECT_LT(column_diff(sand.texels, 64, 4, 63, 0, ch), 3.0 * column_diff(sand.texels, 64, 4, 30, 31, ch) + 2.0);
   for (size_t i = 1; i < sand.texels.size(); i += 4) EXPECT_GT(sand.texels[i], 160);  // normals up
 
   const Texture3D c = bake_caustics(64, 4, 4, 9);
@@ -77,8 +76,8 @@ TEST(Procedural, TexturesTileAcrossTheirEdges) {
     if (v > 150) ++bright;
     if (v < 60) ++dark;
   }
-  EXPECT_GT(bright, 0);                        // filaments
-  EXPECT_GT(dark, int(c.texels.size()) / 3);   // and mostly dark cells between them
+  EXPECT_GT(bright, 0);                       // filaments
+  EXPECT_GT(dark, int(c.texels.size()) / 3);  // and mostly dark cells between them
 }
 
 TEST(Decorations, SegmentsAndFramesAreExact) {
@@ -109,7 +108,7 @@ TEST(Decorations, PathHandlesAndTargetMarker) {
   s.floor_y = -2;
   out.clear();
   append_decorations(s, &out);
-  EXPECT_EQ(out.size(), 2u + 3u + 2u);  // segments, handles, target and its line to the sand
+  EXPECT_EQ(out.size(), 2u + 3u + 2u);      // segments, handles, target and its line to the sand
   EXPECT_GT(out[4].radius, out[3].radius);  // the highlighted handle is larger
   for (const SceneCapsule& c : out) EXPECT_EQ(c.creature, -1);
 }
@@ -126,8 +125,7 @@ TEST(TankDecor, DeterministicClearOfThePathAndInsideTheRadius) {
   for (const SceneCapsule& c : a) {
     EXPECT_EQ(c.creature, -1);
     EXPECT_LT(std::hypot(c.centre.x - 1.0f, c.centre.z - 1.0f), ds.radius + 2.0f);
-    for (const glm::vec3& p : clear)
-      EXPECT_GT(std::hypot(c.centre.x - p.x, c.centre.z - p.z), ds.keep_clear - 1.5f);
+    for (const glm::vec3& p : clear) EXPECT_GT(std::hypot(c.centre.x - p.x, c.centre.z - p.z), ds.keep_clear - 1.5f);
     EXPECT_GT(c.centre.y, -2.0f - c.radius);  // on the sand, not under it
     EXPECT_LT(c.centre.y, -2.0f + 2.0f);      // and low: never up at swimming depth
   }

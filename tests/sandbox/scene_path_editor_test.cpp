@@ -1,8 +1,8 @@
 // Sketching and editing paths with mouse events, without a window.
 #include "scene/path_editor.h"
 
-#include <cmath>
 #include <gtest/gtest.h>
+#include <cmath>
 #include <limits>
 
 namespace evo {

@@ -1,9 +1,9 @@
 // The GL-free parts of follow the pointer, the race and the demo's wandering target: the pick
 // on the water, the target follower paced like the tank, the lanes, and the simulation thread.
-#include <cmath>
-#include <thread>
 #include <gtest/gtest.h>
+#include <cmath>
 #include <glm/geometric.hpp>
+#include <thread>
 
 #include "brain/path.h"
 #include "core/error.h"
@@ -86,7 +86,7 @@ TEST(WanderingTarget, StaysInItsDiscUnderItsSpeedAtItsHeightAndIsSeeded) {
   EXPECT_GT(farthest, 1.5);  // it wanders: an hour covers most of the disc
   EXPECT_LE(fastest, 0.5 * (1.0 + 1e-6));
   EXPECT_GT(fastest, 0.2);
-  EXPECT_GT(apart, 1.0);     // another seed, another wander
+  EXPECT_GT(apart, 1.0);  // another seed, another wander
 }
 
 TEST(PointerSwim, TheBundledBrainSwimsToATargetAFewBodyLengthsAwayAndFollowsItWhenItMoves) {

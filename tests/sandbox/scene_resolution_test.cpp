@@ -1,9 +1,9 @@
 // The dynamic-resolution policy: frame times in, render scale out.
 #include "scene/resolution_governor.h"
 
+#include <gtest/gtest.h>
 #include <cmath>
 #include <functional>
-#include <gtest/gtest.h>
 #include <memory>
 #include <set>
 #include <vector>
@@ -116,8 +116,7 @@ TEST(ResolutionGovernor, AStepUpThatFailsIsRetriedEverLessOften) {
   }
   ASSERT_GE(tries.size(), 3u);
   EXPECT_LE(tries.size(), 6u);
-  for (size_t k = 2; k < tries.size(); ++k)
-    EXPECT_GE(tries[k] - tries[k - 1], tries[k - 1] - tries[k - 2]) << k;
+  for (size_t k = 2; k < tries.size(); ++k) EXPECT_GE(tries[k] - tries[k - 1], tries[k - 1] - tries[k - 2]) << k;
   EXPECT_LT(double(at_high) / double(s.size()), 0.03);
   EXPECT_FLOAT_EQ(s.back(), 0.4f);
 }

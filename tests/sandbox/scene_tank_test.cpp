@@ -1,9 +1,9 @@
 // The generation in the tank, apart from GL: lanes that keep bodies apart, the pointer's ray
 // against capsules, and the swimmers replaced when a new generation arrives.
+#include <gtest/gtest.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <gtest/gtest.h>
 #include <thread>
 
 #include <glm/geometric.hpp>
@@ -137,9 +137,9 @@ TEST(Picking, ThePointerFindsTheNearestCreatureAndSeesThroughScenery) {
   s.creatures.resize(2);
   s.capsules.push_back(segment_capsule({-1, 0, -3}, {1, 0, -3}, 0.3f, glm::vec3(1), 0.0f));  // far
   s.capsules.back().creature = 0;
-  s.capsules.push_back(segment_capsule({-1, 0, 0}, {1, 0, 0}, 0.3f, glm::vec3(1), 0.0f));    // near
+  s.capsules.push_back(segment_capsule({-1, 0, 0}, {1, 0, 0}, 0.3f, glm::vec3(1), 0.0f));  // near
   s.capsules.back().creature = 1;
-  s.capsules.push_back(segment_capsule({-1, 0, 2}, {1, 0, 2}, 0.5f, glm::vec3(1), 0.0f));    // weed
+  s.capsules.push_back(segment_capsule({-1, 0, 2}, {1, 0, 2}, 0.5f, glm::vec3(1), 0.0f));  // weed
   s.capsules.back().creature = -1;
   float d = 0.0f;
   EXPECT_EQ(pick_creature(ray({0, 0, 5}, {0, 0, -1}), s, &d), 1);
@@ -239,7 +239,7 @@ TEST(TankSwimmers, ANewGenerationReplacesTheOldAndThoseStillInItSwimOn) {
   EXPECT_EQ(f.members[0].id, 9u);
   EXPECT_EQ(f.members[1].id, 1u);
   EXPECT_EQ(f.members[2].id, 10u);
-  EXPECT_EQ(f.members[1].rank, 1);        // the new rank
+  EXPECT_EQ(f.members[1].rank, 1);                // the new rank
   EXPECT_NEAR(f.members[0].sim_time, 0.5, 1e-9);  // fresh, warmed up
   EXPECT_NEAR(f.members[1].sim_time, 1.5, 1e-9);  // went on
   EXPECT_EQ(f.members[1].lane, 1);

@@ -1,8 +1,8 @@
 // Which capsule ends meet the water (open_end_fractions), from the rest pose's geometry.
 #include "sim/body_plan.h"
 
-#include <cmath>
 #include <gtest/gtest.h>
+#include <cmath>
 
 namespace evo {
 namespace {

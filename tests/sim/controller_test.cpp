@@ -1,8 +1,8 @@
 // The piecewise-sinusoidal controller (Shim & Kim 2005, §4, Fig. 4; docs/physics.md, Motors).
 #include "sim/controller.h"
 
-#include <cmath>
 #include <gtest/gtest.h>
+#include <cmath>
 
 #include "core/rng.h"
 
@@ -53,8 +53,8 @@ TEST(Controller, IsPeriodicAndContinuousWithZeroSlopeAtKnots) {
     for (int k = 0; k <= n; ++k) {
       const double t = k * D / n, h = 1e-7;
       const double left = controller_value(c, t - h, D), right = controller_value(c, t + h, D);
-      EXPECT_NEAR(left, right, 1e-6);                                    // continuous, also at t = D
-      EXPECT_NEAR((right - controller_value(c, t, D)) / h, 0.0, 1e-4);   // flat at the knot
+      EXPECT_NEAR(left, right, 1e-6);                                   // continuous, also at t = D
+      EXPECT_NEAR((right - controller_value(c, t, D)) / h, 0.0, 1e-4);  // flat at the knot
     }
   }
 }

@@ -2,9 +2,9 @@
 // docs/physics.md, Drag).
 #include "sim/drag.h"
 
+#include <gtest/gtest.h>
 #include <cmath>
 #include <functional>
-#include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
 namespace evo {
@@ -22,8 +22,8 @@ double integrate(const std::function<double(double)>& f, double a, double b, int
 
 TEST(Drag, AreaAlongAndAcrossAxis) {
   const CapsuleShape c{0.2, 0.6};
-  EXPECT_DOUBLE_EQ(drag_area(c, 0.0), kPi * 0.04);                 // end-on: a disc
-  EXPECT_DOUBLE_EQ(drag_area(c, 1.0), 2 * 0.2 * 0.6 + kPi * 0.04); // side-on: rectangle + disc
+  EXPECT_DOUBLE_EQ(drag_area(c, 0.0), kPi * 0.04);                  // end-on: a disc
+  EXPECT_DOUBLE_EQ(drag_area(c, 1.0), 2 * 0.2 * 0.6 + kPi * 0.04);  // side-on: rectangle + disc
 }
 
 TEST(Drag, PaperForceOpposesVelocityWithProjectedArea) {
@@ -60,7 +60,8 @@ TEST(Drag, OpenEndsAlongTheAxisIsRoundedNosePlusSkinFriction) {
   const glm::dvec3 axis(0, 0, 1);
   // A lone capsule: its leading hemisphere's pressure and friction on all its skin (side and
   // two hemispheres, 2πRL + 4πR²), in the paper's ρ A |v| v convention.
-  const double lone = kRho * (kNosePressure * kPi * R * R + kSkinFriction * (2 * kPi * R * L + 4 * kPi * R * R)) * u * u;
+  const double lone =
+      kRho * (kNosePressure * kPi * R * R + kSkinFriction * (2 * kPi * R * L + 4 * kPi * R * R)) * u * u;
   for (double dir : {1.0, -1.0}) {
     const glm::dvec3 f = drag_force_open_ends(c, axis, dir * u * axis, kRho);
     EXPECT_NEAR(f.z, -dir * lone, 1e-12 * lone);
@@ -70,7 +71,8 @@ TEST(Drag, OpenEndsAlongTheAxisIsRoundedNosePlusSkinFriction) {
   EXPECT_GT(glm::length(drag_force_crossflow(c, axis, u * axis, kRho)), 3.0 * lone);
   // Across the axis a lone capsule feels what the other models give.
   const glm::dvec3 side_on(0, -u, 0);
-  EXPECT_NEAR(glm::length(drag_force_open_ends(c, axis, side_on, kRho) - drag_force(c, axis, side_on, kRho)), 0.0, 1e-9);
+  EXPECT_NEAR(glm::length(drag_force_open_ends(c, axis, side_on, kRho) - drag_force(c, axis, side_on, kRho)), 0.0,
+              1e-9);
   // A middle link of a chain, both ends inside its neighbours: friction on its side only,
   // either way, and across the axis just the rectangle 2RL.
   const CapsuleShape inner{R, L, 0.0, 0.0};
@@ -82,7 +84,8 @@ TEST(Drag, OpenEndsAlongTheAxisIsRoundedNosePlusSkinFriction) {
   // end leads.
   const CapsuleShape head{R, L, 0.0, 1.0};
   const double skin = kSkinFriction * (2 * kPi * R * L + 2 * kPi * R * R);
-  EXPECT_NEAR(drag_force_open_ends(head, axis, u * axis, kRho).z, -kRho * (kNosePressure * kPi * R * R + skin) * u * u, 1e-9);
+  EXPECT_NEAR(drag_force_open_ends(head, axis, u * axis, kRho).z, -kRho * (kNosePressure * kPi * R * R + skin) * u * u,
+              1e-9);
   EXPECT_NEAR(drag_force_open_ends(head, axis, -u * axis, kRho).z, kRho * skin * u * u, 1e-9);
 }
 
@@ -101,8 +104,9 @@ TEST(Drag, TransverseTorqueIsTheSliceIntegral) {
 TEST(Drag, CapTorqueIsHalfDiscAtItsCentroid) {
   const CapsuleShape c{0.3, 0.4};
   // The centroid of a half-disc of radius R lies 4R/(3π) from its diameter.
-  const double centroid = integrate([&](double y) { return y * 2 * std::sqrt(c.radius * c.radius - y * y); }, 0, c.radius) /
-                          (kPi * c.radius * c.radius / 2);
+  const double centroid =
+      integrate([&](double y) { return y * 2 * std::sqrt(c.radius * c.radius - y * y); }, 0, c.radius) /
+      (kPi * c.radius * c.radius / 2);
   EXPECT_NEAR(centroid, 4 * c.radius / (3 * kPi), 1e-6);
   const double d = c.length / 2 + centroid;
   const double one_cap = d * kRho * (kPi * c.radius * c.radius / 2) * d * d;  // arm × force
@@ -114,7 +118,8 @@ TEST(Drag, CapTorqueIsHalfDiscAtItsCentroid) {
 
 TEST(Drag, AxialTorqueIsTheStripIntegral) {
   const CapsuleShape c{0.2, 0.5};
-  const double strips = 2 * kRho * (c.length + 2 * c.radius) * integrate([](double r) { return r * r * r; }, 0, c.radius);
+  const double strips =
+      2 * kRho * (c.length + 2 * c.radius) * integrate([](double r) { return r * r * r; }, 0, c.radius);
   EXPECT_NEAR(drag_torque_axial(c, kRho), strips, 1e-6 * strips);
 }
 

@@ -1,10 +1,10 @@
 // What muscle physics (Physics::Muscle) guarantees, against the holes evolution found in the
 // servo physics: reflected limbs move as mirror images, drag never adds energy, muscles stay
 // within their power, and a finer time step swims the same (docs/physics.md).
-#include <cmath>
 #include <gtest/gtest.h>
-#include <glm/geometric.hpp>
 #include <ode/ode.h>
+#include <cmath>
+#include <glm/geometric.hpp>
 
 #include "core/rng.h"
 #include "sim/swimmer.h"
@@ -32,8 +32,14 @@ BodyPlan reflected_universal_pair() {
   root.radius = 0.15;
   root.start = {0, 0, -0.4};
   plan.parts.push_back(root);
-  auto rz = [](double a) { return glm::dmat3(glm::dvec3(std::cos(a), std::sin(a), 0), glm::dvec3(-std::sin(a), std::cos(a), 0), glm::dvec3(0, 0, 1)); };
-  auto ry = [](double a) { return glm::dmat3(glm::dvec3(std::cos(a), 0, -std::sin(a)), glm::dvec3(0, 1, 0), glm::dvec3(std::sin(a), 0, std::cos(a))); };
+  auto rz = [](double a) {
+    return glm::dmat3(glm::dvec3(std::cos(a), std::sin(a), 0), glm::dvec3(-std::sin(a), std::cos(a), 0),
+                      glm::dvec3(0, 0, 1));
+  };
+  auto ry = [](double a) {
+    return glm::dmat3(glm::dvec3(std::cos(a), 0, -std::sin(a)), glm::dvec3(0, 1, 0),
+                      glm::dvec3(std::sin(a), 0, std::cos(a)));
+  };
   const glm::dmat3 m(glm::dvec3(1, 0, 0), glm::dvec3(0, -1, 0), glm::dvec3(0, 0, 1));
   const glm::dmat3 rel = rz(1.3) * ry(1.1) * rz(0.4);
   for (int side : {1, -1}) {
@@ -122,7 +128,8 @@ TEST(MusclePhysics, AFreeCapsuleNeverSpeedsUpFromDrag) {
       cfg.drag_model = water;
       Swimmer s(plan, cfg);
       const double v0 = rng.uniform(0.1, 40.0);
-      const glm::dvec3 dir = glm::normalize(glm::dvec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)) + 1e-3);
+      const glm::dvec3 dir =
+          glm::normalize(glm::dvec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)) + 1e-3);
       s.set_part_velocity(0, v0 * dir, glm::dvec3(rng.uniform(-20, 20), rng.uniform(-20, 20), rng.uniform(-20, 20)));
       double last = speed(s, 0);
       for (int i = 0; i < 100; ++i) {
@@ -293,7 +300,7 @@ TEST(Muscle, ThePowerLimitCapsTheTorqueOfFastStrokes) {
   m.max_speed = 30.0;
   EXPECT_DOUBLE_EQ(available_torque(m, 0.0, 0.0), 1000.0);
   EXPECT_DOUBLE_EQ(available_torque(m, 1.0, 0.0), 1000.0 * force_velocity(1.0, 30.0));  // strength binds
-  EXPECT_DOUBLE_EQ(available_torque(m, 10.0, 0.0), 200.0);                               // power binds
+  EXPECT_DOUBLE_EQ(available_torque(m, 10.0, 0.0), 200.0);                              // power binds
   for (double w = 0.5; w < 30.0; w += 0.5) EXPECT_LE(available_torque(m, w, 0.0) * w, 2000.0 * (1 + 1e-12));
   // A joint turning faster than its command (lagging where ω* crosses zero) is bounded at its
   // own speed: no unbounded torque near ω* = 0.

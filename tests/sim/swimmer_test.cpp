@@ -2,11 +2,11 @@
 // blow-up reports, self-collision, determinism.
 #include "sim/swimmer.h"
 
+#include <gtest/gtest.h>
+#include <ode/ode.h>
 #include <cmath>
 #include <cstring>
-#include <gtest/gtest.h>
 #include <glm/geometric.hpp>
-#include <ode/ode.h>
 
 #include "sim/drag.h"
 #include "sim/ode_context.h"
@@ -27,9 +27,7 @@ BodyPlan single_capsule(double radius, double length) {
   return plan;
 }
 
-TEST(Swimmer, OdeIsDoublePrecision) {
-  EXPECT_NE(std::strstr(ode_configuration(), "ODE_double_precision"), nullptr);
-}
+TEST(Swimmer, OdeIsDoublePrecision) { EXPECT_NE(std::strstr(ode_configuration(), "ODE_double_precision"), nullptr); }
 
 // A constant push F reaches the speed where drag balances it: ρ A v² = F.
 double terminal_speed(const glm::dvec3& push, DragModel model) {
@@ -73,8 +71,8 @@ TEST(Swimmer, StiffDragStopsButNeverReversesInOneStep) {
     Swimmer slow(single_capsule(R, L), cfg);
     slow.set_part_velocity(0, {0.5, 0, 0}, {0, 0, 0});
     slow.step();
-    const double area = physics == Physics::Servo ? 2 * R * L + kPi * R * R
-                                                  : kSideOnCylinder * 2 * R * L + kSideOnSphere * kPi * R * R;
+    const double area =
+        physics == Physics::Servo ? 2 * R * L + kPi * R * R : kSideOnCylinder * 2 * R * L + kSideOnSphere * kPi * R * R;
     const double loss = kWaterDensity * area * 0.25 * 0.01 / capsule_mass(R, L);
     EXPECT_NEAR(slow.part(0).velocity.x, 0.5 - loss, 1e-12);
   }
@@ -285,7 +283,8 @@ TEST(Swimmer, SelfCollisionKeepsNonAdjacentPartsApart) {
       s.step();
       const PartState a = s.part(1), b = s.part(2);
       const glm::dvec3 ha = a.rotation[2] * (plan.parts[1].length / 2), hb = b.rotation[2] * (plan.parts[2].length / 2);
-      const double d = segment_distance(a.position - ha, a.position + ha, b.position - hb, b.position + hb, nullptr, nullptr);
+      const double d =
+          segment_distance(a.position - ha, a.position + ha, b.position - hb, b.position + hb, nullptr, nullptr);
       gap = std::min(gap, d - plan.parts[1].radius - plan.parts[2].radius);
     }
     return gap;
@@ -298,9 +297,9 @@ TEST(Swimmer, SegmentDistanceMatchesHandCases) {
   glm::dvec3 a, b;
   EXPECT_NEAR(segment_distance({0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}, {0.5, 2, 0}, &a, &b), 1.0, 1e-12);
   EXPECT_NEAR(a.x, 0.5, 1e-12);
-  EXPECT_NEAR(segment_distance({0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}, &a, &b), 1.0, 1e-12);  // collinear
+  EXPECT_NEAR(segment_distance({0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}, &a, &b), 1.0, 1e-12);       // collinear
   EXPECT_NEAR(segment_distance({0, 0, 0}, {0, 0, 1}, {-1, 0, 0.5}, {1, 0, 0.5}, &a, &b), 0.0, 1e-12);  // crossing
-  EXPECT_NEAR(segment_distance({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, &a, &b), 1.0, 1e-12);  // parallel
+  EXPECT_NEAR(segment_distance({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, &a, &b), 1.0, 1e-12);       // parallel
 }
 
 }  // namespace
