@@ -2,16 +2,19 @@
 // (muscle physics, the default water)? A grid of 1296 chains, none of them evolved, so the
 // figures bound what the physics allows rather than what a search found (docs/physics.md,
 // What the physics allows).
-//   build/release/chain_ceiling_bench            (about 25 s on one core)
+//   build/release/chain_ceiling_bench [WATER] [DT]   (about 25 s on one core)
+// WATER is any water name (sim/sim_config.h; default: the default water), DT the time step.
 // Prints the fastest chain, the fastest with its joints in step, and for each speed the chain
 // with the lowest cost of transport that reaches it.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <vector>
 
 #include "evolve/swim_fitness.h"
 #include "sim/body_plan.h"
+#include "sim/sim_config.h"
 
 namespace evo {
 namespace {
@@ -63,8 +66,14 @@ void print(const char* what, const Result& r) {
 }  // namespace
 }  // namespace evo
 
-int main() {
+int main(int argc, char** argv) {
   using namespace evo;
+  SimConfig sim;
+  if (argc > 1 && !parse_drag_model(argv[1], &sim.drag_model)) {
+    std::fprintf(stderr, "chain_ceiling_bench: water \"%s\" is not %s\n", argv[1], drag_model_choices().c_str());
+    return 2;
+  }
+  if (argc > 2) sim.dt = std::atof(argv[2]);
   std::vector<Result> results;
   for (int n : {5, 7, 10})
     for (double l : {0.2, 0.35})
@@ -74,18 +83,18 @@ int main() {
             for (double d : {0.3, 0.5, 0.8})
               for (double lag : {0.0, -0.1, -0.2, -0.3, 0.1, 0.2}) {
                 const Chain c{n, l, r, amp, growth, d, lag};
-                const SwimReport s = measure_swim(body(c), kSpeedReportSeconds);
+                const SwimReport s = measure_swim(body(c), kSpeedReportSeconds, sim);
                 if (!s.blew_up) results.push_back({c, s});
               }
-  std::printf("%zu chains swam %.0f s from rest (muscle physics, the default water)\n", results.size(),
-              kSpeedReportSeconds);
+  std::printf("%zu chains swam %.0f s from rest (muscle physics, water \"%s\", dt %g s)\n", results.size(),
+              kSpeedReportSeconds, drag_model_name(sim.drag_model), sim.dt);
   auto faster = [](const Result& a, const Result& b) { return a.swim.speed_bl_per_s < b.swim.speed_bl_per_s; };
   print("fastest", *std::max_element(results.begin(), results.end(), faster));
   std::vector<Result> in_step;
   for (const Result& r : results)
     if (r.chain.lag == 0.0) in_step.push_back(r);
   if (!in_step.empty()) print("fastest in step", *std::max_element(in_step.begin(), in_step.end(), faster));
-  for (double v : {0.1, 0.2, 0.3, 0.4, 0.5, 0.6}) {
+  for (double v : {0.2, 0.4, 0.6, 0.8, 1.0, 1.25, 1.5}) {
     const Result* best = nullptr;
     for (const Result& r : results)
       if (r.swim.speed_bl_per_s >= v && (!best || r.swim.cost_of_transport < best->swim.cost_of_transport)) best = &r;

@@ -32,7 +32,7 @@ Command add_swim(CLI::App& root) {
                   "Time step, s (default 0.01, the one evolution uses); a finer step\n"
                   "checks that the speed belongs to the swimmer, not to the integrator")
       ->check(finite_range(1e-5, 0.02));
-  add_drag_option(app, o->drag, /*servo_era=*/true);
+  add_drag_option(app, o->drag, /*older=*/true);
   app->add_flag("--json", o->json, "Print one JSON object instead of text");
   return {app, [o, app] {
             const Creature c = load_creature(o->creature);

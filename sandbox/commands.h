@@ -54,21 +54,22 @@ inline CLI::Validator finite_range(double lo, double hi) {
       description.str());
 }
 
-// --drag water|paper: the water model a stage-1 run evolves in (SimConfig::drag_model).
-// `servo_era` also offers the two waters of servo-era files (swim measures those creatures).
-inline void add_drag_option(CLI::App* app, DragModel& drag, bool servo_era = false) {
+// --drag reactive|paper: the water model a stage-1 run evolves in (SimConfig::drag_model).
+// `older` also offers the waters of older files (swim measures those creatures).
+inline void add_drag_option(CLI::App* app, DragModel& drag, bool older = false) {
   std::vector<std::string> names;
   for (DragModel d : kWaters) names.push_back(drag_model_name(d));
-  if (servo_era)
-    for (DragModel d : {DragModel::CrossFlow, DragModel::OpenEnds}) names.push_back(drag_model_name(d));
+  if (older)
+    for (DragModel d : kOlderWaters) names.push_back(drag_model_name(d));
   app->add_option_function<std::string>(
          "--drag", [&drag](const std::string& name) { parse_drag_model(name, &drag); },
-         std::string("Water model: water (the default: cross-flow drag with measured coefficients,\n"
-                     "a side-on cylinder, rounded open ends and skin friction) or paper (Shim & Kim's\n"
-                     "force, always straight against the motion)") +
-             (servo_era
-                  ? "; crossflow and open-ends for servo-era files.\nA creature swims in its own unless this is given"
-                  : ". Creatures remember theirs"))
+         std::string("Water model: reactive (the default: cross-flow drag with measured coefficients,\n"
+                     "a side-on cylinder, rounded open ends and skin friction, plus the thrust of the\n"
+                     "water shed at trailing ends, Lighthill 1971) or paper (Shim & Kim's force,\n"
+                     "always straight against the motion)") +
+             (older ? "; water (drag only), crossflow and open-ends for older files.\n"
+                      "A creature swims in its own unless this is given"
+                    : ". Creatures remember theirs"))
       ->check(CLI::IsMember(names));
 }
 

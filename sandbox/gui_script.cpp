@@ -1,8 +1,10 @@
 #include "gui_script.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -276,9 +278,10 @@ void Script::inject(App& app, ImGuiIO& io) {
       if (!compare(v, s.args[1], number(s.args[2])))
         fail(s, "expected " + s.args[0] + " " + s.args[1] + " " + s.args[2] + ", got " + std::to_string(v));
       else next();
-    } else if (s.op == "set" && s.args[0] == "water") {  // a name: water or paper
+    } else if (s.op == "set" && s.args[0] == "water") {  // a name of kWaters: reactive or paper
       DragModel water = app.settings.trial.sim.drag_model;
-      if (!parse_drag_model(s.args[1], &water) || (water != DragModel::Water && water != DragModel::Paper))
+      if (!parse_drag_model(s.args[1], &water) ||
+          std::find(std::begin(kWaters), std::end(kWaters), water) == std::end(kWaters))
         throw std::invalid_argument("unknown water " + s.args[1] + " (" + water_choices() + ")");
       app.settings.trial.sim.drag_model = water;
       next();

@@ -26,7 +26,7 @@ struct EvolutionSnapshot {
   std::vector<GenerationStats> history;
   // The run's physics and water (settings.trial.sim): its creatures swim in them wherever shown.
   Physics physics = Physics::Muscle;
-  DragModel drag = DragModel::Water;
+  DragModel drag = DragModel::Reactive;
 };
 
 // Fills s.rank from s.population (selection's order; removed individuals get -1).

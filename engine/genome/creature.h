@@ -28,7 +28,7 @@ struct Creature {
   // so every simulation of this creature (swim, train, follow, export, the sandbox) uses them.
   // A file without a "physics" field is servo-era (its water then defaults to crossflow).
   Physics physics = Physics::Muscle;
-  DragModel drag = DragModel::Water;
+  DragModel drag = DragModel::Reactive;
 };
 
 // The simulation settings a creature swims in: the defaults, in its physics and water.

@@ -288,7 +288,8 @@ Creature creature_from_json_text(const std::string& text, const std::string& sou
   c.name = r.string(doc, "name", "");
   c.fitness = r.number(doc, "fitness", "");
   // A file without "physics" was bred under the servo physics, and one without "drag" in its
-  // default water then, crossflow: such files swim exactly as they were bred (docs/formats.md).
+  // default water then, crossflow; a muscle file without "drag" in the drag-only water, before
+  // the reactive one: such files swim exactly as they were bred (docs/formats.md).
   c.physics = Physics::Servo;
   c.drag = DragModel::CrossFlow;
   if (doc.contains("physics")) {
@@ -302,8 +303,8 @@ Creature creature_from_json_text(const std::string& text, const std::string& sou
     const bool servo_era = c.drag == DragModel::CrossFlow || c.drag == DragModel::OpenEnds;
     if (c.physics == Physics::Muscle && servo_era)
       r.fail("drag", in_quotes(drag) + " is a servo-era water; muscle physics swims in " + water_choices());
-    if (c.physics == Physics::Servo && c.drag == DragModel::Water)
-      r.fail("drag", "\"water\" needs \"physics\": \"muscle\"");
+    if (c.physics == Physics::Servo && (c.drag == DragModel::Water || c.drag == DragModel::Reactive))
+      r.fail("drag", in_quotes(drag) + " needs \"physics\": \"muscle\"");
   }
   c.genome = read_genome(r, r.field(doc, "genome", ""));
   // Brains are optional: a stage-1 creature has none yet.

@@ -67,11 +67,27 @@ glm::dvec3 drag_torque_coefficients_water(const CapsuleShape& c, double rho) {
   return {t, t, z};
 }
 
-glm::dvec3 dissipative_force(const glm::dvec3& f, const glm::dvec3& v, double mass, double dt) {
-  const glm::dvec3 dv = f * (dt / mass);
+double wake_added_mass(const CapsuleShape& c, double open_share, double rho) {
+  return rho * kPi * c.radius * c.radius * open_share;
+}
+
+glm::dvec3 wake_force(double added_mass, const glm::dvec3& outward, const glm::dvec3& v_end) {
+  const double along = glm::dot(v_end, outward);
+  if (!(along < 0.0) || added_mass <= 0.0) return glm::dvec3(0.0);
+  const glm::dvec3 vn = v_end - along * outward;
+  return added_mass * (along * vn - 0.5 * glm::dot(vn, vn) * outward);
+}
+
+double dissipative_share(const glm::dvec3& dv, const glm::dvec3& v) {
   const double along = glm::dot(v, dv), dv2 = glm::dot(dv, dv);
-  if (!(along < 0.0) || dv2 <= 0.0) return glm::dvec3(0.0);
-  return f * std::min(1.0, -along / dv2);
+  if (!(along < 0.0) || dv2 <= 0.0) return 0.0;
+  return std::min(1.0, -along / dv2);
+}
+
+glm::dvec3 dissipative_force(const glm::dvec3& f, const glm::dvec3& v, double mass, double dt) {
+  const double s = dissipative_share(f * (dt / mass), v);
+  if (s <= 0.0) return glm::dvec3(0.0);
+  return f * s;
 }
 
 double dissipative_torque(double t, double w, double inertia, double dt) {

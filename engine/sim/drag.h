@@ -92,6 +92,27 @@ glm::dvec3 drag_torque_coefficients(const CapsuleShape& c, double rho);
 // (the paper's pressure term on the axial section would be right for a paddle, not a cylinder).
 glm::dvec3 drag_torque_coefficients_water(const CapsuleShape& c, double rho);
 
+// The water's inertia at a trailing end (DragModel::Reactive), from Lighthill's elongated-body
+// theory (Lighthill 1971, Large-amplitude elongated-body theory of fish locomotion, Proc. R.
+// Soc. B 179:125). A slender body carries with it the water beside it: per unit length,
+// momentum m w, with m = ρπR² the added mass of a circular section and w the section's
+// velocity across the axis. Where the body's motion leaves the water behind an end (the end
+// trails), that momentum is shed into the wake, and the body feels the reaction
+//   F = m [ (V·e) V_n - ½ |V_n|² e ]      when V·e < 0, else 0,
+// V the end's velocity, e the axis pointing out of the body there, V_n = V - (V·e) e; m is
+// scaled by the end's open share (an end inside a neighbour sheds nothing). For a wave passing
+// down a tail swimming at U its mean is Lighthill's thrust ½ m (h_t² - U² h_x²) at the tail,
+// which is where a fish's thrust comes from: resistive drag alone caps a chain of capsules near
+// 0.7 BL/s (docs/physics.md, What the physics allows). Its power on the end is
+//   F·V = ½ m |V_n|² (V·e) <= 0:
+// it never adds energy (the energy goes into the wake). A leading end sheds nothing.
+// The added-mass term of the same theory, -d/dt ∫ m w ds along the body, is left out: over a
+// periodic stroke it averages to zero (it shapes the recoil, not the mean thrust), and explicit
+// in time an added mass as large as the part's own (a neutrally buoyant cylinder's lateral added
+// mass is its mass) is not stable at dt 0.01.
+double wake_added_mass(const CapsuleShape& c, double open_share, double rho);  // m = ρπR² × open
+glm::dvec3 wake_force(double added_mass, const glm::dvec3& outward, const glm::dvec3& v_end);
+
 // Energy guard (Physics::Muscle): drag may only slow a body, whatever the velocity it was
 // computed from (the mid-step prediction can point the other way after a hard deceleration).
 // The velocity change it causes alone, Δ = F dt / m, is scaled by s in [0, 1] so that
@@ -99,6 +120,10 @@ glm::dvec3 drag_torque_coefficients_water(const CapsuleShape& c, double rho);
 // force never has a component along v and never more than stops the body along Δ within
 // the step, so |v + sΔ| <= |v|: no kinetic energy from drag.
 glm::dvec3 dissipative_force(const glm::dvec3& f, const glm::dvec3& v, double mass, double dt);
+// The same for a change of velocity `dv` of a point moving at `v` (a force applied off the centre
+// of mass moves its point by the sum of the linear and the turning parts): the factor s in [0, 1]
+// that keeps |v + s dv| <= |v|, 0 when dv does not oppose v.
+double dissipative_share(const glm::dvec3& dv, const glm::dvec3& v);
 // The same about one principal axis: torque t on spin w with moment of inertia `inertia`.
 double dissipative_torque(double t, double w, double inertia, double dt);
 

@@ -5,7 +5,8 @@
 namespace evo {
 
 namespace {
-constexpr DragModel kAllDragModels[] = {DragModel::Water, DragModel::Paper, DragModel::CrossFlow, DragModel::OpenEnds};
+constexpr DragModel kAllDragModels[] = {DragModel::Reactive, DragModel::Paper, DragModel::Water, DragModel::CrossFlow,
+                                        DragModel::OpenEnds};
 
 template <size_t N>
 std::string quoted_list(const DragModel (&models)[N]) {
@@ -22,6 +23,7 @@ const char* drag_model_name(DragModel m) {
     case DragModel::CrossFlow: return "crossflow";
     case DragModel::OpenEnds: return "open-ends";
     case DragModel::Water: return "water";
+    case DragModel::Reactive: return "reactive";
   }
   return "water";
 }

@@ -32,18 +32,21 @@ enum class DragModel : uint8_t {
   Paper,      // F = -ρ (2RL sinθ + πR²)|v| v, always opposite v (Shim & Kim §5)
   CrossFlow,  // servo-era: normal and axial parts dragged separately, paper's areas
   OpenEnds,   // servo-era: cross-flow, ends inside a neighbour meet no water
-  Water,      // cross-flow with measured coefficients both ways (drag.h): the default
+  Water,      // cross-flow with measured coefficients both ways (drag.h); muscle files before Reactive
+  Reactive,   // Water plus the wake's reaction at trailing ends (Lighthill 1971; drag.h): the default
 };
 
 // The waters a new run may choose, the default first: the UI's list and --drag's choices.
-// CrossFlow and OpenEnds remain only so that servo-era files swim as they were bred.
-inline constexpr DragModel kWaters[] = {DragModel::Water, DragModel::Paper};
+inline constexpr DragModel kWaters[] = {DragModel::Reactive, DragModel::Paper};
+// Waters kept only so that older files swim as they were bred: Water (muscle files before the
+// wake's reaction), CrossFlow and OpenEnds (servo-era files). `swim --drag` still offers them.
+inline constexpr DragModel kOlderWaters[] = {DragModel::Water, DragModel::CrossFlow, DragModel::OpenEnds};
 
-// Names used on the command line and in files: "water", "paper", "crossflow", "open-ends".
+// Names used on the command line and in files: "reactive", "water", "paper", "crossflow", "open-ends".
 const char* drag_model_name(DragModel m);
 // The model called `name` (any of the four); false (and *m unchanged) for an unknown name.
 bool parse_drag_model(const std::string& name, DragModel* m);
-// The names of kWaters for an error message: "water" or "paper".
+// The names of kWaters for an error message: "reactive" or "paper".
 std::string water_choices();
 // Every name parse_drag_model knows, for an error message about a file.
 std::string drag_model_choices();
@@ -58,7 +61,7 @@ struct SimConfig {
   double dt = 0.01;
   double water_density = kWaterDensity;
   Physics physics = Physics::Muscle;
-  DragModel drag_model = DragModel::Water;
+  DragModel drag_model = DragModel::Reactive;
   Stepper stepper = Stepper::Step;
   int quick_iterations = 20;
   // Capsules that are not parent and child push each other apart, so limbs do not pass

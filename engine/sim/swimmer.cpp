@@ -116,7 +116,8 @@ Swimmer::Swimmer(const BodyPlan& plan, const SimConfig& config)
   shapes_.resize(parts.size());
   for (size_t i = 0; i < parts.size(); ++i) shapes_[i] = CapsuleShape{parts[i].radius, parts[i].length};
   // Paper and crossflow count every end open; the other two know which ends meet the water.
-  if (config_.drag_model == DragModel::OpenEnds || config_.drag_model == DragModel::Water) {
+  const DragModel water = config_.drag_model;
+  if (water == DragModel::OpenEnds || water == DragModel::Water || water == DragModel::Reactive) {
     const auto open = open_end_fractions(plan_);
     for (size_t i = 0; i < parts.size(); ++i) {
       shapes_[i].start_open = open[i][0];
@@ -125,7 +126,7 @@ Swimmer::Swimmer(const BodyPlan& plan, const SimConfig& config)
   }
   torque_coefficients_.resize(parts.size());
   for (size_t i = 0; i < parts.size(); ++i)
-    torque_coefficients_[i] = config_.drag_model == DragModel::Water
+    torque_coefficients_[i] = water == DragModel::Water || water == DragModel::Reactive
                                   ? drag_torque_coefficients_water(shapes_[i], config_.water_density)
                                   : drag_torque_coefficients(shapes_[i], config_.water_density);
   const bool muscles = config_.physics == Physics::Muscle;
@@ -392,7 +393,8 @@ void Swimmer::apply_drag(bool restart) {
       case DragModel::Paper: f = drag_force(shape, rot[2], v_mid, rho); break;
       case DragModel::CrossFlow: f = drag_force_crossflow(shape, rot[2], v_mid, rho); break;
       case DragModel::OpenEnds: f = drag_force_open_ends(shape, rot[2], v_mid, rho); break;
-      case DragModel::Water: f = drag_force_water(shape, rot[2], v_mid, rho); break;
+      case DragModel::Water:
+      case DragModel::Reactive: f = drag_force_water(shape, rot[2], v_mid, rho); break;
     }
     const glm::dvec3 w_local = glm::transpose(rot) * w;
     const glm::dvec3 w_mid_local = glm::transpose(rot) * w_mid;
@@ -410,6 +412,35 @@ void Swimmer::apply_drag(bool restart) {
     }
     dBodyAddForce(b, f.x, f.y, f.z);
     dBodyAddRelTorque(b, t.x, t.y, t.z);
+    if (config_.drag_model == DragModel::Reactive) apply_wake(i, rot, v_mid, w_mid, v, w);
+  }
+}
+
+// The wake's reaction at each open end that trails (wake_force, sim/drag.h), applied at the end
+// of the capsule's cylinder, where its full section ends and the water leaves it. Like the drag
+// it is computed from the predicted mid-step velocities and guarded so that it can only slow
+// the end's point at its current velocity (dissipative_share on the point's velocity change,
+// linear and turning parts together), so it never adds energy whatever the step.
+void Swimmer::apply_wake(size_t i, const glm::dmat3& rot, const glm::dvec3& v_mid, const glm::dvec3& w_mid,
+                         const glm::dvec3& v, const glm::dvec3& w) {
+  dBodyID b = ode_->bodies[i];
+  const CapsuleShape& shape = shapes_[i];
+  const glm::dvec3 centre = to_glm(dBodyGetPosition(b));
+  const double open[2] = {shape.start_open, shape.end_open};
+  for (int e = 0; e < 2; ++e) {
+    const glm::dvec3 outward = e == 0 ? -rot[2] : rot[2];
+    const glm::dvec3 arm = outward * (0.5 * shape.length);
+    const double m = wake_added_mass(shape, open[e], config_.water_density);
+    glm::dvec3 f = wake_force(m, outward, v_mid + glm::cross(w_mid, arm));
+    if (f == glm::dvec3(0.0)) continue;
+    // The point's velocity change from f alone over the step: f/m plus (I⁻¹ (arm × f)) × arm,
+    // with I diagonal in the capsule's frame.
+    const glm::dvec3 torque_local = glm::transpose(rot) * glm::cross(arm, f);
+    const glm::dvec3 spin_local = torque_local / inertia_[i];
+    const glm::dvec3 dv = (f / masses_[i] + glm::cross(rot * spin_local, arm)) * config_.dt;
+    f *= dissipative_share(dv, v + glm::cross(w, arm));
+    const glm::dvec3 at = centre + arm;
+    dBodyAddForceAtPos(b, f.x, f.y, f.z, at.x, at.y, at.z);
   }
 }
 

@@ -86,6 +86,8 @@ class Swimmer {
  private:
   struct Ode;
   void apply_drag(bool restart);
+  void apply_wake(size_t i, const glm::dmat3& rot, const glm::dvec3& v_mid, const glm::dvec3& w_mid,
+                  const glm::dvec3& v, const glm::dvec3& w);
   void make_muscles();
   void make_contact_pairs();
   void apply_muscles();

@@ -31,9 +31,13 @@ EvolutionState run(const EvolutionSettings& s, int threads) {
 // unchanged by it (old files and checkpoints evolve exactly as they did).
 constexpr uint64_t kServoPopulationHash = 9031537297351062200ull;
 constexpr uint64_t kServoBestBits = 4602372957345342927ull;  // best fitness 0.48302125784865...
-// Muscle physics in the default water.
-constexpr uint64_t kRecordedPopulationHash = 3812561633844568101ull;
-constexpr uint64_t kRecordedBestBits = 4598964197441606966ull;
+// Muscle physics in the drag-only water: the values recorded before the reactive water existed,
+// unchanged by it.
+constexpr uint64_t kWaterPopulationHash = 3812561633844568101ull;
+constexpr uint64_t kWaterBestBits = 4598964197441606966ull;
+// Muscle physics in the default water, reactive.
+constexpr uint64_t kRecordedPopulationHash = 7506496701455930354ull;
+constexpr uint64_t kRecordedBestBits = 4608476692184542244ull;  // best fitness 1.28738642233180...
 
 uint64_t bits(double x) {
   uint64_t b;
@@ -69,6 +73,11 @@ TEST(Determinism, AFixedSeedGivesTheRecordedPopulation) {
   const EvolutionState st = run(small_settings(12, 3, 150), 2);
   EXPECT_EQ(population_hash(st.population), kRecordedPopulationHash);
   EXPECT_EQ(bits(st.history.back().best), kRecordedBestBits) << st.history.back().best;
+  EvolutionSettings water = small_settings(12, 3, 150);
+  water.trial.sim.drag_model = DragModel::Water;
+  const EvolutionState drag_only = run(water, 2);
+  EXPECT_EQ(population_hash(drag_only.population), kWaterPopulationHash);
+  EXPECT_EQ(bits(drag_only.history.back().best), kWaterBestBits) << drag_only.history.back().best;
   EvolutionSettings servo = small_settings(12, 3, 150);
   servo.trial.sim.physics = Physics::Servo;
   servo.trial.sim.drag_model = DragModel::CrossFlow;
@@ -252,7 +261,7 @@ TEST(Evolution, BadCheckpointsGiveOneLineErrors) {
   expect_error(replace("\n  \"steps\": 50", "\n  \"steps\": \"many\""), "settings.steps: expected an integer");
   expect_error(replace("\"id\": 0", "\"id\": -4"), "population[0].id: expected a non-negative integer");
   expect_error(replace("\"stepper\": \"step\"", "\"stepper\": \"rk4\""), "settings.sim.stepper");
-  expect_error(replace_in_settings("\"drag\": \"water\"", "\"drag\": \"syrup\""),
+  expect_error(replace_in_settings("\"drag\": \"reactive\"", "\"drag\": \"syrup\""),
                "settings.sim.drag: \"syrup\" is not");
   expect_error(replace_in_settings("\"physics\": \"muscle\"", "\"physics\": \"steam\""),
                "settings.sim.physics: \"steam\" is not");

@@ -172,13 +172,18 @@ Genome recursive_eel(double copy_phase) {
 // Why the wave gene exists (docs/genome.md): copies of one node beat in step, a standing wave
 // that pushes the water back and forth, while a wave running down the tail pushes it backwards.
 TEST(SwimFitness, ARecursiveTailCarryingAWaveSwimsFarFasterThanOneBeatingInStep) {
-  const SwimReport in_step = measure_swim(expand(recursive_eel(0.0)), 10.0);
-  const SwimReport wave = measure_swim(expand(recursive_eel(0.8)), 10.0);  // a fifth of a period a copy
-  ASSERT_FALSE(in_step.blew_up);
-  ASSERT_FALSE(wave.blew_up);
-  // Measured: 0.005 BL/s in step, 0.50 with the wave.
-  EXPECT_LT(in_step.speed_bl_per_s, 0.05);
-  EXPECT_GT(wave.speed_bl_per_s, 0.4);
+  for (DragModel water : {DragModel::Water, DragModel::Reactive}) {
+    SimConfig sim;
+    sim.drag_model = water;
+    const SwimReport in_step = measure_swim(expand(recursive_eel(0.0)), 10.0, sim);
+    const SwimReport wave = measure_swim(expand(recursive_eel(0.8)), 10.0, sim);  // a fifth of a period a copy
+    ASSERT_FALSE(in_step.blew_up);
+    ASSERT_FALSE(wave.blew_up);
+    // Measured: drag-only water 0.005 BL/s in step, 0.50 with the wave; reactive 0.12 in step (a
+    // flapping tip sheds the wake too) and 1.20 with the wave.
+    EXPECT_GT(wave.speed_bl_per_s, 0.4) << drag_model_name(water);
+    EXPECT_GT(wave.speed_bl_per_s, 8.0 * in_step.speed_bl_per_s) << drag_model_name(water);
+  }
 }
 
 }  // namespace

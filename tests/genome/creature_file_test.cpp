@@ -143,14 +143,19 @@ TEST(CreatureFile, ABrainsLayoutIsKeptAndAbsentMeansThePapers) {
 TEST(CreatureFile, ThePhysicsAndWaterItWasBredInAreKept) {
   Creature c = sample_creature();
   EXPECT_EQ(c.physics, Physics::Muscle);
-  EXPECT_EQ(c.drag, DragModel::Water);
-  const Json doc = Json::parse(creature_to_json_text(c));
+  EXPECT_EQ(c.drag, DragModel::Reactive);
+  Json doc = Json::parse(creature_to_json_text(c));
   EXPECT_EQ(doc["physics"], "muscle");
-  EXPECT_EQ(doc["drag"], "water");
-  c.drag = DragModel::Paper;
-  const Creature back = creature_from_json_text(creature_to_json_text(c), kFile);
-  EXPECT_EQ(back.physics, Physics::Muscle);
-  EXPECT_EQ(back.drag, DragModel::Paper);
+  EXPECT_EQ(doc["drag"], "reactive");
+  for (DragModel water : {DragModel::Paper, DragModel::Water}) {
+    c.drag = water;
+    const Creature back = creature_from_json_text(creature_to_json_text(c), kFile);
+    EXPECT_EQ(back.physics, Physics::Muscle);
+    EXPECT_EQ(back.drag, water);
+  }
+  // A muscle-era file without a water was bred in the drag-only water, before the reactive one.
+  doc.erase("drag");
+  EXPECT_EQ(creature_from_json_text(doc.dump(), kFile).drag, DragModel::Water);
 }
 
 TEST(CreatureFile, AFileWithoutAPhysicsStampIsServoEraAndIsWrittenBackAsItWas) {
@@ -357,7 +362,7 @@ TEST(CreatureFileErrors, Brains) {
 
 TEST(CreatureFileErrors, UnknownWater) {
   expect_error([](Json& d) { d["drag"] = "honey"; },
-               "drag: \"honey\" is not \"water\", \"paper\", \"crossflow\" or \"open-ends\"");
+               "drag: \"honey\" is not \"reactive\", \"paper\", \"water\", \"crossflow\" or \"open-ends\"");
   expect_error([](Json& d) { d["drag"] = 2; }, "drag: must be a string");
 }
 
@@ -369,6 +374,12 @@ TEST(CreatureFileErrors, WatersAndPhysicsThatDoNotGoTogether) {
         d["drag"] = "water";
       },
       "drag: \"water\" needs \"physics\": \"muscle\"");
+  expect_error(
+      [](Json& d) {
+        d["physics"] = "servo";
+        d["drag"] = "reactive";
+      },
+      "drag: \"reactive\" needs \"physics\": \"muscle\"");
   expect_error([](Json& d) { d["physics"] = "steam"; }, "physics: \"steam\" is not \"muscle\" or \"servo\"");
 }
 

@@ -100,7 +100,7 @@ TEST(EvolveCommand, TheDragModelIsChosenOnceAndKeptOnResume) {
   r = run("swim --seconds 1 --json --creature " + c + "/best.creature.json");
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_EQ(nlohmann::json::parse(r.out)["drag"].get<std::string>(), "paper");
-  r = run("evolve --generations 2 --drag water --resume --out " + c);
+  r = run("evolve --generations 2 --drag reactive --resume --out " + c);
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.out.find("settings.sim.drag: paper in the checkpoint"), std::string::npos) << r.out;
   EXPECT_EQ(run("evolve --generations 2 --drag paper --resume --out " + c).code, 0);

@@ -94,7 +94,9 @@ TEST(SpeedMeter, EachRequestSwimsInItsOwnWaterAndForgetStartsAfresh) {
   open.physics = Physics::Servo;
   open.drag_model = DragModel::OpenEnds;
   ASSERT_TRUE(meter.get(1) && meter.get(2));
-  EXPECT_EQ(meter.get(1)->speed_m_per_s, measure_swim(expand(g), 2.0).speed_m_per_s);
+  SimConfig water;
+  water.drag_model = DragModel::Water;
+  EXPECT_EQ(meter.get(1)->speed_m_per_s, measure_swim(expand(g), 2.0, water).speed_m_per_s);
   EXPECT_EQ(meter.get(2)->speed_m_per_s, measure_swim(expand(g), 2.0, open).speed_m_per_s);
   EXPECT_NE(meter.get(1)->speed_m_per_s, meter.get(2)->speed_m_per_s);
   // A new run reuses ids for other creatures: forget() drops the old results, and id 1 is

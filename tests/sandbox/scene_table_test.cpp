@@ -136,7 +136,7 @@ TEST(PopulationTable, AfterARunKeepMarksCreaturesForSavingBestFirst) {
   EXPECT_EQ(kept[1].fitness, 1.0);
   EXPECT_EQ(kept[1].genome.nodes.size(), 1u);
   EXPECT_EQ(kept[1].physics, Physics::Muscle);  // the snapshot's
-  EXPECT_EQ(kept[1].drag, DragModel::Water);
+  EXPECT_EQ(kept[1].drag, SimConfig{}.drag_model);
   // Unkeep clears the mark; discarding a kept one drops it from the kept list too.
   edited = edit_population(*edited, 10, PopulationEdit::Unkeep);
   ASSERT_NE(edited, nullptr);

@@ -7,6 +7,8 @@
 #include <functional>
 #include <glm/geometric.hpp>
 
+#include "core/rng.h"
+
 namespace evo {
 namespace {
 
@@ -193,6 +195,68 @@ TEST(WaterDrag, TheEnergyGuardOnlyEverSlowsABody) {
   EXPECT_EQ(dissipative_torque(-3.0, 2.0, 1.5, dt), -3.0);
   EXPECT_EQ(dissipative_torque(3.0, 2.0, 1.5, dt), 0.0);
   EXPECT_NEAR(dissipative_torque(-1e6, 2.0, 1.5, dt) * dt / 1.5, -2.0, 1e-12);
+}
+
+TEST(WakeDrag, ALeadingEndShedsNothingAndATrailingEndTheLighthillReaction) {
+  const CapsuleShape c{0.1, 0.4};
+  const double m = wake_added_mass(c, 1.0, kRho);
+  EXPECT_NEAR(m, kRho * kPi * 0.01, 1e-12);
+  EXPECT_NEAR(wake_added_mass(c, 0.25, kRho), 0.25 * m, 1e-12);  // a quarter of the end open
+  const glm::dvec3 e(0, 0, 1);                                   // the end's outward axis
+  // Moving out through the end (it leads): nothing is shed, whatever the sideways motion.
+  EXPECT_EQ(wake_force(m, e, {0.7, -0.3, 0.5}), glm::dvec3(0.0));
+  EXPECT_EQ(wake_force(m, e, {0.7, -0.3, 0.0}), glm::dvec3(0.0));  // purely sideways: no passing flow
+  // Trailing at u = 2 m/s with w = 0.5 m/s across: F = m [(V·e) V_n - ½ w² e].
+  const glm::dvec3 f = wake_force(m, e, {0.5, 0, -2});
+  EXPECT_NEAR(f.x, m * -2.0 * 0.5, 1e-12);  // against the sideways motion, as the shed momentum's reaction
+  EXPECT_NEAR(f.y, 0.0, 1e-12);
+  EXPECT_NEAR(f.z, -0.5 * m * 0.25, 1e-12);  // into the body: the pressure part of the thrust
+}
+
+TEST(WakeDrag, ItsMeanIsLighthillsThrustOfAWavingTail) {
+  // A tail tip swimming along -z at U (its end, +z, trails) and waving in x as h(t) = a sin(ωt)
+  // with slope h_x(t) = b sin(ωt + φ): the tip's velocity across the water is w = h_t - U h_x
+  // and Lighthill's mean thrust is ½ m <h_t² - U² h_x²> (small amplitude, Lighthill 1971).
+  const double m = 31.4, U = 1.2, a = 0.15, b = 0.4, om = 2 * kPi / 0.5, phi = -1.1;
+  const int n = 20000;
+  double thrust = 0.0, lighthill = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double t = (i + 0.5) / n * 0.5;
+    const double ht = a * om * std::cos(om * t), hx = b * std::sin(om * t + phi);
+    // Tangent towards the head t̂ = (-h_x, 0, -1)/|.|, so the outward axis is e = -t̂.
+    const glm::dvec3 e = glm::normalize(glm::dvec3(hx, 0, 1));
+    const glm::dvec3 v(ht, 0, -U);
+    thrust += -wake_force(m, e, v).z;  // along the swimming direction, -z
+    lighthill += 0.5 * m * (ht * ht - U * U * hx * hx);
+  }
+  thrust /= n;
+  lighthill /= n;
+  EXPECT_GT(lighthill, 1.0);                         // this wave pushes the tail forward
+  EXPECT_NEAR(thrust, lighthill, 0.03 * lighthill);  // equal to first order in the slope (b = 0.4)
+}
+
+TEST(WakeDrag, ItsPowerIsTheEnergyShedIntoTheWakeAndNeverPositive) {
+  Rng rng(5);
+  for (int i = 0; i < 10000; ++i) {
+    const glm::dvec3 e = glm::normalize(glm::dvec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)) + 1e-3);
+    const glm::dvec3 v = glm::dvec3(rng.uniform(-9, 9), rng.uniform(-9, 9), rng.uniform(-9, 9));
+    const double m = rng.uniform(0.0, 300.0);
+    const glm::dvec3 f = wake_force(m, e, v);
+    const double along = glm::dot(v, e);
+    const glm::dvec3 vn = v - along * e;
+    const double shed = along < 0.0 ? 0.5 * m * glm::dot(vn, vn) * along : 0.0;  // ½ m w² (V·e)
+    EXPECT_NEAR(glm::dot(f, v), shed, 1e-9 * (1.0 + std::abs(shed)));
+    EXPECT_LE(glm::dot(f, v), 1e-12);
+  }
+}
+
+TEST(WakeDrag, ThePointGuardNeverLetsAPointSpeedUp) {
+  const glm::dvec3 v(1, 2, -1);
+  EXPECT_EQ(dissipative_share(-0.1 * v, v), 1.0);                 // a small slowing change passes whole
+  EXPECT_EQ(dissipative_share(0.1 * v, v), 0.0);                  // a speeding one not at all
+  EXPECT_NEAR(dissipative_share(-3.0 * v, v), 1.0 / 3.0, 1e-15);  // a reversing one only stops it
+  const glm::dvec3 side(2, -1, 0);                                // across v: refused
+  EXPECT_EQ(dissipative_share(side, v), 0.0);
 }
 
 }  // namespace
