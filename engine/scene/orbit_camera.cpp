@@ -36,11 +36,23 @@ void OrbitCamera::zoom(float notches) {
 
 void OrbitCamera::follow(const glm::vec3& point, float dt, float tau) {
   const float a = tau > 0.0f ? 1.0f - std::exp(-std::max(dt, 0.0f) / tau) : 1.0f;
-  target += (point - target) * a;
+  if (has_followed_ && dt > 0.0f) {
+    const glm::vec3 v = (point - followed_) / dt;
+    if (glm::length(v) > kMaxFollowSpeed) followed_speed_ = glm::vec3(0.0f);
+    else followed_speed_ += (v - followed_speed_) * a;
+  }
+  followed_ = point;
+  has_followed_ = true;
+  // The lead that leaves a steady mover exactly centred at this frame rate: dt (1 - a) / a
+  // (tau as dt -> 0).
+  const float lead = a > 0.0f ? std::max(dt, 0.0f) * (1.0f - a) / a : 0.0f;
+  target += (point + followed_speed_ * lead - target) * a;
 }
 
 void OrbitCamera::frame(const glm::vec3& point, float radius) {
   target = point;
+  has_followed_ = false;
+  followed_speed_ = glm::vec3(0.0f);
   // The sphere fits the vertical field of view with a 40 per cent margin.
   distance = std::clamp(1.4f * radius / std::sin(0.5f * fov_y), kMinDistance, kMaxDistance);
 }

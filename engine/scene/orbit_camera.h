@@ -37,13 +37,22 @@ class OrbitCamera {
   // One wheel notch zooms by 12 per cent; positive notches move closer.
   void zoom(float notches);
   // Glides the target towards `point`: exponential smoothing with time constant tau seconds,
-  // so the follow speed does not depend on the frame rate.
+  // so the follow speed does not depend on the frame rate. It aims ahead by the point's
+  // smoothed velocity times about tau, which cancels the smoothing's lag behind a steady swimmer
+  // (without it a creature at 7.5 m/s ran 2.6 m ahead of the target, out of the frame); a
+  // jump faster than kMaxFollowSpeed (another creature, a wrap) restarts the estimate.
   void follow(const glm::vec3& point, float dt, float tau = 0.35f);
+  static constexpr float kMaxFollowSpeed = 30.0f;  // m/s
   // Moves the target and sets the distance so a sphere of `radius` around `point` fits.
   void frame(const glm::vec3& point, float radius);
 
   // The ray through pixel (px, py) of a width x height viewport, py downward from the top.
   Ray pixel_ray(float px, float py, float width, float height) const;
+
+ private:
+  glm::vec3 followed_{0.0f};        // the point follow() saw last
+  glm::vec3 followed_speed_{0.0f};  // its smoothed velocity, m/s
+  bool has_followed_ = false;
 };
 
 // Where the ray meets the horizontal plane y = height; false when it runs parallel or away.

@@ -76,6 +76,23 @@ TEST(OrbitCamera, FollowIsExponentialAndIndependentOfTheFrameRate) {
   EXPECT_NEAR(slow.target.x, expected, 1e-3f);
 }
 
+TEST(OrbitCamera, FollowKeepsUpWithASteadySwimmerAndRestartsAfterAJump) {
+  OrbitCamera cam;
+  glm::vec3 p{0.0f};
+  for (int i = 0; i < 300; ++i) {  // 5 s at 60 Hz, 7.5 m/s along x
+    p.x += 7.5f / 60.0f;
+    cam.follow(p, 1.0f / 60.0f);
+  }
+  // Plain smoothing would trail by v tau = 2.6 m; aiming ahead leaves the lag of the velocity's
+  // own smoothing, gone after 5 s.
+  EXPECT_NEAR(cam.target.x, p.x, 0.05f);
+  // A jump (the creature wraps to the tank's far end) is not taken for a speed.
+  const glm::vec3 far{-20.0f, 0.0f, 0.0f};
+  cam.follow(far, 1.0f / 60.0f);
+  for (int i = 0; i < 240; ++i) cam.follow(far, 1.0f / 60.0f);
+  EXPECT_NEAR(cam.target.x, far.x, 0.05f);
+}
+
 TEST(OrbitCamera, FrameFitsTheSphereInTheFieldOfView) {
   OrbitCamera cam;
   cam.frame({1, 2, 3}, 2.0f);
