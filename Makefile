@@ -26,7 +26,7 @@ test: build
 
 # The window tests are left out under the sanitizers (EVQ_GUI=OFF): Mesa and Xlib are not
 # instrumented and report allocations of their own as leaks. The sandbox's panel logic
-# (tests/sandbox) still runs.
+# (tests/app) still runs.
 test-asan: deps
 	cmake -S . -B $(ASAN_BUILD) $(GEN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEVQ_SANITIZE=ON -DEVQ_BENCH=OFF -DEVQ_GUI=OFF
 	cmake --build $(ASAN_BUILD) -j $(JOBS)

@@ -12,24 +12,24 @@
 #include <thread>
 #include <vector>
 
+#include "app/frame_stats.h"
+#include "app/live_creature.h"
+#include "app/path_editor.h"
+#include "app/path_race.h"
+#include "app/pointer_swim.h"
+#include "app/population_table.h"
+#include "app/resolution_governor.h"
+#include "app/sim_thread.h"
+#include "app/speed_meter.h"
+#include "app/tank_generation.h"
 #include "brain/path.h"
 #include "brain/training_run.h"
 #include "evolve/evolution_run.h"
 #include "genome/creature.h"
 #include "gui.h"
 #include "render/renderer.h"
-#include "scene/frame_stats.h"
-#include "scene/live_creature.h"
 #include "scene/orbit_camera.h"
-#include "scene/path_editor.h"
-#include "scene/path_race.h"
-#include "scene/pointer_swim.h"
-#include "scene/population_table.h"
-#include "scene/resolution_governor.h"
 #include "scene/scene.h"
-#include "scene/sim_thread.h"
-#include "scene/speed_meter.h"
-#include "scene/tank_generation.h"
 #include "video/video_writer.h"
 
 struct GLFWwindow;
@@ -286,7 +286,7 @@ bool start_race(App& app);
 void leave_tank_modes(App& app);  // stops both (restart_live then shows the live creature)
 void restart_tank_sim(App& app);  // (re)starts the pointer or race thread for the stage
 void stop_tank_sims(App& app);    // retires both threads, off the render thread
-// The target: where the pointer touches the water at the creature's depth (scene/pointer_pick.h).
+// The target: where the pointer touches the water at the creature's depth (app/pointer_pick.h).
 double pointer_depth(const App& app);
 void set_pointer_target(App& app, const glm::dvec3& target);
 bool pointer_mouse(App& app, bool over_ui);  // true when it took the left button

@@ -2,7 +2,7 @@
 // (the same EvolutionRun as the Evolution panel's, so whatever the tank shows of a run shows
 // here too), its best swimming, a bundled brain following a preset path it never saw, then
 // that brain following the pointer, the pointer moved by a wandering target
-// (scene/wander.h); a caption says what is happening. --demo-loops N ends it after N loops,
+// (app/wander.h); a caption says what is happening. --demo-loops N ends it after N loops,
 // --demo-seconds S sets each phase's length. Each loop replaces what the last one made, so
 // memory stays flat (tests/render/gui_pointer_test.cpp measures it).
 #include <GLFW/glfw3.h>
@@ -15,11 +15,11 @@
 #include <fstream>
 #include <optional>
 
+#include "app/wander.h"
 #include "core/error.h"
 #include "genome/creature_file.h"
 #include "genome/expand.h"
 #include "gui_app.h"
-#include "scene/wander.h"
 
 namespace evo::gui {
 

@@ -1,4 +1,4 @@
-// Two behaviours of the Stages panel that simulate on their own threads (scene/sim_thread.h):
+// Two behaviours of the Stages panel that simulate on their own threads (app/sim_thread.h):
 // follow the pointer (the creature on stage chases where the pointer touches the water) and
 // the race (every brain of the creature on stage follows the path, each in its own lane).
 #include <imgui.h>
@@ -9,10 +9,10 @@
 
 #include <glm/geometric.hpp>
 
+#include "app/pointer_pick.h"
 #include "core/error.h"
 #include "genome/expand.h"
 #include "gui_app.h"
-#include "scene/pointer_pick.h"
 
 namespace evo::gui {
 

@@ -227,7 +227,7 @@ void Script::inject(App& app, ImGuiIO& io) {
     } else if (s.op == "point_floor") {
       // A click on the water, through the mouse like a user's: the world point X, Z (metres
       // from the camera's target) at the pointer's depth is projected to a pixel, hovered,
-      // pressed and released; the tank picks it back (scene/pointer_pick.h).
+      // pressed and released; the tank picks it back (app/pointer_pick.h).
       if (phase_ == 0)
         point_ = glm::vec3(app.camera.target.x + float(number(s.args[0])), float(pointer_depth(app)),
                            app.camera.target.z + float(number(s.args[1])));

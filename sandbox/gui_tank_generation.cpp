@@ -1,5 +1,5 @@
 // The generation in the tank: the best of the generation shown swimming together in lanes
-// (scene/tank_generation.h steps them on a thread of its own), their tooltips, and a click
+// (app/tank_generation.h steps them on a thread of its own), their tooltips, and a click
 // that selects one as its Population row does.
 #include <imgui.h>
 

@@ -22,7 +22,7 @@ struct RenderSettings {
   // The 3D scene is drawn at this fraction of the window's resolution, then scaled up (the
   // UI stays sharp). 1 on a GPU; Mesa's software renderer pays per pixel, and at 0.5 shades a
   // quarter of them. Renderer() picks the default from GL_RENDERER; EVQ_RENDER_SCALE overrides
-  // it. The sandbox lowers it under load (scene/resolution_governor.h) unless the variable is set.
+  // it. The sandbox lowers it under load (app/resolution_governor.h) unless the variable is set.
   float render_scale = 1.0f;
   bool particles = true;
   int particle_count = 1200;

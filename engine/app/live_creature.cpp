@@ -1,4 +1,4 @@
-#include "scene/live_creature.h"
+#include "app/live_creature.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,9 +1,9 @@
-#include "scene/resolution_governor.h"
+#include "app/resolution_governor.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "scene/frame_stats.h"
+#include "app/frame_stats.h"
 
 namespace evo {
 

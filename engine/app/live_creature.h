@@ -9,12 +9,12 @@
 
 #include <glm/vec3.hpp>
 
+#include "app/step_clock.h"
 #include "brain/follow.h"
 #include "brain/network.h"
 #include "brain/path.h"
 #include "scene/fill.h"
 #include "scene/scene.h"
-#include "scene/step_clock.h"
 #include "sim/body_plan.h"
 #include "sim/swimmer.h"
 

@@ -1,5 +1,5 @@
 // Sketching and editing paths with mouse events, without a window.
-#include "scene/path_editor.h"
+#include "app/path_editor.h"
 
 #include <gtest/gtest.h>
 #include <cmath>

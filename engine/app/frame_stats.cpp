@@ -1,4 +1,4 @@
-#include "scene/frame_stats.h"
+#include "app/frame_stats.h"
 
 #include <algorithm>
 #include <cmath>

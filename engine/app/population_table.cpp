@@ -1,4 +1,4 @@
-#include "scene/population_table.h"
+#include "app/population_table.h"
 
 #include <algorithm>
 

@@ -1,5 +1,5 @@
 // The dynamic-resolution policy: frame times in, render scale out.
-#include "scene/resolution_governor.h"
+#include "app/resolution_governor.h"
 
 #include <gtest/gtest.h>
 #include <cmath>

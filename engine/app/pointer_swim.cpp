@@ -1,4 +1,4 @@
-#include "scene/pointer_swim.h"
+#include "app/pointer_swim.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "scene/tank_layout.h"
+#include "app/tank_layout.h"
 
 #include <algorithm>
 #include <cmath>

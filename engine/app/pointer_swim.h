@@ -1,7 +1,7 @@
 #pragma once
 // The creature on stage steered by its brain to a target the user moves (the sandbox's
 // follow-the-pointer mode): a TargetFollower (brain/target_follower.h) paced by the wall
-// clock, run by a SimThread (scene/sim_thread.h) off the render thread. The target may move at
+// clock, run by a SimThread (app/sim_thread.h) off the render thread. The target may move at
 // any moment; the network sees the move from its next cycle on. A swimmer that blows up starts
 // again from where it last was well, heading for the same target.
 #include <cstdint>
@@ -9,13 +9,13 @@
 
 #include <glm/vec3.hpp>
 
+#include "app/step_clock.h"
 #include "brain/follow.h"
 #include "brain/network.h"
 #include "brain/target_follower.h"
 #include "brain/torso.h"
 #include "scene/fill.h"
 #include "scene/scene.h"
-#include "scene/step_clock.h"
 
 namespace evo {
 

@@ -1,13 +1,13 @@
-#include "scene/tank_generation.h"
+#include "app/tank_generation.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <unordered_map>
 
+#include "app/step_clock.h"
 #include "genome/expand.h"
 #include "scene/fill.h"
-#include "scene/step_clock.h"
 #include "sim/ode_context.h"
 #include "sim/swimmer.h"
 

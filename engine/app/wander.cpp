@@ -1,4 +1,4 @@
-#include "scene/wander.h"
+#include "app/wander.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 #pragma once
 // Where a generation swims together in the tank: one lane per creature, parallel to +x (each
-// creature is turned to swim along +x, scene/tank_generation.h), laid out in a grid on the
+// creature is turned to swim along +x, app/tank_generation.h), laid out in a grid on the
 // floor, row by row. A row's lanes are alike, sized from the largest body in that row (so one
 // big body does not spread the whole group), wider and longer than its bounding sphere, so
 // bodies kept inside their lanes never touch; one that reaches a lane's end comes back in at

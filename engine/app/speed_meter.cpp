@@ -1,4 +1,4 @@
-#include "scene/speed_meter.h"
+#include "app/speed_meter.h"
 
 #include "genome/expand.h"
 #include "sim/ode_context.h"

@@ -1,6 +1,6 @@
 #pragma once
 // A generation swimming together in the tank: the best few of a stage-1 snapshot, each in
-// its own lane (scene/tank_layout.h), simulated as stage 1 swims them (straight, their own
+// its own lane (app/tank_layout.h), simulated as stage 1 swims them (straight, their own
 // controllers) on one background thread. The render thread says how much tank time each
 // frame adds (its wall time, or exactly 1 / fps while recording) and only ever takes the
 // latest finished frame of poses (a pointer swap under a lock), never a step.
@@ -17,9 +17,9 @@
 #include <thread>
 #include <vector>
 
+#include "app/tank_layout.h"
 #include "genome/genome.h"
 #include "scene/scene.h"
-#include "scene/tank_layout.h"
 #include "sim/sim_config.h"
 
 namespace evo {

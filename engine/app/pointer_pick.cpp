@@ -1,4 +1,4 @@
-#include "scene/pointer_pick.h"
+#include "app/pointer_pick.h"
 
 #include <glm/geometric.hpp>
 

@@ -1,4 +1,4 @@
-#include "scene/path_race.h"
+#include "app/path_race.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "scene/path_editor.h"
+#include "app/path_editor.h"
 
 #include <algorithm>
 #include <cmath>
