@@ -363,7 +363,8 @@ int run(const Options& options) {
 
       int fb_w = 0, fb_h = 0;
       glfwGetFramebufferSize(window, &fb_w, &fb_h);
-      app->renderer->draw(app->scene, app->camera, fb_w, fb_h);
+      build_drawn_scene(app->scene, app->camera.target, &app->drawn);
+      app->renderer->draw(app->drawn, app->camera, fb_w, fb_h);
       record_frame(*app, false);
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
       record_frame(*app, true);

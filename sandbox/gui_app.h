@@ -28,6 +28,7 @@
 #include "genome/creature.h"
 #include "gui.h"
 #include "render/renderer.h"
+#include "scene/drawn_scene.h"
 #include "scene/orbit_camera.h"
 #include "scene/scene.h"
 #include "video/video_writer.h"
@@ -102,6 +103,7 @@ struct App {
   bool follow_camera = true;
   bool framed = false;  // the camera has been framed on a creature once
   RenderScene scene;
+  DrawnScene drawn;    // what the renderer draws of `scene` this frame (its storage kept)
   double clock = 0.0;  // wall seconds since start
   double frame_dt = 0.0;
   // The tank's clock: what the creatures swim and the water moves by. Each frame advances it by

@@ -11,14 +11,12 @@
 
 #include "core/error.h"
 #include "render/capsule_mesh.h"
-#include "scene/decorations.h"
 #include "scene/procedural.h"
 
 namespace evo {
 
 namespace {
 constexpr int kFloatsPerInstance = 20;      // five vec4 attributes, see capsule_vs.glsl
-constexpr int kMaxCasters = 16;             // matches sand_fs.glsl
 constexpr float kSandRadius = 150.0f;       // m: past the fog (transmittance e^-8 there)
 constexpr GLuint kInstanceAttribute = 2;    // first of the five per-instance attributes
 constexpr float kCoarseBelowPixels = 5.0f;  // a capsule's radius on screen, in scene pixels
@@ -287,30 +285,17 @@ void Renderer::bind_common(const ShaderProgram& p, const glm::mat4& view_proj, c
   glUniform1i(p.uniform("u_sand"), 2);
 }
 
-std::vector<glm::vec3> Renderer::set_near_sand(const RenderScene& scene, const OrbitCamera& camera) {
+std::vector<glm::vec3> Renderer::set_near_sand(const DrawnScene& scene) {
   const ShaderProgram& p = programs_.sand_near;
   std::vector<glm::vec3> circles;
-  // The creatures' capsules nearest the camera's target cast (scenery does not). In a crowd,
-  // only the selected creature's: shadows of the whole group would spread the near patch, and
-  // its 16-caster loop, over most of the sand (on llvmpipe 70 of 110 ms a frame, measured).
-  std::vector<const SceneCapsule*> casters;
-  int only = -1;
-  if (scene.creatures.size() > 1)
-    for (size_t i = 0; i < scene.creatures.size() && only < 0; ++i)
-      if (scene.creatures[i].selected) only = int(i);
-  for (const SceneCapsule& c : scene.capsules)
-    if (c.creature >= 0 && (scene.creatures.size() <= 1 || c.creature == only)) casters.push_back(&c);
-  std::sort(casters.begin(), casters.end(), [&](const SceneCapsule* a, const SceneCapsule* b) {
-    return glm::distance(a->centre, camera.target) < glm::distance(b->centre, camera.target);
-  });
-  const int n = std::min(int(casters.size()), kMaxCasters);
-  std::vector<float> ca(size_t(4 * kMaxCasters), 0.0f), cb(size_t(4 * kMaxCasters), 0.0f);
+  const int n = int(scene.shadow_casters.size());  // chosen by the scene (scene/drawn_scene.h)
+  std::vector<float> ca(size_t(4 * kMaxShadowCasters), 0.0f), cb(size_t(4 * kMaxShadowCasters), 0.0f);
   // One circle on the sand around every shadow: the near patch must cover it.
   glm::vec2 lo(1e30f), hi(-1e30f);
   float reach = 0.0f;
   const glm::vec2 lean = glm::vec2(kSunDirection.x, kSunDirection.z) / kSunDirection.y;
   for (int i = 0; i < n; ++i) {
-    const SceneCapsule& c = *casters[i];
+    const SceneCapsule& c = scene.capsules[size_t(scene.shadow_casters[size_t(i)])];
     const glm::vec3 half = c.rotation[2] * (0.5f * c.length);
     const glm::vec3 ends[2] = {c.centre - half, c.centre + half};
     for (int k = 0; k < 3; ++k) {
@@ -329,8 +314,8 @@ std::vector<glm::vec3> Renderer::set_near_sand(const RenderScene& scene, const O
   const glm::vec2 mid = 0.5f * (lo + hi);
   if (n > 0) circles.emplace_back(mid.x, mid.y, 0.5f * glm::length(hi - lo) + reach);
   glUniform1i(p.uniform("u_caster_count"), n);
-  glUniform4fv(p.uniform("u_caster_a"), kMaxCasters, ca.data());
-  glUniform4fv(p.uniform("u_caster_b"), kMaxCasters, cb.data());
+  glUniform4fv(p.uniform("u_caster_a"), kMaxShadowCasters, ca.data());
+  glUniform4fv(p.uniform("u_caster_b"), kMaxShadowCasters, cb.data());
 
   glm::vec4 ring(0.0f);
   for (const SceneCreature& sc : scene.creatures)
@@ -346,7 +331,7 @@ std::vector<glm::vec3> Renderer::set_near_sand(const RenderScene& scene, const O
   return circles;
 }
 
-void Renderer::draw_capsules(const Lod& lod, const std::vector<SceneCapsule>& capsules, const RenderScene& scene) {
+void Renderer::draw_capsules(const Lod& lod, const std::vector<SceneCapsule>& capsules, const DrawnScene& scene) {
   if (capsules.empty()) return;
   staging_.resize(capsules.size() * kFloatsPerInstance);
   float* f = staging_.data();
@@ -381,7 +366,7 @@ void Renderer::draw_capsules(const Lod& lod, const std::vector<SceneCapsule>& ca
   glDrawElementsInstanced(GL_TRIANGLES, lod.indices, GL_UNSIGNED_INT, nullptr, GLsizei(capsules.size()));
 }
 
-void Renderer::draw(const RenderScene& scene, const OrbitCamera& camera, int width, int height) {
+void Renderer::draw(const DrawnScene& scene, const OrbitCamera& camera, int width, int height) {
   width = std::max(width, 1);
   height = std::max(height, 1);
   const float scale = std::clamp(settings.render_scale, 0.1f, 2.0f);
@@ -430,7 +415,6 @@ void Renderer::draw(const RenderScene& scene, const OrbitCamera& camera, int wid
         scene.creatures.size() > 1 && c.radius * pixels_per_radian < kCoarseBelowPixels * glm::distance(c.centre, eye);
     (c.creature >= 0 && !small ? creatures_ : scenery_).push_back(c);
   }
-  append_decorations(scene, &scenery_);
   bind_common(programs_.capsule, view_proj, eye, scene.time, surface_y);
   draw_capsules(detailed_, creatures_, scene);
   draw_capsules(simple_, scenery_, scene);
@@ -450,7 +434,7 @@ void Renderer::draw(const RenderScene& scene, const OrbitCamera& camera, int wid
   glBindVertexArray(sand_vao_);
   bind_sand(programs_.sand_near);
   glm::ivec4 rect;
-  if (screen_rect(set_near_sand(scene, camera), scene.floor_y, view_proj, width, height, &rect)) {
+  if (screen_rect(set_near_sand(scene), scene.floor_y, view_proj, width, height, &rect)) {
     glEnable(GL_SCISSOR_TEST);
     glScissor(rect.x, rect.y, rect.z, rect.w);
     glDrawElements(GL_TRIANGLES, sand_indices_, GL_UNSIGNED_INT, nullptr);

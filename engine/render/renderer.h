@@ -1,16 +1,17 @@
 #pragma once
-// Draws a RenderScene with OpenGL 3.3 core: the open water (a screen grid), the sand (a disc
-// of rings around the camera), the creatures, scenery, path and target (instanced capsules at
-// two levels of detail) and drifting specks. It only reads the scene; it owns its GL objects
-// and must be created and used with a current context.
+// Draws a finished scene (scene/drawn_scene.h) with OpenGL 3.3 core: the open water (a screen
+// grid), the sand (a disc of rings around the camera) with the shadows the scene chose, the
+// creatures, scenery, path and target (instanced capsules at two levels of detail) and
+// drifting specks. It only draws; it owns its GL objects and must be created and used with a
+// current context.
 #include <string>
 #include <vector>
 
 #include <glm/vec3.hpp>
 
 #include "render/shader.h"
+#include "scene/drawn_scene.h"
 #include "scene/orbit_camera.h"
-#include "scene/scene.h"
 
 namespace evo {
 
@@ -39,7 +40,7 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   // Draws into the default framebuffer, width x height pixels (replacing what was there).
-  void draw(const RenderScene& scene, const OrbitCamera& camera, int width, int height);
+  void draw(const DrawnScene& scene, const OrbitCamera& camera, int width, int height);
   // Recompiles the shaders from disk; on failure keeps the old ones and returns the error.
   std::string reload();
 
@@ -71,8 +72,8 @@ class Renderer {
                    float surface_y) const;
   // Sets the near-sand program's casters and ring (that program in use); returns the circles
   // on the sand (xz centre, radius) outside which they change nothing.
-  std::vector<glm::vec3> set_near_sand(const RenderScene& scene, const OrbitCamera& camera);
-  void draw_capsules(const Lod& lod, const std::vector<SceneCapsule>& capsules, const RenderScene& scene);
+  std::vector<glm::vec3> set_near_sand(const DrawnScene& scene);
+  void draw_capsules(const Lod& lod, const std::vector<SceneCapsule>& capsules, const DrawnScene& scene);
   void ensure_target(int width, int height);
 
   std::string dir_;
