@@ -10,13 +10,15 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/error.h"
+#include "render/capsule_instance.h"
 #include "render/capsule_mesh.h"
+#include "render/grid_mesh.h"
+#include "render/screen_rect.h"
 #include "scene/procedural.h"
 
 namespace evo {
 
 namespace {
-constexpr int kFloatsPerInstance = 20;      // five vec4 attributes, see capsule_vs.glsl
 constexpr float kSandRadius = 150.0f;       // m: past the fog (transmittance e^-8 there)
 constexpr GLuint kInstanceAttribute = 2;    // first of the five per-instance attributes
 constexpr float kCoarseBelowPixels = 5.0f;  // a capsule's radius on screen, in scene pixels
@@ -130,80 +132,17 @@ void upload_grid(const std::vector<float>& v, const std::vector<uint32_t>& idx, 
   glBindVertexArray(0);
 }
 
-// The pixel rectangle of a width x height viewport that holds the circles (xz centre,
-// radius) on the plane y = floor_y as view_proj sees them; false if it is empty. Each circle
-// is taken as a 16-gon around it, whose projection holds the circle's; one reaching behind
-// the camera gives the whole viewport.
-bool screen_rect(const std::vector<glm::vec3>& circles, float floor_y, const glm::mat4& view_proj, int width,
-                 int height, glm::ivec4* rect) {
-  constexpr int kSides = 16;
-  const float out = 1.0f / std::cos(3.14159265f / kSides);  // the 16-gon's corner radius
-  glm::vec2 lo(1e30f), hi(-1e30f);
-  for (const glm::vec3& c : circles)
-    for (int k = 0; k < kSides; ++k) {
-      const float a = 6.2831853f * float(k) / kSides;
-      const glm::vec4 clip =
-          view_proj * glm::vec4(c.x + out * c.z * std::cos(a), floor_y, c.y + out * c.z * std::sin(a), 1.0f);
-      if (clip.w < 1e-3f) {
-        *rect = glm::ivec4(0, 0, width, height);
-        return true;
-      }
-      const glm::vec2 ndc = glm::vec2(clip) / clip.w;
-      lo = glm::min(lo, ndc);
-      hi = glm::max(hi, ndc);
-    }
-  const glm::vec2 size{float(width), float(height)};
-  // A pixel of margin on each side for the rasteriser's rounding.
-  const glm::vec2 a = glm::clamp((lo * 0.5f + 0.5f) * size - 1.0f, glm::vec2(0.0f), size);
-  const glm::vec2 b = glm::clamp((hi * 0.5f + 0.5f) * size + 1.0f, glm::vec2(0.0f), size);
-  const int x0 = int(std::floor(a.x)), y0 = int(std::floor(a.y));
-  const int x1 = int(std::ceil(b.x)), y1 = int(std::ceil(b.y));
-  if (x1 <= x0 || y1 <= y0) return false;
-  *rect = glm::ivec4(x0, y0, x1 - x0, y1 - y0);
-  return true;
-}
-
 }  // namespace
 
 void Renderer::make_grids() {
-  // Open water: 48 x 28 cells over the screen (a vertex every ~2 degrees of view).
-  {
-    const int nx = 48, ny = 28;
-    std::vector<float> v;
-    std::vector<uint32_t> idx;
-    for (int j = 0; j <= ny; ++j)
-      for (int i = 0; i <= nx; ++i) {
-        v.push_back(-1.0f + 2.0f * float(i) / float(nx));
-        v.push_back(-1.0f + 2.0f * float(j) / float(ny));
-      }
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
-        const uint32_t a = uint32_t(j * (nx + 1) + i), b = a + 1, c = a + uint32_t(nx + 1), d = c + 1;
-        idx.insert(idx.end(), {a, b, d, a, d, c});
-      }
-    water_indices_ = GLsizei(idx.size());
-    upload_grid(v, idx, &water_vao_, &water_vbo_, &water_ibo_);
-  }
-  // Sand: 40 rings x 64 spokes, ring radius growing with the square of its index, so a ring
-  // spacing stays a few per cent of the distance from the camera.
-  {
-    const int rings = 40, spokes = 64;
-    std::vector<float> v;
-    std::vector<uint32_t> idx;
-    for (int r = 0; r <= rings; ++r)
-      for (int s = 0; s <= spokes; ++s) {
-        v.push_back(float(r) / float(rings));
-        v.push_back(6.2831853f * float(s) / float(spokes));
-      }
-    for (int r = 0; r < rings; ++r)
-      for (int s = 0; s < spokes; ++s) {
-        const uint32_t a = uint32_t(r * (spokes + 1) + s), b = a + 1;
-        const uint32_t c = a + uint32_t(spokes + 1), d = c + 1;
-        idx.insert(idx.end(), {a, d, b, a, c, d});
-      }
-    sand_indices_ = GLsizei(idx.size());
-    upload_grid(v, idx, &sand_vao_, &sand_vbo_, &sand_ibo_);
-  }
+  // Open water: a vertex every ~2 degrees of view. Sand: ring spacing a few per cent of the
+  // distance from the camera.
+  const GridMesh water = screen_grid(48, 28);
+  water_indices_ = GLsizei(water.indices.size());
+  upload_grid(water.vertices, water.indices, &water_vao_, &water_vbo_, &water_ibo_);
+  const GridMesh sand = disc_grid(40, 64);
+  sand_indices_ = GLsizei(sand.indices.size());
+  upload_grid(sand.vertices, sand.indices, &sand_vao_, &sand_vbo_, &sand_ibo_);
 }
 
 void Renderer::bake_textures() {
@@ -336,16 +275,10 @@ void Renderer::draw_capsules(const Lod& lod, const std::vector<SceneCapsule>& ca
   staging_.resize(capsules.size() * kFloatsPerInstance);
   float* f = staging_.data();
   for (const SceneCapsule& c : capsules) {
-    const glm::vec3 x = c.rotation[0], y = c.rotation[1], z = c.rotation[2];
     // In a crowd the selected creature's rim brightens (capsule_fs.glsl); alone it needs none.
     const bool selected = scene.creatures.size() > 1 && c.creature >= 0 && c.creature < int(scene.creatures.size()) &&
                           scene.creatures[size_t(c.creature)].selected;
-    const float v[kFloatsPerInstance] = {c.centre.x, c.centre.y, c.centre.z, c.radius,
-                                         x.x,        x.y,        x.z,        c.length,
-                                         y.x,        y.y,        y.z,        c.torso ? 1.0f : 0.0f,
-                                         z.x,        z.y,        z.z,        c.emissive,
-                                         c.colour.x, c.colour.y, c.colour.z, selected ? 1.0f : 0.0f};
-    std::copy(v, v + kFloatsPerInstance, f);
+    pack_capsule_instance(c, selected, f);
     f += kFloatsPerInstance;
   }
   glBindVertexArray(lod.vao);

@@ -1,9 +1,11 @@
-// The orbit camera's maths: picking rays, projection, limits, frame-rate independent follow.
+// The orbit camera's maths: the view and projection matrices the renderer draws with, picking
+// rays, limits, frame-rate independent follow.
 #include "scene/orbit_camera.h"
 
 #include <gtest/gtest.h>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 
 namespace evo {
 namespace {
@@ -83,6 +85,53 @@ TEST(OrbitCamera, FrameFitsTheSphereInTheFieldOfView) {
   // The sphere's angular radius seen from the camera stays inside half the field of view.
   EXPECT_LT(std::asin(2.0f / cam.distance), 0.5f * cam.fov_y);
   EXPECT_GT(std::asin(2.0f / cam.distance), 0.5f * 0.5f * cam.fov_y);
+}
+
+TEST(OrbitCamera, ViewIsARigidMotionThatPutsTheTargetStraightAheadLevel) {
+  OrbitCamera cam;
+  cam.target = {1.0f, -0.5f, 2.0f};
+  cam.yaw = 0.0f;
+  cam.pitch = 0.0f;
+  cam.distance = 5.0f;
+  // yaw 0, pitch 0: the eye on +z of the target, looking along -z.
+  EXPECT_LT(glm::distance(cam.eye(), glm::vec3(1.0f, -0.5f, 7.0f)), 1e-5f);
+  cam.yaw = 0.9f;
+  cam.pitch = 0.4f;
+  const glm::mat4 v = cam.view();
+  const glm::mat3 r(v);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(glm::length(r[i]), 1.0f, 1e-5f);
+    EXPECT_NEAR(glm::dot(r[i], r[(i + 1) % 3]), 0.0f, 1e-5f);
+  }
+  EXPECT_NEAR(glm::determinant(r), 1.0f, 1e-5f);  // a rotation, no mirror
+  const glm::vec4 eye = v * glm::vec4(cam.eye(), 1.0f);
+  const glm::vec4 target = v * glm::vec4(cam.target, 1.0f);
+  EXPECT_LT(glm::length(glm::vec3(eye)), 1e-5f);
+  EXPECT_LT(glm::distance(glm::vec3(target), glm::vec3(0.0f, 0.0f, -5.0f)), 1e-5f);
+  // No roll: the screen's x axis is level in the world, and world up is up on the screen.
+  EXPECT_NEAR(r[1][0], 0.0f, 1e-6f);
+  EXPECT_GT((r * glm::vec3(0, 1, 0)).y, 0.0f);
+}
+
+TEST(OrbitCamera, ProjectionMapsTheNearAndFarPlanesAndTheEdgesOfTheView) {
+  OrbitCamera cam;
+  const float aspect = 16.0f / 9.0f;
+  const glm::mat4 p = cam.projection(aspect);
+  auto ndc = [&](const glm::vec3& view_point) {
+    const glm::vec4 clip = p * glm::vec4(view_point, 1.0f);
+    EXPECT_NEAR(clip.w, -view_point.z, 1e-4f);  // perspective divide by the depth
+    return glm::vec3(clip) / clip.w;
+  };
+  EXPECT_NEAR(ndc({0.0f, 0.0f, -cam.near_plane}).z, -1.0f, 1e-5f);
+  EXPECT_NEAR(ndc({0.0f, 0.0f, -cam.far_plane}).z, 1.0f, 1e-5f);
+  const float half = std::tan(0.5f * cam.fov_y);
+  for (const float depth : {1.0f, 10.0f, 90.0f}) {
+    EXPECT_NEAR(ndc({0.0f, half * depth, -depth}).y, 1.0f, 1e-5f);  // the top edge of the view
+    EXPECT_NEAR(ndc({aspect * half * depth, 0.0f, -depth}).x, 1.0f, 1e-5f);
+    EXPECT_NEAR(ndc({-aspect * half * depth, -half * depth, -depth}).x, -1.0f, 1e-5f);
+  }
+  // A degenerate viewport does not make a matrix of infinities.
+  EXPECT_EQ(cam.projection(0.0f), cam.projection(1e-3f));
 }
 
 }  // namespace
