@@ -10,15 +10,15 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/error.h"
+#include "render/capsule_instance.h"
 #include "render/capsule_mesh.h"
-#include "scene/decorations.h"
+#include "render/grid_mesh.h"
+#include "render/screen_rect.h"
 #include "scene/procedural.h"
 
 namespace evo {
 
 namespace {
-constexpr int kFloatsPerInstance = 20;      // five vec4 attributes, see capsule_vs.glsl
-constexpr int kMaxCasters = 16;             // matches sand_fs.glsl
 constexpr float kSandRadius = 150.0f;       // m: past the fog (transmittance e^-8 there)
 constexpr GLuint kInstanceAttribute = 2;    // first of the five per-instance attributes
 constexpr float kCoarseBelowPixels = 5.0f;  // a capsule's radius on screen, in scene pixels
@@ -132,80 +132,17 @@ void upload_grid(const std::vector<float>& v, const std::vector<uint32_t>& idx, 
   glBindVertexArray(0);
 }
 
-// The pixel rectangle of a width x height viewport that holds the circles (xz centre,
-// radius) on the plane y = floor_y as view_proj sees them; false if it is empty. Each circle
-// is taken as a 16-gon around it, whose projection holds the circle's; one reaching behind
-// the camera gives the whole viewport.
-bool screen_rect(const std::vector<glm::vec3>& circles, float floor_y, const glm::mat4& view_proj, int width,
-                 int height, glm::ivec4* rect) {
-  constexpr int kSides = 16;
-  const float out = 1.0f / std::cos(3.14159265f / kSides);  // the 16-gon's corner radius
-  glm::vec2 lo(1e30f), hi(-1e30f);
-  for (const glm::vec3& c : circles)
-    for (int k = 0; k < kSides; ++k) {
-      const float a = 6.2831853f * float(k) / kSides;
-      const glm::vec4 clip =
-          view_proj * glm::vec4(c.x + out * c.z * std::cos(a), floor_y, c.y + out * c.z * std::sin(a), 1.0f);
-      if (clip.w < 1e-3f) {
-        *rect = glm::ivec4(0, 0, width, height);
-        return true;
-      }
-      const glm::vec2 ndc = glm::vec2(clip) / clip.w;
-      lo = glm::min(lo, ndc);
-      hi = glm::max(hi, ndc);
-    }
-  const glm::vec2 size{float(width), float(height)};
-  // A pixel of margin on each side for the rasteriser's rounding.
-  const glm::vec2 a = glm::clamp((lo * 0.5f + 0.5f) * size - 1.0f, glm::vec2(0.0f), size);
-  const glm::vec2 b = glm::clamp((hi * 0.5f + 0.5f) * size + 1.0f, glm::vec2(0.0f), size);
-  const int x0 = int(std::floor(a.x)), y0 = int(std::floor(a.y));
-  const int x1 = int(std::ceil(b.x)), y1 = int(std::ceil(b.y));
-  if (x1 <= x0 || y1 <= y0) return false;
-  *rect = glm::ivec4(x0, y0, x1 - x0, y1 - y0);
-  return true;
-}
-
 }  // namespace
 
 void Renderer::make_grids() {
-  // Open water: 48 x 28 cells over the screen (a vertex every ~2 degrees of view).
-  {
-    const int nx = 48, ny = 28;
-    std::vector<float> v;
-    std::vector<uint32_t> idx;
-    for (int j = 0; j <= ny; ++j)
-      for (int i = 0; i <= nx; ++i) {
-        v.push_back(-1.0f + 2.0f * float(i) / float(nx));
-        v.push_back(-1.0f + 2.0f * float(j) / float(ny));
-      }
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
-        const uint32_t a = uint32_t(j * (nx + 1) + i), b = a + 1, c = a + uint32_t(nx + 1), d = c + 1;
-        idx.insert(idx.end(), {a, b, d, a, d, c});
-      }
-    water_indices_ = GLsizei(idx.size());
-    upload_grid(v, idx, &water_vao_, &water_vbo_, &water_ibo_);
-  }
-  // Sand: 40 rings x 64 spokes, ring radius growing with the square of its index, so a ring
-  // spacing stays a few per cent of the distance from the camera.
-  {
-    const int rings = 40, spokes = 64;
-    std::vector<float> v;
-    std::vector<uint32_t> idx;
-    for (int r = 0; r <= rings; ++r)
-      for (int s = 0; s <= spokes; ++s) {
-        v.push_back(float(r) / float(rings));
-        v.push_back(6.2831853f * float(s) / float(spokes));
-      }
-    for (int r = 0; r < rings; ++r)
-      for (int s = 0; s < spokes; ++s) {
-        const uint32_t a = uint32_t(r * (spokes + 1) + s), b = a + 1;
-        const uint32_t c = a + uint32_t(spokes + 1), d = c + 1;
-        idx.insert(idx.end(), {a, d, b, a, c, d});
-      }
-    sand_indices_ = GLsizei(idx.size());
-    upload_grid(v, idx, &sand_vao_, &sand_vbo_, &sand_ibo_);
-  }
+  // Open water: a vertex every ~2 degrees of view. Sand: ring spacing a few per cent of the
+  // distance from the camera.
+  const GridMesh water = screen_grid(48, 28);
+  water_indices_ = GLsizei(water.indices.size());
+  upload_grid(water.vertices, water.indices, &water_vao_, &water_vbo_, &water_ibo_);
+  const GridMesh sand = disc_grid(40, 64);
+  sand_indices_ = GLsizei(sand.indices.size());
+  upload_grid(sand.vertices, sand.indices, &sand_vao_, &sand_vbo_, &sand_ibo_);
 }
 
 void Renderer::bake_textures() {
@@ -287,30 +224,17 @@ void Renderer::bind_common(const ShaderProgram& p, const glm::mat4& view_proj, c
   glUniform1i(p.uniform("u_sand"), 2);
 }
 
-std::vector<glm::vec3> Renderer::set_near_sand(const RenderScene& scene, const OrbitCamera& camera) {
+std::vector<glm::vec3> Renderer::set_near_sand(const DrawnScene& scene) {
   const ShaderProgram& p = programs_.sand_near;
   std::vector<glm::vec3> circles;
-  // The creatures' capsules nearest the camera's target cast (scenery does not). In a crowd,
-  // only the selected creature's: shadows of the whole group would spread the near patch, and
-  // its 16-caster loop, over most of the sand (on llvmpipe 70 of 110 ms a frame, measured).
-  std::vector<const SceneCapsule*> casters;
-  int only = -1;
-  if (scene.creatures.size() > 1)
-    for (size_t i = 0; i < scene.creatures.size() && only < 0; ++i)
-      if (scene.creatures[i].selected) only = int(i);
-  for (const SceneCapsule& c : scene.capsules)
-    if (c.creature >= 0 && (scene.creatures.size() <= 1 || c.creature == only)) casters.push_back(&c);
-  std::sort(casters.begin(), casters.end(), [&](const SceneCapsule* a, const SceneCapsule* b) {
-    return glm::distance(a->centre, camera.target) < glm::distance(b->centre, camera.target);
-  });
-  const int n = std::min(int(casters.size()), kMaxCasters);
-  std::vector<float> ca(size_t(4 * kMaxCasters), 0.0f), cb(size_t(4 * kMaxCasters), 0.0f);
+  const int n = int(scene.shadow_casters.size());  // chosen by the scene (scene/drawn_scene.h)
+  std::vector<float> ca(size_t(4 * kMaxShadowCasters), 0.0f), cb(size_t(4 * kMaxShadowCasters), 0.0f);
   // One circle on the sand around every shadow: the near patch must cover it.
   glm::vec2 lo(1e30f), hi(-1e30f);
   float reach = 0.0f;
   const glm::vec2 lean = glm::vec2(kSunDirection.x, kSunDirection.z) / kSunDirection.y;
   for (int i = 0; i < n; ++i) {
-    const SceneCapsule& c = *casters[i];
+    const SceneCapsule& c = scene.capsules[size_t(scene.shadow_casters[size_t(i)])];
     const glm::vec3 half = c.rotation[2] * (0.5f * c.length);
     const glm::vec3 ends[2] = {c.centre - half, c.centre + half};
     for (int k = 0; k < 3; ++k) {
@@ -329,8 +253,8 @@ std::vector<glm::vec3> Renderer::set_near_sand(const RenderScene& scene, const O
   const glm::vec2 mid = 0.5f * (lo + hi);
   if (n > 0) circles.emplace_back(mid.x, mid.y, 0.5f * glm::length(hi - lo) + reach);
   glUniform1i(p.uniform("u_caster_count"), n);
-  glUniform4fv(p.uniform("u_caster_a"), kMaxCasters, ca.data());
-  glUniform4fv(p.uniform("u_caster_b"), kMaxCasters, cb.data());
+  glUniform4fv(p.uniform("u_caster_a"), kMaxShadowCasters, ca.data());
+  glUniform4fv(p.uniform("u_caster_b"), kMaxShadowCasters, cb.data());
 
   glm::vec4 ring(0.0f);
   for (const SceneCreature& sc : scene.creatures)
@@ -346,21 +270,15 @@ std::vector<glm::vec3> Renderer::set_near_sand(const RenderScene& scene, const O
   return circles;
 }
 
-void Renderer::draw_capsules(const Lod& lod, const std::vector<SceneCapsule>& capsules, const RenderScene& scene) {
+void Renderer::draw_capsules(const Lod& lod, const std::vector<SceneCapsule>& capsules, const DrawnScene& scene) {
   if (capsules.empty()) return;
   staging_.resize(capsules.size() * kFloatsPerInstance);
   float* f = staging_.data();
   for (const SceneCapsule& c : capsules) {
-    const glm::vec3 x = c.rotation[0], y = c.rotation[1], z = c.rotation[2];
     // In a crowd the selected creature's rim brightens (capsule_fs.glsl); alone it needs none.
     const bool selected = scene.creatures.size() > 1 && c.creature >= 0 && c.creature < int(scene.creatures.size()) &&
                           scene.creatures[size_t(c.creature)].selected;
-    const float v[kFloatsPerInstance] = {c.centre.x, c.centre.y, c.centre.z, c.radius,
-                                         x.x,        x.y,        x.z,        c.length,
-                                         y.x,        y.y,        y.z,        c.torso ? 1.0f : 0.0f,
-                                         z.x,        z.y,        z.z,        c.emissive,
-                                         c.colour.x, c.colour.y, c.colour.z, selected ? 1.0f : 0.0f};
-    std::copy(v, v + kFloatsPerInstance, f);
+    pack_capsule_instance(c, selected, f);
     f += kFloatsPerInstance;
   }
   glBindVertexArray(lod.vao);
@@ -381,7 +299,7 @@ void Renderer::draw_capsules(const Lod& lod, const std::vector<SceneCapsule>& ca
   glDrawElementsInstanced(GL_TRIANGLES, lod.indices, GL_UNSIGNED_INT, nullptr, GLsizei(capsules.size()));
 }
 
-void Renderer::draw(const RenderScene& scene, const OrbitCamera& camera, int width, int height) {
+void Renderer::draw(const DrawnScene& scene, const OrbitCamera& camera, int width, int height) {
   width = std::max(width, 1);
   height = std::max(height, 1);
   const float scale = std::clamp(settings.render_scale, 0.1f, 2.0f);
@@ -430,7 +348,6 @@ void Renderer::draw(const RenderScene& scene, const OrbitCamera& camera, int wid
         scene.creatures.size() > 1 && c.radius * pixels_per_radian < kCoarseBelowPixels * glm::distance(c.centre, eye);
     (c.creature >= 0 && !small ? creatures_ : scenery_).push_back(c);
   }
-  append_decorations(scene, &scenery_);
   bind_common(programs_.capsule, view_proj, eye, scene.time, surface_y);
   draw_capsules(detailed_, creatures_, scene);
   draw_capsules(simple_, scenery_, scene);
@@ -450,7 +367,7 @@ void Renderer::draw(const RenderScene& scene, const OrbitCamera& camera, int wid
   glBindVertexArray(sand_vao_);
   bind_sand(programs_.sand_near);
   glm::ivec4 rect;
-  if (screen_rect(set_near_sand(scene, camera), scene.floor_y, view_proj, width, height, &rect)) {
+  if (screen_rect(set_near_sand(scene), scene.floor_y, view_proj, width, height, &rect)) {
     glEnable(GL_SCISSOR_TEST);
     glScissor(rect.x, rect.y, rect.z, rect.w);
     glDrawElements(GL_TRIANGLES, sand_indices_, GL_UNSIGNED_INT, nullptr);

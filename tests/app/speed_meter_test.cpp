@@ -1,0 +1,64 @@
+// Background speed measurement for the Population table: once an id, each in its own water.
+#include "app/speed_meter.h"
+
+#include <gtest/gtest.h>
+#include <chrono>
+#include <thread>
+
+#include "genome/expand.h"
+#include "sim/sim_fixtures.h"
+
+namespace evo {
+namespace {
+
+TEST(SpeedMeter, MeasuresInTheBackgroundOnceAnId) {
+  SpeedMeter meter({}, 2.0);
+  Genome g;
+  g.nodes.resize(1);
+  g.nodes[0].recursion_limit = 3;
+  g.edges.push_back(EdgeGene{});
+  meter.request(7, g, Physics::Servo, DragModel::CrossFlow);
+  meter.request(7, g, Physics::Servo, DragModel::CrossFlow);  // already queued: ignored
+  meter.drain();
+  const std::optional<SwimReport> r = meter.get(7);
+  ASSERT_TRUE(r.has_value());
+  EXPECT_GT(r->body_length_m, 0.0);
+  EXPECT_FALSE(meter.get(8).has_value());
+  EXPECT_EQ(meter.queued(), 0u);
+  // The same measurement as `evoquarium swim`.
+  const SwimReport p = measure_swim(expand(g), 2.0);
+  EXPECT_EQ(r->speed_m_per_s, p.speed_m_per_s);
+  EXPECT_EQ(r->speed_bl_per_s, p.speed_bl_per_s);
+}
+
+TEST(SpeedMeter, EachRequestSwimsInItsOwnWaterAndForgetStartsAfresh) {
+  SpeedMeter meter({}, 2.0);
+  Genome g;
+  g.nodes.resize(1);
+  g.nodes[0].recursion_limit = 4;
+  g.nodes[0].motor[0].curve.points = {1.0, -1.0};  // a full-range beat: a chain that swims
+  g.edges.push_back(EdgeGene{});
+  meter.request(1, g, Physics::Muscle, DragModel::Water);
+  meter.request(2, g, Physics::Servo, DragModel::OpenEnds);
+  meter.drain();
+  SimConfig open;
+  open.physics = Physics::Servo;
+  open.drag_model = DragModel::OpenEnds;
+  ASSERT_TRUE(meter.get(1) && meter.get(2));
+  SimConfig water;
+  water.drag_model = DragModel::Water;
+  EXPECT_EQ(meter.get(1)->speed_m_per_s, measure_swim(expand(g), 2.0, water).speed_m_per_s);
+  EXPECT_EQ(meter.get(2)->speed_m_per_s, measure_swim(expand(g), 2.0, open).speed_m_per_s);
+  EXPECT_NE(meter.get(1)->speed_m_per_s, meter.get(2)->speed_m_per_s);
+  // A new run reuses ids for other creatures: forget() drops the old results, and id 1 is
+  // measured again, now in the servo-era open-ends water.
+  meter.forget();
+  EXPECT_FALSE(meter.get(1).has_value());
+  meter.request(1, g, Physics::Servo, DragModel::OpenEnds);
+  meter.drain();
+  ASSERT_TRUE(meter.get(1).has_value());
+  EXPECT_EQ(meter.get(1)->speed_m_per_s, measure_swim(expand(g), 2.0, open).speed_m_per_s);
+}
+
+}  // namespace
+}  // namespace evo
