@@ -80,14 +80,15 @@ struct Pending {
 
 // The bundled creatures the sandbox opens on (assets/creatures/<name>.creature.json): the
 // fastest honest swimmer, and with --demo the best path follower (README, Bundled creatures).
-inline constexpr const char* kFeaturedSwimmer = "kicker";
+inline constexpr const char* kFeaturedSwimmer = "torpedo";
 inline constexpr const char* kFeaturedFollower = "paddler-follow";
 
 // The Evolution panel's first settings: the engine's (the paper's sizes scaled to a first
 // look), with the phase genes and the fitness in body lengths on. Measured with the command
-// line at the same size (evolve --population 60 --generations 40 --steps 600, seeds 1-3, 20-27 s
-// of evolution each on this 2-core machine): 0.24 / 0.60 / 0.44 BL/s with both, 0.23 / 0.15 /
-// 0.20 with neither (the paper's), 0.36 / 0.24 / 0.14 with the phase genes alone.
+// line at the same size (evolve --population 60 --generations 40 --steps 600, seeds 1-3, 11-22 s
+// of evolution each on this 2-core machine, reactive water): 3.58 / 2.30 / 1.71 BL/s with both,
+// 2.17 / 1.84 / 2.06 with neither (the paper's). In the drag-only water before it: 0.24 / 0.60 /
+// 0.44 with both, 0.23 / 0.15 / 0.20 with neither.
 inline EvolutionSettings sandbox_evolution_defaults() {
   EvolutionSettings s;
   s.phase_offsets = true;

@@ -168,7 +168,8 @@ void stage1(App& app) {
         "Per-motor phase offsets (paper section 9) and a wave gene that delays each\n"
         "further copy of a recursive node, so tails can carry a travelling wave.\n"
         "Off is paper-faithful: every joint in step. On by default: a first run\n"
-        "(60 x 40 x 600) breeds a median 0.44 BL/s with both boxes ticked, 0.20 with neither.");
+        "(60 x 40 x 600, 11-22 s) breeds a median 2.3 BL/s with both boxes ticked, 2.1 with\n"
+        "neither, in the reactive water.");
   water_combo(&s.trial.sim.drag_model);
   ImGui::SameLine();
   ImGui::Checkbox("per body length", &s.trial.params.in_body_lengths);
