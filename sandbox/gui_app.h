@@ -80,7 +80,7 @@ struct Pending {
 
 // The bundled creatures the sandbox opens on (assets/creatures/<name>.creature.json): the
 // fastest honest swimmer, and with --demo the best path follower (README, Bundled creatures).
-inline constexpr const char* kFeaturedSwimmer = "torpedo";
+inline constexpr const char* kFeaturedSwimmer = "scissor";
 inline constexpr const char* kFeaturedFollower = "paddler-follow";
 
 // The Evolution panel's first settings: the engine's (the paper's sizes scaled to a first

@@ -303,7 +303,7 @@ void Script::inject(App& app, ImGuiIO& io) {
       else if (k == "train_generations") app.train_settings.generations = v;
       else if (k == "train_steps") app.train_settings.steps = v;
       else if (k == "tank_count") app.tank_count = v;
-      else if (k == "hide_ui") app.hide_ui = v != 0;  // as the H key
+      else if (k == "hide_ui") app.hide_ui = v != 0;                                 // as the H key
       else if (k == "camera_yaw") app.camera.yaw = float(v) * 3.14159265f / 180.0f;  // degrees, as a drag
       else if (k == "camera_pitch")
         app.camera.pitch = std::clamp(float(v) * 3.14159265f / 180.0f, OrbitCamera::kMinPitch, OrbitCamera::kMaxPitch);

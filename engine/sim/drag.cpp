@@ -71,6 +71,16 @@ double wake_added_mass(const CapsuleShape& c, double open_share, double rho) {
   return rho * kPi * c.radius * c.radius * open_share;
 }
 
+double uncovered_share(const glm::dvec3& end, double radius, const glm::dvec3& a, const glm::dvec3& b,
+                       double other_radius) {
+  const glm::dvec3 ab = b - a;
+  const double len2 = glm::dot(ab, ab);
+  const double s = len2 > 0.0 ? std::clamp(glm::dot(end - a, ab) / len2, 0.0, 1.0) : 0.0;
+  const double d = glm::length(end - (a + s * ab));
+  if (radius <= 0.0) return d >= other_radius ? 1.0 : 0.0;
+  return std::clamp((d - other_radius + radius) / (2.0 * radius), 0.0, 1.0);
+}
+
 glm::dvec3 wake_force(double added_mass, const glm::dvec3& outward, const glm::dvec3& v_end) {
   const double along = glm::dot(v_end, outward);
   if (!(along < 0.0) || added_mass <= 0.0) return glm::dvec3(0.0);

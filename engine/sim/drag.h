@@ -111,6 +111,14 @@ glm::dvec3 drag_torque_coefficients_water(const CapsuleShape& c, double rho);
 // in time an added mass as large as the part's own (a neutrally buoyant cylinder's lateral added
 // mass is its mass) is not stable at dt 0.01.
 double wake_added_mass(const CapsuleShape& c, double open_share, double rho);  // m = ρπR² × open
+// Share of an end's section (radius `radius` about `end`) outside another capsule of the body,
+// the one of radius `other_radius` about the segment a-b: 1 when the section's centre is at
+// least radius + other_radius from the segment, 0 when the whole section lies inside
+// (distance <= other_radius - radius), linear between. A limb lying inside or against the torso
+// carries no water of its own there and sheds none: the first reactive-water champion bred
+// flippers folded against its torso and swam on the wake their buried ends shed.
+double uncovered_share(const glm::dvec3& end, double radius, const glm::dvec3& a, const glm::dvec3& b,
+                       double other_radius);
 glm::dvec3 wake_force(double added_mass, const glm::dvec3& outward, const glm::dvec3& v_end);
 
 // Energy guard (Physics::Muscle): drag may only slow a body, whatever the velocity it was

@@ -430,7 +430,17 @@ void Swimmer::apply_wake(size_t i, const glm::dmat3& rot, const glm::dvec3& v_mi
   for (int e = 0; e < 2; ++e) {
     const glm::dvec3 outward = e == 0 ? -rot[2] : rot[2];
     const glm::dvec3 arm = outward * (0.5 * shape.length);
-    const double m = wake_added_mass(shape, open[e], config_.water_density);
+    // The end sheds only the share of its section that meets the water now: the rest-pose
+    // share at its joint, and no more than what every other part leaves uncovered.
+    double share = open[e];
+    for (size_t j = 0; j < plan_.parts.size() && share > 0.0; ++j) {
+      if (j == i) continue;
+      dBodyID o = ode_->bodies[j];
+      const glm::dvec3 oc = to_glm(dBodyGetPosition(o));
+      const glm::dvec3 oh = to_glm_rotation(dBodyGetRotation(o))[2] * (0.5 * shapes_[j].length);
+      share = std::min(share, uncovered_share(centre + arm, shape.radius, oc - oh, oc + oh, shapes_[j].radius));
+    }
+    const double m = wake_added_mass(shape, share, config_.water_density);
     glm::dvec3 f = wake_force(m, outward, v_mid + glm::cross(w_mid, arm));
     if (f == glm::dvec3(0.0)) continue;
     // The point's velocity change from f alone over the step: f/m plus (I⁻¹ (arm × f)) × arm,

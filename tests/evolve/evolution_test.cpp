@@ -36,8 +36,8 @@ constexpr uint64_t kServoBestBits = 4602372957345342927ull;  // best fitness 0.4
 constexpr uint64_t kWaterPopulationHash = 3812561633844568101ull;
 constexpr uint64_t kWaterBestBits = 4598964197441606966ull;
 // Muscle physics in the default water, reactive.
-constexpr uint64_t kRecordedPopulationHash = 7506496701455930354ull;
-constexpr uint64_t kRecordedBestBits = 4608476692184542244ull;  // best fitness 1.28738642233180...
+constexpr uint64_t kRecordedPopulationHash = 7635308513860430004ull;
+constexpr uint64_t kRecordedBestBits = 4608217142558737112ull;  // best fitness 1.22975482821146...
 
 uint64_t bits(double x) {
   uint64_t b;

@@ -127,6 +127,9 @@ TEST(Rescore, OffspringWithAnEarlierBodyGetTheScoreASimulationWouldGive) {
   s.generations = 4;
   s.trial.steps = 120;
   s.seed = 11;
+  // The reuse path does not depend on the water; this seed breeds earlier bodies again within
+  // these four generations in the drag-only water (in the reactive one it happens not to).
+  s.trial.sim.drag_model = DragModel::Water;
   ThreadEvaluator ev(2);
   EvolutionState st = start_evolution(s);
   int reused = 0;

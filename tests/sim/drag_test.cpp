@@ -250,6 +250,16 @@ TEST(WakeDrag, ItsPowerIsTheEnergyShedIntoTheWakeAndNeverPositive) {
   }
 }
 
+TEST(WakeDrag, AnEndInsideAnotherPartShedsNothing) {
+  const glm::dvec3 a(0, 0, -1), b(0, 0, 1);                                 // another capsule's axis, radius 0.4
+  EXPECT_EQ(uncovered_share({0, 0, 0.5}, 0.1, a, b, 0.4), 0.0);             // on its axis
+  EXPECT_EQ(uncovered_share({0.3, 0, 0.5}, 0.1, a, b, 0.4), 0.0);           // just inside: 0.3 + 0.1 <= 0.4
+  EXPECT_NEAR(uncovered_share({0.4, 0, 0.5}, 0.1, a, b, 0.4), 0.5, 1e-12);  // centred on its skin
+  EXPECT_NEAR(uncovered_share({0.5, 0, 0.5}, 0.1, a, b, 0.4), 1.0, 1e-12);  // clear of it
+  EXPECT_NEAR(uncovered_share({0, 0, 1.6}, 0.1, a, b, 0.4), 1.0, 1e-12);    // beyond its end cap
+  EXPECT_NEAR(uncovered_share({0, 0, 1.4}, 0.1, a, b, 0.4), 0.5, 1e-12);    // on the cap's skin
+}
+
 TEST(WakeDrag, ThePointGuardNeverLetsAPointSpeedUp) {
   const glm::dvec3 v(1, 2, -1);
   EXPECT_EQ(dissipative_share(-0.1 * v, v), 1.0);                 // a small slowing change passes whole

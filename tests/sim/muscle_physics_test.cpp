@@ -246,8 +246,8 @@ TEST(MusclePhysics, AJointsMusclesNeverPutInMoreThanTheirPeakPower) {
 
 TEST(MusclePhysics, SwimsTheSameAtAnEighthOfTheTimeStep) {
   // Measured distances in 10 s at dt 0.01 / 0.00125: water eel 8.40 / 8.30 m, fish 4.34 / 4.49;
-  // reactive eel 19.60 / 19.36, fish 11.59 / 12.42 (6.6 %: the fish's coarse step is the outlier,
-  // 12.33 m already at dt 0.005). The reactive fish gets 8 %, the rest 5 %.
+  // reactive eel 19.60 / 19.36, fish 11.75 / 12.62 (6.9 %: the fish's coarse step is the outlier,
+  // 12.55 m already at dt 0.005). The reactive fish gets 8 %, the rest 5 %.
   for (DragModel water : {DragModel::Water, DragModel::Reactive}) {
     for (int which = 0; which < 2; ++which) {
       const BodyPlan plan = which == 0 ? test_eel() : test_fish();
