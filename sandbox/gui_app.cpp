@@ -70,6 +70,13 @@ void adapt_resolution(App& app, bool on) {
   app.governor.emplace(g);
 }
 
+std::vector<std::string> frame_phase_names() {
+  std::vector<std::string> names = {"ui", "tank", "scene"};
+  for (int p = 0; p < Renderer::kPassCount; ++p) names.push_back(Renderer::pass_name(p));
+  for (const char* n : {"imgui", "record", "swap"}) names.push_back(n);
+  return names;
+}
+
 std::atomic<int>& running_jobs() {
   static std::atomic<int> count{0};
   return count;
@@ -327,7 +334,15 @@ int run(const Options& options) {
     using clock = std::chrono::steady_clock;
     const auto start = clock::now();
     auto last = start;
+    // The phases are laps of one clock, so a frame's phases add up to its wall time.
+    auto lap_mark = start;
+    auto lap = [&](int phase) {
+      const auto t = clock::now();
+      app->phases.add(phase, std::chrono::duration<double>(t - lap_mark).count());
+      lap_mark = t;
+    };
     while (exit_code == 0 && !glfwWindowShouldClose(window)) {
+      app->phases.begin_frame();
       glfwPollEvents();
       if (stop_signal) glfwSetWindowShouldClose(window, GLFW_TRUE);
       const auto now = clock::now();
@@ -357,16 +372,30 @@ int run(const Options& options) {
         export_panel(*app);
       }
       status_overlay(*app);
+      lap(kPhaseUi);
       handle_tank_mouse(*app);
       update_tank(*app);
+      lap(kPhaseTank);
       ImGui::Render();
+      lap(kPhaseImgui);
 
       int fb_w = 0, fb_h = 0;
       glfwGetFramebufferSize(window, &fb_w, &fb_h);
       app->renderer->draw(app->scene, app->camera, fb_w, fb_h);
+      if (app->renderer->settings.profile) {
+        for (int p = 0; p < Renderer::kPassCount; ++p) {
+          const double s = 1e-3 * app->renderer->frame_pass_ms[p];
+          app->phases.add(kPhaseFirstPass + p, s);
+          lap_mark += std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(s));
+        }
+      }
+      lap(kPhaseScene);
       record_frame(*app, false);
+      lap(kPhaseRecord);
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      lap(kPhaseImgui);
       record_frame(*app, true);
+      lap(kPhaseRecord);
 
       ++app->frame;
       const bool last_frame = options.frames > 0 && app->frame >= options.frames;
@@ -390,8 +419,11 @@ int run(const Options& options) {
           exit_code = 2;
         }
       }
+      lap(kPhaseUi);
       glfwSwapBuffers(window);
+      lap(kPhaseSwap);
       pace_recording(*app);
+      lap(kPhaseRecord);
       if (last_frame) glfwSetWindowShouldClose(window, GLFW_TRUE);
     }
     stop_recording(*app);  // the window closed, the script ended or a signal came: a whole file
@@ -407,6 +439,7 @@ int run(const Options& options) {
       std::printf("\n");
     }
     if (app->frame_times.count() > 0) {
+      std::printf("%s", app->phases.report(1).c_str());
       std::printf("frames: %d, frame time median %.2f ms, p99 %.2f ms, render scale %.2f%s\n", app->frame,
                   1e3 * app->frame_times.median(), 1e3 * app->frame_times.p99(), app->renderer->settings.render_scale,
                   app->governor ? " (adaptive)" : "");

@@ -18,6 +18,7 @@
 #include "genome/creature.h"
 #include "gui.h"
 #include "render/renderer.h"
+#include "scene/frame_phases.h"
 #include "scene/frame_stats.h"
 #include "scene/live_creature.h"
 #include "scene/orbit_camera.h"
@@ -94,6 +95,19 @@ inline EvolutionSettings sandbox_evolution_defaults() {
   return s;
 }
 
+// The phases of a frame in the frame loop, in order; the render passes sit in the middle in
+// Renderer::Pass order (kScene is the renderer's CPU side, or all of it without EVQ_PROFILE).
+enum FramePhase {
+  kPhaseUi,
+  kPhaseTank,
+  kPhaseScene,
+  kPhaseFirstPass,
+  kPhaseImgui = kPhaseFirstPass + Renderer::kPassCount,
+  kPhaseRecord,
+  kPhaseSwap
+};
+std::vector<std::string> frame_phase_names();
+
 struct App {
   Options options;
   GLFWwindow* window = nullptr;
@@ -109,6 +123,9 @@ struct App {
   double tank_clock = 0.0;
   int frame = 0;
   FrameTimes frame_times;
+  // Each frame's wall time by phase (frame_phase_names()); with EVQ_PROFILE the render
+  // passes are timed apart (each waits for the renderer: for measuring only).
+  FramePhases phases{frame_phase_names()};
   // Sets renderer->settings.render_scale from the frame times; empty: the scale is pinned
   // (EVQ_RENDER_SCALE, or an automated run that did not ask for it: see adapt_resolution).
   std::optional<ResolutionGovernor> governor;

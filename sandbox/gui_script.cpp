@@ -241,13 +241,17 @@ void Script::inject(App& app, ImGuiIO& io) {
       if (++phase_ > 2) next();
     } else if (s.op == "measure_frames") {
       const int n = int(number(s.args[0]));
-      if (phase_ == 0) measure_from_ = app.frame_times.count();
+      if (phase_ == 0) {
+        measure_from_ = app.frame_times.count();
+        phases_from_ = app.phases.frames();
+      }
       if (phase_++ >= n) {
         const std::vector<double>& all = app.frame_times.samples();
         const std::vector<double> measured(all.begin() + long(std::min(measure_from_, all.size())), all.end());
         std::printf("measured %zu frames: median %.2f ms, p99 %.2f ms, render scale %.2f\n", measured.size(),
                     1e3 * quantile(measured, 0.5), 1e3 * quantile(measured, 0.99),
                     app.renderer ? app.renderer->settings.render_scale : 0.0f);
+        std::printf("%s", app.phases.report(phases_from_).c_str());
         std::fflush(stdout);
         next();
       }

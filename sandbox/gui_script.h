@@ -28,6 +28,7 @@
 //   hover_tank RANK                the pointer on the tank creature of that rank (1 = best)
 //   click_tank RANK                hover, press, release on it: the tank's picking selects it
 //   measure_frames N               wait N frames, then print their median and p99 frame time
+//                                  and where the time went (scene/frame_phases.h)
 //   say TEXT                       print a line
 //   screenshot FILE                save this frame
 //   record start FILE [ui]         record the window into FILE (.mp4), with the panels if "ui"
@@ -78,6 +79,7 @@ class Script {
   std::vector<ImVec2> drag_points_;
   glm::vec3 point_{0.0f};    // point_floor's world point
   size_t measure_from_ = 0;  // measure_frames: the frame-time sample it began at
+  size_t phases_from_ = 0;   // and the frame of app.phases
   bool failed_ = false;
   std::string error_;
   std::string pending_screenshot_;

@@ -397,7 +397,9 @@ void Renderer::draw(const RenderScene& scene, const OrbitCamera& camera, int wid
     if (!settings.profile) return;
     glFinish();
     const auto now = clock::now();
-    pass_ms[pass] += std::chrono::duration<double, std::milli>(now - mark).count();
+    const double ms = std::chrono::duration<double, std::milli>(now - mark).count();
+    pass_ms[pass] += ms;
+    frame_pass_ms[pass] = ms;
     mark = now;
   };
   if (settings.profile) {

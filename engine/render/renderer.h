@@ -49,10 +49,12 @@ class Renderer {
   float default_scale() const { return default_scale_; }
   bool scale_pinned() const { return scale_pinned_; }
 
-  // With settings.profile: wall ms spent per pass, summed over profiled_frames.
+  // With settings.profile: wall ms spent per pass, summed over profiled_frames, and in the
+  // last frame drawn.
   enum Pass { kWater, kSand, kCapsules, kParticles, kPresent, kPassCount };
   static const char* pass_name(int pass);
   double pass_ms[kPassCount] = {};
+  double frame_pass_ms[kPassCount] = {};
   int profiled_frames = 0;
 
  private:
