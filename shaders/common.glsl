@@ -7,7 +7,7 @@
 uniform float u_time;          // seconds
 uniform vec3 u_eye;            // camera position, world
 uniform float u_surface_y;     // height of the water surface the light comes through
-uniform sampler3D u_caustics;  // caustic network, z = time within the loop
+uniform sampler2D u_caustics;  // the caustic network now: r the first layer's frame, g the second's
 uniform sampler2D u_noise;     // smooth tileable noise
 
 uniform vec3 u_sun;            // unit, towards the sun through the surface (renderer.h)
@@ -15,16 +15,16 @@ uniform vec3 u_sun;            // unit, towards the sun through the surface (ren
 const vec3 kSunColour = vec3(1.0, 0.96, 0.86);
 const float kFogDensity = 0.055;   // per metre: 50% extinction at about 12.6 m
 const float kCausticTile = 7.0;    // m of sand per caustic texture tile
-const float kCausticLoop = 7.0;    // s per loop of the caustic animation
 
 // Caustic brightness at world point p (about 0-1.4), projected from the surface along the
 // sun: two layers of the baked network at different scales and speeds; where they cross,
-// the light focuses most. (One layer alone reads as a tiled floor.)
+// the light focuses most. (One layer alone reads as a tiled floor.) Each layer's frame of
+// the animation loop is blended on the CPU once a frame (renderer.cpp), so a fragment reads
+// two 2D texel squares rather than two 3D cubes.
 float caustics(vec3 p) {
   vec2 q = p.xz - kSunDir.xz * ((u_surface_y - p.y) / kSunDir.y);
-  float t = u_time / kCausticLoop;
-  float a = texture(u_caustics, vec3(q * (1.0 / kCausticTile), t)).r;
-  float b = texture(u_caustics, vec3(q * (1.0 / (kCausticTile * 0.63)) + vec2(0.37, 0.71), 0.5 - 0.8 * t)).r;
+  float a = texture(u_caustics, q * (1.0 / kCausticTile)).r;
+  float b = texture(u_caustics, q * (1.0 / (kCausticTile * 0.63)) + vec2(0.37, 0.71)).g;
   return 0.55 * a + 0.35 * b + 1.1 * a * b;
 }
 

@@ -17,11 +17,12 @@
 namespace evo {
 
 namespace {
-constexpr int kFloatsPerInstance = 20;      // five vec4 attributes, see capsule_vs.glsl
-constexpr int kMaxCasters = 16;             // matches sand_fs.glsl
-constexpr float kSandRadius = 150.0f;       // m: past the fog (transmittance e^-8 there)
-constexpr GLuint kInstanceAttribute = 2;    // first of the five per-instance attributes
-constexpr float kCoarseBelowPixels = 5.0f;  // a capsule's radius on screen, in scene pixels
+constexpr int kFloatsPerInstance = 20;       // five vec4 attributes, see capsule_vs.glsl
+constexpr int kMaxCasters = 16;              // matches sand_fs.glsl
+constexpr float kSandRadius = 150.0f;        // m: past the fog (transmittance e^-8 there)
+constexpr GLuint kInstanceAttribute = 2;     // first of the five per-instance attributes
+constexpr float kCoarseBelowPixels = 5.0f;   // a capsule's radius on screen, in scene pixels
+constexpr double kCausticLoopSeconds = 7.0;  // s per loop of the caustic animation
 }  // namespace
 
 const char* Renderer::pass_name(int pass) {
@@ -211,18 +212,20 @@ void Renderer::make_grids() {
 void Renderer::bake_textures() {
   // The caustic cells are ~0.9 m on a 7 m tile (8 cells of 32 texels); 24 frames make a loop
   // whose frame-to-frame motion the linear filter in z blends.
-  const Texture3D caustics = bake_caustics(256, 24, 8, 0xCA057ull);
+  // The shaders read one frame of it at a time, two layers in r and g (update_caustics).
+  caustics_ = bake_caustics(256, 24, 8, 0xCA057ull);
+  caustic_frame_.assign(size_t(caustics_.size) * size_t(caustics_.size) * 2, 0);
   glGenTextures(1, &caustics_tex_);
-  glBindTexture(GL_TEXTURE_3D, caustics_tex_);
+  glBindTexture(GL_TEXTURE_2D, caustics_tex_);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage3D(GL_TEXTURE_3D, 0, GL_R8, caustics.size, caustics.size, caustics.frames, 0, GL_RED, GL_UNSIGNED_BYTE,
-               caustics.texels.data());
-  // No mipmaps: trilinear filtering of a 3D texture is 16 texel reads on a software
-  // renderer; the fog hides the far caustics' aliasing.
-  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  for (GLenum w : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
-    glTexParameteri(GL_TEXTURE_3D, w, GL_REPEAT);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RG8, caustics_.size, caustics_.size, 0, GL_RG, GL_UNSIGNED_BYTE,
+               caustic_frame_.data());
+  // No mipmaps: a trilinear fetch is twice the texel reads on a software renderer; the fog
+  // hides the far caustics' aliasing.
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
 
   auto upload_2d = [](const Texture2D& t, GLuint* id) {
     glGenTextures(1, id);
@@ -239,7 +242,20 @@ void Renderer::bake_textures() {
   upload_2d(bake_sand(512, 0x5A2Dull), &sand_tex_);
   upload_2d(bake_noise(256, 8, 0x2015Eull), &noise_tex_);
   glBindTexture(GL_TEXTURE_2D, 0);
-  glBindTexture(GL_TEXTURE_3D, 0);
+}
+
+void Renderer::update_caustics(float time) {
+  if (time == caustics_time_) return;
+  caustics_time_ = time;
+  // The two layers run through the loop at different speeds (common.glsl, caustics()).
+  const double loop = double(time) / kCausticLoopSeconds;
+  caustic_slice(caustics_, loop, caustic_frame_.data(), 2);
+  caustic_slice(caustics_, 0.5 - 0.8 * loop, caustic_frame_.data() + 1, 2);
+  glBindTexture(GL_TEXTURE_2D, caustics_tex_);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, caustics_.size, caustics_.size, GL_RG, GL_UNSIGNED_BYTE,
+                  caustic_frame_.data());
+  glBindTexture(GL_TEXTURE_2D, 0);
 }
 
 void Renderer::ensure_target(int width, int height) {
@@ -276,7 +292,7 @@ void Renderer::bind_common(const ShaderProgram& p, const glm::mat4& view_proj, c
   glUniform1f(p.uniform("u_surface_y"), surface_y);
   glUniformMatrix4fv(p.uniform("u_view_proj"), 1, GL_FALSE, glm::value_ptr(view_proj));
   glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_3D, caustics_tex_);
+  glBindTexture(GL_TEXTURE_2D, caustics_tex_);
   glActiveTexture(GL_TEXTURE1);
   glBindTexture(GL_TEXTURE_2D, noise_tex_);
   glActiveTexture(GL_TEXTURE2);
@@ -390,6 +406,7 @@ void Renderer::draw(const RenderScene& scene, const OrbitCamera& camera, int wid
   width = std::max(1, int(std::lround(float(width) * scale)));
   height = std::max(1, int(std::lround(float(height) * scale)));
   ensure_target(width, height);
+  update_caustics(scene.time);
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
   using clock = std::chrono::steady_clock;
   auto mark = clock::now();

@@ -10,6 +10,7 @@
 
 #include "render/shader.h"
 #include "scene/orbit_camera.h"
+#include "scene/procedural.h"
 #include "scene/scene.h"
 
 namespace evo {
@@ -76,6 +77,7 @@ class Renderer {
   std::vector<glm::vec3> set_near_sand(const RenderScene& scene, const OrbitCamera& camera);
   void draw_capsules(const Lod& lod, const std::vector<SceneCapsule>& capsules, const RenderScene& scene);
   void ensure_target(int width, int height);
+  void update_caustics(float time);  // this frame's two caustic layers into caustics_tex_
 
   std::string dir_;
   float default_scale_ = 1.0f;
@@ -90,6 +92,9 @@ class Renderer {
   GLuint sand_vao_ = 0, sand_vbo_ = 0, sand_ibo_ = 0;
   GLsizei sand_indices_ = 0;
   GLuint caustics_tex_ = 0, sand_tex_ = 0, noise_tex_ = 0;
+  Texture3D caustics_;                  // the baked loop; caustics_tex_ holds one frame of it
+  std::vector<uint8_t> caustic_frame_;  // rg: the two layers' frames, as uploaded
+  float caustics_time_ = -1.0f;         // the time caustics_tex_ shows
   GLuint fbo_ = 0, fbo_colour_ = 0, fbo_depth_ = 0;
   int fbo_w_ = 0, fbo_h_ = 0;
   std::vector<SceneCapsule> creatures_, scenery_;

@@ -26,8 +26,8 @@ class FramePhases {
 
   struct Summary {
     size_t frames = 0;
-    size_t slow = 0;             // frames in the slowest share
-    std::vector<double> median;  // per phase, s
+    size_t slow = 0;                // frames in the slowest share
+    std::vector<double> median;     // per phase, s
     std::vector<double> slow_mean;  // per phase, the mean over the slowest frames, s
     double median_total = 0.0;
     double slow_mean_total = 0.0;

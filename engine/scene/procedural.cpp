@@ -93,6 +93,21 @@ Texture3D bake_caustics(int size, int frames, int cells, uint64_t seed) {
   return t;
 }
 
+void caustic_slice(const Texture3D& t, double loop, uint8_t* out, int stride) {
+  if (t.frames <= 0 || t.size <= 0) return;
+  const double w = loop * double(t.frames) - 0.5;
+  const double below = std::floor(w);
+  const double weight = w - below;
+  const int f0 = int(((long long)(below) % t.frames + t.frames) % t.frames);
+  const int f1 = (f0 + 1) % t.frames;
+  const size_t texels = size_t(t.size) * size_t(t.size);
+  const uint8_t* a = t.texels.data() + size_t(f0) * texels;
+  const uint8_t* b = t.texels.data() + size_t(f1) * texels;
+  // Fixed point in 1/256ths: the same blend for every texel, cheap enough for every frame.
+  const int wb = int(std::lround(weight * 256.0)), wa = 256 - wb;
+  for (size_t i = 0; i < texels; ++i) out[i * size_t(stride)] = uint8_t((wa * a[i] + wb * b[i] + 128) >> 8);
+}
+
 Texture2D bake_sand(int size, uint64_t seed) {
   Texture2D t;
   t.size = size;

@@ -24,6 +24,13 @@ struct Texture3D {
 // closed orbit, so frame `frames` equals frame 0 and the animation loops.
 Texture3D bake_caustics(int size, int frames, int cells, uint64_t seed);
 
+// The loop at `loop` (in loops; any real, it wraps) as one frame of size x size bytes into
+// out, `stride` bytes from one texel to the next: the two nearest frames blended as GL's
+// linear filter in z with GL_REPEAT blends them (frame f's centre at (f + 0.5) / frames),
+// rounded to the nearest byte. The renderer samples this 2D slice instead of the 3D texture:
+// on Mesa's software renderer a 3D fetch costs twice the texels of a 2D one and a slower path.
+void caustic_slice(const Texture3D& t, double loop, uint8_t* out, int stride = 1);
+
 // Sand: RGB the surface normal (x, z in the plane, y up; encoded n * 0.5 + 0.5), A the
 // albedo factor (grain and patches). Ripples cross the tile a whole number of times so the
 // pattern tiles.

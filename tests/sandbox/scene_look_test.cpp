@@ -1,5 +1,6 @@
 // Colours, baked textures, decorations and scenery: the pure parts of the look.
 #include <gtest/gtest.h>
+#include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 
@@ -78,6 +79,32 @@ TEST(Procedural, TexturesTileAcrossTheirEdges) {
   }
   EXPECT_GT(bright, 0);                       // filaments
   EXPECT_GT(dark, int(c.texels.size()) / 3);  // and mostly dark cells between them
+}
+
+TEST(Procedural, ACausticSliceBlendsTheTwoNearestFramesAsGlsLinearFilterDoes) {
+  Texture3D t;
+  t.size = 2;
+  t.frames = 4;
+  // Frame f's texels are 10 f, 10 f + 1, ...: each frame and texel tell apart.
+  for (int f = 0; f < 4; ++f)
+    for (int i = 0; i < 4; ++i) t.texels.push_back(uint8_t(10 * f + i));
+  uint8_t out[8] = {};
+  auto slice = [&](double loop, int stride = 1) {
+    std::fill(out, out + 8, uint8_t(255));
+    caustic_slice(t, loop, out, stride);
+  };
+  slice(2.5 / 4.0);  // frame 2's centre: frame 2 exactly
+  EXPECT_EQ(std::vector<uint8_t>(out, out + 4), (std::vector<uint8_t>{20, 21, 22, 23}));
+  slice(3.0 / 4.0);  // half way from frame 2's centre to frame 3's
+  EXPECT_EQ(std::vector<uint8_t>(out, out + 4), (std::vector<uint8_t>{25, 26, 27, 28}));
+  slice(0.0);  // the loop's start is half way from the last frame back to the first
+  EXPECT_EQ(std::vector<uint8_t>(out, out + 4), (std::vector<uint8_t>{15, 16, 17, 18}));
+  slice(-1.0 + 0.75 / 4.0);  // a quarter of the way from frame 0 to frame 1, a loop earlier
+  EXPECT_EQ(std::vector<uint8_t>(out, out + 4), (std::vector<uint8_t>{3, 4, 5, 6}));  // 2.5 + texel, rounded up
+  slice(7.0 + 0.75 / 4.0);                                                            // and seven loops later
+  EXPECT_EQ(out[0], 3);
+  slice(2.5 / 4.0, 2);  // every other byte: the others untouched
+  EXPECT_EQ(std::vector<uint8_t>(out, out + 8), (std::vector<uint8_t>{20, 255, 21, 255, 22, 255, 23, 255}));
 }
 
 TEST(Decorations, SegmentsAndFramesAreExact) {
