@@ -77,6 +77,20 @@ std::vector<std::string> frame_phase_names() {
   return names;
 }
 
+bool ui_due(const App& app, const ImGuiIO& io, int width, int height, bool screenshot) {
+  if (screenshot || !app.ui_layer || !app.ui_layer->fits(width, height)) return true;
+  // Input changes what the panels show at once: a hover, a press or release, a wheel, typing
+  // (a text field's cursor blinks too).
+  if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f || io.MouseWheel != 0.0f || io.MouseWheelH != 0.0f ||
+      io.WantTextInput || io.InputQueueCharacters.Size > 0)
+    return true;
+  for (int b = 0; b < 5; ++b)
+    if (io.MouseDown[b] || io.MouseReleased[b]) return true;
+  for (bool k : io.KeysDown)
+    if (k) return true;
+  return app.clock - app.ui_drawn_at >= 1e-3 * app.ui_refresh_ms;
+}
+
 std::atomic<int>& running_jobs() {
   static std::atomic<int> count{0};
   return count;
@@ -321,6 +335,9 @@ int run(const Options& options) {
       // Automated runs and screenshots keep the default scale, so they do not depend on the
       // machine's speed (a script can ask: set adaptive_resolution 1).
       adapt_resolution(*app, !automated && options.screenshot.empty());
+      // Automated runs draw the panels every frame, as they are (a script can ask:
+      // set ui_refresh_ms 100).
+      if (automated || !options.screenshot.empty()) app->ui_refresh_ms = 0;
       if (!options.script.empty()) script = std::make_unique<Script>(options.script);
       open_first_creature(*app);
       install_drop_callback(*app);
@@ -377,11 +394,24 @@ int run(const Options& options) {
       update_tank(*app);
       lap(kPhaseTank);
       ImGui::Render();
-      lap(kPhaseImgui);
 
       int fb_w = 0, fb_h = 0;
       glfwGetFramebufferSize(window, &fb_w, &fb_h);
-      app->renderer->draw(app->scene, app->camera, fb_w, fb_h);
+      // The panels into their layer when they may have changed; the renderer lays it over the
+      // scene. A recording without the panels reads the window before they are drawn.
+      const bool layered = app->ui_refresh_ms > 0 && !(app->recorder && !app->recorder_ui) && fb_w > 0 && fb_h > 0;
+      if (layered) {
+        if (!app->ui_layer) app->ui_layer = std::make_unique<UiLayer>();
+        if (ui_due(*app, io, fb_w, fb_h, script && script->screenshot_due())) {
+          app->ui_layer->begin(fb_w, fb_h);
+          ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+          app->ui_layer->end();
+          app->ui_drawn_at = app->clock;
+          ++app->ui_draws;
+        }
+      }
+      lap(kPhaseImgui);
+      app->renderer->draw(app->scene, app->camera, fb_w, fb_h, layered ? app->ui_layer->texture() : 0);
       if (app->renderer->settings.profile) {
         for (int p = 0; p < Renderer::kPassCount; ++p) {
           const double s = 1e-3 * app->renderer->frame_pass_ms[p];
@@ -392,7 +422,7 @@ int run(const Options& options) {
       lap(kPhaseScene);
       record_frame(*app, false);
       lap(kPhaseRecord);
-      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      if (!layered) ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
       lap(kPhaseImgui);
       record_frame(*app, true);
       lap(kPhaseRecord);

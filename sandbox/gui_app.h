@@ -18,6 +18,7 @@
 #include "genome/creature.h"
 #include "gui.h"
 #include "render/renderer.h"
+#include "render/ui_layer.h"
 #include "scene/frame_phases.h"
 #include "scene/frame_stats.h"
 #include "scene/live_creature.h"
@@ -95,6 +96,10 @@ inline EvolutionSettings sandbox_evolution_defaults() {
   return s;
 }
 
+// How often the panels are drawn again when nothing is touched: 10 times a second keeps the
+// counters and the plot live; input (a hover, a click, typing) draws them at once.
+inline constexpr int kUiRefreshMs = 100;
+
 // The phases of a frame in the frame loop, in order; the render passes sit in the middle in
 // Renderer::Pass order (kScene is the renderer's CPU side, or all of it without EVQ_PROFILE).
 enum FramePhase {
@@ -126,6 +131,13 @@ struct App {
   // Each frame's wall time by phase (frame_phase_names()); with EVQ_PROFILE the render
   // passes are timed apart (each waits for the renderer: for measuring only).
   FramePhases phases{frame_phase_names()};
+  // The panels are drawn into ui_layer and reused until input comes or ui_refresh_ms have
+  // passed (docs/decisions.md, Where a frame goes); 0: drawn every frame, straight into the
+  // window (automated runs, unless a script sets ui_refresh_ms, and recordings without them).
+  int ui_refresh_ms = kUiRefreshMs;
+  std::unique_ptr<UiLayer> ui_layer;
+  double ui_drawn_at = -1e9;  // app clock, s
+  int ui_draws = 0;           // times the layer was drawn
   // Sets renderer->settings.render_scale from the frame times; empty: the scale is pinned
   // (EVQ_RENDER_SCALE, or an automated run that did not ask for it: see adapt_resolution).
   std::optional<ResolutionGovernor> governor;
@@ -240,6 +252,9 @@ struct App {
 // a third of the window (on), or puts it back to the default and keeps it there (off).
 // EVQ_RENDER_SCALE wins: with it set, this only says so.
 void adapt_resolution(App& app, bool on);
+// Whether the panels' layer must be drawn again this frame (window size, input, a
+// screenshot, or ui_refresh_ms since the last drawing).
+bool ui_due(const App& app, const struct ImGuiIO& io, int width, int height, bool screenshot);
 
 // A new <out-dir>/<stem>-NNN for a run to save into (core/numbered_dir.h). Empty, with the
 // one-line reason in *why, when it cannot be made: the run then goes on unsaved.

@@ -98,7 +98,8 @@ double script_quantity(const App& app, const std::string& name) {
   }
   if (name == "recording") return app.recorder ? 1.0 : 0.0;
   if (name == "recorded_frames") return app.recorder ? app.recorder->frames() : 0.0;  // this recording's
-  if (name == "tank_seconds") return app.tank_clock;  // the tank's clock (exact while recording)
+  if (name == "tank_seconds") return app.tank_clock;    // the tank's clock (exact while recording)
+  if (name == "ui_draws") return double(app.ui_draws);  // the panels' layer drawn anew
   // The pointer mode and the race (gui_pointer.cpp). NaN when there is none: every
   // comparison with it fails, so wait_until waits for it.
   if (name == "target_distance_bl")
@@ -305,6 +306,7 @@ void Script::inject(App& app, ImGuiIO& io) {
       else if (k == "train_steps") app.train_settings.steps = v;
       else if (k == "tank_count") app.tank_count = v;
       else if (k == "hide_ui") app.hide_ui = v != 0;  // as the H key
+      else if (k == "ui_refresh_ms") app.ui_refresh_ms = std::max(v, 0);
       else if (k == "adaptive_resolution") adapt_resolution(app, v != 0);
       else throw std::invalid_argument("unknown setting " + k);
       next();

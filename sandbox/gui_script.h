@@ -21,6 +21,9 @@
 //                                  train_population, train_generations, train_steps,
 //                                  tank_count (the panels' number fields, without typing);
 //                                  hide_ui 1 hides the panels (the H key);
+//                                  ui_refresh_ms N draws the panels again only on input
+//                                  or every N ms, as the sandbox does (automated runs: 0,
+//                                  every frame);
 //                                  adaptive_resolution 1 lets the render scale follow the
 //                                  frame times (automated runs pin it by default);
 //                                  water NAME; run_dir DIR and train_dir DIR, the folders
@@ -60,6 +63,8 @@ class Script {
 
   bool done() const { return pc_ >= steps_.size() || failed_; }
   bool failed() const { return failed_; }
+  // A screenshot is taken at the end of this frame (so the panels must be drawn anew).
+  bool screenshot_due() const { return !pending_screenshot_.empty(); }
   const std::string& error() const { return error_; }
 
  private:

@@ -77,6 +77,7 @@ void Renderer::load_programs(const std::string& dir, Programs* p) {
   p->capsule.load(dir, "capsule_vs.glsl", "capsule_fs.glsl");
   p->particles.load(dir, "particles_vs.glsl", "particles_fs.glsl");
   p->present.load(dir, "present_vs.glsl", "present_fs.glsl");
+  p->present_ui.load(dir, "present_vs.glsl", "present_ui_fs.glsl");
 }
 
 std::string Renderer::reload() {
@@ -90,6 +91,7 @@ std::string Renderer::reload() {
     programs_.capsule.swap(fresh.capsule);
     programs_.particles.swap(fresh.particles);
     programs_.present.swap(fresh.present);
+    programs_.present_ui.swap(fresh.present_ui);
     return {};
   } catch (const InputError& e) {
     return e.what();
@@ -397,7 +399,7 @@ void Renderer::draw_capsules(const Lod& lod, const std::vector<SceneCapsule>& ca
   glDrawElementsInstanced(GL_TRIANGLES, lod.indices, GL_UNSIGNED_INT, nullptr, GLsizei(capsules.size()));
 }
 
-void Renderer::draw(const RenderScene& scene, const OrbitCamera& camera, int width, int height) {
+void Renderer::draw(const RenderScene& scene, const OrbitCamera& camera, int width, int height, GLuint ui_layer) {
   width = std::max(width, 1);
   height = std::max(height, 1);
   const float scale = std::clamp(settings.render_scale, 0.1f, 2.0f);
@@ -517,10 +519,17 @@ void Renderer::draw(const RenderScene& scene, const OrbitCamera& camera, int wid
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, window_w, window_h);
     glDisable(GL_DEPTH_TEST);
-    programs_.present.use();
+    const ShaderProgram& present = ui_layer ? programs_.present_ui : programs_.present;
+    present.use();
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, fbo_colour_);
-    glUniform1i(programs_.present.uniform("u_scene"), 0);
+    glUniform1i(present.uniform("u_scene"), 0);
+    if (ui_layer) {
+      glActiveTexture(GL_TEXTURE1);
+      glBindTexture(GL_TEXTURE_2D, ui_layer);
+      glUniform1i(present.uniform("u_ui"), 1);
+      glActiveTexture(GL_TEXTURE0);
+    }
     glBindVertexArray(empty_vao_);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glBindVertexArray(0);

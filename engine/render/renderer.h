@@ -39,8 +39,9 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Draws into the default framebuffer, width x height pixels (replacing what was there).
-  void draw(const RenderScene& scene, const OrbitCamera& camera, int width, int height);
+  // Draws into the default framebuffer, width x height pixels (replacing what was there);
+  // with ui_layer (a texture of the same size, premultiplied: render/ui_layer.h) laid over.
+  void draw(const RenderScene& scene, const OrbitCamera& camera, int width, int height, GLuint ui_layer = 0);
   // Recompiles the shaders from disk; on failure keeps the old ones and returns the error.
   std::string reload();
 
@@ -60,7 +61,7 @@ class Renderer {
 
  private:
   struct Programs {
-    ShaderProgram water, sand, sand_near, capsule, particles, present;
+    ShaderProgram water, sand, sand_near, capsule, particles, present, present_ui;
   };
   struct Lod {
     GLuint vao = 0, vbo = 0, ibo = 0;

@@ -137,6 +137,45 @@ TEST(Gui, TheTankLooksLikeWaterWithSandAndACreatureInTheMiddle) {
   EXPECT_NEAR(cy, 360.0, 160.0);
 }
 
+TEST(Gui, ThePanelsDrawnOnceIntoTheirLayerLookAsDrawnStraightIntoTheWindow) {
+  const evo::test::ScratchDir scratch("gui_ui_layer");
+  const fs::path& dir = scratch.path();
+  // No input and a refresh longer than the run: the layer is drawn in the first frame and
+  // for the screenshot (which draws it anew), and reused in every frame between.
+  const fs::path layered = dir / "layered.png", direct = dir / "direct.png";
+  {
+    std::ofstream(dir / "layer.script") << "set ui_refresh_ms 1000000\nframes 30\nexpect ui_draws == 1\n"
+                                        << "screenshot " << layered.string() << "\nframes 2\nexpect ui_draws == 2\n";
+    std::ofstream(dir / "direct.script") << "frames 31\nexpect ui_draws == 0\nscreenshot " << direct.string()
+                                         << "\nframes 2\n";
+  }
+  for (const char* script : {"layer.script", "direct.script"}) {
+    const CommandResult r =
+        run_in_window(under_xvfb("--script " + (dir / script).string() + " --out-dir " + dir.string()));
+    ASSERT_EQ(r.code, 0) << script << ": " << r.out;
+  }
+  const Picture a = load_png(layered), b = load_png(direct);
+  ASSERT_EQ(a.w, 1280);
+  ASSERT_EQ(b.w, 1280);
+  // Inside the panels (the Evolution and Stages panels' text and buttons; the tank shows
+  // through their 80 % background, and swims on between the two runs): the same colours.
+  for (const auto& box : {std::vector<int>{20, 40, 370, 260}, std::vector<int>{930, 40, 1250, 320}}) {
+    const Rgb pa = a.mean(box[0], box[1], box[2], box[3]), pb = b.mean(box[0], box[1], box[2], box[3]);
+    EXPECT_NEAR(pa.r, pb.r, 3.0) << box[0];
+    EXPECT_NEAR(pa.g, pb.g, 3.0) << box[0];
+    EXPECT_NEAR(pa.b, pb.b, 3.0) << box[0];
+    // Text: bright pixels, in both.
+    int bright_a = 0, bright_b = 0;
+    for (int y = box[1]; y < box[3]; ++y)
+      for (int x = box[0]; x < box[2]; ++x) {
+        bright_a += a.at(x, y).r > 180 && a.at(x, y).g > 180;
+        bright_b += b.at(x, y).r > 180 && b.at(x, y).g > 180;
+      }
+    EXPECT_GT(bright_b, 200) << box[0];
+    EXPECT_NEAR(double(bright_a), double(bright_b), 0.1 * bright_b) << box[0];
+  }
+}
+
 TEST(Gui, TheTankShowsTheGenerationAndAClickOnOnePutsItOnStage) {
   const evo::test::ScratchDir scratch("gui_tank");
   const fs::path& dir = scratch.path();
