@@ -70,6 +70,27 @@ void adapt_resolution(App& app, bool on) {
   app.governor.emplace(g);
 }
 
+std::vector<std::string> frame_phase_names() {
+  std::vector<std::string> names = {"ui", "tank", "scene"};
+  for (int p = 0; p < Renderer::kPassCount; ++p) names.push_back(Renderer::pass_name(p));
+  for (const char* n : {"imgui", "record", "swap"}) names.push_back(n);
+  return names;
+}
+
+bool ui_due(const App& app, const ImGuiIO& io, int width, int height, bool screenshot) {
+  if (screenshot || !app.ui_layer || !app.ui_layer->fits(width, height)) return true;
+  // Input changes what the panels show at once: a hover, a press or release, a wheel, typing
+  // (a text field's cursor blinks too).
+  if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f || io.MouseWheel != 0.0f || io.MouseWheelH != 0.0f ||
+      io.WantTextInput || io.InputQueueCharacters.Size > 0)
+    return true;
+  for (int b = 0; b < 5; ++b)
+    if (io.MouseDown[b] || io.MouseReleased[b]) return true;
+  for (bool k : io.KeysDown)
+    if (k) return true;
+  return app.clock - app.ui_drawn_at >= 1e-3 * app.ui_refresh_ms;
+}
+
 std::atomic<int>& running_jobs() {
   static std::atomic<int> count{0};
   return count;
@@ -314,6 +335,9 @@ int run(const Options& options) {
       // Automated runs and screenshots keep the default scale, so they do not depend on the
       // machine's speed (a script can ask: set adaptive_resolution 1).
       adapt_resolution(*app, !automated && options.screenshot.empty());
+      // Automated runs draw the panels every frame, as they are (a script can ask:
+      // set ui_refresh_ms 100).
+      if (automated || !options.screenshot.empty()) app->ui_refresh_ms = 0;
       if (!options.script.empty()) script = std::make_unique<Script>(options.script);
       open_first_creature(*app);
       install_drop_callback(*app);
@@ -327,7 +351,15 @@ int run(const Options& options) {
     using clock = std::chrono::steady_clock;
     const auto start = clock::now();
     auto last = start;
+    // The phases are laps of one clock, so a frame's phases add up to its wall time.
+    auto lap_mark = start;
+    auto lap = [&](int phase) {
+      const auto t = clock::now();
+      app->phases.add(phase, std::chrono::duration<double>(t - lap_mark).count());
+      lap_mark = t;
+    };
     while (exit_code == 0 && !glfwWindowShouldClose(window)) {
+      app->phases.begin_frame();
       glfwPollEvents();
       if (stop_signal) glfwSetWindowShouldClose(window, GLFW_TRUE);
       const auto now = clock::now();
@@ -357,17 +389,44 @@ int run(const Options& options) {
         export_panel(*app);
       }
       status_overlay(*app);
+      lap(kPhaseUi);
       handle_tank_mouse(*app);
       update_tank(*app);
+      lap(kPhaseTank);
       ImGui::Render();
 
       int fb_w = 0, fb_h = 0;
       glfwGetFramebufferSize(window, &fb_w, &fb_h);
+      // The panels into their layer when they may have changed; the renderer lays it over the
+      // scene. A recording without the panels reads the window before they are drawn.
+      const bool layered = app->ui_refresh_ms > 0 && !(app->recorder && !app->recorder_ui) && fb_w > 0 && fb_h > 0;
+      if (layered) {
+        if (!app->ui_layer) app->ui_layer = std::make_unique<UiLayer>();
+        if (ui_due(*app, io, fb_w, fb_h, script && script->screenshot_due())) {
+          app->ui_layer->begin(fb_w, fb_h);
+          ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+          app->ui_layer->end();
+          app->ui_drawn_at = app->clock;
+          ++app->ui_draws;
+        }
+      }
+      lap(kPhaseImgui);
       build_drawn_scene(app->scene, app->camera.target, &app->drawn);
-      app->renderer->draw(app->drawn, app->camera, fb_w, fb_h);
+      app->renderer->draw(app->drawn, app->camera, fb_w, fb_h, layered ? app->ui_layer->texture() : 0);
+      if (app->renderer->settings.profile) {
+        for (int p = 0; p < Renderer::kPassCount; ++p) {
+          const double s = 1e-3 * app->renderer->frame_pass_ms[p];
+          app->phases.add(kPhaseFirstPass + p, s);
+          lap_mark += std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(s));
+        }
+      }
+      lap(kPhaseScene);
       record_frame(*app, false);
-      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      lap(kPhaseRecord);
+      if (!layered) ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      lap(kPhaseImgui);
       record_frame(*app, true);
+      lap(kPhaseRecord);
 
       ++app->frame;
       const bool last_frame = options.frames > 0 && app->frame >= options.frames;
@@ -391,8 +450,11 @@ int run(const Options& options) {
           exit_code = 2;
         }
       }
+      lap(kPhaseUi);
       glfwSwapBuffers(window);
+      lap(kPhaseSwap);
       pace_recording(*app);
+      lap(kPhaseRecord);
       if (last_frame) glfwSetWindowShouldClose(window, GLFW_TRUE);
     }
     stop_recording(*app);  // the window closed, the script ended or a signal came: a whole file
@@ -408,6 +470,7 @@ int run(const Options& options) {
       std::printf("\n");
     }
     if (app->frame_times.count() > 0) {
+      std::printf("%s", app->phases.report(1).c_str());
       std::printf("frames: %d, frame time median %.2f ms, p99 %.2f ms, render scale %.2f%s\n", app->frame,
                   1e3 * app->frame_times.median(), 1e3 * app->frame_times.p99(), app->renderer->settings.render_scale,
                   app->governor ? " (adaptive)" : "");

@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "app/frame_phases.h"
 #include "app/frame_stats.h"
 #include "app/live_creature.h"
 #include "app/path_editor.h"
@@ -28,6 +29,7 @@
 #include "genome/creature.h"
 #include "gui.h"
 #include "render/renderer.h"
+#include "render/ui_layer.h"
 #include "scene/drawn_scene.h"
 #include "scene/orbit_camera.h"
 #include "scene/scene.h"
@@ -96,6 +98,23 @@ inline EvolutionSettings sandbox_evolution_defaults() {
   return s;
 }
 
+// How often the panels are drawn again when nothing is touched: 10 times a second keeps the
+// counters and the plot live; input (a hover, a click, typing) draws them at once.
+inline constexpr int kUiRefreshMs = 100;
+
+// The phases of a frame in the frame loop, in order; the render passes sit in the middle in
+// Renderer::Pass order (kScene is the renderer's CPU side, or all of it without EVQ_PROFILE).
+enum FramePhase {
+  kPhaseUi,
+  kPhaseTank,
+  kPhaseScene,
+  kPhaseFirstPass,
+  kPhaseImgui = kPhaseFirstPass + Renderer::kPassCount,
+  kPhaseRecord,
+  kPhaseSwap
+};
+std::vector<std::string> frame_phase_names();
+
 struct App {
   Options options;
   GLFWwindow* window = nullptr;
@@ -112,6 +131,16 @@ struct App {
   double tank_clock = 0.0;
   int frame = 0;
   FrameTimes frame_times;
+  // Each frame's wall time by phase (frame_phase_names()); with EVQ_PROFILE the render
+  // passes are timed apart (each waits for the renderer: for measuring only).
+  FramePhases phases{frame_phase_names()};
+  // The panels are drawn into ui_layer and reused until input comes or ui_refresh_ms have
+  // passed (docs/decisions.md, Where a frame goes); 0: drawn every frame, straight into the
+  // window (automated runs, unless a script sets ui_refresh_ms, and recordings without them).
+  int ui_refresh_ms = kUiRefreshMs;
+  std::unique_ptr<UiLayer> ui_layer;
+  double ui_drawn_at = -1e9;  // app clock, s
+  int ui_draws = 0;           // times the layer was drawn
   // Sets renderer->settings.render_scale from the frame times; empty: the scale is pinned
   // (EVQ_RENDER_SCALE, or an automated run that did not ask for it: see adapt_resolution).
   std::optional<ResolutionGovernor> governor;
@@ -226,6 +255,9 @@ struct App {
 // a third of the window (on), or puts it back to the default and keeps it there (off).
 // EVQ_RENDER_SCALE wins: with it set, this only says so.
 void adapt_resolution(App& app, bool on);
+// Whether the panels' layer must be drawn again this frame (window size, input, a
+// screenshot, or ui_refresh_ms since the last drawing).
+bool ui_due(const App& app, const struct ImGuiIO& io, int width, int height, bool screenshot);
 
 // A new <out-dir>/<stem>-NNN for a run to save into (core/numbered_dir.h). Empty, with the
 // one-line reason in *why, when it cannot be made: the run then goes on unsaved.

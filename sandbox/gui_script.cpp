@@ -100,7 +100,8 @@ double script_quantity(const App& app, const std::string& name) {
   }
   if (name == "recording") return app.recorder ? 1.0 : 0.0;
   if (name == "recorded_frames") return app.recorder ? app.recorder->frames() : 0.0;  // this recording's
-  if (name == "tank_seconds") return app.tank_clock;  // the tank's clock (exact while recording)
+  if (name == "tank_seconds") return app.tank_clock;    // the tank's clock (exact while recording)
+  if (name == "ui_draws") return double(app.ui_draws);  // the panels' layer drawn anew
   // The pointer mode and the race (gui_pointer.cpp). NaN when there is none: every
   // comparison with it fails, so wait_until waits for it.
   if (name == "target_distance_bl")
@@ -243,13 +244,17 @@ void Script::inject(App& app, ImGuiIO& io) {
       if (++phase_ > 2) next();
     } else if (s.op == "measure_frames") {
       const int n = int(number(s.args[0]));
-      if (phase_ == 0) measure_from_ = app.frame_times.count();
+      if (phase_ == 0) {
+        measure_from_ = app.frame_times.count();
+        phases_from_ = app.phases.frames();
+      }
       if (phase_++ >= n) {
         const std::vector<double>& all = app.frame_times.samples();
         const std::vector<double> measured(all.begin() + long(std::min(measure_from_, all.size())), all.end());
         std::printf("measured %zu frames: median %.2f ms, p99 %.2f ms, render scale %.2f\n", measured.size(),
                     1e3 * quantile(measured, 0.5), 1e3 * quantile(measured, 0.99),
                     app.renderer ? app.renderer->settings.render_scale : 0.0f);
+        std::printf("%s", app.phases.report(phases_from_).c_str());
         std::fflush(stdout);
         next();
       }
@@ -307,6 +312,7 @@ void Script::inject(App& app, ImGuiIO& io) {
       else if (k == "camera_yaw") app.camera.yaw = float(v) * 3.14159265f / 180.0f;  // degrees, as a drag
       else if (k == "camera_pitch")
         app.camera.pitch = std::clamp(float(v) * 3.14159265f / 180.0f, OrbitCamera::kMinPitch, OrbitCamera::kMaxPitch);
+      else if (k == "ui_refresh_ms") app.ui_refresh_ms = std::max(v, 0);
       else if (k == "adaptive_resolution") adapt_resolution(app, v != 0);
       else throw std::invalid_argument("unknown setting " + k);
       next();

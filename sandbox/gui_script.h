@@ -21,6 +21,9 @@
 //                                  train_population, train_generations, train_steps,
 //                                  tank_count (the panels' number fields, without typing);
 //                                  hide_ui 1 hides the panels (the H key);
+//                                  ui_refresh_ms N draws the panels again only on input
+//                                  or every N ms, as the sandbox does (automated runs: 0,
+//                                  every frame);
 //                                  adaptive_resolution 1 lets the render scale follow the
 //                                  frame times (automated runs pin it by default);
 //                                  water NAME; run_dir DIR and train_dir DIR, the folders
@@ -28,6 +31,7 @@
 //   hover_tank RANK                the pointer on the tank creature of that rank (1 = best)
 //   click_tank RANK                hover, press, release on it: the tank's picking selects it
 //   measure_frames N               wait N frames, then print their median and p99 frame time
+//                                  and where the time went (app/frame_phases.h)
 //   say TEXT                       print a line
 //   screenshot FILE                save this frame
 //   record start FILE [ui]         record the window into FILE (.mp4), with the panels if "ui"
@@ -59,6 +63,8 @@ class Script {
 
   bool done() const { return pc_ >= steps_.size() || failed_; }
   bool failed() const { return failed_; }
+  // A screenshot is taken at the end of this frame (so the panels must be drawn anew).
+  bool screenshot_due() const { return !pending_screenshot_.empty(); }
   const std::string& error() const { return error_; }
 
  private:
@@ -78,6 +84,7 @@ class Script {
   std::vector<ImVec2> drag_points_;
   glm::vec3 point_{0.0f};    // point_floor's world point
   size_t measure_from_ = 0;  // measure_frames: the frame-time sample it began at
+  size_t phases_from_ = 0;   // and the frame of app.phases
   bool failed_ = false;
   std::string error_;
   std::string pending_screenshot_;

@@ -19,9 +19,10 @@
 namespace evo {
 
 namespace {
-constexpr float kSandRadius = 150.0f;       // m: past the fog (transmittance e^-8 there)
-constexpr GLuint kInstanceAttribute = 2;    // first of the five per-instance attributes
-constexpr float kCoarseBelowPixels = 5.0f;  // a capsule's radius on screen, in scene pixels
+constexpr float kSandRadius = 150.0f;        // m: past the fog (transmittance e^-8 there)
+constexpr GLuint kInstanceAttribute = 2;     // first of the five per-instance attributes
+constexpr float kCoarseBelowPixels = 5.0f;   // a capsule's radius on screen, in scene pixels
+constexpr double kCausticLoopSeconds = 7.0;  // s per loop of the caustic animation
 }  // namespace
 
 const char* Renderer::pass_name(int pass) {
@@ -76,6 +77,7 @@ void Renderer::load_programs(const std::string& dir, Programs* p) {
   p->capsule.load(dir, "capsule_vs.glsl", "capsule_fs.glsl");
   p->particles.load(dir, "particles_vs.glsl", "particles_fs.glsl");
   p->present.load(dir, "present_vs.glsl", "present_fs.glsl");
+  p->present_ui.load(dir, "present_vs.glsl", "present_ui_fs.glsl");
 }
 
 std::string Renderer::reload() {
@@ -89,6 +91,7 @@ std::string Renderer::reload() {
     programs_.capsule.swap(fresh.capsule);
     programs_.particles.swap(fresh.particles);
     programs_.present.swap(fresh.present);
+    programs_.present_ui.swap(fresh.present_ui);
     return {};
   } catch (const InputError& e) {
     return e.what();
@@ -148,18 +151,20 @@ void Renderer::make_grids() {
 void Renderer::bake_textures() {
   // The caustic cells are ~0.9 m on a 7 m tile (8 cells of 32 texels); 24 frames make a loop
   // whose frame-to-frame motion the linear filter in z blends.
-  const Texture3D caustics = bake_caustics(256, 24, 8, 0xCA057ull);
+  // The shaders read one frame of it at a time, two layers in r and g (update_caustics).
+  caustics_ = bake_caustics(256, 24, 8, 0xCA057ull);
+  caustic_frame_.assign(size_t(caustics_.size) * size_t(caustics_.size) * 2, 0);
   glGenTextures(1, &caustics_tex_);
-  glBindTexture(GL_TEXTURE_3D, caustics_tex_);
+  glBindTexture(GL_TEXTURE_2D, caustics_tex_);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage3D(GL_TEXTURE_3D, 0, GL_R8, caustics.size, caustics.size, caustics.frames, 0, GL_RED, GL_UNSIGNED_BYTE,
-               caustics.texels.data());
-  // No mipmaps: trilinear filtering of a 3D texture is 16 texel reads on a software
-  // renderer; the fog hides the far caustics' aliasing.
-  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  for (GLenum w : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
-    glTexParameteri(GL_TEXTURE_3D, w, GL_REPEAT);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RG8, caustics_.size, caustics_.size, 0, GL_RG, GL_UNSIGNED_BYTE,
+               caustic_frame_.data());
+  // No mipmaps: a trilinear fetch is twice the texel reads on a software renderer; the fog
+  // hides the far caustics' aliasing.
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
 
   auto upload_2d = [](const Texture2D& t, GLuint* id) {
     glGenTextures(1, id);
@@ -176,7 +181,20 @@ void Renderer::bake_textures() {
   upload_2d(bake_sand(512, 0x5A2Dull), &sand_tex_);
   upload_2d(bake_noise(256, 8, 0x2015Eull), &noise_tex_);
   glBindTexture(GL_TEXTURE_2D, 0);
-  glBindTexture(GL_TEXTURE_3D, 0);
+}
+
+void Renderer::update_caustics(float time) {
+  if (time == caustics_time_) return;
+  caustics_time_ = time;
+  // The two layers run through the loop at different speeds (common.glsl, caustics()).
+  const double loop = double(time) / kCausticLoopSeconds;
+  caustic_slice(caustics_, loop, caustic_frame_.data(), 2);
+  caustic_slice(caustics_, 0.5 - 0.8 * loop, caustic_frame_.data() + 1, 2);
+  glBindTexture(GL_TEXTURE_2D, caustics_tex_);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, caustics_.size, caustics_.size, GL_RG, GL_UNSIGNED_BYTE,
+                  caustic_frame_.data());
+  glBindTexture(GL_TEXTURE_2D, 0);
 }
 
 void Renderer::ensure_target(int width, int height) {
@@ -213,7 +231,7 @@ void Renderer::bind_common(const ShaderProgram& p, const glm::mat4& view_proj, c
   glUniform1f(p.uniform("u_surface_y"), surface_y);
   glUniformMatrix4fv(p.uniform("u_view_proj"), 1, GL_FALSE, glm::value_ptr(view_proj));
   glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_3D, caustics_tex_);
+  glBindTexture(GL_TEXTURE_2D, caustics_tex_);
   glActiveTexture(GL_TEXTURE1);
   glBindTexture(GL_TEXTURE_2D, noise_tex_);
   glActiveTexture(GL_TEXTURE2);
@@ -299,7 +317,7 @@ void Renderer::draw_capsules(const Lod& lod, const std::vector<SceneCapsule>& ca
   glDrawElementsInstanced(GL_TRIANGLES, lod.indices, GL_UNSIGNED_INT, nullptr, GLsizei(capsules.size()));
 }
 
-void Renderer::draw(const DrawnScene& scene, const OrbitCamera& camera, int width, int height) {
+void Renderer::draw(const DrawnScene& scene, const OrbitCamera& camera, int width, int height, GLuint ui_layer) {
   width = std::max(width, 1);
   height = std::max(height, 1);
   const float scale = std::clamp(settings.render_scale, 0.1f, 2.0f);
@@ -308,6 +326,7 @@ void Renderer::draw(const DrawnScene& scene, const OrbitCamera& camera, int widt
   width = std::max(1, int(std::lround(float(width) * scale)));
   height = std::max(1, int(std::lround(float(height) * scale)));
   ensure_target(width, height);
+  update_caustics(scene.time);
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
   using clock = std::chrono::steady_clock;
   auto mark = clock::now();
@@ -315,7 +334,9 @@ void Renderer::draw(const DrawnScene& scene, const OrbitCamera& camera, int widt
     if (!settings.profile) return;
     glFinish();
     const auto now = clock::now();
-    pass_ms[pass] += std::chrono::duration<double, std::milli>(now - mark).count();
+    const double ms = std::chrono::duration<double, std::milli>(now - mark).count();
+    pass_ms[pass] += ms;
+    frame_pass_ms[pass] = ms;
     mark = now;
   };
   if (settings.profile) {
@@ -415,10 +436,17 @@ void Renderer::draw(const DrawnScene& scene, const OrbitCamera& camera, int widt
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, window_w, window_h);
     glDisable(GL_DEPTH_TEST);
-    programs_.present.use();
+    const ShaderProgram& present = ui_layer ? programs_.present_ui : programs_.present;
+    present.use();
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, fbo_colour_);
-    glUniform1i(programs_.present.uniform("u_scene"), 0);
+    glUniform1i(present.uniform("u_scene"), 0);
+    if (ui_layer) {
+      glActiveTexture(GL_TEXTURE1);
+      glBindTexture(GL_TEXTURE_2D, ui_layer);
+      glUniform1i(present.uniform("u_ui"), 1);
+      glActiveTexture(GL_TEXTURE0);
+    }
     glBindVertexArray(empty_vao_);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glBindVertexArray(0);

@@ -12,6 +12,7 @@
 #include "render/shader.h"
 #include "scene/drawn_scene.h"
 #include "scene/orbit_camera.h"
+#include "scene/procedural.h"
 
 namespace evo {
 
@@ -39,8 +40,9 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Draws into the default framebuffer, width x height pixels (replacing what was there).
-  void draw(const DrawnScene& scene, const OrbitCamera& camera, int width, int height);
+  // Draws into the default framebuffer, width x height pixels (replacing what was there);
+  // with ui_layer (a texture of the same size, premultiplied: render/ui_layer.h) laid over.
+  void draw(const DrawnScene& scene, const OrbitCamera& camera, int width, int height, GLuint ui_layer = 0);
   // Recompiles the shaders from disk; on failure keeps the old ones and returns the error.
   std::string reload();
 
@@ -50,15 +52,17 @@ class Renderer {
   float default_scale() const { return default_scale_; }
   bool scale_pinned() const { return scale_pinned_; }
 
-  // With settings.profile: wall ms spent per pass, summed over profiled_frames.
+  // With settings.profile: wall ms spent per pass, summed over profiled_frames, and in the
+  // last frame drawn.
   enum Pass { kWater, kSand, kCapsules, kParticles, kPresent, kPassCount };
   static const char* pass_name(int pass);
   double pass_ms[kPassCount] = {};
+  double frame_pass_ms[kPassCount] = {};
   int profiled_frames = 0;
 
  private:
   struct Programs {
-    ShaderProgram water, sand, sand_near, capsule, particles, present;
+    ShaderProgram water, sand, sand_near, capsule, particles, present, present_ui;
   };
   struct Lod {
     GLuint vao = 0, vbo = 0, ibo = 0;
@@ -75,6 +79,7 @@ class Renderer {
   std::vector<glm::vec3> set_near_sand(const DrawnScene& scene);
   void draw_capsules(const Lod& lod, const std::vector<SceneCapsule>& capsules, const DrawnScene& scene);
   void ensure_target(int width, int height);
+  void update_caustics(float time);  // this frame's two caustic layers into caustics_tex_
 
   std::string dir_;
   float default_scale_ = 1.0f;
@@ -89,6 +94,9 @@ class Renderer {
   GLuint sand_vao_ = 0, sand_vbo_ = 0, sand_ibo_ = 0;
   GLsizei sand_indices_ = 0;
   GLuint caustics_tex_ = 0, sand_tex_ = 0, noise_tex_ = 0;
+  Texture3D caustics_;                  // the baked loop; caustics_tex_ holds one frame of it
+  std::vector<uint8_t> caustic_frame_;  // rg: the two layers' frames, as uploaded
+  float caustics_time_ = -1.0f;         // the time caustics_tex_ shows
   GLuint fbo_ = 0, fbo_colour_ = 0, fbo_depth_ = 0;
   int fbo_w_ = 0, fbo_h_ = 0;
   std::vector<SceneCapsule> creatures_, scenery_;
