@@ -4,6 +4,8 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
+#include "sim/segment.h"
+
 namespace evo {
 
 namespace {
@@ -73,10 +75,7 @@ double wake_added_mass(const CapsuleShape& c, double open_share, double rho) {
 
 double uncovered_share(const glm::dvec3& end, double radius, const glm::dvec3& a, const glm::dvec3& b,
                        double other_radius) {
-  const glm::dvec3 ab = b - a;
-  const double len2 = glm::dot(ab, ab);
-  const double s = len2 > 0.0 ? std::clamp(glm::dot(end - a, ab) / len2, 0.0, 1.0) : 0.0;
-  const double d = glm::length(end - (a + s * ab));
+  const double d = segment_distance(end, end, a, b, nullptr, nullptr);
   if (radius <= 0.0) return d >= other_radius ? 1.0 : 0.0;
   return std::clamp((d - other_radius + radius) / (2.0 * radius), 0.0, 1.0);
 }

@@ -58,41 +58,6 @@ struct Swimmer::Ode {
   }
 };
 
-double segment_distance(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& q0, const glm::dvec3& q1,
-                        glm::dvec3* a, glm::dvec3* b) {
-  // Closest points of two segments (the standard clamped solution of the 2x2 system).
-  const glm::dvec3 d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
-  const double aa = glm::dot(d1, d1), ee = glm::dot(d2, d2), f = glm::dot(d2, r);
-  double s = 0.0, t = 0.0;
-  constexpr double eps = 1e-12;
-  if (aa <= eps && ee <= eps) {
-    s = t = 0.0;
-  } else if (aa <= eps) {
-    t = std::clamp(f / ee, 0.0, 1.0);
-  } else {
-    const double c = glm::dot(d1, r);
-    if (ee <= eps) {
-      s = std::clamp(-c / aa, 0.0, 1.0);
-    } else {
-      const double bb = glm::dot(d1, d2);
-      const double denom = aa * ee - bb * bb;
-      s = denom > eps ? std::clamp((bb * f - c * ee) / denom, 0.0, 1.0) : 0.0;
-      t = (bb * s + f) / ee;
-      if (t < 0.0) {
-        t = 0.0;
-        s = std::clamp(-c / aa, 0.0, 1.0);
-      } else if (t > 1.0) {
-        t = 1.0;
-        s = std::clamp((bb - c) / aa, 0.0, 1.0);
-      }
-    }
-  }
-  const glm::dvec3 ca = p0 + d1 * s, cb = q0 + d2 * t;
-  if (a) *a = ca;
-  if (b) *b = cb;
-  return glm::length(ca - cb);
-}
-
 Swimmer::Swimmer(const BodyPlan& plan, const SimConfig& config)
     : plan_(plan), config_(config), ode_(std::make_unique<Ode>()) {
   ensure_ode_thread();
@@ -373,6 +338,14 @@ void Swimmer::apply_drag(bool restart) {
   const double rho = config_.water_density;
   const double dt = config_.dt;
   const bool guard = config_.physics == Physics::Muscle;
+  if (config_.drag_model == DragModel::Reactive) {
+    axes_.resize(plan_.parts.size());
+    for (size_t j = 0; j < plan_.parts.size(); ++j) {
+      const glm::dvec3 centre = to_glm(dBodyGetPosition(ode_->bodies[j]));
+      const glm::dvec3 half = to_glm_rotation(dBodyGetRotation(ode_->bodies[j]))[2] * (0.5 * shapes_[j].length);
+      axes_[j] = {centre - half, centre + half};
+    }
+  }
   for (size_t i = 0; i < plan_.parts.size(); ++i) {
     dBodyID b = ode_->bodies[i];
     const CapsuleShape& shape = shapes_[i];
@@ -425,23 +398,21 @@ void Swimmer::apply_wake(size_t i, const glm::dmat3& rot, const glm::dvec3& v_mi
                          const glm::dvec3& v, const glm::dvec3& w) {
   dBodyID b = ode_->bodies[i];
   const CapsuleShape& shape = shapes_[i];
-  const glm::dvec3 centre = to_glm(dBodyGetPosition(b));
   const double open[2] = {shape.start_open, shape.end_open};
   for (int e = 0; e < 2; ++e) {
     const glm::dvec3 outward = e == 0 ? -rot[2] : rot[2];
     const glm::dvec3 arm = outward * (0.5 * shape.length);
+    const glm::dvec3 v_end = v_mid + glm::cross(w_mid, arm);
+    if (!(glm::dot(v_end, outward) < 0.0)) continue;  // a leading end sheds nothing (wake_force)
     // The end sheds only the share of its section that meets the water now: the rest-pose
     // share at its joint, and no more than what every other part leaves uncovered.
+    const glm::dvec3 at = axes_[i][size_t(e)];
     double share = open[e];
-    for (size_t j = 0; j < plan_.parts.size() && share > 0.0; ++j) {
-      if (j == i) continue;
-      dBodyID o = ode_->bodies[j];
-      const glm::dvec3 oc = to_glm(dBodyGetPosition(o));
-      const glm::dvec3 oh = to_glm_rotation(dBodyGetRotation(o))[2] * (0.5 * shapes_[j].length);
-      share = std::min(share, uncovered_share(centre + arm, shape.radius, oc - oh, oc + oh, shapes_[j].radius));
-    }
+    for (size_t j = 0; j < plan_.parts.size() && share > 0.0; ++j)
+      if (j != i)
+        share = std::min(share, uncovered_share(at, shape.radius, axes_[j][0], axes_[j][1], shapes_[j].radius));
     const double m = wake_added_mass(shape, share, config_.water_density);
-    glm::dvec3 f = wake_force(m, outward, v_mid + glm::cross(w_mid, arm));
+    glm::dvec3 f = wake_force(m, outward, v_end);
     if (f == glm::dvec3(0.0)) continue;
     // The point's velocity change from f alone over the step: f/m plus (I⁻¹ (arm × f)) × arm,
     // with I diagonal in the capsule's frame.
@@ -449,7 +420,6 @@ void Swimmer::apply_wake(size_t i, const glm::dmat3& rot, const glm::dvec3& v_mi
     const glm::dvec3 spin_local = torque_local / inertia_[i];
     const glm::dvec3 dv = (f / masses_[i] + glm::cross(rot * spin_local, arm)) * config_.dt;
     f *= dissipative_share(dv, v + glm::cross(w, arm));
-    const glm::dvec3 at = centre + arm;
     dBodyAddForceAtPos(b, f.x, f.y, f.z, at.x, at.y, at.z);
   }
 }

@@ -2,6 +2,7 @@
 // One creature in its own ODE world in still water: the changing state of a simulation, built
 // from a shared read-only BodyPlan. A Swimmer is used by one thread at a time; separate
 // Swimmers may step on separate threads at once.
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "sim/body_plan.h"
 #include "sim/drag.h"
 #include "sim/muscle.h"
+#include "sim/segment.h"
 #include "sim/sim_config.h"
 
 namespace evo {
@@ -103,6 +105,9 @@ class Swimmer {
   std::vector<glm::dvec3> inertia_;   // principal moments (local x, y, z) per part
   // Each part's velocities at the start of the previous step (world), for the mid-step drag.
   std::vector<glm::dvec3> last_velocity_, last_spin_;
+  // Reactive water: each part's axis this step, start and end (apply_wake tests every end
+  // against every other part's axis, so they are computed once a step).
+  std::vector<std::array<glm::dvec3, 2>> axes_;
   std::vector<glm::dvec3> torque_coefficients_;  // per part: T_i = -k_i ω_i|ω_i|, local axes
   // A pair of capsules that may collide, with the stretch of each axis that takes part: a
   // pair touching in the rest pose (a reflected pair on one attach point) collides only
@@ -128,9 +133,5 @@ class Swimmer {
   bool external_change_ = false;
   std::string blowup_reason_;
 };
-
-// Distance between segments [p0,p1] and [q0,q1]; closest points returned through a and b.
-double segment_distance(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& q0, const glm::dvec3& q1,
-                        glm::dvec3* a, glm::dvec3* b);
 
 }  // namespace evo
