@@ -29,7 +29,9 @@ Command add_train(CLI::App& root);       // cmd_train.cpp: stage-2 training of a
 Command add_follow(CLI::App& root);      // cmd_follow.cpp: follow a path with a brain, report how well
 Command add_curriculum(CLI::App& root);  // cmd_curriculum.cpp: the generated training paths as files
 Command add_course(CLI::App& root);      // cmd_course.cpp: a brain over many paths it never saw
-Command add_targets(CLI::App& root);     // cmd_targets.cpp: a brain steering to a jumping target
+Command add_targets(CLI::App& root);
+Command add_turns(CLI::App& root);  // cmd_turns.cpp: how tightly a body can turn     // cmd_targets.cpp: a brain
+                                    // steering to a jumping target
 
 // The brain --brain NAME asks for, else the first; -1 for a creature without brains. Throws
 // InputError "FILE: brains: no brain named ..." for a name it does not have (cmd_follow.cpp).

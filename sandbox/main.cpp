@@ -72,7 +72,7 @@ int run_command(int argc, char** argv) {
   std::vector<evo::cli::Command> commands = {
       evo::cli::add_demo(app),       evo::cli::add_random(app), evo::cli::add_check(app),   evo::cli::add_evolve(app),
       evo::cli::add_swim(app),       evo::cli::add_export(app), evo::cli::add_train(app),   evo::cli::add_follow(app),
-      evo::cli::add_curriculum(app), evo::cli::add_course(app), evo::cli::add_targets(app),
+      evo::cli::add_curriculum(app), evo::cli::add_course(app), evo::cli::add_targets(app), evo::cli::add_turns(app),
   };
   try {
     app.parse(argc, argv);

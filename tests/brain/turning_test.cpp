@@ -1,0 +1,54 @@
+#include "brain/turning.h"
+
+#include <gtest/gtest.h>
+#include <cmath>
+
+#include "brain_fixtures.h"
+#include "core/thread_pool.h"
+
+namespace evo {
+namespace {
+
+// The darter's two motors are a reflected pair (mirrored across the horizontal plane), and a
+// bend is added without the mirror sign (brain/network.h), so a bend b on one motor is the
+// mirror image of -b on the other: the same speed and turn, the climb reversed.
+TEST(Turning, MirroredBendsTurnAlikeAndClimbOppositeOnAMirroredPair) {
+  const BodyPlan plan = test::darter_plan();
+  ASSERT_EQ(plan.dof(), 2);
+  std::vector<double> a(7, 0.0), b(7, 0.0);
+  a[5] = 0.5;   // bend of motor 0
+  b[6] = -0.5;  // bend of motor 1
+  const TurnSample ta = measure_turn(plan, test::darter_sim(), a), tb = measure_turn(plan, test::darter_sim(), b);
+  EXPECT_GT(ta.speed_bl_per_s, 0.05);
+  EXPECT_NEAR(ta.speed_bl_per_s, tb.speed_bl_per_s, 1e-3 * ta.speed_bl_per_s);
+  EXPECT_NEAR(ta.yaw_deg_per_s, tb.yaw_deg_per_s, 1e-3 * std::fabs(ta.yaw_deg_per_s) + 1e-6);
+  EXPECT_GT(std::fabs(ta.climb_deg), 5.0);  // this bend climbs or dives
+  EXPECT_NEAR(ta.climb_deg, -tb.climb_deg, 1e-3 * std::fabs(ta.climb_deg));
+  EXPECT_NEAR(ta.radius_bl, ta.speed_bl_per_s / (std::fabs(ta.yaw_deg_per_s) * 3.14159265358979323846 / 180.0),
+              1e-9 * ta.radius_bl);
+}
+
+// A report: its straight sample is the stage-1 gait, the kept turns count and turn their way,
+// and the same seed gives the same report with or without a pool.
+TEST(Turning, TheReportKeepsTheTightestCountedTurnEachWayAndIsTheSameOnAPool) {
+  const BodyPlan plan = test::darter_plan();
+  const TurningReport serial = measure_turning(plan, test::darter_sim(), 6, 3);
+  ThreadPool pool(2);
+  const TurningReport pooled = measure_turning(plan, test::darter_sim(), 6, 3, &pool);
+  EXPECT_EQ(serial.samples, 6);
+  EXPECT_EQ(serial.straight.outputs, std::vector<double>(7, 0.0));
+  EXPECT_GT(serial.straight.speed_bl_per_s, 0.2);  // the darter swims 0.32 BL/s
+  EXPECT_EQ(serial.left.outputs, pooled.left.outputs);
+  EXPECT_EQ(serial.right.outputs, pooled.right.outputs);
+  EXPECT_EQ(serial.left.radius_bl, pooled.left.radius_bl);
+  for (const TurnSample* t : {&serial.left, &serial.right}) {
+    if (std::isinf(t->radius_bl)) continue;  // none counted that way
+    EXPECT_TRUE(t->counts());
+  }
+  if (!std::isinf(serial.left.radius_bl)) EXPECT_GT(serial.left.yaw_deg_per_s, 0.0);
+  if (!std::isinf(serial.right.radius_bl)) EXPECT_LT(serial.right.yaw_deg_per_s, 0.0);
+  EXPECT_FALSE(std::isinf(serial.left.radius_bl) && std::isinf(serial.right.radius_bl));
+}
+
+}  // namespace
+}  // namespace evo

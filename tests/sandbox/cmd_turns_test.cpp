@@ -1,0 +1,55 @@
+// `evoquarium turns` as a user runs it.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/atomic_file.h"
+#include "scratch_dir.h"
+
+namespace evo {
+namespace {
+
+std::string asset(const std::string& rel) { return std::string(EVQ_SOURCE_DIR) + "/assets/" + rel; }
+
+int turns(const test::ScratchDir& dir, const std::string& args, std::string* out, std::string* err) {
+  const int status = std::system(
+      (std::string(EVQ_BINARY) + " turns " + args + " > '" + dir.file("o") + "' 2> '" + dir.file("e") + "'").c_str());
+  *out = read_file(dir.file("o"));
+  *err = read_file(dir.file("e"));
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// The report's radius is its speed over its yaw rate, the same on screen and in the file, and
+// an unwritable --json or a missing creature is a one-line error.
+TEST(TurnsCommand, PrintsAndWritesTheTightestTurnsAndNamesBadInput) {
+  const test::ScratchDir dir("turns_cmd");
+  std::string out, err;
+  const std::string darter = "--creature '" + asset("creatures/darter.creature.json") + "' --samples 8";
+  ASSERT_EQ(turns(dir, darter + " --json '" + dir.file("t.json") + "'", &out, &err), 0) << err;
+  EXPECT_NE(out.find("straight  0.3"), std::string::npos) << out;  // the darter swims 0.32 BL/s
+  const nlohmann::json j = nlohmann::json::parse(read_file(dir.file("t.json")));
+  EXPECT_EQ(j["samples"], 8);
+  bool any = false;
+  for (const char* side : {"left", "right"}) {
+    if (j[side].is_null()) continue;
+    any = true;
+    const double r = j[side]["radius_bl"], v = j[side]["speed_bl_per_s"], w = j[side]["yaw_deg_per_s"];
+    EXPECT_NEAR(r, v / (std::fabs(w) * 3.14159265358979323846 / 180.0), 1e-9 * r);
+    EXPECT_EQ(w > 0.0, std::string(side) == "left");
+    EXPECT_EQ(j[side]["outputs"].size(), 7u);  // 3 N + 1 for the darter's 2 motors
+  }
+  EXPECT_TRUE(any);
+  EXPECT_EQ(turns(dir, darter + " --json /nonexistent/dir/t.json", &out, &err), 2);
+  EXPECT_NE(err.find("/nonexistent/dir/t.json"), std::string::npos) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_NE(turns(dir, "--creature /nonexistent.creature.json", &out, &err), 0);
+  EXPECT_NE(err.find("/nonexistent.creature.json"), std::string::npos) << err;
+}
+
+}  // namespace
+}  // namespace evo
