@@ -32,6 +32,9 @@ struct TrainOptions {
   double curriculum_length = CurriculumSettings{}.length_bl;
   uint64_t seed = 1;
   double heading_failure = kTrainHeadingFailureBl;
+  double heading_failure_start = 0.0, min_pace = 0.0;
+  double init_sigma = TrainSettings{}.init_sigma, mutation_sigma = TrainSettings{}.mutation_sigma;
+  std::string fitness_units = "metres";
   FollowFitnessParams fitness = default_fitness();
   bool resume = false;
   double mpi_timeout = kDefaultMpiTimeout;
@@ -83,6 +86,19 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
       throw InputError(input_message(checkpoint, "settings.heading_failure_bl",
                                      std::to_string(s.follow.heading_failure_bl) +
                                          " in the checkpoint, another --heading-failure given (omit it to resume)"));
+    if (app->count("--heading-failure-start") && o.heading_failure_start != s.curriculum.loose_heading_failure_bl)
+      throw InputError(input_message(checkpoint, "settings.curriculum_loose_heading_failure_bl",
+                                     "another --heading-failure-start given (omit it to resume)"));
+    for (auto [option, field, given, saved] :
+         {std::tuple{"--init-sigma", "init_sigma", o.init_sigma, s.init_sigma},
+          std::tuple{"--min-pace", "min_pace", o.min_pace, s.follow.min_pace},
+          std::tuple{"--mutation-sigma", "mutation_sigma", o.mutation_sigma, s.mutation_sigma}})
+      if (app->count(option) && given != saved)
+        throw InputError(input_message(checkpoint, std::string("settings.") + field,
+                                       std::string("another ") + option + " given (omit it to resume)"));
+    if (app->count("--fitness") && (o.fitness_units == "relative") != s.follow.fitness.relative)
+      throw InputError(
+          input_message(checkpoint, "settings.relative_fitness", "another --fitness given (omit it to resume)"));
     const FollowFitnessParams& k = s.follow.fitness;
     for (auto [option, field, given, saved] :
          {std::tuple{"--k1", "k1", o.fitness.k1, k.k1}, std::tuple{"--k2", "k2", o.fitness.k2, k.k2},
@@ -107,6 +123,11 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
     s.follow.fitness.k2 = o.fitness.k2;
     s.follow.fitness.k3 = o.fitness.k3;
     s.follow.fitness.k4 = o.fitness.k4;
+    s.follow.fitness.relative = o.fitness_units == "relative";
+    s.follow.min_pace = o.min_pace;
+    s.init_sigma = o.init_sigma;
+    s.mutation_sigma = o.mutation_sigma;
+    s.curriculum.loose_heading_failure_bl = o.heading_failure_start;
     s.curriculum.paths = o.curriculum;
     s.curriculum.length_bl = o.curriculum_length;
     s.curriculum.ramp_generations = o.curriculum_ramp;
@@ -223,6 +244,23 @@ Command add_train(CLI::App& root) {
   app->add_option("--heading-failure", o->heading_failure,
                   "Heading failure in training beyond this distance from the path, in body lengths (default 1.5)")
       ->check(finite_range(0.1, 100.0));
+  app->add_option("--heading-failure-start", o->heading_failure_start,
+                  "With a curriculum: the heading-failure distance of generation 0, in body lengths, tightening\n"
+                  "to --heading-failure as the paths reach full difficulty (default 0: no ramp)")
+      ->check(CLI::Range(0.0, 0.0) | finite_range(0.1, 1000.0));
+  app->add_option("--fitness", o->fitness_units,
+                  "Units of the fitness terms: metres (the paper's: k1 per m, k2 per m/s) or relative (distance in\n"
+                  "body lengths, speed as a share of the creature's straight-line speed; docs/training.md)")
+      ->check(CLI::IsMember({"metres", "relative"}));
+  app->add_option("--min-pace", o->min_pace,
+                  "A training run that falls 1.5 body lengths behind this share of the straight-line speed fails\n"
+                  "like one that strays (default 0: off)")
+      ->check(finite_range(0.0, 10.0));
+  app->add_option("--init-sigma", o->init_sigma,
+                  "Deviation of generation 0's weights (default 0.1: near the stage-1 gait)")
+      ->check(finite_range(0.0, 100.0));
+  app->add_option("--mutation-sigma", o->mutation_sigma, "Deviation of a weight's mutation (default 0.2)")
+      ->check(finite_range(0.0, 100.0));
   app->add_option("--k1", o->fitness.k1, "Fitness weight of the distance to the path, per m (default 0.1, the paper's)")
       ->check(finite_range(0.0, 1000.0));
   app->add_option("--k2", o->fitness.k2, "Fitness weight of the speed along the path, per m/s (default 2, the paper's)")

@@ -74,7 +74,16 @@ std::string validate_curriculum(const CurriculumSettings& c) {
   if (!(c.length_bl >= 2.0 && c.length_bl <= 1000.0)) return "curriculum_length_bl: must be in [2, 1000]";
   if (c.ramp_generations < 1 || c.ramp_generations > 1000000)
     return "curriculum_ramp: " + std::to_string(c.ramp_generations) + " is outside [1, 1000000]";
+  if (!(c.loose_heading_failure_bl == 0.0 || (c.loose_heading_failure_bl >= 0.1 && c.loose_heading_failure_bl <= 1e3)))
+    return "curriculum_loose_heading_failure_bl: must be 0 (none) or in [0.1, 1000]";
   return "";
+}
+
+double curriculum_heading_failure_bl(const CurriculumSettings& c, int generation, double final_bl) {
+  if (!c.active() || c.loose_heading_failure_bl <= 0.0 || c.ramp_generations <= 1) return final_bl;
+  const double t = std::clamp(double(generation) / double(c.ramp_generations - 1), 0.0, 1.0);
+  // Geometric: each generation tightens by the same factor (a distance is a scale).
+  return final_bl * std::pow(c.loose_heading_failure_bl / final_bl, 1.0 - t);
 }
 
 double curriculum_difficulty(const CurriculumSettings& c, int generation) {

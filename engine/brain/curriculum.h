@@ -28,10 +28,18 @@
 
 namespace evo {
 
+// The heading-failure distance can ramp with the difficulty too: from `loose_heading_failure_bl`
+// at generation 0 down to the training's own (FollowParams::heading_failure_bl) at full
+// difficulty, by the same factor every generation. A fast body's stage-1 gait leaves any generated path
+// within 1.5 BL in its first second, so at the tight threshold a whole generation fails and
+// selection ranks failures only by how long they lasted; loose at first, the runs stay normal
+// long enough for the fitness to teach steering, and the tightening then teaches keeping close
+// (docs/training.md, Fast bodies). 0: no ramp, the threshold from the start (the older runs').
 struct CurriculumSettings {
-  int paths = 0;              // per generation; 0: the paper's single fixed path
-  double length_bl = 10.0;    // each path's length, body lengths
-  int ramp_generations = 15;  // generations to reach full difficulty
+  int paths = 0;                          // per generation; 0: the paper's single fixed path
+  double length_bl = 10.0;                // each path's length, body lengths
+  int ramp_generations = 15;              // generations to reach full difficulty
+  double loose_heading_failure_bl = 0.0;  // at generation 0 (above); 0: none
   bool active() const { return paths > 0; }
 };
 
@@ -40,6 +48,10 @@ std::string validate_curriculum(const CurriculumSettings& c);
 
 // Difficulty in (0, 1] of generation g (0-based).
 double curriculum_difficulty(const CurriculumSettings& c, int generation);
+
+// The heading-failure distance of generation g, BL: `final_bl` without a ramp (above) or once
+// the ramp is done; loose · (final / loose)^(g / (ramp - 1)) in between.
+double curriculum_heading_failure_bl(const CurriculumSettings& c, int generation, double final_bl);
 
 // Points of one generated path in body lengths, starting at the origin heading +z, from the
 // stream (seed, generation, index) at difficulty d in [0, 1].

@@ -21,6 +21,7 @@ FollowCourse make_course(const BodyPlan& rest_plan, const CreatureProbe& probe, 
   c.plan = place_at_path_start(rest_plan, probe.forward, path);
   c.torso = probe.torso;
   c.body_length = probe.body_length;
+  c.straight_speed = probe.speed;
   c.dof = rest_plan.dof();
   c.rest_plan = rest_plan;
   c.forward = probe.forward;
@@ -103,10 +104,12 @@ bool PathFollower::step() {
 FollowResult run_follow(const FollowCourse& course, const Network* brain, const FollowParams& params,
                         const FollowRunOptions& options) {
   PathFollower follower(course, brain, params);
-  FollowFitnessMeter meter(params.fitness, course.body_length);
+  FollowFitnessMeter meter(params.fitness, fitness_scale(course.body_length, course.straight_speed));
   FollowResult r;
   const int steps = std::max(0, int(std::lround(options.seconds / params.sim.dt)));
   const double failure_distance = params.heading_failure_bl * course.body_length;
+  const double pace = params.min_pace * fitness_scale(course.body_length, course.straight_speed).speed;  // m/s
+  const double slack = kPaceSlackBl * course.body_length, path_length = course.path.length();
   double distance_time = 0.0;
   for (int s = 0; s < steps; ++s) {
     // A blown-up step's state is garbage (possibly NaN): it is not measured.
@@ -118,7 +121,8 @@ FollowResult run_follow(const FollowCourse& course, const Network* brain, const 
     meter.add(d, follower.along_speed(), follower.target_acceleration(), params.sim.dt);
     distance_time += d * params.sim.dt;
     r.max_distance = std::max(r.max_distance, d);
-    if (d > failure_distance) {
+    const bool behind = pace > 0.0 && follower.progress() * path_length + slack < pace * follower.time();
+    if (d > failure_distance || behind) {
       if (follower.time() <= options.check_time) {
         r.group = FollowGroup::HeadingFailure;
         break;

@@ -39,15 +39,25 @@ struct FollowParams {
   // far off has lost the path (a turn of a 1-2 m swimmer is a few body lengths wide), and the
   // aim is to stay within half a body length.
   double heading_failure_bl = 2.0;
+  // Beyond the paper, for training (brain/trainer.h): a run that falls more than
+  // kPaceSlackBl body lengths behind a pace line moving along the path at min_pace times the
+  // straight-line speed fails like one that strays. Without it a brain that stays at the
+  // start is never a failure, and on a fast body, whose every early try at moving strays,
+  // the GA breeds exactly that (docs/training.md, Fast bodies). 1/3 is the benchmark's own
+  // pace: `course` gives a path 3x the stage-1 time. 0: off (the paper; `follow`, `course`).
+  double min_pace = 0.0;
   FollowFitnessParams fitness;
 };
+
+inline constexpr double kPaceSlackBl = 1.5;
 
 // A creature set up on a path, shared read-only by every run on it.
 struct FollowCourse {
   Path path;
   BodyPlan plan;  // placed at the path's start, forward along the first segment
   int torso = 0;
-  double body_length = 1.0;  // m
+  double body_length = 1.0;     // m
+  double straight_speed = 0.0;  // m/s, the probe's (relative fitness, brain/follow_fitness.h)
   int dof = 0;
   // What placing the creature on another path needs (course_on_path).
   BodyPlan rest_plan;

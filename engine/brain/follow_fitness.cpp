@@ -13,14 +13,26 @@ const char* group_name(FollowGroup g) {
   return "?";
 }
 
-double instantaneous_fitness(const FollowFitnessParams& k, double d_min, double v_t, double a_t, double body_length) {
+FitnessScale fitness_scale(double body_length, double straight_speed) {
+  return {body_length, std::max(straight_speed, kMinReferenceSpeedBl * body_length)};
+}
+
+double instantaneous_fitness(const FollowFitnessParams& k, double d_min, double v_t, double a_t,
+                             const FitnessScale& scale) {
+  const double bl = scale.body_length;
+  if (k.relative) {
+    d_min /= bl;
+    v_t /= scale.speed;
+    a_t *= bl / (scale.speed * scale.speed);
+  }
   const double paper = k.k1 * d_min - k.k2 * v_t - k.k3 * a_t;
   if (k.k4 == 0.0) return paper;
-  return paper + k.k4 * std::max(v_t, 0.0) * std::min(d_min / body_length, 1.0);
+  const double d_bl = k.relative ? d_min : d_min / bl;
+  return paper + k.k4 * std::max(v_t, 0.0) * std::min(d_bl, 1.0);
 }
 
 void FollowFitnessMeter::add(double d_min, double v_t, double a_t, double dt) {
-  integral_ += instantaneous_fitness(k_, d_min, v_t, a_t, body_length_) * dt;
+  integral_ += instantaneous_fitness(k_, d_min, v_t, a_t, scale_) * dt;
   time_ += dt;
 }
 

@@ -29,6 +29,13 @@
 //   darter with generated paths (docs/training.md), k1 = 0.1 leaves it 0.57 BL off the path
 //   at 0.20 BL/s, and k1 = 1.0 makes it crawl (0.17 BL off at 0.06 BL/s): slowing down is
 //   the cheapest way to stay close. Weighting progress by closeness rewards neither.
+// - Beyond the paper, `relative` (train's default): every term in the creature's own units,
+//     d_min / BL,   v_t / V,   a_T · BL / V²      (V its straight-line speed, m/s)
+//   so k1..k4 mean the same trade on a slow and a fast body. In metres the speed terms grow
+//   with V and the distance term with BL: on a 3 m/s body k2 v_t outweighs k1 d_min 60 to 1
+//   and the brain is paid to swim off the path at full speed (docs/training.md, Relative
+//   fitness). V is floored at kMinReferenceSpeedBl BL/s: a body that barely moves would make
+//   any drift look like full speed.
 #include <string>
 
 namespace evo {
@@ -41,22 +48,31 @@ struct FollowFitnessParams {
   double heading_penalty = 1.0e4;       // P
   double early_failure_weight = 100.0;  // K: a heading failure adds K (1 - t_a/T)
   double blowup_penalty = 1.0e5;        // Q
+  bool relative = false;                // the terms in BL and shares of the straight speed (above)
 };
+
+inline constexpr double kMinReferenceSpeedBl = 0.05;  // BL/s
+
+// What `relative` divides by: a body length and a speed.
+struct FitnessScale {
+  double body_length = 1.0;  // m
+  double speed = 1.0;        // m/s, the straight-line speed (floored, above)
+};
+FitnessScale fitness_scale(double body_length, double straight_speed);
 
 inline constexpr double kFailureMeanClamp = 1.0e3;
 
 enum class FollowGroup { Normal = 0, HeadingFailure = 1, BlowUp = 2 };
 const char* group_name(FollowGroup g);
 
-// S(t); `body_length` (m) only matters with k4.
+// S(t); `scale` matters only with k4 (its body length) or `relative`.
 double instantaneous_fitness(const FollowFitnessParams& k, double d_min, double v_t, double a_t,
-                             double body_length = 1.0);
+                             const FitnessScale& scale = {});
 
 // Integrates S over a run.
 class FollowFitnessMeter {
  public:
-  explicit FollowFitnessMeter(FollowFitnessParams params = {}, double body_length = 1.0)
-      : k_(params), body_length_(body_length) {}
+  explicit FollowFitnessMeter(FollowFitnessParams params = {}, FitnessScale scale = {}) : k_(params), scale_(scale) {}
   void add(double d_min, double v_t, double a_t, double dt);
   double integral() const { return integral_; }
   double time() const { return time_; }
@@ -67,7 +83,7 @@ class FollowFitnessMeter {
 
  private:
   FollowFitnessParams k_;
-  double body_length_;
+  FitnessScale scale_;
   double integral_ = 0.0;
   double time_ = 0.0;
 };

@@ -48,6 +48,7 @@ Json settings_json(const TrainSettings& s) {
               {"lookahead_time", f.lookahead_time},
               {"min_lookahead_bl", f.min_lookahead_bl},
               {"heading_failure_bl", f.heading_failure_bl},
+              {"min_pace", f.min_pace},
               {"k1", f.fitness.k1},
               {"k2", f.fitness.k2},
               {"k3", f.fitness.k3},
@@ -57,6 +58,8 @@ Json settings_json(const TrainSettings& s) {
               {"curriculum_paths", s.curriculum.paths},
               {"curriculum_length_bl", s.curriculum.length_bl},
               {"curriculum_ramp", s.curriculum.ramp_generations},
+              {"curriculum_loose_heading_failure_bl", s.curriculum.loose_heading_failure_bl},
+              {"relative_fitness", f.fitness.relative},
               {"layout", layout_name(s.layout)}};
 }
 
@@ -87,10 +90,15 @@ TrainSettings settings_from(const Field& j) {
   f.fitness.blowup_penalty = j["blowup_penalty"].number();
   // Version 2 checkpoints have none of these: the paper's form.
   if (j.find("k4")) f.fitness.k4 = j["k4"].number(0.0, 1000.0);
+  if (j.find("relative_fitness")) f.fitness.relative = j["relative_fitness"].boolean();
+  if (j.find("min_pace")) f.min_pace = j["min_pace"].number(0.0, 10.0);
   if (j.find("curriculum_paths")) {
     s.curriculum.paths = j["curriculum_paths"].integer(0, 64);
     s.curriculum.length_bl = j["curriculum_length_bl"].number(2.0, 1000.0);
     s.curriculum.ramp_generations = j["curriculum_ramp"].integer(1, 1000000);
+    // Older checkpoints have neither: no ramp, the fitness in metres.
+    if (j.find("curriculum_loose_heading_failure_bl"))
+      s.curriculum.loose_heading_failure_bl = j["curriculum_loose_heading_failure_bl"].number(0.0, 1e3);
     if (!layout_from_name(j["layout"].string(), &s.layout)) j["layout"].fail("not \"paper\" or \"bend\"");
   }
   return s;

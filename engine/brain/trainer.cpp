@@ -188,10 +188,14 @@ TrainGenerationStats run_training_generation(TrainState& st, const FollowCourse&
   const size_t per = courses.size();
   const size_t total = pending.size() * per;
   std::vector<std::vector<FollowResult>> runs;  // runs[path][individual]
+  TrainSettings trial_settings = s;             // this generation's heading failure (curriculum.h)
+  trial_settings.follow.heading_failure_bl =
+      curriculum_heading_failure_bl(s.curriculum, generation, s.follow.heading_failure_bl);
   for (size_t c = 0; c < per; ++c) {
     std::function<void(size_t)> progress;
     if (on_progress) progress = [&, c](size_t done) { on_progress(c * pending.size() + done, total); };
-    runs.push_back(evaluator.evaluate(weights, courses[c], BrainTrial{st.hidden, s, st.check_time}, progress));
+    runs.push_back(
+        evaluator.evaluate(weights, courses[c], BrainTrial{st.hidden, trial_settings, st.check_time}, progress));
   }
   int normal_runs = 0;
   for (const auto& path_runs : runs)

@@ -96,6 +96,26 @@ TEST(Curriculum, GenerationsGetTheirOwnPathsAndBadSettingsAreNamed) {
   c.paths = 3;
   c.length_bl = 1.0;
   EXPECT_EQ(validate_curriculum(c).rfind("curriculum_length_bl:", 0), 0u);
+  c.length_bl = 10.0;
+  c.loose_heading_failure_bl = 0.05;
+  EXPECT_EQ(validate_curriculum(c).rfind("curriculum_loose_heading_failure_bl:", 0), 0u);
+}
+
+// The heading-failure ramp: loose at generation 0, the final distance from the generation the
+// paths reach full difficulty on, geometric between; none without a loose value or a curriculum.
+TEST(Curriculum, TheHeadingFailureDistanceTightensWithTheRampAndThenHolds) {
+  CurriculumSettings c;
+  c.paths = 3;
+  c.ramp_generations = 11;
+  EXPECT_EQ(curriculum_heading_failure_bl(c, 0, 1.5), 1.5);
+  c.loose_heading_failure_bl = 6.0;
+  EXPECT_DOUBLE_EQ(curriculum_heading_failure_bl(c, 0, 1.5), 6.0);
+  EXPECT_DOUBLE_EQ(curriculum_heading_failure_bl(c, 5, 1.5), 3.0);  // half way: the geometric mean
+  EXPECT_DOUBLE_EQ(curriculum_heading_failure_bl(c, 10, 1.5), 1.5);
+  EXPECT_DOUBLE_EQ(curriculum_heading_failure_bl(c, 30, 1.5), 1.5);
+  EXPECT_NEAR(curriculum_difficulty(c, 10), 1.0, 1e-12);  // the same generation the paths are full
+  c.paths = 0;
+  EXPECT_EQ(curriculum_heading_failure_bl(c, 0, 1.5), 1.5);
 }
 
 }  // namespace

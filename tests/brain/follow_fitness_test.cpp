@@ -15,17 +15,41 @@ TEST(FollowFitness, SpeedDiscountedByDistanceInBodyLengths) {
   k.k4 = 2.0;
   const double bl = 2.0;
   const double paper = instantaneous_fitness(FollowFitnessParams{}, 0.5, 1.5, 0.25);
-  EXPECT_DOUBLE_EQ(instantaneous_fitness(k, 0.5, 1.5, 0.25, bl), paper + 2.0 * 1.5 * 0.25);
+  EXPECT_DOUBLE_EQ(instantaneous_fitness(k, 0.5, 1.5, 0.25, {bl, 1.0}), paper + 2.0 * 1.5 * 0.25);
   // From 1 BL off the speed is worth nothing: k2 v_t - k4 v_t = 0 with k4 = k2.
-  EXPECT_NEAR(instantaneous_fitness(k, 2.0, 1.5, 0.0, bl), 0.1 * 2.0, 1e-12);
-  EXPECT_NEAR(instantaneous_fitness(k, 6.0, 1.5, 0.0, bl), 0.1 * 6.0, 1e-12);
-  EXPECT_DOUBLE_EQ(instantaneous_fitness(k, 1.0, -1.0, 0.0, bl), 0.1 * 1.0 + 2.0);
-  FollowFitnessMeter m(k, bl);
+  EXPECT_NEAR(instantaneous_fitness(k, 2.0, 1.5, 0.0, {bl, 1.0}), 0.1 * 2.0, 1e-12);
+  EXPECT_NEAR(instantaneous_fitness(k, 6.0, 1.5, 0.0, {bl, 1.0}), 0.1 * 6.0, 1e-12);
+  EXPECT_DOUBLE_EQ(instantaneous_fitness(k, 1.0, -1.0, 0.0, {bl, 1.0}), 0.1 * 1.0 + 2.0);
+  FollowFitnessMeter m(k, {bl, 1.0});
   for (int i = 0; i < 100; ++i) m.add(1.0, 1.0, 0.0, 0.01);  // 1 s half a BL off at 1 m/s
   EXPECT_NEAR(m.integral(), 0.1 - 2.0 + 2.0 * 0.5, 1e-12);
   // k4 = 0 is the paper's S, whatever the body length.
-  EXPECT_EQ(instantaneous_fitness(FollowFitnessParams{}, 0.7, 0.3, 0.2, 5.0),
+  EXPECT_EQ(instantaneous_fitness(FollowFitnessParams{}, 0.7, 0.3, 0.2, {5.0, 3.0}),
             instantaneous_fitness(FollowFitnessParams{}, 0.7, 0.3, 0.2));
+}
+
+// Relative: d in BL, v_t as a share of the straight speed V, a_T in V²/BL. A body twice as
+// long and three times as fast, doing the same thing in its own units, scores the same.
+TEST(FollowFitness, RelativeTermsAreInTheBodysOwnUnits) {
+  FollowFitnessParams k;
+  k.relative = true;
+  k.k4 = 1.5;
+  const FitnessScale small{0.5, 0.4}, big{1.0, 1.2};
+  // small: 0.25 m off = 0.5 BL, 0.2 m/s = half its speed, a_T 0.16 m/s² = 0.5 V²/BL.
+  const double s = instantaneous_fitness(k, 0.25, 0.2, 0.16, small);
+  EXPECT_NEAR(s, 0.1 * 0.5 - 2.0 * 0.5 - 1.0 * 0.5 + 1.5 * 0.5 * 0.5, 1e-12);
+  EXPECT_NEAR(instantaneous_fitness(k, 0.5, 0.6, 0.72, big), s, 1e-12);
+  // In metres the two differ: the big body's speed term is three times the small one's.
+  k.relative = false;
+  EXPECT_GT(std::fabs(instantaneous_fitness(k, 0.5, 0.6, 0.72, big) - instantaneous_fitness(k, 0.25, 0.2, 0.16, small)),
+            0.5);
+}
+
+// The floor: a body that barely moves is measured against kMinReferenceSpeedBl BL/s.
+TEST(FollowFitness, TheReferenceSpeedIsFlooredForABodyThatBarelyMoves) {
+  EXPECT_DOUBLE_EQ(fitness_scale(2.0, 0.0).speed, kMinReferenceSpeedBl * 2.0);
+  EXPECT_DOUBLE_EQ(fitness_scale(2.0, 3.0).speed, 3.0);
+  EXPECT_DOUBLE_EQ(fitness_scale(2.0, 3.0).body_length, 2.0);
 }
 
 TEST(FollowFitness, TermsAndGroups) {

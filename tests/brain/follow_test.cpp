@@ -97,5 +97,26 @@ TEST(RunFollow, HeadingFailuresOnlyWhileCheckedAndTheEndStopsTheRun) {
   EXPECT_LT(done.mean_distance, 0.5 * course.body_length);
 }
 
+// The pace failure: the stage-1 darter swims the straight at its own speed V, so a pace of
+// V/2 never catches it, and a pace of 2V catches it once the pace line is kPaceSlackBl ahead:
+// 2V t = V t + 1.5 BL, t = 1.5 BL / V (4.6 s for the darter; it fails at 4.55 s); between the two is the rule.
+TEST(RunFollow, ARunFallingBehindThePaceFailsAndOneKeepingItDoesNot) {
+  const FollowCourse course = make_course(test::darter_plan(), test::preset("straight"), test::darter_sim());
+  ASSERT_GT(course.straight_speed, 0.0);
+  FollowRunOptions o;
+  o.seconds = 20.0;
+  FollowParams p = test::darter_params();
+  p.heading_failure_bl = 100.0;  // only the pace can fail it
+  p.min_pace = 0.5;
+  const FollowResult keeps = run_follow(course, nullptr, p, o);
+  EXPECT_EQ(keeps.group, FollowGroup::Normal);
+  EXPECT_NEAR(keeps.seconds, 20.0, 1e-6);
+  p.min_pace = 2.0;
+  const FollowResult behind = run_follow(course, nullptr, p, o);
+  EXPECT_TRUE(behind.heading_failure());
+  const double expected = kPaceSlackBl * course.body_length / course.straight_speed;
+  EXPECT_NEAR(behind.seconds, expected, 0.1 * expected);  // V is the probe's mean, the stroke is not steady
+}
+
 }  // namespace
 }  // namespace evo

@@ -125,6 +125,8 @@ TEST(Trainer, ACurriculumRunIsDeterministicForAnyThreadCountAndResumable) {
   TrainSettings s = tiny(6, 3, 250);
   s.curriculum.paths = 2;
   s.curriculum.length_bl = 4.0;
+  s.curriculum.loose_heading_failure_bl = 4.0;
+  s.follow.fitness.relative = true;
   s.layout = BrainLayout::Bend;
   const auto g1 = generation_courses(s, course, 1), g2 = generation_courses(s, course, 2);
   ASSERT_EQ(g1.size(), 2u);
@@ -150,10 +152,31 @@ TEST(Trainer, ACurriculumRunIsDeterministicForAnyThreadCountAndResumable) {
   TrainState resumed = train_checkpoint_from_json_text(train_checkpoint_to_json_text(part, h), "c.json", nullptr);
   EXPECT_EQ(resumed.settings.curriculum.paths, 2);
   EXPECT_EQ(resumed.settings.layout, BrainLayout::Bend);
+  EXPECT_EQ(resumed.settings.curriculum.loose_heading_failure_bl, 4.0);
+  EXPECT_TRUE(resumed.settings.follow.fitness.relative);
   resumed.settings.generations = 3;
   run_generations(resumed, course, 1);
   EXPECT_EQ(train_checkpoint_to_json_text(resumed, h), train_checkpoint_to_json_text(one, h));
   EXPECT_EQ(best_brain_record(one, "b", "").layout, "bend");
+}
+
+// The heading-failure ramp (brain/curriculum.h): generation 0 is judged at the loose
+// distance. At 0.05 BL every run fails; loosened to 100 BL none does, on the same paths.
+TEST(Trainer, TheFirstGenerationIsJudgedAtTheLooseHeadingFailureDistance) {
+  const FollowCourse course = make_course(test::darter_plan(), test::preset("train-wave"));
+  TrainSettings s = tiny(6, 3, 300);
+  s.alpha = 1.0;  // failures checked all along
+  s.curriculum.paths = 2;
+  s.curriculum.length_bl = 4.0;
+  s.follow.heading_failure_bl = 0.05;
+  TrainState tight = start_training(s, course.dof);
+  run_generations(tight, course, 1);
+  EXPECT_EQ(tight.history[0].heading_failures, 6);
+  s.curriculum.loose_heading_failure_bl = 100.0;
+  TrainState loose = start_training(s, course.dof);
+  run_generations(loose, course, 1);
+  EXPECT_EQ(loose.history[0].heading_failures, 0);
+  EXPECT_EQ(loose.history[0].normal, 6);
 }
 
 // The saved brain of a curriculum run: the elite best on the validation paths, which no
