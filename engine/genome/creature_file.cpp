@@ -12,6 +12,7 @@
 #include "genome/json_dom.h"
 #include "genome/limits.h"
 #include "genome/operators.h"
+#include "sim/water.h"
 
 namespace evo {
 
@@ -25,8 +26,6 @@ constexpr size_t kMaxFileBytes = 8u << 20;
 constexpr int kMaxBrains = 64;
 constexpr int kMaxHidden = 4096;
 constexpr size_t kMaxWeights = 1u << 20;
-
-const char* joint_name(JointType j) { return j == JointType::Universal ? "universal" : "hinge"; }
 
 std::string in_quotes(const std::string& s) {
   std::string q(1, '"');
@@ -151,9 +150,7 @@ NodeGene read_node(const Reader& r, const Json& v, const std::string& at) {
   n.length = r.number(v, "length", at);
   n.radius = r.number(v, "radius", at);
   const std::string joint = r.string(v, "joint", at);
-  if (joint == "hinge") n.joint = JointType::Hinge;
-  else if (joint == "universal") n.joint = JointType::Universal;
-  else r.fail(at + ".joint", in_quotes(joint) + " is not \"hinge\" or \"universal\"");
+  if (!parse_joint_type(joint, &n.joint)) r.fail(at + ".joint", in_quotes(joint) + " is not " + joint_type_choices());
   // Both degrees of freedom are stored even for a hinge, so a mutation to a universal joint
   // finds its second controller where it was.
   const Json& range = r.array(v, "joint_range", at, 2, 2, "values");
@@ -300,11 +297,10 @@ Creature creature_from_json_text(const std::string& text, const std::string& sou
   if (doc.contains("drag")) {
     const std::string drag = r.string(doc, "drag", "");
     if (!parse_drag_model(drag, &c.drag)) r.fail("drag", in_quotes(drag) + " is not " + drag_model_choices());
-    const bool servo_era = c.drag == DragModel::CrossFlow || c.drag == DragModel::OpenEnds;
-    if (c.physics == Physics::Muscle && servo_era)
+    const WaterModel& water = water_model(c.drag);
+    if (c.physics == Physics::Muscle && !water.muscle)
       r.fail("drag", in_quotes(drag) + " is a servo-era water; muscle physics swims in " + water_choices());
-    if (c.physics == Physics::Servo && (c.drag == DragModel::Water || c.drag == DragModel::Reactive))
-      r.fail("drag", in_quotes(drag) + " needs \"physics\": \"muscle\"");
+    if (c.physics == Physics::Servo && !water.servo) r.fail("drag", in_quotes(drag) + " needs \"physics\": \"muscle\"");
   }
   c.genome = read_genome(r, r.field(doc, "genome", ""));
   // Brains are optional: a stage-1 creature has none yet.
@@ -332,7 +328,7 @@ nlohmann::ordered_json creature_to_json(const Creature& c) {
   for (const NodeGene& n : g.nodes) {
     nodes.push_back(Json{{"length", n.length},
                          {"radius", n.radius},
-                         {"joint", joint_name(n.joint)},
+                         {"joint", joint_type_name(n.joint)},
                          {"joint_range", {n.joint_range[0], n.joint_range[1]}},
                          {"recursion_limit", n.recursion_limit},
                          {"motors", {motor_json(n.motor[0]), motor_json(n.motor[1])}}});

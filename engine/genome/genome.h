@@ -14,12 +14,12 @@
 namespace evo {
 
 struct NodeGene {
-  double length = 0.5;                          // cylinder length L, m
-  double radius = 0.15;                         // radius R, m
-  JointType joint = JointType::Hinge;           // joint to the parent copy
-  std::array<double, 2> joint_range{0.6, 0.6};  // ± stop per degree of freedom, rad
-  int recursion_limit = 1;                      // how many copies of this node one chain may hold
-  std::array<MotorProgram, 2> motor{};          // controller (and phase gene) per degree of freedom
+  double length = 0.5;                                     // cylinder length L, m
+  double radius = 0.15;                                    // radius R, m
+  JointType joint = JointType::Hinge;                      // joint to the parent copy
+  std::array<double, kMaxJointDof> joint_range{0.6, 0.6};  // ± stop per degree of freedom, rad
+  int recursion_limit = 1;                                 // how many copies of this node one chain may hold
+  std::array<MotorProgram, kMaxJointDof> motor{};          // controller (and phase gene) per degree of freedom
   // The wave gene, periods in [0, 1): each further copy of this node along one chain runs its
   // motors this much later in the period (the k-th copy adds (k - 1) · copy_phase to their
   // phase genes), so a recursive tail can carry a travelling wave. Used only with phase

@@ -143,7 +143,7 @@ void clamp_to_limits(Genome& g) {
   for (NodeGene& n : g.nodes) {
     n.length = clamp_real(n.length, kMinLength, kMaxLength);
     n.radius = clamp_real(n.radius, kMinRadius, kMaxRadius);
-    if (n.joint != JointType::Hinge && n.joint != JointType::Universal) n.joint = JointType::Hinge;
+    if (!is_joint_type(n.joint)) n.joint = JointType::Hinge;
     for (double& r : n.joint_range) r = clamp_real(r, kMinJointRange, kMaxJointRange);
     n.recursion_limit = std::clamp(n.recursion_limit, kMinRecursion, kMaxRecursion);
     for (MotorProgram& m : n.motor) {

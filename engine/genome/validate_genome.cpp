@@ -25,8 +25,7 @@ std::string check_node(const NodeGene& n, const std::string& at) {
   using namespace limits;
   if (!inside(n.length, kMinLength, kMaxLength)) return outside(at + ".length", n.length, kMinLength, kMaxLength);
   if (!inside(n.radius, kMinRadius, kMaxRadius)) return outside(at + ".radius", n.radius, kMinRadius, kMaxRadius);
-  if (n.joint != JointType::Hinge && n.joint != JointType::Universal)
-    return at + ".joint: " + std::to_string(int(n.joint)) + " is not a joint type";
+  if (!is_joint_type(n.joint)) return at + ".joint: " + std::to_string(int(n.joint)) + " is not a joint type";
   for (int k = 0; k < 2; ++k)
     if (!inside(n.joint_range[k], kMinJointRange, kMaxJointRange))
       return outside(at + ".joint_range[" + std::to_string(k) + "]", n.joint_range[k], kMinJointRange, kMaxJointRange);

@@ -87,7 +87,8 @@ std::string validate_plan(const BodyPlan& plan) {
       return at + "size must be positive and finite";
     if (!finite(p.start) || !finite(p.rotation[0]) || !finite(p.rotation[1]) || !finite(p.rotation[2]))
       return at + "pose is not finite";
-    for (int k = 0; k < 2; ++k) {
+    if (i > 0 && !is_joint_type(p.joint)) return at + "joint type " + std::to_string(int(p.joint)) + " is unknown";
+    for (int k = 0; k < kMaxJointDof; ++k) {
       if (!(p.range[k] >= 0.0) || p.range[k] > kPi) return at + "joint range outside [0, π]";
       const auto& c = p.motor[k].curve;
       if (c.count < kMinControlPoints || c.count > kMaxControlPoints) return at + "control point count outside 2-6";

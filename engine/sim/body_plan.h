@@ -11,16 +11,9 @@
 #include <glm/vec3.hpp>
 
 #include "sim/controller.h"
+#include "sim/joint.h"
 
 namespace evo {
-
-// Joint kinds. A hinge turns about the child's local x; a universal joint about the child's
-// local x and y. Two kinds cover what swimming needs (fins flap, tails sweep, a universal
-// joint does both); a ball joint would add a third motor per joint whose twist about the
-// limb's own axis moves almost no water (see drag.h: the axial coefficient is tiny).
-enum class JointType : uint8_t { Hinge = 1, Universal = 2 };
-
-inline int dof_count(JointType j) { return int(j); }
 
 inline constexpr double kWaterDensity = 1000.0;  // ρ, kg/m³ (Shim & Kim §5)
 inline constexpr double kBodyDensity = 1000.0;   // equal to water: neutral buoyancy
@@ -49,12 +42,12 @@ struct PartPlan {
   double radius = 0.15;      // R, m
   glm::dvec3 start{0.0};     // rest pose (world): the start of the axis (z = 0 end)
   glm::dmat3 rotation{1.0};  // rest pose (world): columns are the part's x, y, z axes
-  // The joint to the parent, anchored at `start` (unused for the root).
+  // The joint to the parent, anchored at `start` (unused for the root): its kind (sim/joint.h).
   JointType joint = JointType::Hinge;
-  std::array<double, 2> range{0.5, 0.5};  // ± stop per degree of freedom, rad
-  std::array<MotorProgram, 2> motor{};    // per degree of freedom
-  double mirror_sign = 1.0;               // -1 on a reflected copy: its motors run mirrored
-  double max_torque = 0.0;                // per motor, N·m (kMuscleStress rule)
+  std::array<double, kMaxJointDof> range{0.5, 0.5};  // ± stop per degree of freedom, rad
+  std::array<MotorProgram, kMaxJointDof> motor{};    // per degree of freedom
+  double mirror_sign = 1.0;                          // -1 on a reflected copy: its motors run mirrored
+  double max_torque = 0.0;                           // per motor, N·m (kMuscleStress rule)
 
   glm::dvec3 axis() const { return rotation[2]; }
   glm::dvec3 end() const { return start + rotation[2] * length; }

@@ -2,43 +2,37 @@
 
 #include <iterator>
 
+#include "sim/water.h"
+
 namespace evo {
 
 namespace {
-constexpr DragModel kAllDragModels[] = {DragModel::Reactive, DragModel::Paper, DragModel::Water, DragModel::CrossFlow,
-                                        DragModel::OpenEnds};
-
-template <size_t N>
-std::string quoted_list(const DragModel (&models)[N]) {
+template <typename List, typename Name>
+std::string quoted_list(const List& items, Name name) {
   std::string out;
-  for (size_t i = 0; i < N; ++i)
-    out += (i == 0 ? "" : i + 1 == N ? " or " : ", ") + std::string("\"") + drag_model_name(models[i]) + "\"";
+  const size_t n = std::size(items);
+  for (size_t i = 0; i < n; ++i)
+    out += (i == 0 ? "" : i + 1 == n ? " or " : ", ") + std::string("\"") + name(items[i]) + "\"";
   return out;
 }
 }  // namespace
 
-const char* drag_model_name(DragModel m) {
-  switch (m) {
-    case DragModel::Paper: return "paper";
-    case DragModel::CrossFlow: return "crossflow";
-    case DragModel::OpenEnds: return "open-ends";
-    case DragModel::Water: return "water";
-    case DragModel::Reactive: return "reactive";
-  }
-  return "water";
-}
+const char* drag_model_name(DragModel m) { return water_model(m).name; }
+const char* drag_model_description(DragModel m) { return water_model(m).description; }
 
 bool parse_drag_model(const std::string& name, DragModel* m) {
-  for (DragModel d : kAllDragModels)
-    if (name == drag_model_name(d)) {
-      *m = d;
+  for (const WaterModel& w : kWaterModels)
+    if (name == w.name) {
+      *m = w.model;
       return true;
     }
   return false;
 }
 
-std::string water_choices() { return quoted_list(kWaters); }
-std::string drag_model_choices() { return quoted_list(kAllDragModels); }
+std::string water_choices() { return quoted_list(kWaters, drag_model_name); }
+std::string drag_model_choices() {
+  return quoted_list(kWaterModels, [](const WaterModel& w) { return w.name; });
+}
 
 const char* physics_name(Physics p) { return p == Physics::Servo ? "servo" : "muscle"; }
 

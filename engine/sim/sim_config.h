@@ -28,12 +28,14 @@ enum class Stepper : uint8_t {
   QuickStep,  // dWorldQuickStep: iterative SOR; faster for big bodies, softer joints
 };
 
+// The water. Each model's name, description and forces are its row of kWaterModels
+// (sim/water.h), the one place that says what a water does.
 enum class DragModel : uint8_t {
-  Paper,      // F = -ρ (2RL sinθ + πR²)|v| v, always opposite v (Shim & Kim §5)
-  CrossFlow,  // servo-era: normal and axial parts dragged separately, paper's areas
-  OpenEnds,   // servo-era: cross-flow, ends inside a neighbour meet no water
-  Water,      // cross-flow with measured coefficients both ways (drag.h); muscle files before Reactive
-  Reactive,   // Water plus the wake's reaction at trailing ends (Lighthill 1971; drag.h): the default
+  Paper,      // Shim & Kim §5
+  CrossFlow,  // servo era
+  OpenEnds,   // servo era
+  Water,      // muscle files before Reactive
+  Reactive,   // the default
 };
 
 // The waters a new run may choose, the default first: the UI's list and --drag's choices.
@@ -42,14 +44,17 @@ inline constexpr DragModel kWaters[] = {DragModel::Reactive, DragModel::Paper};
 // wake's reaction), CrossFlow and OpenEnds (servo-era files). `swim --drag` still offers them.
 inline constexpr DragModel kOlderWaters[] = {DragModel::Water, DragModel::CrossFlow, DragModel::OpenEnds};
 
-// Names used on the command line and in files: "reactive", "water", "paper", "crossflow", "open-ends".
+// Names used on the command line and in files (WaterModel::name): "reactive", "water", "paper",
+// "crossflow", "open-ends".
 const char* drag_model_name(DragModel m);
-// The model called `name` (any of the four); false (and *m unchanged) for an unknown name.
+// The model called `name` (any of them); false (and *m unchanged) for an unknown name.
 bool parse_drag_model(const std::string& name, DragModel* m);
 // The names of kWaters for an error message: "reactive" or "paper".
 std::string water_choices();
 // Every name parse_drag_model knows, for an error message about a file.
 std::string drag_model_choices();
+// What the water is (WaterModel::description), for --help and the UI.
+const char* drag_model_description(DragModel m);
 
 // "servo" or "muscle", as in creature files.
 const char* physics_name(Physics p);

@@ -7,19 +7,13 @@
 
 #include "sim/drag.h"
 #include "sim/ode_context.h"
+#include "sim/ode_joint.h"
+#include "sim/water.h"
 
 namespace evo {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
-// Joint stops correct half their overshoot each step (ODE's default 0.2 lets a strong motor
-// push a few hundredths of a radian past the stop).
-constexpr double kStopErp = 0.5;
-// ODE's documented "jumping" at a stop: when a motor drives a joint away from the stop it
-// rests on, too much force is applied for one step. With the strength rule's large torques
-// on light limbs that kick blew up 8% of random genomes (tests/genome property test); 0.1
-// brings it to 0.1% and leaves the fish's swim unchanged.
-constexpr double kStopFudge = 0.1;
 
 glm::dvec3 to_glm(const dReal* v) { return {v[0], v[1], v[2]}; }
 
@@ -50,6 +44,7 @@ struct Swimmer::Ode {
   dThreadingImplementationID threading = nullptr;
   std::vector<dBodyID> bodies;
   std::vector<dJointID> joints;          // joints[i] connects part i to its parent; joints[0] unused
+  std::vector<const JointKind*> kinds;   // kinds[i]: joints[i]'s row (sim/joint.h), read every step
   std::vector<dJointFeedback> feedback;  // muscle physics: the forces each joint applied
   ~Ode() {
     if (contacts) dJointGroupDestroy(contacts);
@@ -59,7 +54,7 @@ struct Swimmer::Ode {
 };
 
 Swimmer::Swimmer(const BodyPlan& plan, const SimConfig& config)
-    : plan_(plan), config_(config), ode_(std::make_unique<Ode>()) {
+    : plan_(plan), config_(config), water_(&water_model(config.drag_model)), ode_(std::make_unique<Ode>()) {
   ensure_ode_thread();
   Ode& o = *ode_;
   o.world = dWorldCreate();
@@ -74,15 +69,14 @@ Swimmer::Swimmer(const BodyPlan& plan, const SimConfig& config)
   const auto& parts = plan_.parts;
   o.bodies.resize(parts.size());
   o.joints.assign(parts.size(), nullptr);
+  o.kinds.assign(parts.size(), nullptr);
   masses_.resize(parts.size());
   inertia_.resize(parts.size());
   last_velocity_.assign(parts.size(), glm::dvec3(0.0));
   last_spin_.assign(parts.size(), glm::dvec3(0.0));
   shapes_.resize(parts.size());
   for (size_t i = 0; i < parts.size(); ++i) shapes_[i] = CapsuleShape{parts[i].radius, parts[i].length};
-  // Paper and crossflow count every end open; the other two know which ends meet the water.
-  const DragModel water = config_.drag_model;
-  if (water == DragModel::OpenEnds || water == DragModel::Water || water == DragModel::Reactive) {
+  if (water_->covered_ends) {
     const auto open = open_end_fractions(plan_);
     for (size_t i = 0; i < parts.size(); ++i) {
       shapes_[i].start_open = open[i][0];
@@ -91,9 +85,7 @@ Swimmer::Swimmer(const BodyPlan& plan, const SimConfig& config)
   }
   torque_coefficients_.resize(parts.size());
   for (size_t i = 0; i < parts.size(); ++i)
-    torque_coefficients_[i] = water == DragModel::Water || water == DragModel::Reactive
-                                  ? drag_torque_coefficients_water(shapes_[i], config_.water_density)
-                                  : drag_torque_coefficients(shapes_[i], config_.water_density);
+    torque_coefficients_[i] = water_->torque_coefficients(shapes_[i], config_.water_density);
   const bool muscles = config_.physics == Physics::Muscle;
   for (size_t i = 0; i < parts.size(); ++i) {
     const PartPlan& p = parts[i];
@@ -113,48 +105,20 @@ Swimmer::Swimmer(const BodyPlan& plan, const SimConfig& config)
   }
   for (size_t i = 1; i < parts.size(); ++i) {
     const PartPlan& p = parts[i];
-    dBodyID parent = o.bodies[size_t(p.parent)], child = o.bodies[i];
-    const glm::dvec3 ax = p.rotation[0], ay = p.rotation[1];
-    dJointID j;
-    if (p.joint == JointType::Hinge) {
-      j = dJointCreateHinge(o.world, nullptr);
-      dJointAttach(j, parent, child);
-      dJointSetHingeAnchor(j, p.start.x, p.start.y, p.start.z);
-      dJointSetHingeAxis(j, ax.x, ax.y, ax.z);
-      dJointSetHingeParam(j, dParamLoStop, -p.range[0]);
-      dJointSetHingeParam(j, dParamHiStop, p.range[0]);
-      dJointSetHingeParam(j, dParamFMax, p.max_torque);
-      dJointSetHingeParam(j, dParamVel, 0.0);
-      dJointSetHingeParam(j, dParamStopERP, kStopErp);
-      dJointSetHingeParam(j, dParamFudgeFactor, kStopFudge);
-    } else {
-      j = dJointCreateUniversal(o.world, nullptr);
-      dJointAttach(j, parent, child);
-      dJointSetUniversalAnchor(j, p.start.x, p.start.y, p.start.z);
-      dJointSetUniversalAxis1(j, ax.x, ax.y, ax.z);
-      dJointSetUniversalAxis2(j, ay.x, ay.y, ay.z);
-      dJointSetUniversalParam(j, dParamLoStop, -p.range[0]);
-      dJointSetUniversalParam(j, dParamHiStop, p.range[0]);
-      dJointSetUniversalParam(j, dParamLoStop2, -p.range[1]);
-      dJointSetUniversalParam(j, dParamHiStop2, p.range[1]);
-      dJointSetUniversalParam(j, dParamFMax, p.max_torque);
-      dJointSetUniversalParam(j, dParamFMax2, p.max_torque);
-      dJointSetUniversalParam(j, dParamVel, 0.0);
-      dJointSetUniversalParam(j, dParamVel2, 0.0);
-      dJointSetUniversalParam(j, dParamStopERP, kStopErp);
-      dJointSetUniversalParam(j, dParamStopERP2, kStopErp);
-      dJointSetUniversalParam(j, dParamFudgeFactor, kStopFudge);
-      dJointSetUniversalParam(j, dParamFudgeFactor2, kStopFudge);
-    }
-    o.joints[i] = j;
-    dof_ += dof_count(p.joint);
+    const JointKind& kind = joint_kind(p.joint);
+    o.kinds[i] = &kind;
+    o.joints[i] = kind.ode->create(o.world, o.bodies[size_t(p.parent)], o.bodies[i], p);
+    dof_ += kind.dof;
   }
   targets_.resize(size_t(dof_));
   command_.assign(size_t(dof_), 0.0);
   activation_.assign(size_t(dof_), 0.0);
-  for (size_t i = 1; i < parts.size(); ++i)
-    for (int d = 0; d < dof_count(parts[i].joint); ++d)
-      motor_sign_.push_back(d == 0 || !muscles ? parts[i].mirror_sign : 1.0);
+  // A reflection reverses turns about x and keeps those about y (motor_sign in swimmer.h).
+  for (size_t i = 1; i < parts.size(); ++i) {
+    const JointKind& kind = joint_kind(parts[i].joint);
+    for (int d = 0; d < kind.dof; ++d)
+      motor_sign_.push_back(kind.axis[size_t(d)] == JointAxis::X || !muscles ? parts[i].mirror_sign : 1.0);
+  }
   if (muscles) {
     make_muscles();
     o.feedback.resize(parts.size());
@@ -245,13 +209,10 @@ void Swimmer::set_motor_targets(const double* omega) {
   }
   int k = 0;
   for (size_t i = 1; i < plan_.parts.size(); ++i) {
-    dJointID j = ode_->joints[i];
-    if (plan_.parts[i].joint == JointType::Hinge) {
-      dJointSetHingeParam(j, dParamVel, clip(omega[k++]));
-    } else {
-      dJointSetUniversalParam(j, dParamVel, clip(omega[k++]));
-      dJointSetUniversalParam(j, dParamVel2, clip(omega[k++]));
-    }
+    const JointKind& kind = *ode_->kinds[i];
+    double speed[kMaxJointDof];
+    for (int d = 0; d < kind.dof; ++d) speed[d] = clip(omega[k++]);
+    kind.ode->set_motor_speed(ode_->joints[i], speed);
   }
 }
 
@@ -262,7 +223,8 @@ void Swimmer::drive_controllers() {
   int k = 0;
   for (size_t i = 1; i < plan_.parts.size(); ++i) {
     const PartPlan& p = plan_.parts[i];
-    for (int d = 0; d < dof_count(p.joint); ++d, ++k) {
+    const int n = ode_->kinds[i]->dof;
+    for (int d = 0; d < n; ++d, ++k) {
       const double phase = plan_.phase_offsets ? p.motor[d].phase : 0.0;
       out[k] = motor_sign_[size_t(k)] * p.range[d] * rate * controller_value(p.motor[d].curve, s + phase);
     }
@@ -286,18 +248,14 @@ void Swimmer::apply_muscles() {
     return activation_[dof];
   };
   for (size_t i = 1; i < plan_.parts.size(); ++i) {
-    dJointID j = ode_->joints[i];
-    if (plan_.parts[i].joint == JointType::Hinge) {
-      dJointSetHingeParam(j, dParamVel, command_[k]);
-      dJointSetHingeParam(j, dParamFMax, limit(k, dJointGetHingeAngleRate(j)));
-      k += 1;
-    } else {
-      dJointSetUniversalParam(j, dParamVel, command_[k]);
-      dJointSetUniversalParam(j, dParamFMax, limit(k, dJointGetUniversalAngle1Rate(j)));
-      dJointSetUniversalParam(j, dParamVel2, command_[k + 1]);
-      dJointSetUniversalParam(j, dParamFMax2, limit(k + 1, dJointGetUniversalAngle2Rate(j)));
-      k += 2;
-    }
+    const dJointID j = ode_->joints[i];
+    const JointKind& kind = *ode_->kinds[i];
+    double rate[kMaxJointDof], torque[kMaxJointDof];
+    kind.ode->rates(j, rate);
+    for (int d = 0; d < kind.dof; ++d) torque[d] = limit(k + size_t(d), rate[d]);
+    kind.ode->set_motor_speed(j, &command_[k]);
+    kind.ode->set_motor_torque(j, torque);
+    k += size_t(kind.dof);
   }
 }
 
@@ -338,7 +296,7 @@ void Swimmer::apply_drag(bool restart) {
   const double rho = config_.water_density;
   const double dt = config_.dt;
   const bool guard = config_.physics == Physics::Muscle;
-  if (config_.drag_model == DragModel::Reactive) {
+  if (water_->wake) {
     axes_.resize(plan_.parts.size());
     for (size_t j = 0; j < plan_.parts.size(); ++j) {
       const glm::dvec3 centre = to_glm(dBodyGetPosition(ode_->bodies[j]));
@@ -361,14 +319,7 @@ void Swimmer::apply_drag(bool restart) {
     const glm::dvec3 w_mid = w + 0.5 * (w - last_spin_[i]);
     last_velocity_[i] = v;
     last_spin_[i] = w;
-    glm::dvec3 f;
-    switch (config_.drag_model) {
-      case DragModel::Paper: f = drag_force(shape, rot[2], v_mid, rho); break;
-      case DragModel::CrossFlow: f = drag_force_crossflow(shape, rot[2], v_mid, rho); break;
-      case DragModel::OpenEnds: f = drag_force_open_ends(shape, rot[2], v_mid, rho); break;
-      case DragModel::Water:
-      case DragModel::Reactive: f = drag_force_water(shape, rot[2], v_mid, rho); break;
-    }
+    glm::dvec3 f = water_->drag_force(shape, rot[2], v_mid, rho);
     const glm::dvec3 w_local = glm::transpose(rot) * w;
     const glm::dvec3 w_mid_local = glm::transpose(rot) * w_mid;
     glm::dvec3 t = drag_torque_local(torque_coefficients_[i], w_mid_local);
@@ -385,7 +336,7 @@ void Swimmer::apply_drag(bool restart) {
     }
     dBodyAddForce(b, f.x, f.y, f.z);
     dBodyAddRelTorque(b, t.x, t.y, t.z);
-    if (config_.drag_model == DragModel::Reactive) apply_wake(i, rot, v_mid, w_mid, v, w);
+    if (water_->wake) apply_wake(i, rot, v_mid, w_mid, v, w);
   }
 }
 
@@ -556,13 +507,10 @@ std::vector<double> Swimmer::joint_angles() const {
   std::vector<double> a;
   a.reserve(size_t(dof_));
   for (size_t i = 1; i < plan_.parts.size(); ++i) {
-    dJointID j = ode_->joints[i];
-    if (plan_.parts[i].joint == JointType::Hinge) {
-      a.push_back(dJointGetHingeAngle(j));
-    } else {
-      a.push_back(dJointGetUniversalAngle1(j));
-      a.push_back(dJointGetUniversalAngle2(j));
-    }
+    const JointKind& kind = *ode_->kinds[i];
+    double angle[kMaxJointDof];
+    kind.ode->angles(ode_->joints[i], angle);
+    a.insert(a.end(), angle, angle + kind.dof);
   }
   return a;
 }

@@ -26,6 +26,8 @@ struct PartState {
   glm::dvec3 angular_velocity{0.0};
 };
 
+struct WaterModel;  // sim/water.h
+
 class Swimmer {
  public:
   explicit Swimmer(const BodyPlan& plan, const SimConfig& config = {});
@@ -99,6 +101,7 @@ class Swimmer {
 
   BodyPlan plan_;
   SimConfig config_;
+  const WaterModel* water_;  // the row of config_.drag_model: the forces step() applies
   std::unique_ptr<Ode> ode_;
   std::vector<double> masses_;
   std::vector<CapsuleShape> shapes_;  // per part, with its open ends for the drag model
