@@ -55,21 +55,21 @@ inline CLI::Validator finite_range(double lo, double hi) {
 }
 
 // --drag reactive|paper: the water model a stage-1 run evolves in (SimConfig::drag_model).
-// `older` also offers the waters of older files (swim measures those creatures).
+// `older` also offers the waters of older files (swim measures those creatures). The help
+// lists each water with its description (sim/water.h).
 inline void add_drag_option(CLI::App* app, DragModel& drag, bool older = false) {
   std::vector<std::string> names;
-  for (DragModel d : kWaters) names.push_back(drag_model_name(d));
+  std::string help = "Water model:";
+  auto list = [&](DragModel d, const char* note) {
+    names.push_back(drag_model_name(d));
+    help += std::string("\n") + drag_model_name(d) + note + ": " + drag_model_description(d);
+  };
+  for (DragModel d : kWaters) list(d, d == SimConfig{}.drag_model ? " (the default)" : "");
   if (older)
-    for (DragModel d : kOlderWaters) names.push_back(drag_model_name(d));
+    for (DragModel d : kOlderWaters) list(d, " (older files)");
+  help += older ? "\nA creature swims in its own unless this is given" : "\nCreatures remember theirs";
   app->add_option_function<std::string>(
-         "--drag", [&drag](const std::string& name) { parse_drag_model(name, &drag); },
-         std::string("Water model: reactive (the default: cross-flow drag with measured coefficients,\n"
-                     "a side-on cylinder, rounded open ends and skin friction, plus the thrust of the\n"
-                     "water shed at trailing ends, Lighthill 1971) or paper (Shim & Kim's force,\n"
-                     "always straight against the motion)") +
-             (older ? "; water (drag only), crossflow and open-ends for older files.\n"
-                      "A creature swims in its own unless this is given"
-                    : ". Creatures remember theirs"))
+         "--drag", [&drag](const std::string& name) { parse_drag_model(name, &drag); }, help)
       ->check(CLI::IsMember(names));
 }
 

@@ -69,12 +69,16 @@ void water_combo(DragModel* water) {
     ImGui::EndCombo();
   }
   probe("Evolution/water");
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip(
-        "water: the default. Cross-flow drag with measured coefficients: a cylinder\n"
-        "side-on (C_D 1.2), rounded open ends, skin friction along the body.\n"
-        "paper: Shim & Kim's drag, always straight against the motion.\n"
-        "Both with muscles: torque falls with joint speed, power is limited.");
+  if (ImGui::IsItemHovered()) {  // each water's description (sim/water.h)
+    ImGui::BeginTooltip();
+    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 32.0f);
+    for (DragModel d : kWaters)
+      ImGui::Text("%s%s: %s", drag_model_name(d), d == SimConfig{}.drag_model ? " (the default)" : "",
+                  drag_model_description(d));
+    ImGui::TextUnformatted("Both with muscles: torque falls with joint speed, power is limited.");
+    ImGui::PopTextWrapPos();
+    ImGui::EndTooltip();
+  }
 }
 
 void progress_line(const RunProgress& p, int generations) {

@@ -123,10 +123,10 @@ Script::Script(const std::string& file) : file_(file) {
   std::string line;
   int line_no = 0;
   static const std::map<std::string, std::pair<size_t, size_t>> arity = {
-      {"frames", {1, 1}},       {"click", {1, 1}},      {"wait_for", {1, 2}},      {"wait_until", {3, 4}},
-      {"drag_floor", {4, 400}}, {"expect", {3, 3}},     {"say", {0, 400}},         {"screenshot", {1, 1}},
-      {"set", {2, 2}},          {"record", {1, 3}},     {"drop", {1, 400}},        {"point_floor", {2, 2}},
-      {"hover_tank", {1, 1}},   {"click_tank", {1, 1}}, {"measure_frames", {1, 1}}};
+      {"frames", {1, 1}},       {"click", {1, 1}},      {"wait_for", {1, 2}},       {"wait_until", {3, 4}},
+      {"drag_floor", {4, 400}}, {"expect", {3, 3}},     {"say", {0, 400}},          {"screenshot", {1, 1}},
+      {"set", {2, 2}},          {"record", {1, 3}},     {"drop", {1, 400}},         {"point_floor", {2, 2}},
+      {"hover_tank", {1, 1}},   {"click_tank", {1, 1}}, {"measure_frames", {1, 1}}, {"hover", {1, 1}}};
   while (std::getline(in, line)) {
     ++line_no;
     if (const auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
@@ -136,7 +136,7 @@ Script::Script(const std::string& file) : file_(file) {
     if (!(words >> s.op)) continue;
     for (std::string w; words >> w;) s.args.push_back(w);
     // "click" names may contain spaces: everything after the command is the name.
-    if ((s.op == "click" || s.op == "wait_for") && s.args.size() > 1) {
+    if ((s.op == "click" || s.op == "hover" || s.op == "wait_for") && s.args.size() > 1) {
       std::string joined;
       size_t n =
           s.op == "wait_for" && s.args.size() > 1 && std::isdigit(s.args.back()[0]) ? s.args.size() - 1 : s.args.size();
@@ -170,11 +170,28 @@ void Script::inject(App& app, ImGuiIO& io) {
   ++probe_frame;
   if (done()) return;
   const Step& s = steps_[pc_];
+  // A hover holds the pointer until a step that moves it (the backend resets it every frame).
+  static const char* const kPointerSteps[] = {"click",       "hover",      "drag_floor",
+                                              "point_floor", "hover_tank", "click_tank"};
+  if (std::find(std::begin(kPointerSteps), std::end(kPointerSteps), s.op) != std::end(kPointerSteps))
+    hold_pointer_ = false;
+  if (hold_pointer_) io.MousePos = held_pointer_;
   if (step_start_ < 0.0) step_start_ = app.clock;
   const double waited = app.clock - step_start_;
   try {
     if (s.op == "frames") {
       if (phase_++ >= int(number(s.args[0]))) next();
+    } else if (s.op == "hover") {
+      auto it = probes().find(s.args[0]);
+      if (it == probes().end() || it->second.frame < probe_frame - 2) {
+        if (waited > 5.0) fail(s, "no widget \"" + s.args[0] + "\" on screen");
+        return;
+      }
+      held_pointer_ =
+          ImVec2(0.5f * (it->second.min.x + it->second.max.x), 0.5f * (it->second.min.y + it->second.max.y));
+      io.MousePos = held_pointer_;
+      hold_pointer_ = true;
+      next();
     } else if (s.op == "click") {
       auto it = probes().find(s.args[0]);
       if (it == probes().end() || it->second.frame < probe_frame - 2) {

@@ -9,6 +9,8 @@
 //   # comment
 //   frames N                       wait N frames
 //   click NAME                     hover, press, release the widget probed as NAME
+//   hover NAME                     the pointer on the widget NAME, kept there (its tooltip
+//                                  shows) until another step moves the pointer
 //   wait_for NAME [SECONDS]        until a widget NAME has been drawn
 //   wait_until QUANTITY OP NUMBER [SECONDS]   e.g. wait_until generations >= 2 120
 //   drag_floor X Z X Z ...         press on the path plane at the first point, drag through
@@ -82,6 +84,8 @@ class Script {
   int phase_ = 0;             // progress inside the current step
   double step_start_ = -1.0;  // wall time the current step began
   std::vector<ImVec2> drag_points_;
+  bool hold_pointer_ = false;  // hover: the pointer stays at held_pointer_ every frame
+  ImVec2 held_pointer_{0.0f, 0.0f};
   glm::vec3 point_{0.0f};    // point_floor's world point
   size_t measure_from_ = 0;  // measure_frames: the frame-time sample it began at
   size_t phases_from_ = 0;   // and the frame of app.phases
