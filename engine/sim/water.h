@@ -34,16 +34,17 @@ struct WaterModel {
 // servo, muscle.
 inline constexpr WaterModel kWaterModels[] = {
     {DragModel::Reactive, "reactive",
-     "cross-flow drag with measured coefficients, a side-on cylinder, rounded open ends and skin "
-     "friction, plus the thrust of the water shed at trailing ends, Lighthill 1971",
+     "cross-flow drag with measured coefficients (a side-on cylinder, rounded open ends, skin "
+     "friction) plus the thrust of the water shed at trailing ends (Lighthill 1971)",
      drag_force_water, drag_torque_coefficients_water, true, true, false, true},
     {DragModel::Paper, "paper", "Shim & Kim's force, always straight against the motion",  //
      drag_force, drag_torque_coefficients, false, false, true, true},
     {DragModel::Water, "water", "the reactive water's drag without the wake, for muscle files bred before it",
      drag_force_water, drag_torque_coefficients_water, true, false, false, true},
-    {DragModel::CrossFlow, "crossflow", "servo era: the paper's areas, flow along and across the axis dragged apart",
-     drag_force_crossflow, drag_torque_coefficients, false, false, true, false},
-    {DragModel::OpenEnds, "open-ends", "servo era: crossflow where an end inside a neighbour meets no water",
+    {DragModel::CrossFlow, "crossflow",
+     "the servo era's default: the paper's areas, flow along and across the axis dragged apart", drag_force_crossflow,
+     drag_torque_coefficients, false, false, true, false},
+    {DragModel::OpenEnds, "open-ends", "the servo era's crossflow where an end inside a neighbour meets no water",
      drag_force_open_ends, drag_torque_coefficients, true, false, true, false},
 };
 
