@@ -1,6 +1,7 @@
 // evoquarium evolve: stage-1 evolution of bodies and motor controllers (docs/stage1.md), in
 // parallel, deterministic for a seed whatever the thread count, resumable.
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -30,6 +31,7 @@ struct EvolveOptions {
   int threads = 0;
   bool phase_offsets = false;
   std::string fitness = "metres";
+  double max_cost_of_transport = 0.0;
   DragModel drag = SimConfig{}.drag_model;
   std::string out;
   bool resume = false;
@@ -46,6 +48,29 @@ void check_same(const CLI::App* app, const char* option, const std::string& chec
                                        std::to_string(given) + " given (omit it to resume)"));
 }
 
+// The shortest decimal that reads back as x.
+std::string shortest(double x) {
+  char text[32];
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(text, sizeof text, "%.*g", digits, x);
+    if (std::strtod(text, nullptr) == x) break;
+  }
+  return text;
+}
+
+void check_same_number(const CLI::App* app, const char* option, const std::string& checkpoint, const char* field,
+                       double given, double saved) {
+  if (app->count(option) && given != saved)
+    throw InputError(input_message(checkpoint, std::string("settings.") + field,
+                                   shortest(saved) + " in the checkpoint, " + option + " " + shortest(given) +
+                                       " given (omit it to resume)"));
+}
+
+std::string budget_text(const SwimFitnessParams& p) {
+  if (p.max_cost_of_transport <= 0.0) return "";
+  return ", cost of transport budget " + shortest(p.max_cost_of_transport);
+}
+
 int run_evolve(const EvolveOptions& o, const CLI::App* app) {
   const std::string checkpoint = o.out + "/checkpoint.json";
   EvolutionState state;
@@ -58,6 +83,8 @@ int run_evolve(const EvolveOptions& o, const CLI::App* app) {
     check_same(app, "--phase-offsets", checkpoint, "phase_offsets", o.phase_offsets, s.phase_offsets);
     check_same(app, "--fitness", checkpoint, "fitness_in_body_lengths", o.fitness == "body-lengths",
                s.trial.params.in_body_lengths);
+    check_same_number(app, "--max-cost-of-transport", checkpoint, "max_cost_of_transport", o.max_cost_of_transport,
+                      s.trial.params.max_cost_of_transport);
     if (app->count("--drag") && o.drag != s.trial.sim.drag_model)
       throw InputError(input_message(checkpoint, "settings.sim.drag",
                                      std::string(drag_model_name(s.trial.sim.drag_model)) +
@@ -77,6 +104,7 @@ int run_evolve(const EvolveOptions& o, const CLI::App* app) {
     s.seed = o.seed;
     s.phase_offsets = o.phase_offsets;
     s.trial.params.in_body_lengths = o.fitness == "body-lengths";
+    s.trial.params.max_cost_of_transport = o.max_cost_of_transport;
     s.trial.sim.drag_model = o.drag;
     const std::string problem = validate_settings(s);
     if (!problem.empty()) throw InputError(input_message("", "", problem));
@@ -91,9 +119,9 @@ int run_evolve(const EvolveOptions& o, const CLI::App* app) {
   const std::unique_ptr<Evaluator> evaluator = make_swim_evaluator(o.threads, o.mpi_timeout);
   const EvolutionSettings& s = state.settings;
   std::fprintf(stderr,
-               "evolve: population %d, generations %d, %d steps of %.3g s, %s drag, seed %llu, %d threads%s%s -> %s\n",
+               "evolve: population %d, generations %d, %d steps of %.3g s, %s drag, seed %llu, %d threads%s%s%s -> %s\n",
                s.population, s.generations, s.trial.steps, s.trial.sim.dt, drag_model_name(s.trial.sim.drag_model),
-               (unsigned long long)s.seed, evaluator->concurrency(),
+               (unsigned long long)s.seed, evaluator->concurrency(), budget_text(s.trial.params).c_str(),
                mpi_ranks() > 1 ? (" on " + std::to_string(mpi_ranks()) + " MPI ranks").c_str() : "",
                o.resume ? " (resumed)" : "", o.out.c_str());
   EvolveRunOptions ro;
@@ -121,9 +149,11 @@ int run_evolve(const EvolveOptions& o, const CLI::App* app) {
   if (!ranked.empty()) {
     const BodyPlan plan = expand(state.population[size_t(ranked[0])].genome);
     const SwimReport r = measure_swim(plan, kSpeedReportSeconds, s.trial.sim);
+    char cost[64] = "";
+    if (r.has_work) std::snprintf(cost, sizeof cost, ", cost of transport %.3f", r.cost_of_transport);
     std::fprintf(stderr,
-                 "evolve: the best swims %.3f m/s = %.3f body lengths/s (%zu links, %.2f m) over %.0f s from rest%s\n",
-                 r.speed_m_per_s, r.speed_bl_per_s, plan.parts.size(), r.body_length_m, kSpeedReportSeconds,
+                 "evolve: the best swims %.3f m/s = %.3f body lengths/s (%zu links, %.2f m) over %.0f s from rest%s%s\n",
+                 r.speed_m_per_s, r.speed_bl_per_s, plan.parts.size(), r.body_length_m, kSpeedReportSeconds, cost,
                  r.blew_up ? " (the simulation blew up)" : "");
   }
   return 0;
@@ -157,6 +187,12 @@ Command add_evolve(CLI::App& root) {
                   "Distances in the fitness: metres (the paper's) or body-lengths (f divided by the body\n"
                   "length: rewards speed for the size, the BL/s the reports give; docs/stage1.md)")
       ->check(CLI::IsMember({"metres", "body-lengths"}));
+  app->add_option("--max-cost-of-transport", o->max_cost_of_transport,
+                  "Cost-of-transport budget C (not the paper's): the fitness times min(1, C / CoT), CoT the\n"
+                  "muscles' positive work / (m g distance) as `swim --json` reports it, so evolution breeds the\n"
+                  "farthest swimmer within the budget (docs/stage1.md, Cost budget). Muscle physics only;\n"
+                  "default 0: off")
+      ->check(finite_range(0.0, 1000.0));
   add_drag_option(app, o->drag);
   app->add_option("--out", o->out, "Output directory")->required();
   app->add_flag("--resume", o->resume, "Continue the run saved in DIR/checkpoint.json");

@@ -57,6 +57,7 @@ json settings_json(const EvolutionSettings& s) {
   };
   // Written only when set, so paper-fitness checkpoints keep their bytes.
   if (s.trial.params.in_body_lengths) j["fitness_in_body_lengths"] = true;
+  if (s.trial.params.max_cost_of_transport > 0.0) j["max_cost_of_transport"] = s.trial.params.max_cost_of_transport;
   return j;
 }
 
@@ -70,6 +71,8 @@ EvolutionSettings settings_from(const Field& j) {
   s.trial.params.k_a = j["k_a"].number();
   s.trial.params.k_b = j["k_b"].number();
   if (const auto unit = j.find("fitness_in_body_lengths")) s.trial.params.in_body_lengths = unit->boolean();
+  // Absent: no cost budget (the paper's fitness).
+  if (const auto budget = j.find("max_cost_of_transport")) s.trial.params.max_cost_of_transport = budget->number();
   s.trial.cutoff_fraction = j["cutoff_fraction"].number();
   s.cutoff_ratio = j["cutoff_ratio"].number();
   s.selection.elite_fraction = j["elite_fraction"].number();

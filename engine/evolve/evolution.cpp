@@ -32,6 +32,11 @@ std::string validate_settings(const EvolutionSettings& s) {
   if (!(s.cutoff_ratio >= 0.0 && s.cutoff_ratio <= 1.0)) return bad("cutoff_ratio", "must be in [0, 1]");
   if (!(std::isfinite(s.trial.params.k_a) && std::isfinite(s.trial.params.k_b)))
     return bad("k_a", "fitness weights must be finite");
+  const double budget = s.trial.params.max_cost_of_transport;
+  if (!(budget >= 0.0 && budget <= 1000.0)) return bad("max_cost_of_transport", "must be in [0, 1000] (0: off)");
+  // Servo motors report no work, so a budget there would be silently ignored: refused instead.
+  if (budget > 0.0 && s.trial.sim.physics != Physics::Muscle)
+    return bad("max_cost_of_transport", "needs muscle physics (servo motors report no work)");
   const SelectionSettings& q = s.selection;
   if (!in01(q.elite_fraction)) return bad("elite_fraction", "must be in [0, 1]");
   if (!in01(q.tournament_win)) return bad("tournament_win", "must be in [0, 1]");

@@ -26,6 +26,12 @@ double swim_fitness(const std::vector<glm::dvec3>& trajectory, SwimFitnessParams
   return m.value();
 }
 
+double cost_budget_factor(double max_cot, double positive_work_j, double mass_kg, double distance_m) {
+  if (max_cot <= 0.0 || positive_work_j <= 0.0) return 1.0;
+  // C m g d / W⁺ rather than C / CoT: no division by a distance of 0.
+  return std::min(1.0, max_cot * mass_kg * kGravity * distance_m / positive_work_j);
+}
+
 int cutoff_step(const SwimTrial& trial) { return std::max(1, int(std::ceil(trial.steps * trial.cutoff_fraction))); }
 
 SwimScore swim_trial(const BodyPlan& plan, const SwimTrial& trial) {
@@ -35,6 +41,14 @@ SwimScore swim_trial(const BodyPlan& plan, const SwimTrial& trial) {
   SwimScore score;
   const int check_at = cutoff_step(trial);
   const bool cutting = trial.cutoff_threshold > 0.0;
+  // f so far, in the trial's unit and under its cost budget: what the cut-off compares and
+  // the score.
+  auto fitness_so_far = [&] {
+    const double f = meter.value() / unit;
+    if (trial.params.max_cost_of_transport <= 0.0) return f;
+    return f * cost_budget_factor(trial.params.max_cost_of_transport, swimmer.positive_work(), swimmer.total_mass(),
+                                  glm::length(meter.last() - meter.start()));
+  };
   for (int i = 0; i < trial.steps; ++i) {
     swimmer.drive_controllers();
     if (!swimmer.step()) {
@@ -46,7 +60,7 @@ SwimScore swim_trial(const BodyPlan& plan, const SwimTrial& trial) {
     }
     meter.add(swimmer.centre_of_mass());
     if (i + 1 != check_at) continue;
-    score.check_fitness = meter.value() / unit;
+    score.check_fitness = fitness_so_far();
     if (cutting && score.check_fitness < trial.cutoff_threshold) {
       score.cut_off = true;
       score.fitness = score.check_fitness;
@@ -54,7 +68,7 @@ SwimScore swim_trial(const BodyPlan& plan, const SwimTrial& trial) {
       return score;
     }
   }
-  score.fitness = meter.value() / unit;
+  score.fitness = fitness_so_far();
   score.steps = trial.steps;
   return score;
 }
@@ -90,7 +104,6 @@ SwimReport measure_swim(const BodyPlan& plan, double seconds, const SimConfig& s
   r.path_m = meter.path_length();
   r.speed_m_per_s = r.seconds > 0.0 ? r.distance_m / r.seconds : 0.0;
   r.speed_bl_per_s = r.body_length_m > 0.0 ? r.speed_m_per_s / r.body_length_m : 0.0;
-  r.fitness = r.blew_up ? 0.0 : meter.value() / (params.in_body_lengths ? r.body_length_m : 1.0);
   r.displacement_m = glm::transpose(root_start) * (meter.last() - meter.start());
   r.has_work = sim.physics == Physics::Muscle;
   if (r.has_work) {
@@ -98,6 +111,10 @@ SwimReport measure_swim(const BodyPlan& plan, double seconds, const SimConfig& s
     r.cost_of_transport = r.distance_m > 0.0 ? r.positive_work_j / (r.mass_kg * kGravity * r.distance_m) : 0.0;
     r.power_w_per_kg = r.seconds > 0.0 ? r.positive_work_j / r.seconds / r.mass_kg : 0.0;
   }
+  r.fitness = r.blew_up ? 0.0
+                        : meter.value() / (params.in_body_lengths ? r.body_length_m : 1.0) *
+                              cost_budget_factor(params.max_cost_of_transport, swimmer.positive_work(), r.mass_kg,
+                                                 r.distance_m);
   const int torso = torso_from_distances(distance);
   const size_t first_period = size_t(std::lround(plan.period / sim.dt));
   const TorsoSwing swing = torso_swing(rotations[size_t(torso)], first_period);

@@ -20,9 +20,24 @@ struct SwimFitnessParams {
   // paper's: in metres a big body outswims a small one that is faster for its size, and what
   // a viewer sees and the aims ask for is body lengths a second (docs/stage1.md, Fitness).
   bool in_body_lengths = false;
+  // Cost-of-transport budget C (not the paper's; docs/stage1.md, Cost budget): f multiplied by
+  // min(1, C / CoT), CoT = W⁺ / (m g d) of the swim so far (d the net displacement), as
+  // `evoquarium swim` reports it. With distance rewarded and CoT growing about as v² for a
+  // body, the best gait of a body sits at CoT = C. Muscle physics only (servo motors report no
+  // work). <= 0: off, the paper's fitness.
+  double max_cost_of_transport = 0.0;
 };
 
-// Accumulates f along a trajectory, one centre-of-mass sample at a time.
+// The budget's factor min(1, C / CoT) = min(1, C m g d / W⁺): 1 with the budget off, under it,
+// or with no work done; 0 for work done without moving away.
+double cost_budget_factor(double max_cost_of_transport, double positive_work_j, double mass_kg, double distance_m);
+
+// Standard gravity, m/s²: the cost of transport's weight (W⁺ / (m g d)) is the creature's
+// weight on land, the usual yardstick across animals.
+inline constexpr double kGravity = 9.81;
+
+// Accumulates f along a trajectory, one centre-of-mass sample at a time (without the cost
+// budget, which needs the work: swim_trial applies it).
 class SwimFitnessMeter {
  public:
   explicit SwimFitnessMeter(const glm::dvec3& start, SwimFitnessParams params = {});
@@ -53,7 +68,7 @@ struct SwimTrial {
 };
 
 struct SwimScore {
-  double fitness = 0.0;  // 0 after a blow-up; the fitness so far when cut off
+  double fitness = 0.0;  // 0 after a blow-up; the fitness so far when cut off (cost budget included)
   bool blew_up = false;
   bool cut_off = false;
   int steps = 0;  // steps actually simulated
@@ -76,9 +91,6 @@ inline constexpr double kSpeedReportSeconds = 10.0;
 
 // How fast a creature swims (evoquarium swim): net displacement of the centre of mass over
 // `seconds` from rest (start-up included, as a viewer sees it), and that in body lengths.
-// Standard gravity, m/s²: the cost of transport's weight (W⁺ / (m g d)) is the creature's
-// weight on land, the usual yardstick across animals.
-inline constexpr double kGravity = 9.81;
 
 struct SwimReport {
   double seconds = 0.0;        // simulated (less than asked if it blew up)
@@ -87,7 +99,7 @@ struct SwimReport {
   double speed_m_per_s = 0.0;  // distance_m / seconds
   double body_length_m = 0.0;  // body_length(plan)
   double speed_bl_per_s = 0.0;
-  double fitness = 0.0;  // stage-1 f over the same run (0 after a blow-up)
+  double fitness = 0.0;  // stage-1 f over the same run, cost budget included (0 after a blow-up)
   bool blew_up = false;
   glm::dvec3 displacement_m{0.0};  // p_end - p_start in the root part's starting frame
   double mass_kg = 0.0;

@@ -86,6 +86,47 @@ TEST(Determinism, AFixedSeedGivesTheRecordedPopulation) {
   EXPECT_EQ(bits(old.history.back().best), kServoBestBits) << old.history.back().best;
 }
 
+// The cost budget (0.3) in the default water: a recorded run too; the budget changes it.
+constexpr uint64_t kBudgetPopulationHash = 8635245226646899174ull;
+
+TEST(Determinism, ACostBudgetRunIsTheSameOnOneAndTwoThreadsAndRecorded) {
+  EvolutionSettings s = small_settings(12, 3, 150);
+  s.trial.params.max_cost_of_transport = 0.3;
+  const EvolutionState one = run(s, 1), two = run(s, 2);
+  EXPECT_EQ(population_hash(one.population), population_hash(two.population));
+  EXPECT_EQ(population_hash(two.population), kBudgetPopulationHash);
+  EXPECT_NE(population_hash(two.population), kRecordedPopulationHash);
+  // Every score is the paper's f times the factor, <= the free swim's.
+  for (const Individual& ind : two.population) {
+    SwimTrial free = s.trial;
+    free.params.max_cost_of_transport = 0.0;
+    if (ind.score.cut_off || ind.score.blew_up) continue;
+    EXPECT_LE(ind.score.fitness, swim_trial(expand(ind.genome), free).fitness);
+  }
+  // Saved in the checkpoint bit for bit; a run resumed from it ends as the unbroken one.
+  EvolutionSettings two_gens = s;
+  two_gens.generations = 2;
+  EvolutionState part = run(two_gens, 2);
+  const std::string text = checkpoint_to_json_text(part);
+  EXPECT_NE(text.find("\"max_cost_of_transport\": 0.3"), std::string::npos);
+  EvolutionState resumed = checkpoint_from_json_text(text, "cp.json");
+  EXPECT_EQ(bits(resumed.settings.trial.params.max_cost_of_transport), bits(0.3));
+  resumed.settings.generations = 3;
+  ThreadEvaluator ev(1);
+  while (!resumed.finished()) run_generation(resumed, ev);
+  EXPECT_EQ(population_hash(resumed.population), population_hash(two.population));
+  // A checkpoint of servo physics with a budget is refused, as the settings are.
+  nlohmann::json servo = nlohmann::json::parse(text);
+  servo["settings"]["sim"]["physics"] = "servo";
+  try {
+    checkpoint_from_json_text(servo.dump(), "cp.json");
+    ADD_FAILURE() << "a servo checkpoint with a cost budget was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("max_cost_of_transport: needs muscle physics"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Evolution, StatsAndTheCutOffRule) {
   EvolutionSettings s = small_settings(16, 3, 200);
   const EvolutionState st = run(s, 2);
@@ -205,6 +246,9 @@ TEST(Evolution, CheckpointRoundTripsExactly) {
   nlohmann::json paper = nlohmann::json::parse(text);
   ASSERT_EQ(paper["settings"].erase("fitness_in_body_lengths"), 1u);
   EXPECT_FALSE(checkpoint_from_json_text(paper.dump(), "old.json").settings.trial.params.in_body_lengths);
+  // No cost budget: none written (older checkpoints keep their bytes) and none read.
+  EXPECT_EQ(text.find("max_cost_of_transport"), std::string::npos);
+  EXPECT_EQ(back.settings.trial.params.max_cost_of_transport, 0.0);
   EXPECT_TRUE(back.settings.phase_offsets);
   EXPECT_EQ(back.settings.seed, s.seed);
   EXPECT_EQ(back.history.size(), 2u);
@@ -301,6 +345,19 @@ TEST(Evolution, SettingsAreValidated) {
   EXPECT_EQ(validate_settings(s), "");
   s.population = 1;
   EXPECT_EQ(validate_settings(s).rfind("population:", 0), 0u);
+  s = {};
+  s.trial.params.max_cost_of_transport = 0.3;
+  EXPECT_EQ(validate_settings(s), "");
+  for (double bad : {-0.1, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    s.trial.params.max_cost_of_transport = bad;
+    EXPECT_EQ(validate_settings(s).rfind("max_cost_of_transport:", 0), 0u) << bad;
+  }
+  // Servo motors report no work: a budget there would be ignored, so it is refused.
+  s = {};
+  s.trial.sim.physics = Physics::Servo;
+  EXPECT_EQ(validate_settings(s), "");
+  s.trial.params.max_cost_of_transport = 0.3;
+  EXPECT_EQ(validate_settings(s), "max_cost_of_transport: needs muscle physics (servo motors report no work)");
   s = {};
   s.selection.reproduction = 0.8;
   s.selection.crossover = 0.3;

@@ -144,6 +144,69 @@ TEST(SwimFitness, InBodyLengthsIsThePapersFitnessDividedByTheBodyLength) {
   EXPECT_DOUBLE_EQ(r.fitness, (0.5 * r.path_m + r.distance_m) / r.body_length_m);
 }
 
+TEST(SwimFitness, TheCostBudgetFactorIsMinOfOneAndTheBudgetOverTheCost) {
+  // 10 kg swum 5 m: C m g d = 0.3 x 10 x 9.81 x 5 = 147.15 J is the budget's work.
+  EXPECT_EQ(cost_budget_factor(0.3, 100.0, 10.0, 5.0), 1.0);  // CoT 0.204, under budget
+  EXPECT_EQ(cost_budget_factor(0.3, 147.15, 10.0, 5.0), 1.0);  // at it
+  EXPECT_DOUBLE_EQ(cost_budget_factor(0.3, 294.3, 10.0, 5.0), 0.5);  // CoT 0.6
+  EXPECT_DOUBLE_EQ(cost_budget_factor(0.3, 1471.5, 10.0, 5.0), 0.1);  // CoT 3
+  EXPECT_EQ(cost_budget_factor(0.0, 1e9, 10.0, 5.0), 1.0);  // off
+  EXPECT_EQ(cost_budget_factor(0.3, 0.0, 10.0, 0.0), 1.0);  // no work done
+  EXPECT_EQ(cost_budget_factor(0.3, 50.0, 10.0, 0.0), 0.0);  // work done without getting anywhere
+}
+
+// The budget multiplies the fitness by min(1, C / CoT) of the swim so far, at the check step
+// as at the end, with CoT as measure_swim reports it.
+TEST(SwimFitness, ACostBudgetScalesTheFitnessByTheBudgetOverTheCost) {
+  const BodyPlan fish = test_fish();
+  SwimTrial trial;
+  trial.steps = 300;
+  const SwimScore free = swim_trial(fish, trial);
+  // The same swim by hand: its cost of transport at the check step and at the end.
+  Swimmer sw(fish, trial.sim);
+  const glm::dvec3 start = sw.centre_of_mass();
+  auto cot = [&] { return sw.positive_work() / (sw.total_mass() * kGravity * glm::length(sw.centre_of_mass() - start)); };
+  double cot_check = 0.0;
+  for (int i = 0; i < trial.steps; ++i) {
+    sw.drive_controllers();
+    ASSERT_TRUE(sw.step());
+    if (i + 1 == cutoff_step(trial)) cot_check = cot();
+  }
+  const double cot_end = cot();
+  ASSERT_GT(cot_end, 0.01);
+  ASSERT_GT(cot_check, 0.01);
+
+  trial.params.max_cost_of_transport = 0.5 * cot_end;
+  const SwimScore half = swim_trial(fish, trial);
+  EXPECT_FALSE(half.cut_off);
+  EXPECT_NEAR(half.fitness, 0.5 * free.fitness, 1e-12 * free.fitness);
+  EXPECT_NEAR(half.check_fitness, free.check_fitness * std::min(1.0, 0.5 * cot_end / cot_check),
+              1e-12 * free.check_fitness);
+  // Under budget all along: the paper's fitness, bit for bit.
+  trial.params.max_cost_of_transport = 1.01 * std::max(cot_end, cot_check);
+  const SwimScore under = swim_trial(fish, trial);
+  EXPECT_EQ(under.fitness, free.fitness);
+  EXPECT_EQ(under.check_fitness, free.check_fitness);
+  // The cut-off compares the fitness so far under the budget: a threshold between the two
+  // check values stops only the run over budget.
+  trial.params.max_cost_of_transport = 0.25 * cot_check;
+  const SwimScore over = swim_trial(fish, trial);
+  EXPECT_NEAR(over.check_fitness, 0.25 * free.check_fitness, 1e-12 * free.check_fitness);
+  trial.cutoff_threshold = 0.5 * free.check_fitness;
+  const SwimScore cut = swim_trial(fish, trial);
+  EXPECT_TRUE(cut.cut_off);
+  EXPECT_EQ(cut.fitness, over.check_fitness);
+  trial.params.max_cost_of_transport = 0.0;
+  EXPECT_FALSE(swim_trial(fish, trial).cut_off);
+  // measure_swim's fitness is the same formula, on the cost it reports.
+  SwimFitnessParams p;
+  p.max_cost_of_transport = 0.1;
+  const SwimReport r = measure_swim(fish, 3.0, {}, p);
+  ASSERT_TRUE(r.has_work);
+  ASSERT_GT(r.cost_of_transport, 0.1);
+  EXPECT_NEAR(r.fitness, (0.5 * r.path_m + r.distance_m) * 0.1 / r.cost_of_transport, 1e-12 * r.fitness);
+}
+
 // A recursive tail: a root and four copies of one node, all hinges about the same axis.
 Genome recursive_eel(double copy_phase) {
   Genome g;

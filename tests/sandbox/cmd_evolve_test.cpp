@@ -111,6 +111,25 @@ TEST(EvolveCommand, TheDragModelIsChosenOnceAndKeptOnResume) {
   r = run("evolve --generations 2 --fitness metres --resume --out " + f);
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.out.find("settings.fitness_in_body_lengths: 1 in the checkpoint"), std::string::npos) << r.out;
+  // And the cost budget: saved, and a resume with another refused.
+  const std::string b = (d.path() / "b").string();
+  r = run("evolve --population 6 --generations 1 --steps 20 --max-cost-of-transport 0.3 --out " + b);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("cost of transport budget 0.3"), std::string::npos) << r.out;
+  EXPECT_NE(evo::read_file(b + "/checkpoint.json").find("\"max_cost_of_transport\": 0.3"), std::string::npos);
+  r = run("evolve --generations 2 --max-cost-of-transport 0.25 --resume --out " + b);
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find("settings.max_cost_of_transport: 0.3 in the checkpoint, "
+                       "--max-cost-of-transport 0.25 given"),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  r = run("evolve --generations 2 --max-cost-of-transport 0.3 --resume --out " + b);
+  EXPECT_EQ(r.code, 0) << r.out;
+  // A run without a budget cannot be resumed with one.
+  r = run("evolve --generations 2 --max-cost-of-transport 0.3 --resume --out " + f);
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find("settings.max_cost_of_transport: 0 in the checkpoint"), std::string::npos) << r.out;
   r = run("evolve --population 6 --generations 1 --steps 20 --fitness furlongs --out " + f + "x");
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.out.find("--fitness: furlongs not in"), std::string::npos) << r.out;
@@ -152,6 +171,7 @@ TEST(Commands, EveryRealValuedOptionRefusesNotANumber) {
   } cases[] = {
       {"swim" + creature, "--seconds"},
       {"swim" + creature, "--dt"},
+      {"evolve --population 2 --generations 1 --steps 10 --out " + d.file("evolve"), "--max-cost-of-transport"},
       {"export" + creature + " --out " + d.file("x.glb"), "--seconds"},
       {"export" + creature + " --out " + d.file("x.glb"), "--fps"},
       // Small enough that a run let through by mistake ends in a moment.
