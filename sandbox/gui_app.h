@@ -80,9 +80,10 @@ struct Pending {
   bool ready() const { return future.valid() && future.wait_for(std::chrono::seconds(0)) == std::future_status::ready; }
 };
 
-// The bundled creatures the sandbox opens on (assets/creatures/<name>.creature.json): the
-// fastest honest swimmer, and with --demo the best path follower (README, Bundled creatures).
-inline constexpr const char* kFeaturedSwimmer = "scissor";
+// The bundled creatures the sandbox opens on (assets/creatures/<name>.creature.json): an
+// honest swimmer (over 1.5 BL/s at any step, cost of transport under 0.3, no roll, no drift;
+// README, Bundled creatures), and with --demo the best path follower.
+inline constexpr const char* kFeaturedSwimmer = "clapper";
 inline constexpr const char* kFeaturedFollower = "paddler-follow";
 
 // The Evolution panel's first settings: the engine's (the paper's sizes scaled to a first
