@@ -61,9 +61,9 @@ std::string shortest(double x) {
 void check_same_number(const CLI::App* app, const char* option, const std::string& checkpoint, const char* field,
                        double given, double saved) {
   if (app->count(option) && given != saved)
-    throw InputError(input_message(checkpoint, std::string("settings.") + field,
-                                   shortest(saved) + " in the checkpoint, " + option + " " + shortest(given) +
-                                       " given (omit it to resume)"));
+    throw InputError(input_message(
+        checkpoint, std::string("settings.") + field,
+        shortest(saved) + " in the checkpoint, " + option + " " + shortest(given) + " given (omit it to resume)"));
 }
 
 std::string budget_text(const SwimFitnessParams& p) {
@@ -118,12 +118,12 @@ int run_evolve(const EvolveOptions& o, const CLI::App* app) {
 
   const std::unique_ptr<Evaluator> evaluator = make_swim_evaluator(o.threads, o.mpi_timeout);
   const EvolutionSettings& s = state.settings;
-  std::fprintf(stderr,
-               "evolve: population %d, generations %d, %d steps of %.3g s, %s drag, seed %llu, %d threads%s%s%s -> %s\n",
-               s.population, s.generations, s.trial.steps, s.trial.sim.dt, drag_model_name(s.trial.sim.drag_model),
-               (unsigned long long)s.seed, evaluator->concurrency(), budget_text(s.trial.params).c_str(),
-               mpi_ranks() > 1 ? (" on " + std::to_string(mpi_ranks()) + " MPI ranks").c_str() : "",
-               o.resume ? " (resumed)" : "", o.out.c_str());
+  std::fprintf(
+      stderr, "evolve: population %d, generations %d, %d steps of %.3g s, %s drag, seed %llu, %d threads%s%s%s -> %s\n",
+      s.population, s.generations, s.trial.steps, s.trial.sim.dt, drag_model_name(s.trial.sim.drag_model),
+      (unsigned long long)s.seed, evaluator->concurrency(), budget_text(s.trial.params).c_str(),
+      mpi_ranks() > 1 ? (" on " + std::to_string(mpi_ranks()) + " MPI ranks").c_str() : "",
+      o.resume ? " (resumed)" : "", o.out.c_str());
   EvolveRunOptions ro;
   ro.out_dir = o.out;
   try {
@@ -151,10 +151,10 @@ int run_evolve(const EvolveOptions& o, const CLI::App* app) {
     const SwimReport r = measure_swim(plan, kSpeedReportSeconds, s.trial.sim);
     char cost[64] = "";
     if (r.has_work) std::snprintf(cost, sizeof cost, ", cost of transport %.3f", r.cost_of_transport);
-    std::fprintf(stderr,
-                 "evolve: the best swims %.3f m/s = %.3f body lengths/s (%zu links, %.2f m) over %.0f s from rest%s%s\n",
-                 r.speed_m_per_s, r.speed_bl_per_s, plan.parts.size(), r.body_length_m, kSpeedReportSeconds, cost,
-                 r.blew_up ? " (the simulation blew up)" : "");
+    std::fprintf(
+        stderr, "evolve: the best swims %.3f m/s = %.3f body lengths/s (%zu links, %.2f m) over %.0f s from rest%s%s\n",
+        r.speed_m_per_s, r.speed_bl_per_s, plan.parts.size(), r.body_length_m, kSpeedReportSeconds, cost,
+        r.blew_up ? " (the simulation blew up)" : "");
   }
   return 0;
 }

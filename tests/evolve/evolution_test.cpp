@@ -122,8 +122,7 @@ TEST(Determinism, ACostBudgetRunIsTheSameOnOneAndTwoThreadsAndRecorded) {
     checkpoint_from_json_text(servo.dump(), "cp.json");
     ADD_FAILURE() << "a servo checkpoint with a cost budget was read";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("max_cost_of_transport: needs muscle physics"), std::string::npos)
-        << e.what();
+    EXPECT_NE(std::string(e.what()).find("max_cost_of_transport: needs muscle physics"), std::string::npos) << e.what();
   }
 }
 

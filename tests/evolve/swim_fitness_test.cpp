@@ -146,13 +146,13 @@ TEST(SwimFitness, InBodyLengthsIsThePapersFitnessDividedByTheBodyLength) {
 
 TEST(SwimFitness, TheCostBudgetFactorIsMinOfOneAndTheBudgetOverTheCost) {
   // 10 kg swum 5 m: C m g d = 0.3 x 10 x 9.81 x 5 = 147.15 J is the budget's work.
-  EXPECT_EQ(cost_budget_factor(0.3, 100.0, 10.0, 5.0), 1.0);  // CoT 0.204, under budget
-  EXPECT_EQ(cost_budget_factor(0.3, 147.15, 10.0, 5.0), 1.0);  // at it
-  EXPECT_DOUBLE_EQ(cost_budget_factor(0.3, 294.3, 10.0, 5.0), 0.5);  // CoT 0.6
+  EXPECT_EQ(cost_budget_factor(0.3, 100.0, 10.0, 5.0), 1.0);          // CoT 0.204, under budget
+  EXPECT_EQ(cost_budget_factor(0.3, 147.15, 10.0, 5.0), 1.0);         // at it
+  EXPECT_DOUBLE_EQ(cost_budget_factor(0.3, 294.3, 10.0, 5.0), 0.5);   // CoT 0.6
   EXPECT_DOUBLE_EQ(cost_budget_factor(0.3, 1471.5, 10.0, 5.0), 0.1);  // CoT 3
-  EXPECT_EQ(cost_budget_factor(0.0, 1e9, 10.0, 5.0), 1.0);  // off
-  EXPECT_EQ(cost_budget_factor(0.3, 0.0, 10.0, 0.0), 1.0);  // no work done
-  EXPECT_EQ(cost_budget_factor(0.3, 50.0, 10.0, 0.0), 0.0);  // work done without getting anywhere
+  EXPECT_EQ(cost_budget_factor(0.0, 1e9, 10.0, 5.0), 1.0);            // off
+  EXPECT_EQ(cost_budget_factor(0.3, 0.0, 10.0, 0.0), 1.0);            // no work done
+  EXPECT_EQ(cost_budget_factor(0.3, 50.0, 10.0, 0.0), 0.0);           // work done without getting anywhere
 }
 
 // The budget multiplies the fitness by min(1, C / CoT) of the swim so far, at the check step
@@ -165,7 +165,9 @@ TEST(SwimFitness, ACostBudgetScalesTheFitnessByTheBudgetOverTheCost) {
   // The same swim by hand: its cost of transport at the check step and at the end.
   Swimmer sw(fish, trial.sim);
   const glm::dvec3 start = sw.centre_of_mass();
-  auto cot = [&] { return sw.positive_work() / (sw.total_mass() * kGravity * glm::length(sw.centre_of_mass() - start)); };
+  auto cot = [&] {
+    return sw.positive_work() / (sw.total_mass() * kGravity * glm::length(sw.centre_of_mass() - start));
+  };
   double cot_check = 0.0;
   for (int i = 0; i < trial.steps; ++i) {
     sw.drive_controllers();
