@@ -35,8 +35,8 @@ void print_turn(const char* name, const TurnSample& t) {
                 kMaxTurnClimbDeg);
     return;
   }
-  std::printf("%-9s radius %6.2f BL at %.2f BL/s (%+.1f deg/s, climb %+.0f deg)\n", name, t.radius_bl,
-              t.speed_bl_per_s, t.yaw_deg_per_s, t.climb_deg);
+  std::printf("%-9s radius %6.2f BL at %.2f BL/s (%+.1f deg/s, climb %+.0f deg)\n", name, t.radius_bl, t.speed_bl_per_s,
+              t.yaw_deg_per_s, t.climb_deg);
 }
 
 }  // namespace
@@ -62,12 +62,14 @@ Command add_turns(CLI::App& root) {
   return {app, [o] {
             const Creature c = load_creature(o->creature);
             const BodyPlan plan = expand(c.genome);
-            if (plan.dof() < 1) throw InputError(input_message(o->creature, "genome", "the body has no joint to turn with"));
+            if (plan.dof() < 1)
+              throw InputError(input_message(o->creature, "genome", "the body has no joint to turn with"));
             ThreadPool pool(o->threads);
             const TurningReport r = measure_turning(plan, creature_sim(c), o->samples, o->seed, &pool);
             std::printf("turns: %s, %.2f m, %d motors, %d commands\n", o->creature.c_str(), r.body_length_m, plan.dof(),
                         r.samples);
-            std::printf("%-9s %.2f BL/s, %+.1f deg/s\n", "straight", r.straight.speed_bl_per_s, r.straight.yaw_deg_per_s);
+            std::printf("%-9s %.2f BL/s, %+.1f deg/s\n", "straight", r.straight.speed_bl_per_s,
+                        r.straight.yaw_deg_per_s);
             print_turn("left", r.left);
             print_turn("right", r.right);
             if (!o->json.empty()) {

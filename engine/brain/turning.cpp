@@ -47,7 +47,8 @@ TurnSample measure_turn(const BodyPlan& plan, const SimConfig& sim, const std::v
   t.radius_bl = std::numeric_limits<double>::infinity();
   const CreatureProbe probe = probe_creature(plan, sim);
   const double bl = probe.body_length;
-  const FollowCourse course = make_course(plan, probe, make_path({glm::dvec3(0.0), glm::dvec3(0.0, 0.0, std::min(100.0 * bl, 900.0))}, "straight"));
+  const FollowCourse course = make_course(
+      plan, probe, make_path({glm::dvec3(0.0), glm::dvec3(0.0, 0.0, std::min(100.0 * bl, 900.0))}, "straight"));
   const Network net = constant_network(plan.dof(), outputs);
   FollowParams params;
   params.sim = sim;
@@ -96,8 +97,7 @@ TurningReport measure_turning(const BodyPlan& plan, const SimConfig& sim, int sa
   }
   std::vector<TurnSample> results(commands.size());
   auto run = [&](size_t i) { results[i] = measure_turn(plan, sim, commands[i]); };
-  if (pool)
-    pool->parallel_for(results.size(), run);
+  if (pool) pool->parallel_for(results.size(), run);
   else
     for (size_t i = 0; i < results.size(); ++i) run(i);
   TurningReport r;

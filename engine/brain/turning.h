@@ -39,7 +39,7 @@ struct TurnSample {
 
 struct TurningReport {
   double body_length_m = 0.0;
-  TurnSample straight;  // all outputs 0: the stage-1 gait
+  TurnSample straight;     // all outputs 0: the stage-1 gait
   TurnSample left, right;  // the tightest counted turn each way (radius infinity if none)
   int samples = 0;
 };
