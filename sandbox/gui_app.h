@@ -84,7 +84,7 @@ struct Pending {
 // honest swimmer (over 1.5 BL/s at any step, cost of transport under 0.3, no roll, no drift;
 // README, Bundled creatures), and with --demo the best path follower.
 inline constexpr const char* kFeaturedSwimmer = "clapper";
-inline constexpr const char* kFeaturedFollower = "paddler-follow";
+inline constexpr const char* kFeaturedFollower = "swift-follow";
 
 // The Evolution panel's first settings: the engine's (the paper's sizes scaled to a first
 // look), with the phase genes and the fitness in body lengths on. Measured with the command
