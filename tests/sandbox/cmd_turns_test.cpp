@@ -51,5 +51,30 @@ TEST(TurnsCommand, PrintsAndWritesTheTightestTurnsAndNamesBadInput) {
   EXPECT_NE(err.find("/nonexistent.creature.json"), std::string::npos) << err;
 }
 
+// Several creatures: one row each, ranked by the worse side's radius, and the file an array in
+// the same order.
+TEST(TurnsCommand, RanksSeveralCreaturesByTheirWorseSide) {
+  const test::ScratchDir dir("turns_rank");
+  std::string out, err;
+  ASSERT_EQ(turns(dir,
+                  "--creature '" + asset("creatures/clapper.creature.json") + "' '" +
+                      asset("creatures/swift.creature.json") + "' --samples 6 --json '" + dir.file("r.json") + "'",
+                  &out, &err),
+            0)
+      << err;
+  EXPECT_NE(out.find("2 creatures"), std::string::npos) << out;
+  const nlohmann::json j = nlohmann::json::parse(read_file(dir.file("r.json")));
+  ASSERT_TRUE(j.is_array());
+  ASSERT_EQ(j.size(), 2u);
+  auto worse = [](const nlohmann::json& r) {
+    double w = 0.0;
+    for (const char* side : {"left", "right"})
+      w = std::max(w, r[side].is_null() ? INFINITY : r[side]["radius_bl"].get<double>());
+    return w;
+  };
+  EXPECT_LE(worse(j[0]), worse(j[1]));
+  EXPECT_LT(out.find(j[0]["creature"].get<std::string>()), out.find(j[1]["creature"].get<std::string>()));
+}
+
 }  // namespace
 }  // namespace evo
