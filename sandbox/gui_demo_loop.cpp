@@ -51,6 +51,9 @@ class DemoLoop {
         app.say(e.what(), true);
       }
     }
+    // The featured follower leads (the first loop shows it); the others follow in name order.
+    std::stable_partition(followers_.begin(), followers_.end(),
+                          [](const std::string& f) { return stem_of(f) == kFeaturedFollower; });
     // Paths the bundled brains were not trained on: the S-curve first, then the others in turn.
     for (const std::string& p : app.path_presets)
       if (stem_of(p).rfind("train", 0) != 0) paths_.push_back(p);
