@@ -86,23 +86,18 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
       throw InputError(input_message(checkpoint, "settings.heading_failure_bl",
                                      std::to_string(s.follow.heading_failure_bl) +
                                          " in the checkpoint, another --heading-failure given (omit it to resume)"));
-    if (app->count("--heading-failure-start") && o.heading_failure_start != s.curriculum.loose_heading_failure_bl)
-      throw InputError(input_message(checkpoint, "settings.curriculum_loose_heading_failure_bl",
-                                     "another --heading-failure-start given (omit it to resume)"));
-    for (auto [option, field, given, saved] :
-         {std::tuple{"--init-sigma", "init_sigma", o.init_sigma, s.init_sigma},
-          std::tuple{"--min-pace", "min_pace", o.min_pace, s.follow.min_pace},
-          std::tuple{"--mutation-sigma", "mutation_sigma", o.mutation_sigma, s.mutation_sigma}})
-      if (app->count(option) && given != saved)
-        throw InputError(input_message(checkpoint, std::string("settings.") + field,
-                                       std::string("another ") + option + " given (omit it to resume)"));
     if (app->count("--fitness") && (o.fitness_units == "relative") != s.follow.fitness.relative)
       throw InputError(
           input_message(checkpoint, "settings.relative_fitness", "another --fitness given (omit it to resume)"));
     const FollowFitnessParams& k = s.follow.fitness;
     for (auto [option, field, given, saved] :
          {std::tuple{"--k1", "k1", o.fitness.k1, k.k1}, std::tuple{"--k2", "k2", o.fitness.k2, k.k2},
-          std::tuple{"--k3", "k3", o.fitness.k3, k.k3}, std::tuple{"--k4", "k4", o.fitness.k4, k.k4}})
+          std::tuple{"--k3", "k3", o.fitness.k3, k.k3}, std::tuple{"--k4", "k4", o.fitness.k4, k.k4},
+          std::tuple{"--init-sigma", "init_sigma", o.init_sigma, s.init_sigma},
+          std::tuple{"--mutation-sigma", "mutation_sigma", o.mutation_sigma, s.mutation_sigma},
+          std::tuple{"--min-pace", "min_pace", o.min_pace, s.follow.min_pace},
+          std::tuple{"--heading-failure-start", "curriculum_loose_heading_failure_bl", o.heading_failure_start,
+                     s.curriculum.loose_heading_failure_bl}})
       if (app->count(option) && given != saved)
         throw InputError(input_message(checkpoint, std::string("settings.") + field,
                                        std::string("another ") + option + " given (omit it to resume)"));

@@ -104,11 +104,12 @@ bool PathFollower::step() {
 FollowResult run_follow(const FollowCourse& course, const Network* brain, const FollowParams& params,
                         const FollowRunOptions& options) {
   PathFollower follower(course, brain, params);
-  FollowFitnessMeter meter(params.fitness, fitness_scale(course.body_length, course.straight_speed));
+  const FitnessScale scale = fitness_scale(course.body_length, course.straight_speed);
+  FollowFitnessMeter meter(params.fitness, scale);
   FollowResult r;
   const int steps = std::max(0, int(std::lround(options.seconds / params.sim.dt)));
   const double failure_distance = params.heading_failure_bl * course.body_length;
-  const double pace = params.min_pace * fitness_scale(course.body_length, course.straight_speed).speed;  // m/s
+  const double pace = params.min_pace * scale.speed;  // m/s
   const double slack = kPaceSlackBl * course.body_length, path_length = course.path.length();
   double distance_time = 0.0;
   for (int s = 0; s < steps; ++s) {

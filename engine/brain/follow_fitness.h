@@ -29,12 +29,12 @@
 //   darter with generated paths (docs/training.md), k1 = 0.1 leaves it 0.57 BL off the path
 //   at 0.20 BL/s, and k1 = 1.0 makes it crawl (0.17 BL off at 0.06 BL/s): slowing down is
 //   the cheapest way to stay close. Weighting progress by closeness rewards neither.
-// - Beyond the paper, `relative` (train's default): every term in the creature's own units,
+// - Beyond the paper, off by default (`train --fitness relative`): every term in the creature's own units,
 //     d_min / BL,   v_t / V,   a_T · BL / V²      (V its straight-line speed, m/s)
 //   so k1..k4 mean the same trade on a slow and a fast body. In metres the speed terms grow
 //   with V and the distance term with BL: on a 3 m/s body k2 v_t outweighs k1 d_min 60 to 1
-//   and the brain is paid to swim off the path at full speed (docs/training.md, Relative
-//   fitness). V is floored at kMinReferenceSpeedBl BL/s: a body that barely moves would make
+//   and the brain is paid to swim off the path at full speed (docs/training.md, Fast
+//   bodies). V is floored at kMinReferenceSpeedBl BL/s: a body that barely moves would make
 //   any drift look like full speed.
 #include <string>
 

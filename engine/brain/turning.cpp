@@ -35,21 +35,20 @@ double wrapped(double a) {
   return a;
 }
 
-}  // namespace
-
-bool TurnSample::counts() const {
-  return speed_bl_per_s >= kMinTurnSpeedBl && std::fabs(climb_deg) <= kMaxTurnClimbDeg;
+// The course every sample of a body swims: placed once, forward along a long straight (the
+// path only orients the body; nothing fails on it).
+FollowCourse turning_course(const BodyPlan& plan, const SimConfig& sim) {
+  const CreatureProbe probe = probe_creature(plan, sim);
+  const double length = std::min(100.0 * probe.body_length, 900.0);
+  return make_course(plan, probe, make_path({glm::dvec3(0.0), glm::dvec3(0.0, 0.0, length)}, "straight"));
 }
 
-TurnSample measure_turn(const BodyPlan& plan, const SimConfig& sim, const std::vector<double>& outputs) {
+TurnSample turn_on_course(const FollowCourse& course, const SimConfig& sim, const std::vector<double>& outputs) {
   TurnSample t;
   t.outputs = outputs;
   t.radius_bl = std::numeric_limits<double>::infinity();
-  const CreatureProbe probe = probe_creature(plan, sim);
-  const double bl = probe.body_length;
-  const FollowCourse course = make_course(
-      plan, probe, make_path({glm::dvec3(0.0), glm::dvec3(0.0, 0.0, std::min(100.0 * bl, 900.0))}, "straight"));
-  const Network net = constant_network(plan.dof(), outputs);
+  const double bl = course.body_length;
+  const Network net = constant_network(course.dof, outputs);
   FollowParams params;
   params.sim = sim;
   PathFollower follower(course, &net, params);
@@ -80,6 +79,16 @@ TurnSample measure_turn(const BodyPlan& plan, const SimConfig& sim, const std::v
   return t;
 }
 
+}  // namespace
+
+bool TurnSample::counts() const {
+  return speed_bl_per_s >= kMinTurnSpeedBl && std::fabs(climb_deg) <= kMaxTurnClimbDeg;
+}
+
+TurnSample measure_turn(const BodyPlan& plan, const SimConfig& sim, const std::vector<double>& outputs) {
+  return turn_on_course(turning_course(plan, sim), sim, outputs);
+}
+
 TurningReport measure_turning(const BodyPlan& plan, const SimConfig& sim, int samples, uint64_t seed,
                               ThreadPool* pool) {
   const int n = plan.dof();
@@ -95,8 +104,9 @@ TurningReport measure_turning(const BodyPlan& plan, const SimConfig& sim, int sa
       if (i % 2) o[size_t(k)] = scale;
     }
   }
+  const FollowCourse course = turning_course(plan, sim);  // one probe for every sample
   std::vector<TurnSample> results(commands.size());
-  auto run = [&](size_t i) { results[i] = measure_turn(plan, sim, commands[i]); };
+  auto run = [&](size_t i) { results[i] = turn_on_course(course, sim, commands[i]); };
   if (pool) pool->parallel_for(results.size(), run);
   else
     for (size_t i = 0; i < results.size(); ++i) run(i);
