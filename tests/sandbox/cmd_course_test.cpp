@@ -10,22 +10,17 @@
 
 #include "core/atomic_file.h"
 #include "scratch_dir.h"
+#include "subcommand.h"
 
 namespace evo {
 namespace {
 
 std::string asset(const std::string& rel) { return std::string(EVQ_SOURCE_DIR) + "/assets/" + rel; }
 
-struct Outcome {
-  int code = -1;
-  std::string out, err;
-};
+using test::Outcome;
 
 Outcome course(const test::ScratchDir& dir, const std::string& args) {
-  const std::string out = dir.file("out.txt"), err = dir.file("err.txt");
-  const int status =
-      std::system((std::string(EVQ_BINARY) + " course " + args + " > '" + out + "' 2> '" + err + "'").c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(out), read_file(err)};
+  return test::run_subcommand(dir, "course", args);
 }
 
 TEST(CourseCommand, RunsTheBundledFollowerOverGeneratedPathsAndPresets) {

@@ -7,6 +7,7 @@
 
 #include "core/atomic_file.h"
 #include "scratch_dir.h"
+#include "subcommand.h"
 
 namespace evo {
 namespace {
@@ -14,11 +15,10 @@ namespace {
 std::string asset(const std::string& rel) { return std::string(EVQ_SOURCE_DIR) + "/assets/" + rel; }
 
 int targets(const test::ScratchDir& dir, const std::string& args, std::string* out, std::string* err) {
-  const int status = std::system(
-      (std::string(EVQ_BINARY) + " targets " + args + " > '" + dir.file("o") + "' 2> '" + dir.file("e") + "'").c_str());
-  *out = read_file(dir.file("o"));
-  *err = read_file(dir.file("e"));
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const test::Outcome r = test::run_subcommand(dir, "targets", args);
+  *out = r.out;
+  *err = r.err;
+  return r.code;
 }
 
 TEST(TargetsCommand, CountsTheTargetsReachedAndRefusesACreatureWithoutABrain) {

@@ -10,6 +10,7 @@
 
 #include "core/atomic_file.h"
 #include "scratch_dir.h"
+#include "subcommand.h"
 
 namespace evo {
 namespace {
@@ -17,11 +18,10 @@ namespace {
 std::string asset(const std::string& rel) { return std::string(EVQ_SOURCE_DIR) + "/assets/" + rel; }
 
 int turns(const test::ScratchDir& dir, const std::string& args, std::string* out, std::string* err) {
-  const int status = std::system(
-      (std::string(EVQ_BINARY) + " turns " + args + " > '" + dir.file("o") + "' 2> '" + dir.file("e") + "'").c_str());
-  *out = read_file(dir.file("o"));
-  *err = read_file(dir.file("e"));
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const test::Outcome r = test::run_subcommand(dir, "turns", args);
+  *out = r.out;
+  *err = r.err;
+  return r.code;
 }
 
 // The report's radius is its speed over its yaw rate, the same on screen and in the file, and
