@@ -32,6 +32,7 @@ struct EvolveOptions {
   bool phase_offsets = false;
   std::string fitness = "metres";
   double max_cost_of_transport = 0.0;
+  SteerTrial steer;
   DragModel drag = SimConfig{}.drag_model;
   std::string out;
   bool resume = false;
@@ -66,9 +67,14 @@ void check_same_number(const CLI::App* app, const char* option, const std::strin
         shortest(saved) + " in the checkpoint, " + option + " " + shortest(given) + " given (omit it to resume)"));
 }
 
-std::string budget_text(const SwimFitnessParams& p) {
-  if (p.max_cost_of_transport <= 0.0) return "";
-  return ", cost of transport budget " + shortest(p.max_cost_of_transport);
+std::string budget_text(const SwimTrial& t) {
+  std::string text;
+  if (t.params.max_cost_of_transport > 0.0)
+    text += ", cost of transport budget " + shortest(t.params.max_cost_of_transport);
+  if (t.steer.radius_bl > 0.0)
+    text += ", steering aim " + shortest(t.steer.radius_bl) + " BL at " + shortest(t.steer.speed_bl) + " BL/s over " +
+            std::to_string(t.steer.samples) + " commands";
+  return text;
 }
 
 int run_evolve(const EvolveOptions& o, const CLI::App* app) {
@@ -85,6 +91,9 @@ int run_evolve(const EvolveOptions& o, const CLI::App* app) {
                s.trial.params.in_body_lengths);
     check_same_number(app, "--max-cost-of-transport", checkpoint, "max_cost_of_transport", o.max_cost_of_transport,
                       s.trial.params.max_cost_of_transport);
+    check_same_number(app, "--steer-radius", checkpoint, "steer.radius_bl", o.steer.radius_bl, s.trial.steer.radius_bl);
+    check_same_number(app, "--steer-speed", checkpoint, "steer.speed_bl", o.steer.speed_bl, s.trial.steer.speed_bl);
+    check_same(app, "--steer-samples", checkpoint, "steer.samples", o.steer.samples, s.trial.steer.samples);
     if (app->count("--drag") && o.drag != s.trial.sim.drag_model)
       throw InputError(input_message(checkpoint, "settings.sim.drag",
                                      std::string(drag_model_name(s.trial.sim.drag_model)) +
@@ -106,6 +115,9 @@ int run_evolve(const EvolveOptions& o, const CLI::App* app) {
     s.trial.params.in_body_lengths = o.fitness == "body-lengths";
     s.trial.params.max_cost_of_transport = o.max_cost_of_transport;
     s.trial.sim.drag_model = o.drag;
+    s.trial.steer.radius_bl = o.steer.radius_bl;
+    s.trial.steer.speed_bl = o.steer.speed_bl;
+    s.trial.steer.samples = o.steer.samples;
     const std::string problem = validate_settings(s);
     if (!problem.empty()) throw InputError(input_message("", "", problem));
     state = start_evolution(s);
@@ -121,7 +133,7 @@ int run_evolve(const EvolveOptions& o, const CLI::App* app) {
   std::fprintf(
       stderr, "evolve: population %d, generations %d, %d steps of %.3g s, %s drag, seed %llu, %d threads%s%s%s -> %s\n",
       s.population, s.generations, s.trial.steps, s.trial.sim.dt, drag_model_name(s.trial.sim.drag_model),
-      (unsigned long long)s.seed, evaluator->concurrency(), budget_text(s.trial.params).c_str(),
+      (unsigned long long)s.seed, evaluator->concurrency(), budget_text(s.trial).c_str(),
       mpi_ranks() > 1 ? (" on " + std::to_string(mpi_ranks()) + " MPI ranks").c_str() : "",
       o.resume ? " (resumed)" : "", o.out.c_str());
   EvolveRunOptions ro;
@@ -193,6 +205,19 @@ Command add_evolve(CLI::App& root) {
                   "farthest swimmer within the budget (docs/stage1.md, Cost budget). Muscle physics only;\n"
                   "default 0: off")
       ->check(finite_range(0.0, 1000.0));
+  app->add_option("--steer-radius", o->steer.radius_bl,
+                  "Steering aim R in body lengths (not the paper's): each creature that swims the whole trial\n"
+                  "also swims under a few fixed held commands (bends, amplitude scales: what a stage-2 brain\n"
+                  "outputs) and its fitness is multiplied by how tightly and fast it turns its worse way (below),\n"
+                  "so stage 1 breeds bodies a brain can steer (docs/stage1.md, Steering). Costs about\n"
+                  "samples x 6 s of simulation more per creature; default 0: off")
+      ->check(finite_range(0.0, kSteerCapBl));
+  app->add_option("--steer-speed", o->steer.speed_bl,
+                  "The steering aim's speed V, BL/s: a turn scores min(1, R / radius) x min(1, speed / V)\n"
+                  "and the factor is sqrt of the worse side's best score (default 1)")
+      ->check(finite_range(0.001, kMaxSteerSpeedBl));
+  app->add_option("--steer-samples", o->steer.samples, "Held commands each steering probe tries (default 6)")
+      ->check(CLI::Range(1, kMaxSteerSamples));
   add_drag_option(app, o->drag);
   app->add_option("--out", o->out, "Output directory")->required();
   app->add_flag("--resume", o->resume, "Continue the run saved in DIR/checkpoint.json");

@@ -6,13 +6,10 @@
 #include <glm/vec3.hpp>
 
 #include "brain/path.h"
+#include "core/rotation.h"
 #include "sim/body_plan.h"
 
 namespace evo {
-
-// The smallest rotation taking unit vector `from` onto unit vector `to` (about their common
-// normal; for opposite vectors a half turn about an axis perpendicular to `from`).
-glm::dmat3 rotation_between(const glm::dvec3& from, const glm::dvec3& to);
 
 // Centre of mass of the rest pose.
 glm::dvec3 rest_centre_of_mass(const BodyPlan& plan);

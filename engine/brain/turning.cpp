@@ -9,15 +9,11 @@
 #include "brain/follow.h"
 #include "brain/network.h"
 #include "brain/path.h"
-#include "core/rng.h"
 #include "core/thread_pool.h"
 
 namespace evo {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = 180.0 / kPi;
 
 // A network whose outputs are `outputs` whatever its inputs: one hidden unit, every weight 0
 // but the output biases, σ(b) = o.
@@ -27,12 +23,6 @@ Network constant_network(int dof, const std::vector<double>& outputs) {
   const size_t output_rows = size_t(shape.inputs());  // W1 is 1 × I
   for (size_t k = 0; k < outputs.size(); ++k) w[output_rows + k * 2 + 1] = 2.0 * std::atanh(outputs[k]);
   return Network(shape, std::move(w));
-}
-
-double wrapped(double a) {
-  while (a > kPi) a -= 2.0 * kPi;
-  while (a < -kPi) a += 2.0 * kPi;
-  return a;
 }
 
 // The course every sample of a body swims: placed once, forward along a long straight (the
@@ -46,8 +36,6 @@ FollowCourse turning_course(const BodyPlan& plan, const SimConfig& sim) {
 TurnSample turn_on_course(const FollowCourse& course, const SimConfig& sim, const std::vector<double>& outputs) {
   TurnSample t;
   t.outputs = outputs;
-  t.radius_bl = std::numeric_limits<double>::infinity();
-  const double bl = course.body_length;
   const Network net = constant_network(course.dof, outputs);
   FollowParams params;
   params.sim = sim;
@@ -60,30 +48,11 @@ TurnSample turn_on_course(const FollowCourse& course, const SimConfig& sim, cons
     if (!follower.step()) return t;  // blew up: counts for nothing (speed 0)
     if (s >= settle && (s - settle) % every == 0) com.push_back(follower.swimmer().centre_of_mass());
   }
-  if (com.size() < 3) return t;
-  double path = 0.0, turn = 0.0;
-  for (size_t i = 1; i < com.size(); ++i) {
-    const glm::dvec3 d = com[i] - com[i - 1];
-    path += glm::length(d);
-    if (i >= 2) {
-      const glm::dvec3 e = com[i - 1] - com[i - 2];
-      turn += wrapped(std::atan2(d.x, d.z) - std::atan2(e.x, e.z));
-    }
-  }
-  const double seconds = double(com.size() - 1) * every * sim.dt;
-  const glm::dvec3 net_move = com.back() - com.front();
-  t.speed_bl_per_s = path / seconds / bl;
-  t.yaw_deg_per_s = turn / (seconds - every * sim.dt) * kDeg;  // headings span one interval less
-  t.climb_deg = std::atan2(net_move.y, std::hypot(net_move.x, net_move.z)) * kDeg;
-  if (std::fabs(t.yaw_deg_per_s) > 1e-9) t.radius_bl = t.speed_bl_per_s / (std::fabs(t.yaw_deg_per_s) / kDeg);
+  static_cast<TurnTrack&>(t) = turn_track(com, every * sim.dt, course.body_length);
   return t;
 }
 
 }  // namespace
-
-bool TurnSample::counts() const {
-  return speed_bl_per_s >= kMinTurnSpeedBl && std::fabs(climb_deg) <= kMaxTurnClimbDeg;
-}
 
 TurnSample measure_turn(const BodyPlan& plan, const SimConfig& sim, const std::vector<double>& outputs) {
   return turn_on_course(turning_course(plan, sim), sim, outputs);
@@ -95,13 +64,11 @@ TurningReport measure_turning(const BodyPlan& plan, const SimConfig& sim, int sa
   const size_t outputs = size_t(3 * n + 1);
   std::vector<std::vector<double>> commands(size_t(samples) + 1, std::vector<double>(outputs, 0.0));
   for (int i = 0; i < samples; ++i) {
-    Rng rng(stream_seed(seed, uint64_t(i)));
+    const SteerCommand c = steer_command(n, seed, i);
     std::vector<double>& o = commands[size_t(i) + 1];
-    for (int k = 0; k < n; ++k) {
-      const double bend = rng.uniform(-0.9, 0.9);  // drawn always, so a sample's stream is fixed
-      if (rng.chance(0.5)) o[size_t(2 * n + 1 + k)] = bend;
-      const double scale = rng.uniform(-0.7, 0.3);
-      if (i % 2) o[size_t(k)] = scale;
+    for (size_t k = 0; k < size_t(n); ++k) {
+      o[k] = c.amplitude[k];
+      o[size_t(2 * n + 1) + k] = c.bend[k];
     }
   }
   const FollowCourse course = turning_course(plan, sim);  // one probe for every sample

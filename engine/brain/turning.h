@@ -6,15 +6,14 @@
 // warps, period and bends every cycle) drawn at random, and the tightest steady turn each way
 // is kept:
 // - each sample swims kTurnSeconds from rest; the turn is measured from kTurnSettleSeconds on,
-//   from the centre of mass every kTurnSampleSeconds: heading change (about the world's up,
-//   the axis the path placement keeps up) over time, path length over time;
-// - a sample counts only if it keeps moving (>= kMinTurnSpeedBl BL/s) and level (its net
-//   climb within kMaxTurnClimbDeg), so a dive or a spin in place is not called a turn;
-// - radius = speed / yaw rate, in body lengths.
-// Deterministic: sample i's outputs come from stream_seed(seed, i); a pool changes nothing.
+//   as stage 1's steering probe measures it (evolve/steer_probe.h: heading change about the
+//   world's up, the axis the path placement keeps up; moving and level to count; radius =
+//   speed / yaw rate, in body lengths), but driven through the brain's own PathFollower;
+// Deterministic: sample i's outputs are steer_command(dof, seed, i); a pool changes nothing.
 #include <cstdint>
 #include <vector>
 
+#include "evolve/steer_probe.h"
 #include "sim/body_plan.h"
 #include "sim/sim_config.h"
 
@@ -24,17 +23,11 @@ class ThreadPool;
 
 inline constexpr double kTurnSeconds = 10.0;
 inline constexpr double kTurnSettleSeconds = 2.0;
-inline constexpr double kTurnSampleSeconds = 0.5;
-inline constexpr double kMinTurnSpeedBl = 0.3;
-inline constexpr double kMaxTurnClimbDeg = 20.0;
 
-struct TurnSample {
+// One command's turn (evolve/steer_probe.h: the speed, yaw rate, climb and radius, and
+// whether it counts) and the network outputs that held it.
+struct TurnSample : TurnTrack {
   std::vector<double> outputs;  // the constant network outputs (brain/network.h, layout bend)
-  double speed_bl_per_s = 0.0;  // path length / time
-  double yaw_deg_per_s = 0.0;   // > 0 turns left (about +y), < 0 right
-  double climb_deg = 0.0;       // net climb of the displacement
-  double radius_bl = 0.0;       // speed / |yaw rate|; infinity when it does not turn
-  bool counts() const;          // moving and level (above)
 };
 
 struct TurningReport {

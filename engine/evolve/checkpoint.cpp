@@ -58,6 +58,12 @@ json settings_json(const EvolutionSettings& s) {
   // Written only when set, so paper-fitness checkpoints keep their bytes.
   if (s.trial.params.in_body_lengths) j["fitness_in_body_lengths"] = true;
   if (s.trial.params.max_cost_of_transport > 0.0) j["max_cost_of_transport"] = s.trial.params.max_cost_of_transport;
+  if (s.trial.steer.radius_bl > 0.0)
+    j["steer"] = {{"radius_bl", s.trial.steer.radius_bl},
+                  {"speed_bl", s.trial.steer.speed_bl},
+                  {"samples", s.trial.steer.samples},
+                  {"seconds", s.trial.steer.seconds},
+                  {"settle_seconds", s.trial.steer.settle_seconds}};
   return j;
 }
 
@@ -73,6 +79,15 @@ EvolutionSettings settings_from(const Field& j) {
   if (const auto unit = j.find("fitness_in_body_lengths")) s.trial.params.in_body_lengths = unit->boolean();
   // Absent: no cost budget (the paper's fitness).
   if (const auto budget = j.find("max_cost_of_transport")) s.trial.params.max_cost_of_transport = budget->number();
+  // Absent: no steering term.
+  if (const auto steer = j.find("steer")) {
+    SteerTrial& t = s.trial.steer;
+    t.radius_bl = (*steer)["radius_bl"].number();
+    t.speed_bl = (*steer)["speed_bl"].number();
+    t.samples = (*steer)["samples"].integer(1, kMaxSteerSamples);
+    t.seconds = (*steer)["seconds"].number();
+    t.settle_seconds = (*steer)["settle_seconds"].number();
+  }
   s.trial.cutoff_fraction = j["cutoff_fraction"].number();
   s.cutoff_ratio = j["cutoff_ratio"].number();
   s.selection.elite_fraction = j["elite_fraction"].number();

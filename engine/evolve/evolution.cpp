@@ -37,6 +37,17 @@ std::string validate_settings(const EvolutionSettings& s) {
   // Servo motors report no work, so a budget there would be silently ignored: refused instead.
   if (budget > 0.0 && s.trial.sim.physics != Physics::Muscle)
     return bad("max_cost_of_transport", "needs muscle physics (servo motors report no work)");
+  const SteerTrial& steer = s.trial.steer;
+  if (!(steer.radius_bl >= 0.0 && steer.radius_bl <= kSteerCapBl))
+    return bad("steer.radius_bl", "must be in [0, " + std::to_string(int(kSteerCapBl)) + "] (0: off)");
+  if (!(steer.speed_bl > 0.0 && steer.speed_bl <= kMaxSteerSpeedBl))
+    return bad("steer.speed_bl", "must be in (0, " + std::to_string(int(kMaxSteerSpeedBl)) + "] BL/s");
+  if (steer.samples < 1 || steer.samples > kMaxSteerSamples)
+    return bad("steer.samples",
+               std::to_string(steer.samples) + " is outside [1, " + std::to_string(kMaxSteerSamples) + "]");
+  if (!(steer.settle_seconds >= 0.0 && steer.seconds >= steer.settle_seconds + 3 * kTurnSampleSeconds &&
+        steer.seconds <= 120.0))
+    return bad("steer.seconds", "must be at most 120 s and leave three samples after the settle time");
   const SelectionSettings& q = s.selection;
   if (!in01(q.elite_fraction)) return bad("elite_fraction", "must be in [0, 1]");
   if (!in01(q.tournament_win)) return bad("tournament_win", "must be in [0, 1]");

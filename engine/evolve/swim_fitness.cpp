@@ -69,6 +69,10 @@ SwimScore swim_trial(const BodyPlan& plan, const SwimTrial& trial) {
     }
   }
   score.fitness = fitness_so_far();
+  if (trial.steer.radius_bl > 0.0) {
+    const SteerScore steer = steer_probe(plan, trial.sim, meter.last() - meter.start(), trial.steer);
+    score.fitness *= steer_factor(steer, trial.steer);
+  }
   score.steps = trial.steps;
   return score;
 }

@@ -8,6 +8,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "evolve/steer_probe.h"
 #include "sim/body_plan.h"
 #include "sim/swimmer.h"
 
@@ -65,6 +66,10 @@ struct SwimTrial {
   // disables it.
   double cutoff_threshold = 0.0;
   double cutoff_fraction = 0.25;
+  // Steering term (not the paper's; evolve/steer_probe.h, docs/stage1.md Steering): a swim
+  // that ran to the end has its fitness multiplied by steer_factor of its probe (how tight and
+  // how fast it turns each way under held commands). Off (radius 0) by default.
+  SteerTrial steer;
 };
 
 struct SwimScore {

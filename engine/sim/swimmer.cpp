@@ -216,7 +216,9 @@ void Swimmer::set_motor_targets(const double* omega) {
   }
 }
 
-void Swimmer::drive_controllers() {
+void Swimmer::drive_controllers() { drive_controllers(nullptr, nullptr); }
+
+void Swimmer::drive_controllers(const double* scale, const double* bend) {
   double* out = targets_.data();
   const double s = time_ / plan_.period;
   const double rate = 2.0 * kPi / plan_.period;
@@ -227,6 +229,8 @@ void Swimmer::drive_controllers() {
     for (int d = 0; d < n; ++d, ++k) {
       const double phase = plan_.phase_offsets ? p.motor[d].phase : 0.0;
       out[k] = motor_sign_[size_t(k)] * p.range[d] * rate * controller_value(p.motor[d].curve, s + phase);
+      if (scale) out[k] *= scale[k];
+      if (bend) out[k] += p.range[d] * rate * bend[k];
     }
   }
   set_motor_targets(out);

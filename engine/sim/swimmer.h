@@ -50,6 +50,10 @@ class Swimmer {
   // ω = motor_sign(k) · range · (2π/D) · U(t/D + phase). The 2π/D makes a full-amplitude
   // sinusoidal U sweep the joint through ± its range.
   void drive_controllers();
+  // The same drive under a constant command, a stage-2 brain's outputs held still (no time
+  // warp, the period unchanged; brain/network.h): ω_k = motor_sign · range · (2π/D) · scale_k ·
+  // U + range · (2π/D) · bend_k. Either array may be null (scale 1, bend 0: the paper's drive).
+  void drive_controllers(const double* scale, const double* bend);
 
   // +1, or -1 where degree of freedom k of a reflected part must turn the other way for the
   // part to move as the mirror image of its twin. The reflected frame is M R M (M = diag(1,

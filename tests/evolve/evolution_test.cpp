@@ -126,6 +126,47 @@ TEST(Determinism, ACostBudgetRunIsTheSameOnOneAndTwoThreadsAndRecorded) {
   }
 }
 
+// The steering term: the same on one and two threads, its settings saved in the checkpoint,
+// and a resumed run ends as the unbroken one. Every score is at most the run without it.
+TEST(Determinism, ASteeringRunIsTheSameOnOneAndTwoThreadsAndResumes) {
+  EvolutionSettings s = small_settings(10, 3, 150);
+  s.trial.steer.radius_bl = 2.0;
+  s.trial.steer.samples = 2;
+  s.trial.steer.seconds = 3.0;
+  s.trial.steer.settle_seconds = 1.0;
+  ASSERT_EQ(validate_settings(s), "");
+  const EvolutionState one = run(s, 1), two = run(s, 2);
+  EXPECT_EQ(population_hash(one.population), population_hash(two.population));
+  EXPECT_NE(population_hash(two.population), population_hash(run(small_settings(10, 3, 150), 2).population));
+  for (const Individual& ind : two.population) {
+    SwimTrial plain = s.trial;
+    plain.steer.radius_bl = 0.0;
+    if (ind.score.completed()) EXPECT_LE(ind.score.fitness, swim_trial(expand(ind.genome), plain).fitness);
+  }
+  EvolutionSettings two_gens = s;
+  two_gens.generations = 2;
+  const std::string text = checkpoint_to_json_text(run(two_gens, 2));
+  EvolutionState resumed = checkpoint_from_json_text(text, "cp.json");
+  EXPECT_EQ(resumed.settings.trial.steer.radius_bl, 2.0);
+  EXPECT_EQ(resumed.settings.trial.steer.samples, 2);
+  EXPECT_EQ(resumed.settings.trial.steer.seconds, 3.0);
+  EXPECT_EQ(resumed.settings.trial.steer.settle_seconds, 1.0);
+  resumed.settings.generations = 3;
+  ThreadEvaluator ev(1);
+  while (!resumed.finished()) run_generation(resumed, ev);
+  EXPECT_EQ(population_hash(resumed.population), population_hash(two.population));
+  // Out of range: a one-line reason naming the field.
+  EvolutionSettings bad = s;
+  bad.trial.steer.radius_bl = -1.0;
+  EXPECT_EQ(validate_settings(bad).rfind("steer.radius_bl:", 0), 0u);
+  bad = s;
+  bad.trial.steer.samples = 0;
+  EXPECT_EQ(validate_settings(bad).rfind("steer.samples:", 0), 0u);
+  bad = s;
+  bad.trial.steer.seconds = 1.5;  // leaves one sample after the settle time
+  EXPECT_EQ(validate_settings(bad).rfind("steer.seconds:", 0), 0u);
+}
+
 TEST(Evolution, StatsAndTheCutOffRule) {
   EvolutionSettings s = small_settings(16, 3, 200);
   const EvolutionState st = run(s, 2);

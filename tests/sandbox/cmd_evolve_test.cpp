@@ -130,6 +130,20 @@ TEST(EvolveCommand, TheDragModelIsChosenOnceAndKeptOnResume) {
   r = run("evolve --generations 2 --max-cost-of-transport 0.3 --resume --out " + f);
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.out.find("settings.max_cost_of_transport: 0 in the checkpoint"), std::string::npos) << r.out;
+  // The steering term likewise.
+  const std::string t = (d.path() / "t").string();
+  r = run("evolve --population 4 --generations 1 --steps 20 --steer-radius 2 --steer-samples 2 --out " + t);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("steering aim 2 BL at 1 BL/s over 2 commands"), std::string::npos) << r.out;
+  EXPECT_NE(evo::read_file(t + "/checkpoint.json").find("\"radius_bl\": 2.0"), std::string::npos);
+  for (const char* other : {"--steer-radius 3", "--steer-speed 2", "--steer-samples 4"}) {
+    r = run(std::string("evolve --generations 2 --resume ") + other + " --out " + t);
+    EXPECT_NE(r.code, 0) << other;
+    EXPECT_NE(r.out.find("in the checkpoint, " + std::string(other) + " given"), std::string::npos) << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  }
+  r = run("evolve --generations 2 --steer-radius 2 --resume --out " + t);
+  EXPECT_EQ(r.code, 0) << r.out;
   r = run("evolve --population 6 --generations 1 --steps 20 --fitness furlongs --out " + f + "x");
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.out.find("--fitness: furlongs not in"), std::string::npos) << r.out;
@@ -172,6 +186,8 @@ TEST(Commands, EveryRealValuedOptionRefusesNotANumber) {
       {"swim" + creature, "--seconds"},
       {"swim" + creature, "--dt"},
       {"evolve --population 2 --generations 1 --steps 10 --out " + d.file("evolve"), "--max-cost-of-transport"},
+      {"evolve --population 2 --generations 1 --steps 10 --out " + d.file("evolve"), "--steer-radius"},
+      {"evolve --population 2 --generations 1 --steps 10 --out " + d.file("evolve"), "--steer-speed"},
       {"export" + creature + " --out " + d.file("x.glb"), "--seconds"},
       {"export" + creature + " --out " + d.file("x.glb"), "--fps"},
       // Small enough that a run let through by mistake ends in a moment.
