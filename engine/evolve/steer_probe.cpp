@@ -25,9 +25,7 @@ double wrapped(double a) {
 
 }  // namespace
 
-bool TurnTrack::counts() const {
-  return speed_bl_per_s >= kMinTurnSpeedBl && std::fabs(climb_deg) <= kMaxTurnClimbDeg;
-}
+bool TurnTrack::counts() const { return speed_bl_per_s >= kMinTurnSpeedBl && std::fabs(climb_deg) <= kMaxTurnClimbDeg; }
 
 TurnTrack turn_track(const std::vector<glm::dvec3>& com, double interval_s, double body_length) {
   TurnTrack t;

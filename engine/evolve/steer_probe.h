@@ -24,16 +24,16 @@
 namespace evo {
 
 inline constexpr double kTurnSampleSeconds = 0.5;
-inline constexpr double kMinTurnSpeedBl = 0.3;   // a turn counts only while moving ...
+inline constexpr double kMinTurnSpeedBl = 0.3;    // a turn counts only while moving ...
 inline constexpr double kMaxTurnClimbDeg = 20.0;  // ... and level: a dive or a spin is no turn
 
 // A steady turn read from centre-of-mass samples `interval_s` apart (headings about +y).
 struct TurnTrack {
-  double speed_bl_per_s = 0.0;  // path length / time
-  double yaw_deg_per_s = 0.0;   // > 0 turns left (about +y), < 0 right
-  double climb_deg = 0.0;       // net climb of the displacement
+  double speed_bl_per_s = 0.0;                                 // path length / time
+  double yaw_deg_per_s = 0.0;                                  // > 0 turns left (about +y), < 0 right
+  double climb_deg = 0.0;                                      // net climb of the displacement
   double radius_bl = std::numeric_limits<double>::infinity();  // speed / |yaw rate|
-  bool counts() const;                                          // moving and level (above)
+  bool counts() const;                                         // moving and level (above)
 };
 TurnTrack turn_track(const std::vector<glm::dvec3>& com, double interval_s, double body_length);
 
@@ -59,10 +59,10 @@ inline constexpr uint64_t kSteerCommandSeed = 0x5734'4552ULL;
 inline constexpr int kMaxSteerSamples = 1000;
 
 struct SteerTrial {
-  double radius_bl = 0.0;  // the aim: a turn this tight, BL; <= 0 turns the term off ...
-  double speed_bl = 1.0;   // ... swum this fast, BL/s
-  int samples = 6;         // commands tried
-  double seconds = 6.0;    // each from rest ...
+  double radius_bl = 0.0;       // the aim: a turn this tight, BL; <= 0 turns the term off ...
+  double speed_bl = 1.0;        // ... swum this fast, BL/s
+  int samples = 6;              // commands tried
+  double seconds = 6.0;         // each from rest ...
   double settle_seconds = 2.0;  // ... measured from here on
 };
 

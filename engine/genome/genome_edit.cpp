@@ -68,7 +68,8 @@ NodeGene random_node(Rng& rng) {
   NodeGene n;
   n.length = rng.uniform(kMinLength, kMaxLength);
   n.radius = rng.uniform(kMinRadius, kMaxRadius);
-  n.joint = rng.chance(0.5) ? JointType::Hinge : JointType::Universal;
+  // Every kind of the table alike (for two kinds the draw is the old coin flip, u < 1/2).
+  n.joint = kJointKinds[std::min(size_t(rng.uniform() * double(kJointKindCount)), kJointKindCount - 1)].type;
   for (double& r : n.joint_range) r = rng.uniform(0.3, kMaxJointRange);
   // Most nodes appear once; a few repeat into segmented tails or chains.
   n.recursion_limit = rng.chance(0.6) ? 1 : rng.integer(2, kMaxRecursion);
@@ -143,7 +144,7 @@ void clamp_to_limits(Genome& g) {
   for (NodeGene& n : g.nodes) {
     n.length = clamp_real(n.length, kMinLength, kMaxLength);
     n.radius = clamp_real(n.radius, kMinRadius, kMaxRadius);
-    if (!is_joint_type(n.joint)) n.joint = JointType::Hinge;
+    if (!is_joint_type(n.joint)) n.joint = kJointKinds[0].type;
     for (double& r : n.joint_range) r = clamp_real(r, kMinJointRange, kMaxJointRange);
     n.recursion_limit = std::clamp(n.recursion_limit, kMinRecursion, kMaxRecursion);
     for (MotorProgram& m : n.motor) {

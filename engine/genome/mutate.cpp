@@ -48,8 +48,13 @@ class ParameterPass {
   void flag(bool& b) {
     if (hit()) b = !b;
   }
+  // Another kind of the table, each alike. With two kinds there is one other and no draw, so
+  // genomes bred before the table keep their random streams.
   void joint(JointType& j) {
-    if (hit()) j = (j == JointType::Hinge) ? JointType::Universal : JointType::Hinge;
+    if (!hit()) return;
+    size_t step = 1;
+    if (kJointKindCount > 2) step += size_t(rng_.integer(0, int(kJointKindCount) - 2));
+    j = kJointKinds[(joint_kind_index(j) + step) % kJointKindCount].type;
   }
   // One more control point (a new random value at the end) or one fewer.
   void point_count(ControllerCurve& c) {

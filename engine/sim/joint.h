@@ -5,6 +5,7 @@
 // through the row's `ode` (sim/ode_joint.h); Box2D v3 keeps one file per joint kind the same way.
 // A new kind: a JointType value, a row below, its sim/joint_<kind>.cpp (docs/decisions.md, Modules).
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 
@@ -53,6 +54,10 @@ constexpr bool is_joint_type(JointType type) { return find_joint_kind(type) != n
 constexpr const JointKind& joint_kind(JointType type) { return *find_joint_kind(type); }
 
 inline int dof_count(JointType type) { return joint_kind(type).dof; }
+
+inline constexpr size_t kJointKindCount = sizeof(kJointKinds) / sizeof(kJointKinds[0]);
+// The row index of a valid `type`.
+constexpr size_t joint_kind_index(JointType type) { return size_t(&joint_kind(type) - kJointKinds); }
 inline const char* joint_type_name(JointType type) { return joint_kind(type).name; }
 // The kind called `name`; false (and *type unchanged) for an unknown name.
 bool parse_joint_type(const std::string& name, JointType* type);

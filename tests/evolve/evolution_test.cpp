@@ -141,7 +141,8 @@ TEST(Determinism, ASteeringRunIsTheSameOnOneAndTwoThreadsAndResumes) {
   for (const Individual& ind : two.population) {
     SwimTrial plain = s.trial;
     plain.steer.radius_bl = 0.0;
-    if (ind.score.completed()) EXPECT_LE(ind.score.fitness, swim_trial(expand(ind.genome), plain).fitness);
+    if (!ind.score.completed()) continue;
+    EXPECT_LE(ind.score.fitness, swim_trial(expand(ind.genome), plain).fitness);
   }
   EvolutionSettings two_gens = s;
   two_gens.generations = 2;
