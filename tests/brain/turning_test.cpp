@@ -5,6 +5,8 @@
 
 #include "brain_fixtures.h"
 #include "core/thread_pool.h"
+#include "genome/creature_file.h"
+#include "genome/expand.h"
 
 namespace evo {
 namespace {
@@ -48,6 +50,21 @@ TEST(Turning, TheReportKeepsTheTightestCountedTurnEachWayAndIsTheSameOnAPool) {
   if (!std::isinf(serial.left.radius_bl)) EXPECT_GT(serial.left.yaw_deg_per_s, 0.0);
   if (!std::isinf(serial.right.radius_bl)) EXPECT_LT(serial.right.yaw_deg_per_s, 0.0);
   EXPECT_FALSE(std::isinf(serial.left.radius_bl) && std::isinf(serial.right.radius_bl));
+}
+
+// The sandbox's first creature was bred with stage 1's steering term (docs/stage1.md,
+// Steering) and a brain can turn it both ways within 2.5 body lengths (`evoquarium turns`:
+// 2.01 / 2.37 BL); clapper, bred before the term with the same budget, turns 31 and 5.9.
+TEST(Turning, TheFeaturedSwimmerTurnsBothWaysWhereTheOneBredWithoutTheTermDoesNot) {
+  auto report = [](const char* name) {
+    const Creature c = load_creature(std::string(EVQ_SOURCE_DIR) + "/assets/creatures/" + name + ".creature.json");
+    ThreadPool pool(2);
+    return measure_turning(expand(c.genome), creature_sim(c), 120, 1, &pool);
+  };
+  const TurningReport sculler = report("sculler"), clapper = report("clapper");
+  EXPECT_LT(sculler.left.radius_bl, 2.5);
+  EXPECT_LT(sculler.right.radius_bl, 2.5);
+  EXPECT_GT(std::max(clapper.left.radius_bl, clapper.right.radius_bl), 5.0);
 }
 
 }  // namespace

@@ -16,7 +16,7 @@
 namespace evo {
 namespace {
 
-Creature clapper() { return load_creature(std::string(EVQ_SOURCE_DIR) + "/assets/creatures/clapper.creature.json"); }
+Creature sculler() { return load_creature(std::string(EVQ_SOURCE_DIR) + "/assets/creatures/sculler.creature.json"); }
 
 SwimReport swim_at(const Creature& c, double dt) {
   SimConfig sim = creature_sim(c);
@@ -24,11 +24,12 @@ SwimReport swim_at(const Creature& c, double dt) {
   return measure_swim(expand(c.genome), kSpeedReportSeconds, sim);
 }
 
-// Bred with `evolve --population 300 --generations 100 --steps 1500 --phase-offsets --fitness
-// body-lengths --max-cost-of-transport 0.26 --seed 3`: 1.892 BL/s and 1.834 at dt 0.00125,
-// cost of transport 0.274 and 0.263, roll 2.8° and 3.8°, sideways 0.0000 and 0.023 m of 16.7.
+// Bred with `evolve --population 300 --generations 140 --steps 1500 --phase-offsets --fitness
+// body-lengths --max-cost-of-transport 0.26 --steer-radius 2 --steer-speed 1 --steer-samples 8
+// --seed 2`: 1.522 BL/s and 1.524 at dt 0.00125, cost of transport 0.283 and 0.269, roll 0.002°
+// and 0.44°, sideways 0.0000 m of 14.0 at both steps.
 TEST(FeaturedSwimmer, SwimsOverOneAndAHalfBodyLengthsASecondForUnderAThirdOfItsWeight) {
-  const Creature c = clapper();
+  const Creature c = sculler();
   const SwimReport coarse = swim_at(c, 0.01), fine = swim_at(c, 0.00125);
   for (const SwimReport* r : {&coarse, &fine}) {
     ASSERT_FALSE(r->blew_up);
@@ -42,11 +43,10 @@ TEST(FeaturedSwimmer, SwimsOverOneAndAHalfBodyLengthsASecondForUnderAThirdOfItsW
   EXPECT_NEAR(coarse.speed_bl_per_s, fine.speed_bl_per_s, 0.05 * fine.speed_bl_per_s);
 }
 
-// "The torso" is the part closest to the centre of mass on average: here one of the pair of
-// long limbs, the nose between them being short. None of its parts rolls more than the aim,
-// whichever is taken.
+// "The torso" is the part closest to the centre of mass on average; none of the parts rolls
+// more than the aim, whichever is taken.
 TEST(FeaturedSwimmer, NoPartRollsMoreThanTwentyDegrees) {
-  const Creature c = clapper();
+  const Creature c = sculler();
   const BodyPlan plan = expand(c.genome);
   const SimConfig sim = creature_sim(c);
   Swimmer swimmer(plan, sim);
