@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include <glm/geometric.hpp>
 
@@ -30,7 +31,9 @@ glm::dvec3 sideways(const Path& path) {
 struct PathRace::Runner {
   std::string label;
   glm::vec3 colour{1.0f};
+  int body = 0;
   double offset_bl = 0.0;
+  FollowParams params;
   FollowCourse course;
   std::optional<Network> brain;
   std::unique_ptr<PathFollower> follower;
@@ -40,51 +43,85 @@ struct PathRace::Runner {
   bool done() const { return blew_up || finish >= 0.0; }
 };
 
-PathRace::PathRace(const BodyPlan& plan, const Path& path, std::vector<RaceEntrant> entrants,
-                   const FollowParams& params, double spacing_bl)
-    : params_(params) {
-  const CreatureProbe probe = probe_creature(plan, params.sim);
-  const FollowCourse base = make_course(plan, probe, path);
-  // As `evoquarium follow`: three times what the gait needs, within reason.
-  limit_ = std::clamp(3.0 * path.length() / std::max(probe.speed, 0.05), 10.0, 600.0);
-  const glm::dvec3 side = sideways(path);
-  for (size_t i = 0; i < entrants.size(); ++i) {
-    auto r = std::make_unique<Runner>();
-    r->label = entrants[i].label;
-    r->brain = std::move(entrants[i].brain);
-    r->colour = creature_colour(i + 1);
-    const int slot = lane_slot(int(i));
-    r->offset_bl = slot * spacing_bl;
-    std::vector<glm::dvec3> pts = path.points;
-    for (glm::dvec3& p : pts) p += side * (r->offset_bl * base.body_length);
-    Path lane = slot == 0 ? path : make_path(pts, "race lane", path.name);
-    r->course = course_on_path(base, lane);
-    if (slot != 0) {
-      const int stride = std::max(1, int(lane.points.size()) / kLaneSegments);
-      for (size_t k = 0; k + 1 < lane.points.size(); k += size_t(stride)) {
-        const size_t e = std::min(k + size_t(stride), lane.points.size() - 1);
-        r->lane_marks.push_back(
-            segment_capsule(glm::vec3(lane.points[k]), glm::vec3(lane.points[e]), 0.6f * kPathRadius, r->colour, 0.6f));
-      }
+PathRace::PathRace(std::vector<RaceBody> bodies, double spacing_bl) {
+  size_t entrants = 0;
+  for (const RaceBody& b : bodies) entrants += b.entrants.size();
+  if (entrants == 0) throw std::invalid_argument("a race needs at least one entrant");
+  dt_ = bodies.front().params.sim.dt;
+  for (const RaceBody& b : bodies)
+    if (b.params.sim.dt != dt_) throw std::invalid_argument("the racing bodies have different time steps");
+  std::vector<FollowCourse> bases;
+  double longest = 0.0;
+  limit_ = 10.0;
+  for (const RaceBody& b : bodies) {
+    const CreatureProbe probe = probe_creature(b.plan, b.params.sim);
+    // Moved to start where the first body's path does, so the lanes start side by side.
+    std::vector<glm::dvec3> pts = b.path.points;
+    const glm::dvec3 shift = bodies.front().path.points.front() - pts.front();
+    for (glm::dvec3& p : pts) p += shift;
+    Path moved = b.path;
+    if (shift != glm::dvec3(0.0)) {
+      moved = make_path(pts, "race lane", b.path.name);
+      moved.units = b.path.units;
+      moved.unit_m = b.path.unit_m;
     }
-    lanes_.push_back(std::move(r));
+    bases.push_back(make_course(b.plan, probe, moved));
+    longest = std::max(longest, bases.back().body_length);
+    // As `evoquarium follow`: three times what the gait needs, within reason; the slowest
+    // body's sets the heat's.
+    limit_ = std::max(limit_, std::clamp(3.0 * moved.length() / std::max(probe.speed, 0.05), 10.0, 600.0));
+  }
+  const glm::dvec3 side = sideways(bases.front().path);
+  int lane = 0;
+  for (size_t k = 0; k < bodies.size(); ++k) {
+    const FollowCourse& base = bases[k];
+    for (RaceEntrant& e : bodies[k].entrants) {
+      auto r = std::make_unique<Runner>();
+      r->label = e.label;
+      r->brain = std::move(e.brain);
+      r->params = bodies[k].params;
+      r->body = int(k);
+      r->colour = creature_colour(size_t(lane) + 1);
+      const int slot = lane_slot(lane);
+      const double offset_m = slot * spacing_bl * longest;
+      // Exact in the longest body's own lengths (the one-body race's 0, +2.5, -2.5, ...).
+      r->offset_bl = base.body_length == longest ? slot * spacing_bl : offset_m / base.body_length;
+      std::vector<glm::dvec3> pts = base.path.points;
+      for (glm::dvec3& p : pts) p += side * offset_m;
+      Path path = slot == 0 ? base.path : make_path(pts, "race lane", base.path.name);
+      r->course = course_on_path(base, path);
+      if (slot != 0 || k != 0) {
+        const int stride = std::max(1, int(path.points.size()) / kLaneSegments);
+        for (size_t i = 0; i + 1 < path.points.size(); i += size_t(stride)) {
+          const size_t j = std::min(i + size_t(stride), path.points.size() - 1);
+          r->lane_marks.push_back(segment_capsule(glm::vec3(path.points[i]), glm::vec3(path.points[j]),
+                                                  0.6f * kPathRadius, r->colour, 0.6f));
+        }
+      }
+      lanes_.push_back(std::move(r));
+      ++lane;
+    }
   }
   start_heat();
 }
+
+PathRace::PathRace(const BodyPlan& plan, const Path& path, std::vector<RaceEntrant> entrants,
+                   const FollowParams& params, double spacing_bl)
+    : PathRace(std::vector<RaceBody>{RaceBody{plan, path, params, std::move(entrants)}}, spacing_bl) {}
 
 PathRace::~PathRace() = default;
 
 void PathRace::start_heat() {
   time_ = 0.0;
   for (auto& r : lanes_) {
-    r->follower = std::make_unique<PathFollower>(r->course, r->brain ? &*r->brain : nullptr, params_);
+    r->follower = std::make_unique<PathFollower>(r->course, r->brain ? &*r->brain : nullptr, r->params);
     r->finish = -1.0;
     r->blew_up = false;
   }
 }
 
 int PathRace::advance(double seconds, int max_steps) {
-  const double dt = params_.sim.dt;
+  const double dt = dt_;
   clock_.add(seconds);
   while (clock_.take(dt, max_steps)) {
     time_ += dt;
@@ -119,6 +156,7 @@ PathRace::Frame PathRace::frame() const {
     l.label = r->label;
     l.colour = r->colour;
     l.centre_of_mass = r->follower->swimmer().centre_of_mass();
+    l.body = r->body;
     l.offset_bl = r->offset_bl;
     l.progress = r->follower->progress();
     l.distance_bl = r->follower->closest().distance / r->course.body_length;

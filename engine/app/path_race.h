@@ -1,8 +1,14 @@
 #pragma once
-// Several brains of one body following the same path side by side, for the sandbox's race
-// (Stages panel): each entrant swims its own lane, a copy of the path moved sideways (a
-// translation, so every lane has the same shape and length; a parallel curve would be shorter
-// inside a turn), so a user compares brains by eye. Run by a SimThread off the render thread.
+// Several brains, of one body or of several, following the same path side by side, for the
+// sandbox's race (Stages panel): each entrant swims its own lane, a copy of its body's path
+// moved sideways (a translation, so every lane of a body has the same shape and length; a
+// parallel curve would be shorter inside a turn), so a user compares brains by eye. Run by a
+// SimThread off the render thread.
+//
+// Each body brings the path as it follows it (a path in body lengths scaled to it, so bodies
+// of other sizes race paths of other sizes); every body's path is moved to start where the
+// first body's does, so the lanes start side by side. Lanes are spaced in body lengths of the
+// longest body, so a big body never swims into its neighbour's lane.
 //
 // A heat ends when every lane has reached its path's end or blown up, or at the time limit
 // (three times what the stage-1 gait needs for the path's length, as `evoquarium follow`
@@ -28,13 +34,22 @@ struct RaceEntrant {
   std::optional<Network> brain;  // nullopt: the stage-1 gait unmodulated
 };
 
+// One body in the race and the brains it races with, each in a lane of its own.
+struct RaceBody {
+  BodyPlan plan;
+  Path path;            // the path as this body follows it
+  FollowParams params;  // its physics and water; every body's time step must be the same
+  std::vector<RaceEntrant> entrants;
+};
+
 class PathRace {
  public:
   struct Lane {
     std::string label;
     glm::vec3 colour{1.0f};
     glm::dvec3 centre_of_mass{0.0};
-    double offset_bl = 0.0;        // sideways from the path, body lengths
+    int body = 0;                  // which RaceBody it is, in the order given
+    double offset_bl = 0.0;        // sideways from the path, in its own body lengths
     double progress = 0.0;         // share of the path done, 0-1
     double distance_bl = 0.0;      // from its lane's path now
     double finish_seconds = -1.0;  // when it reached the end (-1: not yet)
@@ -48,8 +63,12 @@ class PathRace {
     int heats = 0;               // heats finished
   };
 
-  // Probes `plan` once (a few thousand steps: make it off the render thread). Lane 0 is the
-  // path itself, then alternately to its right and left, `spacing_bl` body lengths apart.
+  // Probes each body once (a few thousand steps each: make it off the render thread). The
+  // entrants take the lanes in order, body after body: lane 0 is the first body's path itself,
+  // then alternately to its right and left, `spacing_bl` body lengths of the longest body
+  // apart. Throws std::invalid_argument for no entrant or bodies with different time steps.
+  explicit PathRace(std::vector<RaceBody> bodies, double spacing_bl = 2.5);
+  // One body's brains.
   PathRace(const BodyPlan& plan, const Path& path, std::vector<RaceEntrant> entrants, const FollowParams& params,
            double spacing_bl = 2.5);
   ~PathRace();
@@ -68,7 +87,7 @@ class PathRace {
   struct Runner;
   void start_heat();
 
-  FollowParams params_;
+  double dt_ = 0.01;
   double limit_ = 60.0;
   double time_ = 0.0;
   StepClock clock_;
