@@ -210,6 +210,14 @@ struct App {
   std::shared_ptr<const PointerSwim::Frame> pointer_frame;  // the latest read
   std::shared_ptr<SimThread<PathRace>> race;
   std::shared_ptr<const PathRace::Frame> race_frame;
+  // Creatures with brains that came on stage from a file (opened, dropped, bundled) or got a
+  // brain trained here, one per name (a later one of the same name replaces it): they race
+  // beside the one on stage, each brain in a lane of its own, while `races` is on.
+  struct Racer {
+    Creature creature;
+    bool races = true;
+  };
+  std::vector<Racer> racers;
   std::string pending_mode;  // what is being set up, if anything
 
   // The unattended demo loop (gui_demo_loop.cpp; --demo without --script).
@@ -315,7 +323,12 @@ void install_drop_callback(App& app);  // GLFW's drop callback queues into app.d
 
 // gui_pointer.cpp: follow the pointer and the race.
 bool can_follow_pointer(const App& app);  // a creature with a brain on stage
-bool can_race(const App& app);            // that, and a path
+// A path, and a brain to race: on the creature on stage or on a creature of `racers` that races.
+bool can_race(const App& app);
+// Adds `c` to app.racers if it has brains (replacing one of the same name).
+void remember_racer(App& app, const Creature& c);
+// The racers that join the one on stage: those that race, other than it (by name).
+std::vector<const Creature*> other_racers(const App& app);
 // Switch the behaviour on (false, and said as an error, when it cannot be).
 bool start_pointer_mode(App& app);
 bool start_race(App& app);

@@ -36,7 +36,7 @@ void status_overlay(App& app) {
     ImGui::SetWindowFontScale(1.0f);
     if (app.has_creature) {
       const char* mode = app.follow_pointer ? "following the pointer"
-                         : app.racing       ? "racing its brains on the path"
+                         : app.racing       ? "racing brains on the path"
                          : app.live && app.live->following()
                              ? (app.brain_index >= 0 ? "following the path" : "on the path, no brain")
                              : "swimming";

@@ -30,6 +30,7 @@ void collect_brain(App& app) {
   app.training_collected = true;
   const BrainRecord& b = t.brain;
   app.training_creature = creature_with_brain(app.training_creature, b);
+  remember_racer(app, app.training_creature);  // it can race the next creature on stage
   const bool on_stage = app.has_creature && app.creature_id == app.training_creature_id &&
                         app.creature.name == app.training_creature.name;
   const bool continued = app.training->job().course_hash.has_value();
@@ -61,6 +62,50 @@ void launch_training(App& app, TrainingJob job) {
   app.training = std::make_unique<TrainingRun>(std::move(job));
   start_in_background([&] { app.training->start(); }, kEvolutionNice);
   app.stage = 2;
+}
+
+// Whether a creature with brains other than the one on stage was kept for the race (ticked
+// or not).
+bool has_other_racers(const App& app) {
+  for (const App::Racer& r : app.racers)
+    if (r.creature.name != app.creature.name) return true;
+  return false;
+}
+
+// The race's button, and a checkbox for each creature with brains opened before (or
+// trained here) that may race beside the one on stage.
+void race_fields(App& app, bool brains, bool has_path) {
+  const bool others = has_other_racers(app);
+  if (!brains && !others) return;
+  ImGui::BeginDisabled(!has_path || !can_race(app));
+  if (ImGui::RadioButton("Race the brains", app.racing) && !app.racing) start_race(app);
+  probe("Stages/Race");
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip(
+        "Every brain of the creature and of those ticked below, and its stage-1 gait,\n"
+        "follow the path side by side, each in its own lane 2.5 body lengths (of the\n"
+        "longest) apart; a path in body lengths is scaled to each body%s.",
+        has_path ? "" : " (draw a path first)");
+  if (!others) return;
+  bool changed = false;
+  ImGui::Indent();
+  ImGui::TextDisabled("with");
+  for (App::Racer& r : app.racers) {
+    if (r.creature.name == app.creature.name) continue;  // on stage: it races anyway
+    // Side by side while they fit the panel's width.
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float w = ImGui::GetFrameHeight() + style.ItemInnerSpacing.x + ImGui::CalcTextSize(r.creature.name.c_str()).x;
+    const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+    if (ImGui::GetItemRectMax().x + style.ItemSpacing.x + w <= right) ImGui::SameLine();
+    changed = ImGui::Checkbox(r.creature.name.c_str(), &r.races) || changed;
+    probe("Stages/racer " + r.creature.name);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("Opened earlier: %zu brain(s). Ticked, each races in a lane of its own.",
+                        r.creature.brains.size());
+  }
+  ImGui::Unindent();
+  if (changed && app.racing) restart_live(app);
 }
 
 }  // namespace
@@ -220,24 +265,15 @@ void stages_panel(App& app) {
   probe("Stages/Pointer");
   ImGui::EndDisabled();
   ImGui::SameLine();
-  if (!brains) {
+  if (!brains && !has_other_racers(app)) {
     ImGui::TextDisabled("(needs a brain)");
     probe("Stages/Pointer needs a brain");
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip(
           "This creature has no brain to steer with, to the pointer or in a race.\n"
           "Train one below (Stage 2), or open a creature with brains (the bundled *-follow).");
-  } else {
-    ImGui::BeginDisabled(!has_path);
-    if (ImGui::RadioButton("Race its brains", app.racing) && !app.racing) start_race(app);
-    probe("Stages/Race");
-    ImGui::EndDisabled();
-    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-      ImGui::SetTooltip(
-          "Every brain of the creature, and the stage-1 gait, follow the path side by side,\n"
-          "each in its own lane 2.5 body lengths apart%s.",
-          has_path ? "" : " (draw a path first)");
   }
+  race_fields(app, brains, has_path);
   if ((app.follow_path && !app.racing) || app.follow_pointer) {
     ImGui::Indent();
     if (!app.follow_pointer && ImGui::RadioButton("no brain: the stage-1 gait", app.brain_index < 0)) {

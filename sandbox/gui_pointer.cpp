@@ -1,6 +1,7 @@
 // Two behaviours of the Stages panel that simulate on their own threads (app/sim_thread.h):
 // follow the pointer (the creature on stage chases where the pointer touches the water) and
-// the race (every brain of the creature on stage follows the path, each in its own lane).
+// the race (every brain of the creature on stage, and of the creatures with brains opened
+// before it, follows the path, each in its own lane).
 #include <imgui.h>
 
 #include <algorithm>
@@ -51,7 +52,27 @@ ImU32 colour_u32(const glm::vec3& c, float alpha = 1.0f) {
 
 bool can_follow_pointer(const App& app) { return app.has_creature && !app.creature.brains.empty(); }
 
-bool can_race(const App& app) { return can_follow_pointer(app) && current_path(app).has_value(); }
+void remember_racer(App& app, const Creature& c) {
+  if (c.brains.empty()) return;
+  for (App::Racer& r : app.racers)
+    if (r.creature.name == c.name) {
+      r.creature = c;
+      return;
+    }
+  app.racers.push_back({c, true});
+}
+
+std::vector<const Creature*> other_racers(const App& app) {
+  std::vector<const Creature*> others;
+  for (const App::Racer& r : app.racers)
+    if (r.races && !(app.has_creature && r.creature.name == app.creature.name)) others.push_back(&r.creature);
+  return others;
+}
+
+bool can_race(const App& app) {
+  return app.has_creature && (!app.creature.brains.empty() || !other_racers(app).empty()) &&
+         current_path(app).has_value();
+}
 
 void leave_tank_modes(App& app) {
   app.follow_pointer = false;
@@ -85,8 +106,12 @@ bool start_race(App& app) {
   app.follow_path = true;  // so a new or edited path restarts the race
   app.framed = false;      // the camera takes in every lane once
   restart_live(app);
-  app.say("race: " + std::to_string(app.creature.brains.size()) + " brain(s) and the stage-1 gait on path \"" +
-          app.path_name + "\", side by side");
+  size_t brains = app.creature.brains.size();
+  const std::vector<const Creature*> others = other_racers(app);
+  for (const Creature* c : others) brains += c->brains.size();
+  app.say("race: " + std::to_string(brains) + " brain(s) of " + std::to_string(others.size() + 1) +
+          " creature(s) and the stage-1 gait of " + app.creature.name + " on path \"" + app.path_name +
+          "\", side by side");
   return true;
 }
 
@@ -126,13 +151,25 @@ void restart_tank_sim(App& app) {
     } else if (app.racing) {
       const std::optional<Path> path = current_path(app);
       if (!path) return;
-      std::vector<RaceEntrant> entrants;
-      for (int i = 0; i < int(app.creature.brains.size()); ++i)
-        entrants.push_back({app.creature.brains[size_t(i)].name,
-                            network_from_record(app.creature.brains[size_t(i)], plan.dof(), app.creature.name, i)});
-      entrants.push_back({"no brain (stage-1 gait)", std::nullopt});  // the baseline
+      // The one on stage first (the path itself is its lane), its gait as the baseline, then
+      // the others, each on the path as it follows it (one in body lengths scaled to it).
+      std::vector<RaceBody> bodies;
+      auto add_body = [&](const Creature& c, const BodyPlan& body, Path lane, bool gait) {
+        RaceBody b{body, std::move(lane), FollowParams{}, {}};
+        b.params.sim = creature_sim(c);  // the water it was evolved in
+        for (int i = 0; i < int(c.brains.size()); ++i)
+          b.entrants.push_back({c.name + ": " + c.brains[size_t(i)].name,
+                                network_from_record(c.brains[size_t(i)], body.dof(), c.name, i)});
+        if (gait) b.entrants.push_back({c.name + ": no brain (stage-1 gait)", std::nullopt});
+        bodies.push_back(std::move(b));
+      };
+      add_body(app.creature, plan, *path, true);
+      for (const Creature* c : other_racers(app)) {
+        const BodyPlan body = expand(c->genome);
+        add_body(*c, body, scale_to_body(*path, body_length(body), app.path_name), false);
+      }
       app.race = std::make_shared<SimThread<PathRace>>(
-          [plan, p = *path, entrants, params] { return std::make_unique<PathRace>(plan, p, entrants, params); });
+          [bodies = std::move(bodies)] { return std::make_unique<PathRace>(bodies); });
       app.pending_mode = "placing the racers on the path";
     }
   } catch (const InputError& e) {
@@ -214,6 +251,9 @@ void race_labels(const App& app) {
   const PathRace::Frame& f = *app.race_frame;
   ImGuiIO& io = ImGui::GetIO();
   ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  // Lanes side by side seen from the side put their labels on top of each other: a label that
+  // would overlap one already drawn goes up above it.
+  std::vector<ImVec4> placed;  // x0, y0, x1, y1
   for (const PathRace::Lane& l : f.lanes) {
     glm::vec2 px;
     if (!project_to_pixel(app.camera, glm::vec3(l.centre_of_mass), io.DisplaySize.x, io.DisplaySize.y, &px)) continue;
@@ -224,7 +264,16 @@ void race_labels(const App& app) {
     else
       std::snprintf(text, sizeof text, "%s: %.0f%%, %.2f BL off", l.label.c_str(), 100.0 * l.progress, l.distance_bl);
     const ImVec2 size = ImGui::CalcTextSize(text);
-    const ImVec2 at(px.x - 0.5f * size.x, px.y - 46.0f);
+    ImVec2 at(px.x - 0.5f * size.x, px.y - 46.0f);
+    for (bool moved = true; moved;) {
+      moved = false;
+      for (const ImVec4& r : placed)
+        if (at.x - 4 < r.z && at.x + size.x + 4 > r.x && at.y - 2 < r.w && at.y + size.y + 2 > r.y) {
+          at.y = r.y - size.y - 3;
+          moved = true;
+        }
+    }
+    placed.emplace_back(at.x - 4, at.y - 2, at.x + size.x + 4, at.y + size.y + 2);
     draw->AddRectFilled(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + size.x + 4, at.y + size.y + 2),
                         IM_COL32(0, 20, 40, 140), 4.0f);
     draw->AddText(at, colour_u32(l.colour), text);

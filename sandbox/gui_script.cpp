@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iterator>
 #include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -109,6 +110,13 @@ double script_quantity(const App& app, const std::string& name) {
   if (name == "following_pointer") return app.follow_pointer && app.pointer_frame ? 1.0 : 0.0;
   if (name == "race_followers") return app.racing && app.race_frame ? double(app.race_frame->lanes.size()) : 0.0;
   if (name == "race_heats") return app.racing && app.race_frame ? double(app.race_frame->heats) : 0.0;
+  if (name == "race_creatures") {  // the bodies racing (the one on stage and those beside it)
+    if (!app.racing || !app.race_frame) return 0.0;
+    std::set<int> bodies;
+    for (const PathRace::Lane& l : app.race_frame->lanes) bodies.insert(l.body);
+    return double(bodies.size());
+  }
+  if (name == "race_roster") return double(app.racers.size());  // creatures with brains kept to race
   if (name == "running") return app.run && app.run->status() == RunStatus::Running ? 1.0 : 0.0;
   if (name == "paused") return app.run && app.run->status() == RunStatus::Paused ? 1.0 : 0.0;
   if (name == "training")  // a stage-2 run under way (running or paused)

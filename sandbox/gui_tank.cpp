@@ -123,6 +123,7 @@ void open_creature_file(App& app, const std::string& file) {
     } else {
       app.brain_index = -1;
     }
+    remember_racer(app, c);  // before it comes on stage: a race under way takes it in
     set_creature(app, c, 0, c.name);
     app.say("opened " + file);
   } catch (const InputError& e) {
@@ -203,7 +204,9 @@ void update_tank(App& app) {
     // The first creature on show sets the framing: the body plus a few body lengths of water
     // around it, so its motion reads against the sand. Later ones keep the user's zoom.
     if (!app.framed) {
-      app.camera.frame(s.camera.focus, std::max(2.2f * s.camera.radius, 1.2f));
+      // A race's hint already takes in every lane: a margin, not the water around one body.
+      const float around = app.racing && s.creatures.size() > 1 ? 1.15f : 2.2f;
+      app.camera.frame(s.camera.focus, std::max(around * s.camera.radius, 1.2f));
       app.framed = true;
     }
     app.camera.follow(s.camera.focus, float(dt));
