@@ -1,6 +1,7 @@
 #include "gui_script.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -9,6 +10,9 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+
+#include <GLFW/glfw3.h>
+#include <glm/geometric.hpp>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -46,6 +50,16 @@ double number(const std::string& s) {
   const double v = std::stod(s, &used);
   if (used != s.size() || !std::isfinite(v)) throw std::invalid_argument("not a number: " + s);
   return v;
+}
+
+// A key a script can press: a letter, a digit or "space", as GLFW numbers them (the ImGui
+// backend indexes io.KeysDown by GLFW's key codes).
+int script_key(const std::string& name) {
+  if (name == "space" || name == "SPACE") return GLFW_KEY_SPACE;
+  if (name.size() == 1 && std::isalpha(static_cast<unsigned char>(name[0])))
+    return GLFW_KEY_A + (std::toupper(static_cast<unsigned char>(name[0])) - 'A');
+  if (name.size() == 1 && std::isdigit(static_cast<unsigned char>(name[0]))) return GLFW_KEY_0 + (name[0] - '0');
+  throw std::invalid_argument("unknown key " + name + " (a letter, a digit or space)");
 }
 
 }  // namespace
@@ -117,6 +131,16 @@ double script_quantity(const App& app, const std::string& name) {
     return double(bodies.size());
   }
   if (name == "race_roster") return double(app.racers.size());  // creatures with brains kept to race
+  // The camera and the creature on stage in the tank's generation (F): whether the camera
+  // follows it, and how far its target is from it, in radii of the body (the sphere that
+  // holds it); NaN when it is not in the tank.
+  if (name == "camera_follows") return app.tank_shown && app.tank_following ? 1.0 : 0.0;
+  if (name == "camera_off_selected") {
+    if (!app.tank_shown) return std::nan("");
+    for (const SceneCreature& c : app.scene.creatures)
+      if (c.selected) return double(glm::length(app.camera.target - c.centre_of_mass) / c.extent);
+    return std::nan("");
+  }
   if (name == "running") return app.run && app.run->status() == RunStatus::Running ? 1.0 : 0.0;
   if (name == "paused") return app.run && app.run->status() == RunStatus::Paused ? 1.0 : 0.0;
   if (name == "training")  // a stage-2 run under way (running or paused)
@@ -134,7 +158,8 @@ Script::Script(const std::string& file) : file_(file) {
       {"frames", {1, 1}},       {"click", {1, 1}},      {"wait_for", {1, 2}},       {"wait_until", {3, 4}},
       {"drag_floor", {4, 400}}, {"expect", {3, 3}},     {"say", {0, 400}},          {"screenshot", {1, 1}},
       {"set", {2, 2}},          {"record", {1, 3}},     {"drop", {1, 400}},         {"point_floor", {2, 2}},
-      {"hover_tank", {1, 1}},   {"click_tank", {1, 1}}, {"measure_frames", {1, 1}}, {"hover", {1, 1}}};
+      {"hover_tank", {1, 1}},   {"click_tank", {1, 1}}, {"measure_frames", {1, 1}}, {"hover", {1, 1}},
+      {"key", {1, 1}}};
   while (std::getline(in, line)) {
     ++line_no;
     if (const auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
@@ -159,6 +184,11 @@ Script::Script(const std::string& file) : file_(file) {
     if (s.args.size() < it->second.first || s.args.size() > it->second.second ||
         (s.op == "drag_floor" && s.args.size() % 2 != 0))
       throw InputError(input_message(file, "line " + std::to_string(line_no), "wrong number of arguments for " + s.op));
+    if (s.op == "key") try {
+        script_key(s.args[0]);
+      } catch (const std::invalid_argument& e) {
+        throw InputError(input_message(file, "line " + std::to_string(line_no), e.what()));
+      }
     steps_.push_back(std::move(s));
   }
 }
@@ -308,6 +338,12 @@ void Script::inject(App& app, ImGuiIO& io) {
       if (!compare(v, s.args[1], number(s.args[2])))
         fail(s, "expected " + s.args[0] + " " + s.args[1] + " " + s.args[2] + ", got " + std::to_string(v));
       else next();
+    } else if (s.op == "key") {
+      // Down for one frame, up the next: ImGui's IsKeyPressed is true in the first. The GLFW
+      // backend sets io.KeysDown only from its key callback, so nothing undoes it between.
+      const int key = script_key(s.args[0]);
+      io.KeysDown[key] = phase_ == 0;
+      if (++phase_ > 1) next();
     } else if (s.op == "set" && s.args[0] == "water") {  // a name of kWaters: reactive or paper
       DragModel water = app.settings.trial.sim.drag_model;
       if (!parse_drag_model(s.args[1], &water) ||

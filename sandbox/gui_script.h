@@ -39,6 +39,8 @@
 //   record start FILE [ui]         record the window into FILE (.mp4), with the panels if "ui"
 //   record stop                    finish the recording
 //   drop FILE ...                  open files as if dropped on the window
+//   key KEY                        press and release a key (a letter, a digit or space), as
+//                                  the keyboard does: key F toggles the camera's follow
 // Quantities: see script_quantity() in gui_script.cpp.
 #include <string>
 #include <vector>

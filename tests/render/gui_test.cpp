@@ -282,6 +282,25 @@ TEST(Gui, AScriptedSessionClicksThroughTheWholeWorkflow) {
   EXPECT_EQ(img.w, 1280);
 }
 
+TEST(Gui, FInTheTanksGenerationFollowsTheSelectedCreatureAndFAgainFramesTheGroup) {
+  const evo::test::ScratchDir scratch("gui_follow_camera");
+  const std::string script = std::string(EVQ_SOURCE_DIR) + "/tests/render/follow_camera.script";
+  const CommandResult r = run_in_window(under_xvfb("--script " + script + " --out-dir " + scratch.str()));
+  // The script's expects hold: the group framed, then after F the camera's target on the
+  // selected creature (inside the sphere that holds it), then the group again.
+  ASSERT_EQ(r.code, 0) << r.out;
+}
+
+TEST(Gui, AScriptPressingAKeyItCannotNameIsAOneLineErrorNamingTheLine) {
+  const evo::test::ScratchDir scratch("gui_bad_key");
+  const fs::path script = scratch.path() / "bad_key.script";
+  std::ofstream(script) << "frames 1\nkey F\nkey F1\n";
+  const CommandResult r = run_in_window(under_xvfb("--script " + script.string() + " --out-dir " + scratch.str()));
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find(script.string() + ": line 3: unknown key F1 (a letter, a digit or space)"), std::string::npos)
+      << r.out;
+}
+
 TEST(Gui, CreaturesDroppedFromFilesRaceTheirBrainsSideBySide) {
   const evo::test::ScratchDir scratch("gui_race_files");
   const fs::path shot = scratch.path() / "race.png";
