@@ -99,6 +99,10 @@ inline EvolutionSettings sandbox_evolution_defaults() {
   return s;
 }
 
+// Whether a run of these settings may have a cost-of-transport budget: muscle physics only,
+// servo motors report no work (validate_settings refuses a budget there; docs/stage1.md).
+inline bool cost_budget_possible(const EvolutionSettings& s) { return s.trial.sim.physics == Physics::Muscle; }
+
 // How often the panels are drawn again when nothing is touched: 10 times a second keeps the
 // counters and the plot live; input (a hover, a click, typing) draws them at once.
 inline constexpr int kUiRefreshMs = 100;
@@ -152,6 +156,7 @@ struct App {
   EvolutionSettings settings = sandbox_evolution_defaults();
   int threads = 1;
   std::unique_ptr<EvolutionRun> run;
+  EvolutionSettings run_settings;  // what `run` was started or continued with (settings may change after)
   std::shared_ptr<const EvolutionSnapshot> snapshot;      // shown (edited after a run ends)
   std::shared_ptr<const EvolutionSnapshot> run_snapshot;  // the run's, as last polled
   int snapshot_generation = -2;                           // of the rows below

@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -25,6 +26,14 @@ constexpr float kColumn = 206.0f;  // x of the second column of settings
 constexpr float kMinPlotHeight = 80.0f;
 
 bool active(RunStatus s) { return s == RunStatus::Running || s == RunStatus::Paused; }
+
+// ", cost of transport budget 0.3" when there is one, as `evoquarium evolve` says it.
+std::string cost_budget_words(const EvolutionSettings& s) {
+  if (s.trial.params.max_cost_of_transport <= 0.0) return "";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, ", cost of transport budget %g", s.trial.params.max_cost_of_transport);
+  return buf;
+}
 
 void run_buttons(RunStatus status, bool can_start, const char* start_label, const std::function<void()>& start,
                  const std::function<void()>& pause, const std::function<void()>& resume,
@@ -81,6 +90,34 @@ void water_combo(DragModel* water) {
   }
 }
 
+// The cost-of-transport budget C (docs/stage1.md, Cost budget; `evolve --max-cost-of-transport`):
+// off by default, and disabled for servo physics, whose motors report no work (the engine
+// refuses a budget there).
+void cost_budget_field(EvolutionSettings& s) {
+  double* budget = &s.trial.params.max_cost_of_transport;
+  const bool servo = !cost_budget_possible(s);
+  ImGui::BeginDisabled(servo);
+  // Typed, without step buttons: with them the field and its label ran past the panel's edge.
+  ImGui::InputDouble("max CoT", budget, 0.0, 0.0, "%.2f");
+  probe("Evolution/max CoT");
+  ImGui::EndDisabled();
+  *budget = std::clamp(std::isfinite(*budget) ? *budget : 0.0, 0.0, 1000.0);
+  if (!ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) return;
+  if (servo) {
+    ImGui::SetTooltip(
+        "A cost-of-transport budget needs muscle physics: servo motors (the paper's)\n"
+        "report no work. This run's creatures are servo-era.");
+    return;
+  }
+  ImGui::SetTooltip(
+      "Cost-of-transport budget C (0: off, the paper's fitness). The fitness is\n"
+      "multiplied by min(1, C / CoT), CoT = muscle work / (weight x distance), so\n"
+      "the fastest gait within the budget wins. Measured: at the first run's\n"
+      "60 x 40 x 600, C = 0.3 bred 0.87 / 0.52 / 2.21 BL/s with seeds 1-3, against\n"
+      "3.58 / 2.30 / 1.71 without, so the first run keeps none; at the paper's\n"
+      "300 x 100 x 1500, C = 0.26 bred the bundled clapper (1.89 BL/s at CoT 0.27).");
+}
+
 void progress_line(const RunProgress& p, int generations) {
   const bool done = p.status == RunStatus::Finished;
   const int generation = done ? generations : p.generation;
@@ -100,6 +137,7 @@ void progress_line(const RunProgress& p, int generations) {
 void launch_run(App& app, EvolutionState st, const std::string& dir) {
   app.run.reset();
   app.speed_meter->forget();  // the new run's ids are the old run's, for other creatures
+  app.run_settings = st.settings;
   app.run = std::make_unique<EvolutionRun>(std::move(st), app.threads, dir);
   start_in_background([&] { app.run->start(); }, kEvolutionNice);
   app.watch_best = true;
@@ -199,7 +237,7 @@ void stage1(App& app) {
         launch_run(app, start_evolution(s), dir);
         const std::string what = "evolution started: population " + std::to_string(s.population) + ", " +
                                  std::to_string(s.generations) + " generations, seed " + std::to_string(s.seed) + ", " +
-                                 drag_model_name(s.trial.sim.drag_model) + " water";
+                                 drag_model_name(s.trial.sim.drag_model) + " water" + cost_budget_words(s);
         if (not_saved.empty()) app.say(what + ", saved to " + dir);
         else app.say(what + "; not saved: " + not_saved, true);
       },
@@ -211,6 +249,12 @@ void stage1(App& app) {
   if (!problem.empty()) ImGui::TextColored(ImVec4(1, 0.5f, 0.4f, 1), "%s", problem.c_str());
   saved_run_fields(app.run_dir, sizeof app.run_dir, status, [&] { continue_saved_run(app); });
   tank_count_field(app);
+  // Beside it, where the settings above have no room left (the plot below needs its height).
+  ImGui::SameLine(kColumn);
+  ImGui::BeginDisabled(active(status));
+  ImGui::SetNextItemWidth(64);
+  cost_budget_field(s);
+  ImGui::EndDisabled();
 
   if (app.run) progress_line(app.run->progress(), s.generations);
   std::vector<PlotSeries> series = {{"best", IM_COL32(255, 140, 90, 255), {}},

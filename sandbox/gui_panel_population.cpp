@@ -116,6 +116,19 @@ void population_panel(App& app) {
   probe("Population/Watch best");
   ImGui::EndDisabled();
 
+  // The run's cost budget, if it has one: CoT figures over it are drawn in orange.
+  const double budget = app.run ? app.run_settings.trial.params.max_cost_of_transport : 0.0;
+  if (budget > 0.0) {
+    ImGui::TextDisabled("cost budget %.2f: fitness x min(1, %.2f / CoT)", budget, budget);
+    probe("Population/cost budget");
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip(
+          "The run scores each creature's distance times min(1, budget / CoT), its cost of\n"
+          "transport over the trial; orange CoT figures are over the budget. The column\n"
+          "swims 10 s from rest, the trial its steps: the start-up from rest is dear, so\n"
+          "the shorter swim of the two shows the higher cost.");
+  }
+
   const ImGuiTableFlags flags = ImGuiTableFlags_Sortable | ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY |
                                 ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchProp |
                                 ImGuiTableFlags_Resizable;
@@ -158,7 +171,9 @@ void population_panel(App& app) {
       if (r.speed_bl) ImGui::Text("%.2f", *r.speed_bl);
       else ImGui::TextDisabled("...");
       ImGui::TableNextColumn();
-      if (r.cost_of_transport) ImGui::Text("%.2f", *r.cost_of_transport);
+      if (r.cost_of_transport && budget > 0.0 && *r.cost_of_transport > budget)
+        ImGui::TextColored(ImVec4(1.0f, 0.6f, 0.3f, 1.0f), "%.2f", *r.cost_of_transport);
+      else if (r.cost_of_transport) ImGui::Text("%.2f", *r.cost_of_transport);
       else ImGui::TextDisabled(r.speed_bl ? "-" : "...");  // servo-era: no work reported
     }
     ImGui::EndTable();

@@ -141,6 +141,10 @@ double script_quantity(const App& app, const std::string& name) {
       if (c.selected) return double(glm::length(app.camera.target - c.centre_of_mass) / c.extent);
     return std::nan("");
   }
+  // The cost-of-transport budget: the Evolution panel's (0: off) and the run's.
+  if (name == "cost_budget") return app.settings.trial.params.max_cost_of_transport;
+  if (name == "cost_budget_possible") return cost_budget_possible(app.settings) ? 1.0 : 0.0;  // else greyed
+  if (name == "run_cost_budget") return app.run ? app.run_settings.trial.params.max_cost_of_transport : 0.0;
   if (name == "running") return app.run && app.run->status() == RunStatus::Running ? 1.0 : 0.0;
   if (name == "paused") return app.run && app.run->status() == RunStatus::Paused ? 1.0 : 0.0;
   if (name == "training")  // a stage-2 run under way (running or paused)
@@ -344,6 +348,9 @@ void Script::inject(App& app, ImGuiIO& io) {
       const int key = script_key(s.args[0]);
       io.KeysDown[key] = phase_ == 0;
       if (++phase_ > 1) next();
+    } else if (s.op == "set" && s.args[0] == "max_cost_of_transport") {  // the Evolution panel's budget
+      app.settings.trial.params.max_cost_of_transport = number(s.args[1]);
+      next();
     } else if (s.op == "set" && s.args[0] == "water") {  // a name of kWaters: reactive or paper
       DragModel water = app.settings.trial.sim.drag_model;
       if (!parse_drag_model(s.args[1], &water) ||

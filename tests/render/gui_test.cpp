@@ -282,6 +282,65 @@ TEST(Gui, AScriptedSessionClicksThroughTheWholeWorkflow) {
   EXPECT_EQ(img.w, 1280);
 }
 
+TEST(Gui, ACostBudgetSetInTheEvolutionPanelIsTheRunsFitness) {
+  const evo::test::ScratchDir scratch("gui_cost_budget");
+  const fs::path& dir = scratch.path();
+  const std::string script = std::string(EVQ_SOURCE_DIR) + "/tests/render/cost_budget.script";
+  const CommandResult r =
+      run_in_window("EVQ_RENDER_SCALE=0.25 " + under_xvfb("--script " + script + " --out-dir " + dir.string()));
+  ASSERT_EQ(r.code, 0) << r.out;  // the script's expects hold: off, then 0.3 for the run
+  EXPECT_NE(r.out.find("evolution started: population 10, 3 generations, seed 1, reactive water, cost of transport "
+                       "budget 0.3, saved to "),
+            std::string::npos)
+      << r.out;
+  // The run's own record: its checkpoint carries the budget, and its population is the
+  // engine's for the same settings, budget included.
+  const evo::EvolutionState st = evo::load_checkpoint((dir / "evolution-001" / "checkpoint.json").string());
+  EXPECT_EQ(st.settings.trial.params.max_cost_of_transport, 0.3);
+  EXPECT_EQ(st.generation, 2);
+  evo::EvolutionSettings same = st.settings;
+  evo::EvolutionState unbroken = evo::start_evolution(same);
+  evo::ThreadEvaluator ev(2);
+  while (!unbroken.finished()) evo::run_generation(unbroken, ev);
+  EXPECT_EQ(evo::population_hash(unbroken.population), evo::population_hash(st.population));
+  // and the budget made a difference: without it the same seed breeds another population.
+  same.trial.params.max_cost_of_transport = 0.0;
+  evo::EvolutionState free = evo::start_evolution(same);
+  while (!free.finished()) evo::run_generation(free, ev);
+  EXPECT_NE(evo::population_hash(free.population), evo::population_hash(st.population));
+}
+
+TEST(Gui, TheCostBudgetIsGreyedForAServoRunItCannotApplyTo) {
+  const evo::test::ScratchDir scratch("gui_cost_budget_servo");
+  const fs::path& dir = scratch.path();
+  // A servo-era run (a checkpoint written before muscles), one generation done.
+  evo::EvolutionSettings servo;
+  servo.population = 6;
+  servo.generations = 1;
+  servo.trial.steps = 100;
+  servo.trial.sim.physics = evo::Physics::Servo;
+  servo.trial.sim.drag_model = evo::DragModel::CrossFlow;  // the servo era's water
+  evo::EvolutionState st = evo::start_evolution(servo);
+  evo::ThreadEvaluator ev(2);
+  evo::run_generation(st, ev);
+  fs::create_directories(dir / "servo-run");
+  evo::save_checkpoint((dir / "servo-run" / "checkpoint.json").string(), st);
+  const fs::path shot = dir / "servo.png";
+  std::ofstream(dir / "servo.script")
+      << "set run_dir " << (dir / "servo-run").string() << "\n"
+      << "set generations 2\nframes 3\nexpect cost_budget_possible == 1\n"
+      << "click Evolution/Continue\nexpect errors == 0\nwait_until generations >= 2 60\n"
+      << "expect cost_budget_possible == 0\nexpect cost_budget == 0\n"
+      << "hover Evolution/max CoT\nframes 3\nscreenshot " << shot.string() << "\n"
+      << "wait_until running == 0 60\nexpect errors == 0\n";
+  const CommandResult r =
+      run_in_window("EVQ_RENDER_SCALE=0.25 " +
+                    under_xvfb("--script " + (dir / "servo.script").string() + " --out-dir " + dir.string()));
+  ASSERT_EQ(r.code, 0) << r.out;  // muscle first; greyed once the servo run is continued
+  EXPECT_NE(r.out.find("evolution continued after generation 0 of"), std::string::npos) << r.out;
+  EXPECT_EQ(load_png(shot).w, 1280);
+}
+
 TEST(Gui, FInTheTanksGenerationFollowsTheSelectedCreatureAndFAgainFramesTheGroup) {
   const evo::test::ScratchDir scratch("gui_follow_camera");
   const std::string script = std::string(EVQ_SOURCE_DIR) + "/tests/render/follow_camera.script";
