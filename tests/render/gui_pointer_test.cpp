@@ -110,7 +110,8 @@ TEST(GuiPointer, ARaceRunsEveryBrainAndTheGaitSideBySideOnThePath) {
                                               "expect errors == 0\n");
   const CommandResult r = run_window("--script " + script + " --out-dir " + scratch.str());
   ASSERT_EQ(r.code, 0) << r.out;
-  EXPECT_NE(r.out.find("race: 1 brain(s) and the stage-1 gait on path"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("race: 1 brain(s) of 1 creature(s) and the stage-1 gait of paddler on path"), std::string::npos)
+      << r.out;
   EXPECT_TRUE(fs::exists(shot));
 }
 
