@@ -288,7 +288,7 @@ TEST(Gui, ACostBudgetSetInTheEvolutionPanelIsTheRunsFitness) {
   const std::string script = std::string(EVQ_SOURCE_DIR) + "/tests/render/cost_budget.script";
   const CommandResult r =
       run_in_window("EVQ_RENDER_SCALE=0.25 " + under_xvfb("--script " + script + " --out-dir " + dir.string()));
-  ASSERT_EQ(r.code, 0) << r.out;  // the script's expects hold: off, then 0.3 for the run
+  ASSERT_EQ(r.code, 0) << r.out;  // the script's expects hold: off, then 0.3 for the run and after Continue
   EXPECT_NE(r.out.find("evolution started: population 10, 3 generations, seed 1, reactive water, cost of transport "
                        "budget 0.3, saved to "),
             std::string::npos)
@@ -297,7 +297,7 @@ TEST(Gui, ACostBudgetSetInTheEvolutionPanelIsTheRunsFitness) {
   // engine's for the same settings, budget included.
   const evo::EvolutionState st = evo::load_checkpoint((dir / "evolution-001" / "checkpoint.json").string());
   EXPECT_EQ(st.settings.trial.params.max_cost_of_transport, 0.3);
-  EXPECT_EQ(st.generation, 2);
+  EXPECT_EQ(st.generation, 3);  // three generations, then one more after Continue
   evo::EvolutionSettings same = st.settings;
   evo::EvolutionState unbroken = evo::start_evolution(same);
   evo::ThreadEvaluator ev(2);
