@@ -29,7 +29,9 @@
 //                                  adaptive_resolution 1 lets the render scale follow the
 //                                  frame times (automated runs pin it by default);
 //                                  water NAME; run_dir DIR and train_dir DIR, the folders
-//                                  stage 1's and stage 2's Continue read
+//                                  stage 1's and stage 2's Continue read;
+//                                  max_cost_of_transport C, the Evolution panel's cost
+//                                  budget (0: off)
 //   hover_tank RANK                the pointer on the tank creature of that rank (1 = best)
 //   click_tank RANK                hover, press, release on it: the tank's picking selects it
 //   measure_frames N               wait N frames, then print their median and p99 frame time
@@ -39,6 +41,8 @@
 //   record start FILE [ui]         record the window into FILE (.mp4), with the panels if "ui"
 //   record stop                    finish the recording
 //   drop FILE ...                  open files as if dropped on the window
+//   key KEY                        press and release a key (a letter, a digit or space), as
+//                                  the keyboard does: key F toggles the camera's follow
 // Quantities: see script_quantity() in gui_script.cpp.
 #include <string>
 #include <vector>

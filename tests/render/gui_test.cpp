@@ -282,6 +282,112 @@ TEST(Gui, AScriptedSessionClicksThroughTheWholeWorkflow) {
   EXPECT_EQ(img.w, 1280);
 }
 
+TEST(Gui, ACostBudgetSetInTheEvolutionPanelIsTheRunsFitness) {
+  const evo::test::ScratchDir scratch("gui_cost_budget");
+  const fs::path& dir = scratch.path();
+  const std::string script = std::string(EVQ_SOURCE_DIR) + "/tests/render/cost_budget.script";
+  const CommandResult r =
+      run_in_window("EVQ_RENDER_SCALE=0.25 " + under_xvfb("--script " + script + " --out-dir " + dir.string()));
+  ASSERT_EQ(r.code, 0) << r.out;  // the script's expects hold: off, then 0.3 for the run and after Continue
+  EXPECT_NE(r.out.find("evolution started: population 10, 3 generations, seed 1, reactive water, cost of transport "
+                       "budget 0.3, saved to "),
+            std::string::npos)
+      << r.out;
+  // The run's own record: its checkpoint carries the budget, and its population is the
+  // engine's for the same settings, budget included.
+  const evo::EvolutionState st = evo::load_checkpoint((dir / "evolution-001" / "checkpoint.json").string());
+  EXPECT_EQ(st.settings.trial.params.max_cost_of_transport, 0.3);
+  EXPECT_EQ(st.generation, 3);  // three generations, then one more after Continue
+  evo::EvolutionSettings same = st.settings;
+  evo::EvolutionState unbroken = evo::start_evolution(same);
+  evo::ThreadEvaluator ev(2);
+  while (!unbroken.finished()) evo::run_generation(unbroken, ev);
+  EXPECT_EQ(evo::population_hash(unbroken.population), evo::population_hash(st.population));
+  // and the budget made a difference: without it the same seed breeds another population.
+  same.trial.params.max_cost_of_transport = 0.0;
+  evo::EvolutionState free = evo::start_evolution(same);
+  while (!free.finished()) evo::run_generation(free, ev);
+  EXPECT_NE(evo::population_hash(free.population), evo::population_hash(st.population));
+}
+
+TEST(Gui, TheCostBudgetIsGreyedForAServoRunItCannotApplyTo) {
+  const evo::test::ScratchDir scratch("gui_cost_budget_servo");
+  const fs::path& dir = scratch.path();
+  // A servo-era run (a checkpoint written before muscles), one generation done.
+  evo::EvolutionSettings servo;
+  servo.population = 6;
+  servo.generations = 1;
+  servo.trial.steps = 100;
+  servo.trial.sim.physics = evo::Physics::Servo;
+  servo.trial.sim.drag_model = evo::DragModel::CrossFlow;  // the servo era's water
+  evo::EvolutionState st = evo::start_evolution(servo);
+  evo::ThreadEvaluator ev(2);
+  evo::run_generation(st, ev);
+  fs::create_directories(dir / "servo-run");
+  evo::save_checkpoint((dir / "servo-run" / "checkpoint.json").string(), st);
+  const fs::path shot = dir / "servo.png";
+  std::ofstream(dir / "servo.script")
+      << "set run_dir " << (dir / "servo-run").string() << "\n"
+      << "set generations 2\nframes 3\nexpect cost_budget_possible == 1\n"
+      << "click Evolution/Continue\nexpect errors == 0\nwait_until generations >= 2 60\n"
+      << "expect cost_budget_possible == 0\nexpect cost_budget == 0\n"
+      << "hover Evolution/max CoT\nframes 3\nscreenshot " << shot.string() << "\n"
+      << "wait_until running == 0 60\nexpect errors == 0\n";
+  const CommandResult r =
+      run_in_window("EVQ_RENDER_SCALE=0.25 " +
+                    under_xvfb("--script " + (dir / "servo.script").string() + " --out-dir " + dir.string()));
+  ASSERT_EQ(r.code, 0) << r.out;  // muscle first; greyed once the servo run is continued
+  EXPECT_NE(r.out.find("evolution continued after generation 0 of"), std::string::npos) << r.out;
+  EXPECT_EQ(load_png(shot).w, 1280);
+}
+
+TEST(Gui, FInTheTanksGenerationFollowsTheSelectedCreatureAndFAgainFramesTheGroup) {
+  const evo::test::ScratchDir scratch("gui_follow_camera");
+  const std::string script = std::string(EVQ_SOURCE_DIR) + "/tests/render/follow_camera.script";
+  const CommandResult r = run_in_window(under_xvfb("--script " + script + " --out-dir " + scratch.str()));
+  // The script's expects hold: the group framed, then after F the camera's target on the
+  // selected creature (inside the sphere that holds it), then the group again.
+  ASSERT_EQ(r.code, 0) << r.out;
+}
+
+TEST(Gui, AScriptPressingAKeyItCannotNameIsAOneLineErrorNamingTheLine) {
+  const evo::test::ScratchDir scratch("gui_bad_key");
+  const fs::path script = scratch.path() / "bad_key.script";
+  std::ofstream(script) << "frames 1\nkey F\nkey F1\n";
+  const CommandResult r = run_in_window(under_xvfb("--script " + script.string() + " --out-dir " + scratch.str()));
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find(script.string() + ": line 3: unknown key F1 (a letter, a digit or space)"), std::string::npos)
+      << r.out;
+}
+
+TEST(Gui, CreaturesDroppedFromFilesRaceTheirBrainsSideBySide) {
+  const evo::test::ScratchDir scratch("gui_race_files");
+  const fs::path shot = scratch.path() / "race.png";
+  const std::string script = std::string(EVQ_SOURCE_DIR) + "/tests/render/race_files.script";
+  // From the repository's root: the script drops files by their paths there.
+  const CommandResult r = run_in_window(
+      std::string("cd ") + EVQ_SOURCE_DIR + " && " +
+      under_xvfb("--script " + script + " --out-dir " + scratch.str() + " --screenshot " + shot.string()));
+  ASSERT_EQ(r.code, 0) << r.out;  // the script's expects hold: 3 racers of 2 creatures
+  EXPECT_NE(r.out.find("race: 2 brain(s) of 2 creature(s) and the stage-1 gait of swift-follow on path"),
+            std::string::npos)
+      << r.out;
+  // The darter races in the third lane's colour, a green (creature_colour(3)) that neither
+  // swift-follow's two lanes (coral, yellow) nor the blue-green water has: measured 1631
+  // such pixels between the side panels with it, none with it unticked.
+  const Picture img = load_png(shot);
+  ASSERT_EQ(img.w, 1280);
+  int green = 0;
+  for (int y = 80; y < 660; ++y)
+    for (int x = 400; x < 910; ++x) {
+      double hue, sat;
+      const Rgb c = img.at(x, y);
+      hue_sat(c, &hue, &sat);
+      green += sat > 0.45 && std::max({c.r, c.g, c.b}) > 60 && hue > 0.21 && hue < 0.42;
+    }
+  EXPECT_GT(green, 400);
+}
+
 TEST(Gui, AnEvolutionIsSavedAsItGoesAndContinuesWhereItStopped) {
   const evo::test::ScratchDir scratch("gui_continue");
   const fs::path& dir = scratch.path();
