@@ -47,8 +47,12 @@ TEST(Turning, TheReportKeepsTheTightestCountedTurnEachWayAndIsTheSameOnAPool) {
     if (std::isinf(t->radius_bl)) continue;  // none counted that way
     EXPECT_TRUE(t->counts());
   }
-  if (!std::isinf(serial.left.radius_bl)) EXPECT_GT(serial.left.yaw_deg_per_s, 0.0);
-  if (!std::isinf(serial.right.radius_bl)) EXPECT_LT(serial.right.yaw_deg_per_s, 0.0);
+  if (!std::isinf(serial.left.radius_bl)) {
+    EXPECT_GT(serial.left.yaw_deg_per_s, 0.0);
+  }
+  if (!std::isinf(serial.right.radius_bl)) {
+    EXPECT_LT(serial.right.yaw_deg_per_s, 0.0);
+  }
   EXPECT_FALSE(std::isinf(serial.left.radius_bl) && std::isinf(serial.right.radius_bl));
 }
 

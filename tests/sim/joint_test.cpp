@@ -84,7 +84,9 @@ TEST(JointTable, EachMotorTurnsItsJointAboutTheAxisItsRowNames) {
       EXPECT_GT(std::abs(angle[size_t(d)]), 0.2) << at;  // 15 steps at 2 rad/s: 0.3 rad
       EXPECT_NEAR(std::abs(angle[size_t(d)]), std::abs(turned), 1e-6) << at;
       for (int o = 0; o < kind.dof; ++o)
-        if (o != d) EXPECT_NEAR(angle[size_t(o)], 0.0, 1e-6) << at << " other " << o;
+        if (o != d) {
+          EXPECT_NEAR(angle[size_t(o)], 0.0, 1e-6) << at << " other " << o;
+        }
     }
 }
 
