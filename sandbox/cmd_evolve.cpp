@@ -67,7 +67,9 @@ void check_same_number(const CLI::App* app, const char* option, const std::strin
         shortest(saved) + " in the checkpoint, " + option + " " + shortest(given) + " given (omit it to resume)"));
 }
 
-std::string budget_text(const SwimTrial& t) {
+// The start line's words for the fitness terms beyond the paper's (", cost of transport budget
+// 0.26, steering aim 2 BL at 1 BL/s over 8 commands"), empty for the paper's fitness.
+std::string fitness_terms_text(const SwimTrial& t) {
   std::string text;
   if (t.params.max_cost_of_transport > 0.0)
     text += ", cost of transport budget " + shortest(t.params.max_cost_of_transport);
@@ -133,7 +135,7 @@ int run_evolve(const EvolveOptions& o, const CLI::App* app) {
   std::fprintf(
       stderr, "evolve: population %d, generations %d, %d steps of %.3g s, %s drag, seed %llu, %d threads%s%s%s -> %s\n",
       s.population, s.generations, s.trial.steps, s.trial.sim.dt, drag_model_name(s.trial.sim.drag_model),
-      (unsigned long long)s.seed, evaluator->concurrency(), budget_text(s.trial).c_str(),
+      (unsigned long long)s.seed, evaluator->concurrency(), fitness_terms_text(s.trial).c_str(),
       mpi_ranks() > 1 ? (" on " + std::to_string(mpi_ranks()) + " MPI ranks").c_str() : "",
       o.resume ? " (resumed)" : "", o.out.c_str());
   EvolveRunOptions ro;
