@@ -9,7 +9,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "genome/json_dom.h"
+#include "core/json_parse.h"
 
 namespace evo {
 

@@ -11,8 +11,8 @@
 #include "core/error.h"
 #include "core/fnv.h"
 #include "core/json_fields.h"
+#include "core/json_parse.h"
 #include "genome/creature_file.h"
-#include "genome/json_dom.h"
 
 namespace evo {
 

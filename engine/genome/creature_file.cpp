@@ -8,8 +8,8 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/json_parse.h"
 #include "genome/genome_edit.h"
-#include "genome/json_dom.h"
 #include "genome/limits.h"
 #include "genome/operators.h"
 #include "sim/water.h"

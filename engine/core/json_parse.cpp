@@ -1,6 +1,8 @@
-#include "genome/json_dom.h"
+#include "core/json_parse.h"
 
 #include <vector>
+
+#include "core/error.h"
 
 namespace evo {
 
@@ -172,6 +174,12 @@ JsonParseResult parse_json_guarded(const std::string& text, int max_depth) {
   GuardedBuilder builder(text, max_depth);
   Json::sax_parse(text, &builder, Json::input_format_t::json, /*strict=*/true);
   return builder.result();
+}
+
+nlohmann::ordered_json parse_json_document(const std::string& text, const std::string& source) {
+  JsonParseResult parsed = parse_json_guarded(text);
+  if (!parsed.ok) throw InputError(input_message(source, parsed.field, parsed.problem));
+  return std::move(parsed.value);
 }
 
 }  // namespace evo
