@@ -239,9 +239,8 @@ std::string train_checkpoint_to_json_text(const TrainState& st, uint64_t hash) {
 }
 
 TrainState train_checkpoint_from_json_text(const std::string& text, const std::string& source, uint64_t* hash) {
-  JsonParseResult parsed = parse_json_guarded(text);
-  if (!parsed.ok) throw InputError(input_message(source, parsed.field, parsed.problem));
-  const Field doc(parsed.value, source);
+  const Json parsed = parse_json_document(text, source);
+  const Field doc(parsed, source);
   if (doc["format"].string() != kFormat) doc["format"].fail("not a brain training checkpoint");
   doc["version"].integer(2, kBrainCheckpointVersion);
   TrainState st;
@@ -256,14 +255,14 @@ TrainState train_checkpoint_from_json_text(const std::string& text, const std::s
   st.check_time = doc["check_time"].number(0.0, 1e12);
   const size_t weights = NetworkShape{st.dof, st.hidden, st.settings.layout}.weight_count();
   const Field pop = doc["population"];
-  const size_t n = pop.array_size(size_t(st.settings.population));
+  const size_t n = pop.array_size(0, size_t(st.settings.population), "individuals");
   if (st.generation >= 0 && n != size_t(st.settings.population))
     pop.fail(std::to_string(n) + " individuals, settings.population is " + std::to_string(st.settings.population));
   for (size_t i = 0; i < n; ++i) {
     const Field e = pop[i];
     BrainIndividual ind;
     const Field w = e["weights"];
-    if (w.array_size(weights) != weights) w.fail("expected " + std::to_string(weights) + " weights");
+    w.array_size(weights, weights, "weights");
     ind.weights.resize(weights);
     for (size_t k = 0; k < weights; ++k) ind.weights[k] = w[k].number(-kMaxBrainWeight, kMaxBrainWeight);
     ind.evaluated = e["evaluated"].boolean();
@@ -272,7 +271,7 @@ TrainState train_checkpoint_from_json_text(const std::string& text, const std::s
     st.population.push_back(std::move(ind));
   }
   const Field history = doc["history"];
-  const size_t h = history.array_size(1000000);
+  const size_t h = history.array_size(0, 1000000, "rows");
   if (h != size_t(st.generation + 1))
     history.fail(std::to_string(h) + " rows for " + std::to_string(st.generation + 1) + " completed generations");
   for (size_t i = 0; i < h; ++i) st.history.push_back(stats_from(history[i]));

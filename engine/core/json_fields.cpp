@@ -1,16 +1,40 @@
 #include "core/json_fields.h"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "core/error.h"
+#include "core/json_parse.h"
 
 namespace evo {
 
 namespace {
 
-template <class T>
-std::string outside(T x, T lo, T hi) {
-  return std::to_string(x) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+// What a value is, for "must be X, not WHAT": "a string", "null", "true", "an array".
+template <class Json>
+std::string what_it_is(const Json& v) {
+  if (v.is_null()) return "null";
+  if (v.is_boolean()) return v.template get<bool>() ? "true" : "false";
+  if (v.is_number()) return "a number";
+  if (v.is_string()) return "a string";
+  if (v.is_array()) return "an array";
+  if (v.is_object()) return "an object";
+  return "binary data";
+}
+
+// The fewest significant digits that read back as the same double: 0.25, 1e+300, 0.1.
+std::string shortest(double x) {
+  char text[32];
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(text, sizeof text, "%.*g", digits, x);
+    if (std::strtod(text, nullptr) == x) break;
+  }
+  return text;
+}
+
+std::string outside(const std::string& x, const std::string& lo, const std::string& hi) {
+  return x + " is outside [" + lo + ", " + hi + "]";
 }
 
 }  // namespace
@@ -27,7 +51,7 @@ void JsonField<Json>::fail_member(const std::string& field_and_problem) const {
 
 template <class Json>
 std::optional<JsonField<Json>> JsonField<Json>::find(const char* key) const {
-  if (!value_.is_object()) fail("expected an object");
+  if (!value_.is_object()) fail("must be an object, not " + what_it_is(value_));
   const auto it = value_.find(key);
   if (it == value_.end()) return std::nullopt;
   return JsonField(*it, path_.empty() ? key : path_ + "." + key, source_);
@@ -40,10 +64,31 @@ JsonField<Json> JsonField<Json>::operator[](const char* key) const {
 }
 
 template <class Json>
-size_t JsonField<Json>::array_size(size_t max) const {
-  if (!value_.is_array()) fail("expected an array");
-  if (value_.size() > max) fail(std::to_string(value_.size()) + " entries, at most " + std::to_string(max));
+void JsonField<Json>::only_fields(std::initializer_list<const char*> known) const {
+  if (!value_.is_object()) fail("must be an object, not " + what_it_is(value_));
+  for (const auto& [key, member] : value_.items()) {
+    bool found = false;
+    for (const char* name : known) found = found || key == name;
+    if (!found) {
+      const std::string shown = printable(key, 40);
+      JsonField(member, path_.empty() ? shown : path_ + "." + shown, source_).fail("unknown field");
+    }
+  }
+}
+
+template <class Json>
+size_t JsonField<Json>::array_size() const {
+  if (!value_.is_array()) fail("must be an array, not " + what_it_is(value_));
   return value_.size();
+}
+
+template <class Json>
+size_t JsonField<Json>::array_size(size_t lo, size_t hi, const char* noun) const {
+  const size_t n = array_size();
+  if (n >= lo && n <= hi) return n;
+  const std::string count = std::to_string(n) + " " + noun;
+  if (lo == 0) fail(count + ", at most " + std::to_string(hi));
+  fail(count + ", need " + (lo == hi ? std::to_string(lo) : std::to_string(lo) + " to " + std::to_string(hi)));
 }
 
 template <class Json>
@@ -55,44 +100,46 @@ JsonField<Json> JsonField<Json>::operator[](size_t i) const {
 
 template <class Json>
 double JsonField<Json>::number() const {
-  if (!value_.is_number()) fail("expected a number");
+  if (!value_.is_number()) fail("must be a number, not " + what_it_is(value_));
   const double x = value_.template get<double>();
-  if (!std::isfinite(x)) fail("not finite");
+  if (!std::isfinite(x)) fail("must be a finite number");
   return x;
 }
 
 template <class Json>
 double JsonField<Json>::number(double lo, double hi) const {
   const double x = number();
-  if (x < lo || x > hi) fail(outside(x, lo, hi));
+  if (x < lo || x > hi) fail(outside(shortest(x), shortest(lo), shortest(hi)));
   return x;
 }
 
 template <class Json>
 int JsonField<Json>::integer(int lo, int hi) const {
-  if (!value_.is_number_integer()) fail("expected an integer");
-  if (value_.is_number_unsigned() && value_.template get<uint64_t>() > uint64_t(INT64_MAX)) fail("too large");
-  const int64_t x = value_.template get<int64_t>();
-  if (x < lo || x > hi) fail(outside(x, int64_t(lo), int64_t(hi)));
+  if (!value_.is_number_integer())
+    fail("must be a whole number, not " + (value_.is_number() ? value_.dump() : what_it_is(value_)));
+  // An unsigned value beyond int64 is out of any int range too; it is shown as written.
+  const bool huge = value_.is_number_unsigned() && value_.template get<uint64_t>() > uint64_t(INT64_MAX);
+  const int64_t x = huge ? INT64_MAX : value_.template get<int64_t>();
+  if (x < lo || x > hi) fail(outside(value_.dump(), std::to_string(lo), std::to_string(hi)));
   return int(x);
 }
 
 template <class Json>
 uint64_t JsonField<Json>::unsigned_integer() const {
   if (!value_.is_number_unsigned() && !(value_.is_number_integer() && value_.template get<int64_t>() >= 0))
-    fail("expected a non-negative integer");
+    fail("must be a non-negative whole number, not " + (value_.is_number() ? value_.dump() : what_it_is(value_)));
   return value_.template get<uint64_t>();
 }
 
 template <class Json>
 bool JsonField<Json>::boolean() const {
-  if (!value_.is_boolean()) fail("expected true or false");
+  if (!value_.is_boolean()) fail("must be true or false, not " + what_it_is(value_));
   return value_.template get<bool>();
 }
 
 template <class Json>
 std::string JsonField<Json>::string() const {
-  if (!value_.is_string()) fail("expected a string");
+  if (!value_.is_string()) fail("must be a string, not " + what_it_is(value_));
   return value_.template get<std::string>();
 }
 

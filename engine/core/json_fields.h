@@ -1,11 +1,14 @@
 #pragma once
-// Reading a parsed JSON document field by field. A JsonField is a value together with its path
-// from the root ("population[3].result.steps"), so every read that fails throws one InputError
-// line "SOURCE: PATH: problem", e.g. "c.json: settings.population: 1 is outside [2, 100000]".
-// The checkpoint readers of both stages use it; it works on nlohmann::json (keys sorted) and
+// Reading a parsed JSON document field by field: the one reader of every JSON file the program
+// reads (creatures, paths, both stages' checkpoints; docs/formats.md). A JsonField is a value
+// together with its path from the root ("population[3].result.steps"), so every read that fails
+// throws one InputError line "SOURCE: PATH: problem", e.g.
+// "fish.creature.json: genome.nodes[0].radius: must be a number, not a string". Each kind of
+// failure has one wording, given below. It works on nlohmann::json (keys sorted) and
 // nlohmann::ordered_json (keys in file order, as parse_json_guarded gives).
 #include <cstddef>
 #include <cstdint>
+#include <initializer_list>
 #include <limits>
 #include <optional>
 #include <string>
@@ -33,24 +36,31 @@ class JsonField {
   // throws "SOURCE: PATH.FIELD: problem".
   [[noreturn]] void fail_member(const std::string& field_and_problem) const;
 
-  // A member that must be there: "PATH: expected an object" when this is no object,
-  // "PATH.key: missing" when it is absent.
+  // A member that must be there: "PATH: must be an object, not a number" when this is no
+  // object, "PATH.key: missing" when it is absent.
   JsonField operator[](const char* key) const;
-  // A member that may be left out: nullopt when absent; "expected an object" as above.
+  // A member that may be left out: nullopt when absent; "must be an object" as above.
   std::optional<JsonField> find(const char* key) const;
+  // This is an object with no members but `known`: "PATH.key: unknown field" for the first
+  // other one (a misspelt key would otherwise be ignored and the real one reported missing, or
+  // worse, defaulted).
+  void only_fields(std::initializer_list<const char*> known) const;
 
-  // The entry count of an array: "expected an array", "N entries, at most MAX".
-  size_t array_size(size_t max = std::numeric_limits<size_t>::max()) const;
-  // Entry i of an array, at "PATH[i]": "expected an array", "PATH[i]: missing" past the end.
+  // The entry count of an array: "PATH: must be an array, not an object".
+  size_t array_size() const;
+  // Also "PATH: N NOUN, need LO to HI" ("need LO" when LO == HI, "at most HI" when LO is 0),
+  // NOUN what the entries are ("nodes", "points").
+  size_t array_size(size_t lo, size_t hi, const char* noun) const;
+  // Entry i of an array, at "PATH[i]": "must be an array" as above, "PATH[i]: missing" past the end.
   JsonField operator[](size_t i) const;
 
-  double number() const;                      // "expected a number", "not finite"
-  double number(double lo, double hi) const;  // also "X is outside [LO, HI]"
-  // "expected an integer", "too large" (beyond int64), "X is outside [LO, HI]".
+  double number() const;                      // "must be a number, not a string", "must be a finite number"
+  double number(double lo, double hi) const;  // also "X is outside [LO, HI]" (shortest round-trip digits)
+  // "must be a whole number, not 1.5", "X is outside [LO, HI]" (X as written, even beyond int64).
   int integer(int lo, int hi) const;
-  uint64_t unsigned_integer() const;  // "expected a non-negative integer"
-  bool boolean() const;               // "expected true or false"
-  std::string string() const;         // "expected a string"
+  uint64_t unsigned_integer() const;  // "must be a non-negative whole number, not -4"
+  bool boolean() const;               // "must be true or false, not a number"
+  std::string string() const;         // "must be a string, not a number"
 
  private:
   JsonField(const Json& value, std::string path, const std::string& source)

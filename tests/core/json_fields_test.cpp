@@ -42,7 +42,8 @@ TEST(JsonFields, ReadsTypedValues) {
   EXPECT_EQ(doc["seed"].unsigned_integer(), std::numeric_limits<uint64_t>::max());
   EXPECT_EQ(doc["settings"]["sim"]["dt"].number(), 0.01);
   const Field pop = doc["population"];
-  ASSERT_EQ(pop.array_size(2), 2u);
+  ASSERT_EQ(pop.array_size(), 2u);
+  EXPECT_EQ(pop.array_size(1, 2, "individuals"), 2u);
   EXPECT_EQ(pop[size_t(0)]["weights"][size_t(1)].number(), -2.0);
   EXPECT_EQ(pop[size_t(1)]["weights"][size_t(0)].path(), "population[1].weights[0]");
 }
@@ -61,23 +62,52 @@ TEST(JsonFields, OptionalFieldMayBeAbsentButNotMistyped) {
   ASSERT_TRUE(dt.has_value());
   EXPECT_EQ(dt->path(), "settings.sim.dt");
   EXPECT_EQ(dt->number(), 0.01);
-  EXPECT_EQ(error_of([&] { doc["count"].find("x"); }), "c.json: count: expected an object");
+  EXPECT_EQ(error_of([&] { doc["count"].find("x"); }), "c.json: count: must be an object, not a number");
 }
 
-TEST(JsonFields, WrongTypeSaysWhatWasExpected) {
+TEST(JsonFields, WrongTypeSaysWhatWasExpectedAndWhatWasFound) {
   const Field doc(kDoc, kFile);
-  EXPECT_EQ(error_of([&] { doc["name"].number(); }), "c.json: name: expected a number");
-  EXPECT_EQ(error_of([&] { doc["ratio"].integer(0, 1); }), "c.json: ratio: expected an integer");
-  EXPECT_EQ(error_of([&] { doc["count"].string(); }), "c.json: count: expected a string");
-  EXPECT_EQ(error_of([&] { doc["count"].boolean(); }), "c.json: count: expected true or false");
-  EXPECT_EQ(error_of([&] { doc["ratio"].unsigned_integer(); }), "c.json: ratio: expected a non-negative integer");
-  EXPECT_EQ(error_of([&] { doc["count"]["x"]; }), "c.json: count: expected an object");
-  EXPECT_EQ(error_of([&] { doc["settings"].array_size(); }), "c.json: settings: expected an array");
+  EXPECT_EQ(error_of([&] { doc["name"].number(); }), "c.json: name: must be a number, not a string");
+  EXPECT_EQ(error_of([&] { doc["ratio"].integer(0, 1); }), "c.json: ratio: must be a whole number, not 0.25");
+  EXPECT_EQ(error_of([&] { doc["name"].integer(0, 1); }), "c.json: name: must be a whole number, not a string");
+  EXPECT_EQ(error_of([&] { doc["count"].string(); }), "c.json: count: must be a string, not a number");
+  EXPECT_EQ(error_of([&] { doc["count"].boolean(); }), "c.json: count: must be true or false, not a number");
+  EXPECT_EQ(error_of([&] { doc["on"].number(); }), "c.json: on: must be a number, not true");
+  EXPECT_EQ(error_of([&] { doc["ratio"].unsigned_integer(); }),
+            "c.json: ratio: must be a non-negative whole number, not 0.25");
+  EXPECT_EQ(error_of([&] { doc["count"]["x"]; }), "c.json: count: must be an object, not a number");
+  EXPECT_EQ(error_of([&] { doc["settings"].array_size(); }), "c.json: settings: must be an array, not an object");
   EXPECT_EQ(error_of([&] { doc["population"][size_t(1)]["weights"][size_t(1)].number(); }),
-            "c.json: population[1].weights[1]: expected a number");
-  const Json negative = Json::parse(R"({"id": -4})");
-  EXPECT_EQ(error_of([&] { Field(negative, kFile)["id"].unsigned_integer(); }),
-            "c.json: id: expected a non-negative integer");
+            "c.json: population[1].weights[1]: must be a number, not a string");
+  const Json odd = Json::parse(R"({"id": -4, "gone": null, "list": [1]})");
+  EXPECT_EQ(error_of([&] { Field(odd, kFile)["id"].unsigned_integer(); }),
+            "c.json: id: must be a non-negative whole number, not -4");
+  EXPECT_EQ(error_of([&] { Field(odd, kFile)["gone"].string(); }), "c.json: gone: must be a string, not null");
+  EXPECT_EQ(error_of([&] { Field(odd, kFile)["list"].boolean(); }),
+            "c.json: list: must be true or false, not an array");
+}
+
+TEST(JsonFields, OnlyKnownFieldsAreAllowed) {
+  const Field doc(kDoc, kFile);
+  doc["settings"]["sim"].only_fields({"dt", "steps"});  // all known: no error
+  EXPECT_EQ(error_of([&] { doc["settings"]["sim"].only_fields({"dt"}); }), "c.json: settings.sim.steps: unknown field");
+  EXPECT_EQ(error_of([&] {
+              doc.only_fields({"count", "ratio", "name", "on", "seed", "population"});
+            }),
+            "c.json: settings: unknown field");
+  EXPECT_EQ(error_of([&] { doc["count"].only_fields({"x"}); }), "c.json: count: must be an object, not a number");
+  // A key is printed as one short printable line, whatever it holds.
+  const Json odd = Json::parse("{\"a\\nb\": 1}");
+  EXPECT_EQ(error_of([&] { Field(odd, kFile).only_fields({}); }), "c.json: a?b: unknown field");
+}
+
+TEST(JsonFields, ArraySizesOutsideTheirRangeNameTheCountAndTheRange) {
+  const Field doc(kDoc, kFile);
+  const Field pop = doc["population"];
+  EXPECT_EQ(error_of([&] { pop.array_size(3, 10, "individuals"); }), "c.json: population: 2 individuals, need 3 to 10");
+  EXPECT_EQ(error_of([&] { pop.array_size(1, 1, "individuals"); }), "c.json: population: 2 individuals, need 1");
+  EXPECT_EQ(error_of([&] { pop.array_size(0, 1, "individuals"); }), "c.json: population: 2 individuals, at most 1");
+  EXPECT_EQ(error_of([&] { doc["name"].array_size(0, 1, "names"); }), "c.json: name: must be an array, not a string");
 }
 
 TEST(JsonFields, OutOfRangeGivesTheValueAndTheBounds) {
@@ -85,25 +115,26 @@ TEST(JsonFields, OutOfRangeGivesTheValueAndTheBounds) {
   EXPECT_EQ(error_of([&] { doc["count"].integer(2, 10); }), "c.json: count: 12 is outside [2, 10]");
   EXPECT_EQ(error_of([&] { doc["settings"]["sim"]["steps"].integer(1, 100); }),
             "c.json: settings.sim.steps: 0 is outside [1, 100]");
-  // Doubles print as std::to_string does.
-  EXPECT_EQ(error_of([&] { doc["ratio"].number(0.5, 1.0); }),
-            "c.json: ratio: 0.250000 is outside [0.500000, 1.000000]");
-  EXPECT_EQ(error_of([&] { doc["seed"].integer(0, 10); }), "c.json: seed: too large");
-  EXPECT_EQ(error_of([&] { doc["population"].array_size(1); }), "c.json: population: 2 entries, at most 1");
+  // Doubles print with the fewest digits that read back as the same value.
+  EXPECT_EQ(error_of([&] { doc["ratio"].number(0.5, 1.0); }), "c.json: ratio: 0.25 is outside [0.5, 1]");
+  EXPECT_EQ(error_of([&] { doc["ratio"].number(0.5, 1e12); }), "c.json: ratio: 0.25 is outside [0.5, 1e+12]");
+  // Beyond int64 the value is shown as written.
+  EXPECT_EQ(error_of([&] { doc["seed"].integer(0, 10); }), "c.json: seed: 18446744073709551615 is outside [0, 10]");
 }
 
 TEST(JsonFields, NonFiniteNumbersAreRefused) {
   // JSON text cannot spell them, but a document built in code can hold them.
   const Json doc{{"speed", std::numeric_limits<double>::infinity()}, {"sim", {{"dt", NAN}}}};
-  EXPECT_EQ(error_of([&] { Field(doc, kFile)["speed"].number(); }), "c.json: speed: not finite");
-  EXPECT_EQ(error_of([&] { Field(doc, kFile)["sim"]["dt"].number(0.0, 1.0); }), "c.json: sim.dt: not finite");
+  EXPECT_EQ(error_of([&] { Field(doc, kFile)["speed"].number(); }), "c.json: speed: must be a finite number");
+  EXPECT_EQ(error_of([&] { Field(doc, kFile)["sim"]["dt"].number(0.0, 1.0); }),
+            "c.json: sim.dt: must be a finite number");
 }
 
 TEST(JsonFields, ProblemsOfTheRootNameOnlyTheFile) {
   const Json list = Json::array({1, 2});
-  EXPECT_EQ(error_of([&] { Field(list, kFile)["format"]; }), "c.json: expected an object");
+  EXPECT_EQ(error_of([&] { Field(list, kFile)["format"]; }), "c.json: must be an object, not an array");
   const std::string no_file;
-  EXPECT_EQ(error_of([&] { Field(list, no_file)["format"]; }), "expected an object");
+  EXPECT_EQ(error_of([&] { Field(list, no_file)["format"]; }), "must be an object, not an array");
 }
 
 TEST(JsonFields, ValidatorProblemsAreNamedBelowTheObject) {

@@ -343,15 +343,17 @@ TEST(Evolution, BadCheckpointsGiveOneLineErrors) {
   expect_error(replace("\"evoquarium-evolution-checkpoint\"", "\"other\""), "format");
   expect_error(replace("\"population\": 12", "\"population\": 1"), "settings.population: 1 is outside");
   // (keys are written sorted, settings' fields at an indent of 2)
-  expect_error(replace("\n  \"steps\": 50", "\n  \"steps\": \"many\""), "settings.steps: expected an integer");
-  expect_error(replace("\"id\": 0", "\"id\": -4"), "population[0].id: expected a non-negative integer");
+  expect_error(replace("\n  \"steps\": 50", "\n  \"steps\": \"many\""),
+               "settings.steps: must be a whole number, not a string");
+  expect_error(replace("\"id\": 0", "\"id\": -4"), "population[0].id: must be a non-negative whole number, not -4");
   expect_error(replace("\"stepper\": \"step\"", "\"stepper\": \"rk4\""), "settings.sim.stepper");
   expect_error(replace_in_settings("\"drag\": \"reactive\"", "\"drag\": \"syrup\""),
                "settings.sim.drag: \"syrup\" is not");
   expect_error(replace_in_settings("\"physics\": \"muscle\"", "\"physics\": \"steam\""),
                "settings.sim.physics: \"steam\" is not");
   expect_error(replace("\"generation\": 0,", "\"generation\": 5,"), "generation: 5 is outside");
-  expect_error(replace("\"pinned\": false", "\"pinned\": 3"), "population[0].pinned: expected true or false");
+  expect_error(replace("\"pinned\": false", "\"pinned\": 3"),
+               "population[0].pinned: must be true or false, not a number");
   expect_error(replace("\"origin\": \"random\"", "\"origin\": \"magic\""), "population[0].origin");
   expect_error(replace("\"nodes\"", "\"nodez\""), "population[0].creature");
 }
