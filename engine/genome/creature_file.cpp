@@ -3,11 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <initializer_list>
 #include <limits>
+#include <optional>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/json_fields.h"
 #include "core/json_parse.h"
 #include "genome/genome_edit.h"
 #include "genome/limits.h"
@@ -34,184 +35,87 @@ std::string in_quotes(const std::string& s) {
   return q;
 }
 
-// Reads typed fields out of the parsed document; every failure names the file and the field.
-class Reader {
- public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
+using Field = JsonField<Json>;
 
-  [[noreturn]] void fail(const std::string& field, const std::string& problem) const {
-    throw InputError(input_message(file_, field, problem));
-  }
-
-  static std::string join(const std::string& path, const std::string& key) {
-    return path.empty() ? key : path + "." + key;
-  }
-
-  const Json& field(const Json& obj, const char* key, const std::string& path) const {
-    const auto it = obj.find(key);
-    if (it == obj.end()) fail(join(path, key), "missing");
-    return *it;
-  }
-
-  void expect_type(const Json& v, Json::value_t type, const std::string& at) const {
-    const bool ok = type == Json::value_t::number_float ? v.is_number() : v.type() == type;
-    if (!ok) {
-      const char* want = type == Json::value_t::number_float ? "a number"
-                         : type == Json::value_t::string     ? "a string"
-                         : type == Json::value_t::boolean    ? "true or false"
-                         : type == Json::value_t::array      ? "an array"
-                                                             : "an object";
-      fail(at, std::string("must be ") + want + ", not " + (v.is_number() ? "a number" : v.type_name()));
-    }
-  }
-
-  // Fields of an object: the expected ones, no others (a misspelt key would otherwise be
-  // silently ignored and the real one reported missing, or worse, defaulted).
-  void only_fields(const Json& obj, const std::string& path, std::initializer_list<const char*> known) const {
-    for (const auto& [k, v] : obj.items()) {
-      bool found = false;
-      for (const char* name : known) found = found || k == name;
-      if (!found) fail(join(path, printable(k, 40)), "unknown field");
-    }
-  }
-
-  const Json& object(const Json& v, const std::string& at) const {
-    expect_type(v, Json::value_t::object, at);
-    return v;
-  }
-
-  double number(const Json& v, const std::string& at) const {
-    expect_type(v, Json::value_t::number_float, at);
-    const double d = v.get<double>();
-    if (!std::isfinite(d)) fail(at, "must be a finite number");
-    return d;
-  }
-  double number(const Json& obj, const char* key, const std::string& path) const {
-    return number(field(obj, key, path), join(path, key));
-  }
-
-  int integer(const Json& obj, const char* key, const std::string& path, int lo, int hi) const {
-    const std::string at = join(path, key);
-    const Json& v = field(obj, key, path);
-    if (!v.is_number_integer())
-      fail(at, v.is_number() ? "must be a whole number" : "must be a whole number, not " + std::string(v.type_name()));
-    // Unsigned values beyond int64 and huge signed ones are both out of range.
-    const bool big = v.is_number_unsigned() && v.get<uint64_t>() > uint64_t(std::numeric_limits<int64_t>::max());
-    const int64_t i = big ? std::numeric_limits<int64_t>::max() : v.get<int64_t>();
-    if (i < lo || i > hi)
-      fail(at, (big ? v.dump() : std::to_string(i)) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                   "]");
-    return int(i);
-  }
-
-  bool boolean(const Json& obj, const char* key, const std::string& path) const {
-    const Json& v = field(obj, key, path);
-    expect_type(v, Json::value_t::boolean, join(path, key));
-    return v.get<bool>();
-  }
-
-  std::string string(const Json& obj, const char* key, const std::string& path) const {
-    const Json& v = field(obj, key, path);
-    expect_type(v, Json::value_t::string, join(path, key));
-    return v.get<std::string>();
-  }
-
-  const Json& array(const Json& obj, const char* key, const std::string& path, size_t lo, size_t hi,
-                    const char* what) const {
-    const std::string at = join(path, key);
-    const Json& v = field(obj, key, path);
-    expect_type(v, Json::value_t::array, at);
-    if (v.size() < lo || v.size() > hi)
-      fail(at, std::to_string(v.size()) + " " + what + ", need " +
-                   (lo == hi ? std::to_string(lo) : std::to_string(lo) + " to " + std::to_string(hi)));
-    return v;
-  }
-
- private:
-  std::string file_;
-};
-
-MotorProgram read_motor(const Reader& r, const Json& v, const std::string& at) {
-  r.only_fields(r.object(v, at), at, {"points", "phase"});
+MotorProgram read_motor(const Field& v) {
+  v.only_fields({"points", "phase"});
   MotorProgram m;
-  const Json& pts = r.array(v, "points", at, kMinControlPoints, kMaxControlPoints, "points");
-  m.curve.count = int(pts.size());
+  const Field points = v["points"];
+  m.curve.count = int(points.array_size(kMinControlPoints, kMaxControlPoints, "points"));
   m.curve.points.fill(0.0);
-  for (size_t j = 0; j < pts.size(); ++j)
-    m.curve.points[j] = r.number(pts[j], at + ".points[" + std::to_string(j) + "]");
-  m.phase = r.number(v, "phase", at);
+  for (size_t j = 0; j < size_t(m.curve.count); ++j) m.curve.points[j] = points[j].number();
+  m.phase = v["phase"].number();
   return m;
 }
 
-NodeGene read_node(const Reader& r, const Json& v, const std::string& at) {
-  r.only_fields(r.object(v, at), at,
-                {"length", "radius", "joint", "joint_range", "recursion_limit", "motors", "copy_phase"});
+NodeGene read_node(const Field& v) {
+  v.only_fields({"length", "radius", "joint", "joint_range", "recursion_limit", "motors", "copy_phase"});
   NodeGene n;
-  n.length = r.number(v, "length", at);
-  n.radius = r.number(v, "radius", at);
-  const std::string joint = r.string(v, "joint", at);
-  if (!parse_joint_type(joint, &n.joint)) r.fail(at + ".joint", in_quotes(joint) + " is not " + joint_type_choices());
+  n.length = v["length"].number();
+  n.radius = v["radius"].number();
+  const std::string joint = v["joint"].string();
+  if (!parse_joint_type(joint, &n.joint)) v["joint"].fail(in_quotes(joint) + " is not " + joint_type_choices());
   // Both degrees of freedom are stored even for a hinge, so a mutation to a universal joint
   // finds its second controller where it was.
-  const Json& range = r.array(v, "joint_range", at, 2, 2, "values");
-  for (size_t k = 0; k < 2; ++k) n.joint_range[k] = r.number(range[k], at + ".joint_range[" + std::to_string(k) + "]");
-  n.recursion_limit = r.integer(v, "recursion_limit", at, limits::kMinRecursion, limits::kMaxRecursion);
-  const Json& motors = r.array(v, "motors", at, 2, 2, "motors");
-  for (size_t k = 0; k < 2; ++k) n.motor[k] = read_motor(r, motors[k], at + ".motors[" + std::to_string(k) + "]");
+  const Field range = v["joint_range"];
+  range.array_size(2, 2, "values");
+  for (size_t k = 0; k < 2; ++k) n.joint_range[k] = range[k].number();
+  n.recursion_limit = v["recursion_limit"].integer(limits::kMinRecursion, limits::kMaxRecursion);
+  const Field motors = v["motors"];
+  motors.array_size(2, 2, "motors");
+  for (size_t k = 0; k < 2; ++k) n.motor[k] = read_motor(motors[k]);
   // Optional: files from before the wave gene have none, and mean 0.
-  if (v.contains("copy_phase")) n.copy_phase = r.number(v, "copy_phase", at);
+  if (const std::optional<Field> copy_phase = v.find("copy_phase")) n.copy_phase = copy_phase->number();
   return n;
 }
 
-EdgeGene read_edge(const Reader& r, const Json& v, const std::string& at, int node_count) {
-  r.only_fields(
-      r.object(v, at), at,
+EdgeGene read_edge(const Field& v, int node_count) {
+  v.only_fields(
       {"from", "to", "attach", "theta", "phi", "delta", "length_scale", "radius_scale", "reflect", "terminal_only"});
   EdgeGene e;
-  e.from = r.integer(v, "from", at, 0, node_count - 1);
-  e.to = r.integer(v, "to", at, 0, node_count - 1);
-  e.attach = r.number(v, "attach", at);
-  e.theta = r.number(v, "theta", at);
-  e.phi = r.number(v, "phi", at);
-  e.delta = r.number(v, "delta", at);
-  e.length_scale = r.number(v, "length_scale", at);
-  e.radius_scale = r.number(v, "radius_scale", at);
-  e.reflect = r.boolean(v, "reflect", at);
-  e.terminal_only = r.boolean(v, "terminal_only", at);
+  e.from = v["from"].integer(0, node_count - 1);
+  e.to = v["to"].integer(0, node_count - 1);
+  e.attach = v["attach"].number();
+  e.theta = v["theta"].number();
+  e.phi = v["phi"].number();
+  e.delta = v["delta"].number();
+  e.length_scale = v["length_scale"].number();
+  e.radius_scale = v["radius_scale"].number();
+  e.reflect = v["reflect"].boolean();
+  e.terminal_only = v["terminal_only"].boolean();
   return e;
 }
 
-Genome read_genome(const Reader& r, const Json& v) {
-  const std::string at = "genome";
-  r.only_fields(r.object(v, at), at, {"root", "period", "phase_offsets", "nodes", "edges"});
+Genome read_genome(const Field& v) {
+  v.only_fields({"root", "period", "phase_offsets", "nodes", "edges"});
   Genome g;
-  const Json& nodes = r.array(v, "nodes", at, 1, limits::kMaxNodes, "nodes");
-  const Json& edges = r.array(v, "edges", at, 0, limits::kMaxEdges, "edges");
-  const int n = int(nodes.size());
-  g.root = r.integer(v, "root", at, 0, n - 1);
-  g.period = r.number(v, "period", at);
-  g.phase_offsets = r.boolean(v, "phase_offsets", at);
-  for (int i = 0; i < n; ++i)
-    g.nodes.push_back(read_node(r, nodes[size_t(i)], at + ".nodes[" + std::to_string(i) + "]"));
-  for (size_t i = 0; i < edges.size(); ++i)
-    g.edges.push_back(read_edge(r, edges[i], at + ".edges[" + std::to_string(i) + "]", n));
+  const Field nodes = v["nodes"];
+  const Field edges = v["edges"];
+  const int n = int(nodes.array_size(1, limits::kMaxNodes, "nodes"));
+  const size_t edge_count = edges.array_size(0, limits::kMaxEdges, "edges");
+  g.root = v["root"].integer(0, n - 1);
+  g.period = v["period"].number();
+  g.phase_offsets = v["phase_offsets"].boolean();
+  for (int i = 0; i < n; ++i) g.nodes.push_back(read_node(nodes[size_t(i)]));
+  for (size_t i = 0; i < edge_count; ++i) g.edges.push_back(read_edge(edges[i], n));
   // Types are right; now every range, reachability and the 3-10 links of the body.
-  if (const std::string problem = validate_genome(g); !problem.empty()) r.fail("", "genome." + problem);
+  if (const std::string problem = validate_genome(g); !problem.empty()) v.fail_member(problem);
   return g;
 }
 
-BrainRecord read_brain(const Reader& r, const Json& v, const std::string& at) {
-  r.only_fields(r.object(v, at), at, {"name", "hidden", "layout", "weights", "trained_on", "fitness"});
+BrainRecord read_brain(const Field& v) {
+  v.only_fields({"name", "hidden", "layout", "weights", "trained_on", "fitness"});
   BrainRecord b;
-  b.name = r.string(v, "name", at);
-  if (b.name.empty()) r.fail(at + ".name", "must not be empty");
-  b.hidden = r.integer(v, "hidden", at, 0, kMaxHidden);
-  if (v.contains("layout")) b.layout = r.string(v, "layout", at);  // absent: the paper's
-  const Json& w = r.array(v, "weights", at, 0, kMaxWeights, "weights");
-  b.weights.reserve(w.size());
-  for (size_t i = 0; i < w.size(); ++i) b.weights.push_back(r.number(w[i], at + ".weights[" + std::to_string(i) + "]"));
-  b.trained_on = r.string(v, "trained_on", at);
-  b.fitness = r.number(v, "fitness", at);
+  b.name = v["name"].string();
+  if (b.name.empty()) v["name"].fail("must not be empty");
+  b.hidden = v["hidden"].integer(0, kMaxHidden);
+  if (const std::optional<Field> layout = v.find("layout")) b.layout = layout->string();  // absent: the paper's
+  const Field weights = v["weights"];
+  const size_t count = weights.array_size(0, kMaxWeights, "weights");
+  b.weights.reserve(count);
+  for (size_t i = 0; i < count; ++i) b.weights.push_back(weights[i].number());
+  b.trained_on = v["trained_on"].string();
+  b.fitness = v["fitness"].number();
   return b;
 }
 
@@ -263,55 +167,54 @@ Json motor_json(const MotorProgram& m) {
 }  // namespace
 
 Creature creature_from_json_text(const std::string& text, const std::string& source_name) {
-  const Reader r(source_name);
-  if (text.find_first_not_of(" \t\r\n") == std::string::npos) r.fail("", "file is empty");
-  JsonParseResult parsed = parse_json_guarded(text);
-  if (!parsed.ok) r.fail(parsed.field, parsed.problem);
-  const Json& doc = parsed.value;
-  if (!doc.is_object())
-    r.fail("", std::string("not a creature file: the top level is ") + doc.type_name() + ", not an object");
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw InputError(input_message(source_name, "", "file is empty"));
+  const Json parsed = parse_json_document(text, source_name);
+  const Field doc(parsed, source_name);
+  if (!parsed.is_object())
+    doc.fail(std::string("not a creature file: the top level is ") + parsed.type_name() + ", not an object");
 
   // Format and version first: a different file kind or a newer version should say so, not
   // report the first field this version does not know.
-  const std::string format = r.string(doc, "format", "");
-  if (format != kFormat) r.fail("format", in_quotes(format) + " is not " + in_quotes(kFormat));
-  const int version = r.integer(doc, "version", "", std::numeric_limits<int>::min(), std::numeric_limits<int>::max());
+  const std::string format = doc["format"].string();
+  if (format != kFormat) doc["format"].fail(in_quotes(format) + " is not " + in_quotes(kFormat));
+  const int version = doc["version"].integer(std::numeric_limits<int>::min(), std::numeric_limits<int>::max());
   if (version != kCreatureFormatVersion)
-    r.fail("version", std::to_string(version) + " is not supported (this program reads version " +
-                          std::to_string(kCreatureFormatVersion) + ")");
-  r.only_fields(doc, "", {"format", "version", "name", "fitness", "physics", "drag", "genome", "brains"});
+    doc["version"].fail(std::to_string(version) + " is not supported (this program reads version " +
+                        std::to_string(kCreatureFormatVersion) + ")");
+  doc.only_fields({"format", "version", "name", "fitness", "physics", "drag", "genome", "brains"});
 
   Creature c;
-  c.name = r.string(doc, "name", "");
-  c.fitness = r.number(doc, "fitness", "");
+  c.name = doc["name"].string();
+  c.fitness = doc["fitness"].number();
   // A file without "physics" was bred under the servo physics, and one without "drag" in its
   // default water then, crossflow; a muscle file without "drag" in the drag-only water, before
   // the reactive one: such files swim exactly as they were bred (docs/formats.md).
   c.physics = Physics::Servo;
   c.drag = DragModel::CrossFlow;
-  if (doc.contains("physics")) {
-    const std::string physics = r.string(doc, "physics", "");
-    if (!parse_physics(physics, &c.physics)) r.fail("physics", in_quotes(physics) + " is not \"muscle\" or \"servo\"");
+  if (const std::optional<Field> field = doc.find("physics")) {
+    const std::string physics = field->string();
+    if (!parse_physics(physics, &c.physics)) field->fail(in_quotes(physics) + " is not \"muscle\" or \"servo\"");
     if (c.physics == Physics::Muscle) c.drag = DragModel::Water;
   }
-  if (doc.contains("drag")) {
-    const std::string drag = r.string(doc, "drag", "");
-    if (!parse_drag_model(drag, &c.drag)) r.fail("drag", in_quotes(drag) + " is not " + drag_model_choices());
+  if (const std::optional<Field> field = doc.find("drag")) {
+    const std::string drag = field->string();
+    if (!parse_drag_model(drag, &c.drag)) field->fail(in_quotes(drag) + " is not " + drag_model_choices());
     const WaterModel& water = water_model(c.drag);
     if (c.physics == Physics::Muscle && !water.muscle)
-      r.fail("drag", in_quotes(drag) + " is a servo-era water; muscle physics swims in " + water_choices());
-    if (c.physics == Physics::Servo && !water.servo) r.fail("drag", in_quotes(drag) + " needs \"physics\": \"muscle\"");
+      field->fail(in_quotes(drag) + " is a servo-era water; muscle physics swims in " + water_choices());
+    if (c.physics == Physics::Servo && !water.servo) field->fail(in_quotes(drag) + " needs \"physics\": \"muscle\"");
   }
-  c.genome = read_genome(r, r.field(doc, "genome", ""));
+  c.genome = read_genome(doc["genome"]);
   // Brains are optional: a stage-1 creature has none yet.
-  if (doc.contains("brains")) {
-    const Json& brains = r.array(doc, "brains", "", 0, kMaxBrains, "brains");
-    for (size_t i = 0; i < brains.size(); ++i) {
-      const std::string at = "brains[" + std::to_string(i) + "]";
-      BrainRecord b = read_brain(r, brains[i], at);
+  if (const std::optional<Field> brains = doc.find("brains")) {
+    const size_t count = brains->array_size(0, kMaxBrains, "brains");
+    for (size_t i = 0; i < count; ++i) {
+      const Field entry = (*brains)[i];
+      BrainRecord b = read_brain(entry);
       for (size_t k = 0; k < c.brains.size(); ++k)
         if (c.brains[k].name == b.name)
-          r.fail(at + ".name", in_quotes(b.name) + " is already the name of brains[" + std::to_string(k) + "]");
+          entry["name"].fail(in_quotes(b.name) + " is already the name of brains[" + std::to_string(k) + "]");
       c.brains.push_back(std::move(b));
     }
   }

@@ -270,7 +270,7 @@ TEST(CreatureFileErrors, FormatAndVersion) {
   expect_error([](Json& d) { d["format"] = "gltf"; }, "format: \"gltf\" is not \"evoquarium-creature\"");
   expect_error([](Json& d) { d.erase("format"); }, "format: missing");
   expect_error([](Json& d) { d["version"] = 2; }, "version: 2 is not supported (this program reads version 1)");
-  expect_error([](Json& d) { d["version"] = "1"; }, "version: must be a whole number, not string");
+  expect_error([](Json& d) { d["version"] = "1"; }, "version: must be a whole number, not a string");
 }
 
 TEST(CreatureFileErrors, MissingFieldsAndWrongTypes) {
@@ -278,16 +278,16 @@ TEST(CreatureFileErrors, MissingFieldsAndWrongTypes) {
   expect_error([](Json& d) { d.erase("genome"); }, "genome: missing");
   expect_error([](Json& d) { d["genome"]["edges"][0].erase("reflect"); }, "genome.edges[0].reflect: missing");
   expect_error([](Json& d) { d["genome"]["nodes"][0]["radius"] = "big"; },
-               "genome.nodes[0].radius: must be a number, not string");
+               "genome.nodes[0].radius: must be a number, not a string");
   expect_error([](Json& d) { d["genome"]["nodes"][0]["radius"] = nullptr; },
                "genome.nodes[0].radius: must be a number, not null");
   expect_error([](Json& d) { d["genome"]["phase_offsets"] = 1; },
                "genome.phase_offsets: must be true or false, not a number");
-  expect_error([](Json& d) { d["genome"]["nodes"] = Json::object(); }, "genome.nodes: must be an array, not object");
+  expect_error([](Json& d) { d["genome"]["nodes"] = Json::object(); }, "genome.nodes: must be an array, not an object");
   expect_error([](Json& d) { d["genome"]["nodes"][0]["joint"] = "ball"; },
                "genome.nodes[0].joint: \"ball\" is not \"hinge\" or \"universal\"");
   expect_error([](Json& d) { d["genome"]["nodes"][0]["recursion_limit"] = 1.5; },
-               "genome.nodes[0].recursion_limit: must be a whole number");
+               "genome.nodes[0].recursion_limit: must be a whole number, not 1.5");
   expect_error([](Json& d) { d["genome"]["nodes"][0]["joint_range"] = {0.5}; },
                "genome.nodes[0].joint_range: 1 values, need 2");
   expect_error([](Json& d) { d["genome"]["nodes"][0]["motors"][1]["points"] = {0.5, 0.1, 0, 0, 0, 0, 0}; },
@@ -335,7 +335,7 @@ TEST(CreatureFileErrors, AbsurdStructure) {
         Json& edges = d["genome"]["edges"];
         while (edges.size() < 21) edges.push_back(edges[0]);
       },
-      "genome.edges: 21 edges, need 0 to 20");
+      "genome.edges: 21 edges, at most 20");
   expect_error([](Json& d) { d["genome"]["nodes"] = Json::array(); }, "genome.nodes: 0 nodes, need 1 to 10");
   expect_error([](Json& d) { d["genome"]["edges"] = Json::array(); }, "genome.nodes[1]: not reachable from the root");
   expect_error(
@@ -352,18 +352,18 @@ TEST(CreatureFileErrors, Brains) {
   expect_text_error("{\"format\": \"evoquarium-creature\", \"version\": 1, \"brains\": [{\"weights\": [0.5, 1e999]}]}",
                     "brains[0].weights[1]: syntax error");
   expect_error([](Json& d) { d["brains"][0]["weights"][2] = "x"; },
-               "brains[0].weights[2]: must be a number, not string");
+               "brains[0].weights[2]: must be a number, not a string");
   expect_error([](Json& d) { d["brains"][0]["weights"][2] = nullptr; },
                "brains[0].weights[2]: must be a number, not null");
   expect_error([](Json& d) { d["brains"][0]["name"] = ""; }, "brains[0].name: must not be empty");
   expect_error([](Json& d) { d["brains"][0]["hidden"] = -3; }, "brains[0].hidden: -3 is outside [0, 4096]");
-  expect_error([](Json& d) { d["brains"] = Json::object(); }, "brains: must be an array, not object");
+  expect_error([](Json& d) { d["brains"] = Json::object(); }, "brains: must be an array, not an object");
 }
 
 TEST(CreatureFileErrors, UnknownWater) {
   expect_error([](Json& d) { d["drag"] = "honey"; },
                "drag: \"honey\" is not \"reactive\", \"paper\", \"water\", \"crossflow\" or \"open-ends\"");
-  expect_error([](Json& d) { d["drag"] = 2; }, "drag: must be a string");
+  expect_error([](Json& d) { d["drag"] = 2; }, "drag: must be a string, not a number");
 }
 
 TEST(CreatureFileErrors, WatersAndPhysicsThatDoNotGoTogether) {
