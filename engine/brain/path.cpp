@@ -9,6 +9,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/json_fields.h"
 #include "core/json_parse.h"
 
 namespace evo {
@@ -43,8 +44,7 @@ glm::dvec3 Path::direction(int k) const { return (points[size_t(k) + 1] - points
 Path make_path(const std::vector<glm::dvec3>& points, const std::string& source, const std::string& name) {
   if (points.size() > kMaxPathPoints)
     throw InputError(input_message(
-        source, "points",
-        std::to_string(points.size()) + " points, at most " + std::to_string(kMaxPathPoints) + " allowed"));
+        source, "points", std::to_string(points.size()) + " points, at most " + std::to_string(kMaxPathPoints)));
   Path path;
   path.name = name;
   for (size_t i = 0; i < points.size(); ++i) {
@@ -52,7 +52,7 @@ Path make_path(const std::vector<glm::dvec3>& points, const std::string& source,
     for (int c = 0; c < 3; ++c) {
       if (!std::isfinite(q[c]))
         throw InputError(
-            input_message(source, index_field(index_field("points", i), size_t(c)), "not a finite number"));
+            input_message(source, index_field(index_field("points", i), size_t(c)), "must be a finite number"));
       if (std::abs(q[c]) > kMaxPathCoordinate)
         throw InputError(input_message(source, index_field(index_field("points", i), size_t(c)),
                                        "beyond ±" + std::to_string(int(kMaxPathCoordinate)) + " m"));
@@ -72,46 +72,26 @@ Path make_path(const std::vector<glm::dvec3>& points, const std::string& source,
 
 Path path_from_json_text(const std::string& text, const std::string& source) {
   // The guarded parser caps nesting (a path needs 3 levels) and names line and column.
-  JsonParseResult parsed = parse_json_guarded(text);
-  if (!parsed.ok) throw InputError(input_message(source, parsed.field, parsed.problem));
-  const nlohmann::ordered_json& doc = parsed.value;
-  if (!doc.is_object()) throw InputError(input_message(source, "", "expected a JSON object {\"points\": [...]}"));
+  const nlohmann::ordered_json parsed = parse_json_document(text, source);
+  const JsonField<nlohmann::ordered_json> doc(parsed, source);
   std::string name;
-  if (const auto it = doc.find("name"); it != doc.end()) {
-    if (!it->is_string()) throw InputError(input_message(source, "name", "not a string"));
-    name = it->get<std::string>();
-  }
+  if (const auto field = doc.find("name")) name = field->string();
   PathUnits units = PathUnits::Metres;
-  if (const auto u = doc.find("units"); u != doc.end()) {
-    if (!u->is_string())
-      throw InputError(input_message(source, "units", "not a string (\"metres\" or \"body_lengths\")"));
-    const std::string text_units = u->get<std::string>();
+  if (const auto field = doc.find("units")) {
+    const std::string text_units = field->string();
     if (text_units == "body_lengths") units = PathUnits::BodyLengths;
     else if (text_units != "metres")
-      throw InputError(
-          input_message(source, "units", nlohmann::json(text_units).dump() + " is not \"metres\" or \"body_lengths\""));
+      field->fail(nlohmann::json(text_units).dump() + " is not \"metres\" or \"body_lengths\"");
   }
-  const auto it = doc.find("points");
-  if (it == doc.end()) throw InputError(input_message(source, "points", "missing"));
-  if (!it->is_array()) throw InputError(input_message(source, "points", "not an array of [x, y, z]"));
-  if (it->size() > kMaxPathPoints)
-    throw InputError(
-        input_message(source, "points",
-                      std::to_string(it->size()) + " points, at most " + std::to_string(kMaxPathPoints) + " allowed"));
+  const auto field = doc["points"];
+  const size_t count = field.array_size(0, kMaxPathPoints, "points");
   std::vector<glm::dvec3> points;
-  points.reserve(it->size());
-  for (size_t i = 0; i < it->size(); ++i) {
-    const nlohmann::ordered_json& p = (*it)[i];
-    const std::string field = index_field("points", i);
-    if (!p.is_array() || p.size() != 3)
-      throw InputError(input_message(
-          source, field,
-          p.is_array() ? "expected [x, y, z], got " + std::to_string(p.size()) + " values" : "expected [x, y, z]"));
+  points.reserve(count);
+  for (size_t i = 0; i < count; ++i) {
+    const auto point = field[i];
+    point.array_size(3, 3, "values");  // [x, y, z]
     glm::dvec3 q;
-    for (size_t c = 0; c < 3; ++c) {
-      if (!p[c].is_number()) throw InputError(input_message(source, index_field(field, c), "not a number"));
-      q[int(c)] = p[c].get<double>();
-    }
+    for (size_t c = 0; c < 3; ++c) q[int(c)] = point[c].number();
     points.push_back(q);
   }
   Path path = make_path(points, source, name);

@@ -25,31 +25,32 @@ std::string load_error(const std::string& text) {
 
 TEST(PathFile, ValidationNamesFileAndField) {
   EXPECT_EQ(load_error("nope").rfind("p.path.json: ", 0), 0u) << load_error("nope");
-  EXPECT_EQ(load_error("[1, 2]"), "p.path.json: expected a JSON object {\"points\": [...]}");
+  EXPECT_EQ(load_error("[1, 2]"), "p.path.json: must be an object, not an array");
   EXPECT_EQ(load_error("{}"), "p.path.json: points: missing");
-  EXPECT_EQ(load_error(R"({"points": 3})"), "p.path.json: points: not an array of [x, y, z]");
+  EXPECT_EQ(load_error(R"({"points": 3})"), "p.path.json: points: must be an array, not a number");
   EXPECT_EQ(load_error(R"({"points": [[0,0,0]]})"),
             "p.path.json: points: a path needs at least 2 distinct points, got 1");
   EXPECT_EQ(load_error(R"({"points": [[1,2,3],[1,2,3]]})"),
             "p.path.json: points: a path needs at least 2 distinct points, got 1");
-  EXPECT_EQ(load_error(R"({"points": [[0,0,0],[1,"a",0]]})"), "p.path.json: points[1][1]: not a number");
-  EXPECT_EQ(load_error(R"({"points": [[0,0,0],[1,0]]})"), "p.path.json: points[1]: expected [x, y, z], got 2 values");
-  EXPECT_EQ(load_error(R"({"points": [[0,0,0],[1,0,0,0]]})"),
-            "p.path.json: points[1]: expected [x, y, z], got 4 values");
-  EXPECT_EQ(load_error(R"({"points": [[0,0,0],5]})"), "p.path.json: points[1]: expected [x, y, z]");
+  EXPECT_EQ(load_error(R"({"points": [[0,0,0],[1,"a",0]]})"),
+            "p.path.json: points[1][1]: must be a number, not a string");
+  EXPECT_EQ(load_error(R"({"points": [[0,0,0],[1,0]]})"), "p.path.json: points[1]: 2 values, need 3");
+  EXPECT_EQ(load_error(R"({"points": [[0,0,0],[1,0,0,0]]})"), "p.path.json: points[1]: 4 values, need 3");
+  EXPECT_EQ(load_error(R"({"points": [[0,0,0],5]})"), "p.path.json: points[1]: must be an array, not a number");
   EXPECT_EQ(load_error(R"({"points": [[0,0,0],[1e999,0,0]]})"),
             "p.path.json: points[1][0]: syntax error at line 1, column 26: number overflow parsing '1e999'");
   try {
     make_path({{0, 0, 0}, {0, NAN, 1}}, "p.path.json");
     ADD_FAILURE();
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "p.path.json: points[1][1]: not a finite number");
+    EXPECT_STREQ(e.what(), "p.path.json: points[1][1]: must be a finite number");
   }
   EXPECT_EQ(load_error(R"({"points": [[0,0,0],[0,0,5000]]})"), "p.path.json: points[1][2]: beyond ±1000 m");
-  EXPECT_EQ(load_error(R"({"name": 1, "points": [[0,0,0],[1,0,0]]})"), "p.path.json: name: not a string");
+  EXPECT_EQ(load_error(R"({"name": 1, "points": [[0,0,0],[1,0,0]]})"),
+            "p.path.json: name: must be a string, not a number");
   std::string many = R"({"points": [)";
   for (size_t i = 0; i <= kMaxPathPoints; ++i) many += (i ? ",[" : "[") + std::to_string(i % 1000) + ",0,0]";
-  EXPECT_EQ(load_error(many + "]}"), "p.path.json: points: 100001 points, at most 100000 allowed");
+  EXPECT_EQ(load_error(many + "]}"), "p.path.json: points: 100001 points, at most 100000");
   EXPECT_NE(load_error(std::string(100000, '[')), "");  // deep nesting: refused, no crash
   for (const std::string& e : {load_error("nope"), load_error(std::string(100000, '['))})
     EXPECT_EQ(e.find('\n'), std::string::npos) << e;
@@ -78,8 +79,7 @@ TEST(PathUnits, MetresByDefaultBodyLengthsWhenTheFileSaysSo) {
   EXPECT_STREQ(path_units_name(bl.units), "body_lengths");
   EXPECT_EQ(load_error(R"({"units": "feet", )" + pts + "}"),
             R"(p.path.json: units: "feet" is not "metres" or "body_lengths")");
-  EXPECT_EQ(load_error(R"({"units": 2, )" + pts + "}"),
-            R"(p.path.json: units: not a string ("metres" or "body_lengths"))");
+  EXPECT_EQ(load_error(R"({"units": 2, )" + pts + "}"), "p.path.json: units: must be a string, not a number");
   EXPECT_EQ(load_error(R"({"units": "Metres", )" + pts + "}"),
             R"(p.path.json: units: "Metres" is not "metres" or "body_lengths")");  // exact spelling
 }
