@@ -99,7 +99,8 @@ TrainSettings settings_from(const Field& j) {
     // Older checkpoints have neither: no ramp, the fitness in metres.
     if (j.find("curriculum_loose_heading_failure_bl"))
       s.curriculum.loose_heading_failure_bl = j["curriculum_loose_heading_failure_bl"].number(0.0, 1e3);
-    if (!layout_from_name(j["layout"].string(), &s.layout)) j["layout"].fail("not \"paper\" or \"bend\"");
+    if (const std::string name = j["layout"].string(); !layout_from_name(name, &s.layout))
+      j["layout"].fail(in_quotes(name) + " is not \"paper\" or \"bend\"");
   }
   return s;
 }
@@ -241,8 +242,7 @@ std::string train_checkpoint_to_json_text(const TrainState& st, uint64_t hash) {
 TrainState train_checkpoint_from_json_text(const std::string& text, const std::string& source, uint64_t* hash) {
   const Json parsed = parse_json_document(text, source);
   const Field doc(parsed, source);
-  if (doc["format"].string() != kFormat) doc["format"].fail("not a brain training checkpoint");
-  doc["version"].integer(2, kBrainCheckpointVersion);
+  doc.format_and_version(kFormat, 2, kBrainCheckpointVersion);
   TrainState st;
   st.settings = settings_from(doc["settings"]);
   const std::string problem = validate_train_settings(st.settings);

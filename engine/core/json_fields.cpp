@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 
 #include "core/error.h"
 #include "core/json_parse.h"
@@ -32,6 +33,12 @@ std::string shortest(double x) {
   }
   return text;
 }
+
+}  // namespace
+
+std::string in_quotes(const std::string& s) { return '"' + printable(s, 40) + '"'; }
+
+namespace {
 
 std::string outside(const std::string& x, const std::string& lo, const std::string& hi) {
   return x + " is outside [" + lo + ", " + hi + "]";
@@ -74,6 +81,21 @@ void JsonField<Json>::only_fields(std::initializer_list<const char*> known) cons
       JsonField(member, path_.empty() ? shown : path_ + "." + shown, source_).fail("unknown field");
     }
   }
+}
+
+template <class Json>
+int JsonField<Json>::format_and_version(const char* format, int oldest, int newest) const {
+  const JsonField format_field = (*this)["format"];
+  if (const std::string name = format_field.string(); name != format)
+    format_field.fail(in_quotes(name) + " is not " + in_quotes(format));
+  const JsonField version_field = (*this)["version"];
+  const int version = version_field.integer(std::numeric_limits<int>::min(), std::numeric_limits<int>::max());
+  if (version < oldest || version > newest)
+    version_field.fail(std::to_string(version) + " is not supported (this program reads " +
+                       (oldest == newest ? "version " + std::to_string(newest)
+                                         : "versions " + std::to_string(oldest) + " to " + std::to_string(newest)) +
+                       ")");
+  return version;
 }
 
 template <class Json>

@@ -46,6 +46,12 @@ class JsonField {
   // worse, defaulted).
   void only_fields(std::initializer_list<const char*> known) const;
 
+  // The "format" and "version" members every file read back carries (docs/formats.md), read
+  // first so that another kind of file or a newer version says so: "format: \"gltf\" is not
+  // \"evoquarium-creature\"", "version: 4 is not supported (this program reads version 3)" (or
+  // "versions 2 to 3"). Returns the version.
+  int format_and_version(const char* format, int oldest, int newest) const;
+
   // The entry count of an array: "PATH: must be an array, not an object".
   size_t array_size() const;
   // Also "PATH: N NOUN, need LO to HI" ("need LO" when LO == HI, "at most HI" when LO is 0),
@@ -70,6 +76,9 @@ class JsonField {
   std::string path_;
   const std::string& source_;
 };
+
+// A string from a file as a message shows it: quoted, one printable line, at most 40 characters.
+std::string in_quotes(const std::string& s);
 
 extern template class JsonField<nlohmann::json>;
 extern template class JsonField<nlohmann::ordered_json>;

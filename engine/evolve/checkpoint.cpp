@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "core/fnv.h"
 #include "core/json_fields.h"
+#include "core/json_parse.h"
 #include "genome/creature_file.h"
 
 namespace evo {
@@ -22,7 +23,8 @@ namespace {
 
 constexpr const char* kFormat = "evoquarium-evolution-checkpoint";
 
-using Field = JsonField<json>;
+// Written with sorted keys (json), read in file order like every file (core/json_parse.h).
+using Field = JsonField<nlohmann::ordered_json>;
 
 json settings_json(const EvolutionSettings& s) {
   const SimConfig& c = s.trial.sim;
@@ -105,18 +107,18 @@ EvolutionSettings settings_from(const Field& j) {
   c.drag_model = DragModel::CrossFlow;
   if (const auto physics = sim.find("physics")) {
     const std::string name = physics->string();
-    if (!parse_physics(name, &c.physics)) physics->fail("\"" + name + "\" is not \"muscle\" or \"servo\"");
+    if (!parse_physics(name, &c.physics)) physics->fail(in_quotes(name) + " is not \"muscle\" or \"servo\"");
   }
   if (const auto speed = sim.find("max_joint_speed")) c.max_joint_speed = speed->number();
   if (const auto drag = sim.find("drag")) {
     const std::string name = drag->string();
-    if (!parse_drag_model(name, &c.drag_model)) drag->fail("\"" + name + "\" is not " + drag_model_choices());
+    if (!parse_drag_model(name, &c.drag_model)) drag->fail(in_quotes(name) + " is not " + drag_model_choices());
   }
   const Field stepper = sim["stepper"];
   const std::string name = stepper.string();
   if (name == "step") c.stepper = Stepper::Step;
   else if (name == "quickstep") c.stepper = Stepper::QuickStep;
-  else stepper.fail("\"" + name + "\" is not \"step\" or \"quickstep\"");
+  else stepper.fail(in_quotes(name) + " is not \"step\" or \"quickstep\"");
   c.quick_iterations = sim["quick_iterations"].integer(1, 10000);
   c.self_collision = sim["self_collision"].boolean();
   c.max_speed = sim["max_speed"].number();
@@ -162,7 +164,7 @@ Origin origin_from(const Field& f) {
   const std::string name = f.string();
   for (Origin o : {Origin::Random, Origin::Elite, Origin::Reproduction, Origin::Crossover, Origin::Graft})
     if (name == origin_name(o)) return o;
-  f.fail("unknown origin \"" + name + "\"");
+  f.fail(in_quotes(name) + " is not \"random\", \"elite\", \"reproduction\", \"crossover\" or \"graft\"");
 }
 
 }  // namespace
@@ -216,17 +218,9 @@ std::string checkpoint_to_json_text(const EvolutionState& st) {
 }
 
 EvolutionState checkpoint_from_json_text(const std::string& text, const std::string& source) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::exception& e) {
-    throw InputError(input_message(source, "", std::string("not valid JSON (") + e.what() + ")"));
-  }
-  if (!j.is_object()) throw InputError(input_message(source, "", "expected a JSON object"));
-  const Field doc(j, source);
-  if (doc["format"].string() != kFormat) doc["format"].fail(std::string("expected \"") + kFormat + "\"");
-  const int version = doc["version"].integer(0, 1000000);
-  if (version != kCheckpointVersion) doc["version"].fail("unsupported version " + std::to_string(version));
+  const nlohmann::ordered_json parsed = parse_json_document(text, source);
+  const Field doc(parsed, source);
+  doc.format_and_version(kFormat, kCheckpointVersion, kCheckpointVersion);
   EvolutionState st;
   st.settings = settings_from(doc["settings"]);
   st.generation = doc["generation"].integer(-1, st.settings.generations - 1);

@@ -1,9 +1,6 @@
 #include "genome/creature_file.h"
 
 #include <algorithm>
-#include <cmath>
-#include <cstdint>
-#include <limits>
 #include <optional>
 
 #include "core/atomic_file.h"
@@ -27,13 +24,6 @@ constexpr size_t kMaxFileBytes = 8u << 20;
 constexpr int kMaxBrains = 64;
 constexpr int kMaxHidden = 4096;
 constexpr size_t kMaxWeights = 1u << 20;
-
-std::string in_quotes(const std::string& s) {
-  std::string q(1, '"');
-  q += printable(s, 40);
-  q += '"';
-  return q;
-}
 
 using Field = JsonField<Json>;
 
@@ -176,12 +166,7 @@ Creature creature_from_json_text(const std::string& text, const std::string& sou
 
   // Format and version first: a different file kind or a newer version should say so, not
   // report the first field this version does not know.
-  const std::string format = doc["format"].string();
-  if (format != kFormat) doc["format"].fail(in_quotes(format) + " is not " + in_quotes(kFormat));
-  const int version = doc["version"].integer(std::numeric_limits<int>::min(), std::numeric_limits<int>::max());
-  if (version != kCreatureFormatVersion)
-    doc["version"].fail(std::to_string(version) + " is not supported (this program reads version " +
-                        std::to_string(kCreatureFormatVersion) + ")");
+  doc.format_and_version(kFormat, kCreatureFormatVersion, kCreatureFormatVersion);
   doc.only_fields({"format", "version", "name", "fitness", "physics", "drag", "genome", "brains"});
 
   Creature c;

@@ -318,7 +318,9 @@ TEST(Trainer, BadCheckpointsNameTheField) {
     return std::string();
   };
   EXPECT_EQ(error("{}"), "c.json: format: missing");
-  EXPECT_EQ(error(R"({"format": "x"})"), "c.json: format: not a brain training checkpoint");
+  EXPECT_EQ(error(R"({"format": "x"})"), R"(c.json: format: "x" is not "evoquarium-brain-checkpoint")");
+  EXPECT_EQ(error(R"({"format": "evoquarium-brain-checkpoint", "version": 1})"),
+            "c.json: version: 1 is not supported (this program reads versions 2 to 3)");
   const FollowCourse course = make_course(test::darter_plan(), test::preset("straight"));
   TrainState st = start_training(tiny(4, 1, 50), course.dof);
   run_generations(st, course, 1);

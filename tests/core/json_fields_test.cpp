@@ -110,6 +110,22 @@ TEST(JsonFields, ArraySizesOutsideTheirRangeNameTheCountAndTheRange) {
   EXPECT_EQ(error_of([&] { doc["name"].array_size(0, 1, "names"); }), "c.json: name: must be an array, not a string");
 }
 
+TEST(JsonFields, FormatAndVersionComeFirstAndSayWhatIsRead) {
+  const Json doc = Json::parse(R"({"format": "evoquarium-creature", "version": 3})");
+  const Field root(doc, kFile);
+  EXPECT_EQ(root.format_and_version("evoquarium-creature", 2, 3), 3);
+  EXPECT_EQ(error_of([&] { root.format_and_version("evoquarium-brain-checkpoint", 1, 1); }),
+            R"(c.json: format: "evoquarium-creature" is not "evoquarium-brain-checkpoint")");
+  EXPECT_EQ(error_of([&] { root.format_and_version("evoquarium-creature", 1, 1); }),
+            "c.json: version: 3 is not supported (this program reads version 1)");
+  EXPECT_EQ(error_of([&] { root.format_and_version("evoquarium-creature", 1, 2); }),
+            "c.json: version: 3 is not supported (this program reads versions 1 to 2)");
+  EXPECT_EQ(error_of([&] { Field(kDoc, kFile).format_and_version("x", 1, 1); }), "c.json: format: missing");
+  // A name from a file is shown quoted, on one short printable line.
+  EXPECT_EQ(in_quotes("a\tb"), "\"a?b\"");
+  EXPECT_EQ(in_quotes(std::string(50, 'x')), "\"" + std::string(40, 'x') + "...\"");
+}
+
 TEST(JsonFields, OutOfRangeGivesTheValueAndTheBounds) {
   const Field doc(kDoc, kFile);
   EXPECT_EQ(error_of([&] { doc["count"].integer(2, 10); }), "c.json: count: 12 is outside [2, 10]");

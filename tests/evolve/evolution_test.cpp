@@ -338,9 +338,11 @@ TEST(Evolution, BadCheckpointsGiveOneLineErrors) {
     EXPECT_NE(at, std::string::npos) << from;
     return t.replace(at, from.size(), to);
   };
-  expect_error("{ not json", "not valid JSON");
-  expect_error("[1, 2]", "expected a JSON object");
-  expect_error(replace("\"evoquarium-evolution-checkpoint\"", "\"other\""), "format");
+  expect_error("{ not json", "cp.json: syntax error at line 1, column 4");
+  expect_error("[1, 2]", "cp.json: must be an object, not an array");
+  expect_error(replace("\"evoquarium-evolution-checkpoint\"", "\"other\""),
+               "cp.json: format: \"other\" is not \"evoquarium-evolution-checkpoint\"");
+  expect_error(replace_in_settings("\"version\": 1", "\"version\": 7"), "cp.json: version: 7 is not supported");
   expect_error(replace("\"population\": 12", "\"population\": 1"), "settings.population: 1 is outside");
   // (keys are written sorted, settings' fields at an indent of 2)
   expect_error(replace("\n  \"steps\": 50", "\n  \"steps\": \"many\""),
@@ -354,7 +356,8 @@ TEST(Evolution, BadCheckpointsGiveOneLineErrors) {
   expect_error(replace("\"generation\": 0,", "\"generation\": 5,"), "generation: 5 is outside");
   expect_error(replace("\"pinned\": false", "\"pinned\": 3"),
                "population[0].pinned: must be true or false, not a number");
-  expect_error(replace("\"origin\": \"random\"", "\"origin\": \"magic\""), "population[0].origin");
+  expect_error(replace("\"origin\": \"random\"", "\"origin\": \"magic\""),
+               "population[0].origin: \"magic\" is not \"random\", \"elite\"");
   expect_error(replace("\"nodes\"", "\"nodez\""), "population[0].creature");
 }
 
