@@ -10,6 +10,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/json_parse.h"
 #include "gui_app.h"
 
 namespace evo::gui {
@@ -30,8 +31,12 @@ FileKind kind_of(const std::string& file) {
   if (ends_with(file, ".path.json")) return FileKind::Path;
   if (!ends_with(file, ".json")) return FileKind::Other;
   try {
-    const nlohmann::json doc = nlohmann::json::parse(read_file(file, 8u << 20), nullptr, false);
-    if (doc.is_object() && doc.value("format", "") == "evoquarium-creature") return FileKind::Creature;
+    // The guarded parser, as every reader: a deeply nested file costs nothing here either.
+    const JsonParseResult parsed = parse_json_guarded(read_file(file, 8u << 20));
+    if (parsed.ok && parsed.value.is_object()) {
+      const auto format = parsed.value.find("format");
+      if (format != parsed.value.end() && *format == "evoquarium-creature") return FileKind::Creature;
+    }
   } catch (const InputError&) {
     // Unreadable: the path reader says so, naming the file.
   }
