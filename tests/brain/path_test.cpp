@@ -8,7 +8,10 @@
 #include <glm/geometric.hpp>
 #include <numeric>
 
+#include <nlohmann/json.hpp>
+
 #include "brain_fixtures.h"
+#include "core/atomic_file.h"
 #include "core/error.h"
 
 namespace evo {
@@ -186,6 +189,24 @@ double tightest_bend(const Path& p) {
   for (size_t i = 1; i + 1 < p.points.size(); ++i)
     r = std::min(r, circumradius(p.points[i - 1], p.points[i], p.points[i + 1]));
   return r;
+}
+
+// Every bundled path reads to the values its file holds: written back, its name, units and
+// points equal the file's, coordinate for coordinate.
+TEST(PathPresets, EveryBundledPathReadsToTheValuesInItsFile) {
+  int count = 0;
+  for (const auto& e : std::filesystem::directory_iterator(test::asset("paths"))) {
+    const std::string file = e.path().string();
+    if (file.find(".path.json") == std::string::npos) continue;
+    const nlohmann::json written = nlohmann::json::parse(path_to_json_text(load_path(file)));
+    nlohmann::json original = nlohmann::json::parse(read_file(file));
+    if (original.value("units", "") == "metres") original.erase("units");  // the default, not written
+    for (const char* key : {"name", "units", "points"})
+      EXPECT_EQ(written.contains(key) ? written[key] : nullptr, original.contains(key) ? original[key] : nullptr)
+          << file << ": " << key;
+    ++count;
+  }
+  EXPECT_GE(count, 13);
 }
 
 TEST(PathPresets, AllLoadAndAreSizedForMetreLongCreatures) {

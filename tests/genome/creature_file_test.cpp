@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <iterator>
@@ -222,6 +223,20 @@ void expect_text_error(const std::string& text, const std::string& expected) {
   EXPECT_NE(msg.find(expected), std::string::npos) << "got: " << msg << "\nwant: " << expected;
   EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
   EXPECT_LT(msg.size(), 400u);
+}
+
+// Every bundled creature reads to the values its file holds: written back, the document equals
+// the file's, number for number (compared with sorted keys, so key order does not matter).
+TEST(CreatureFile, EveryBundledCreatureReadsToTheValuesInItsFile) {
+  int count = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(EVQ_SOURCE_DIR) + "/assets/creatures")) {
+    const std::string file = e.path().string();
+    if (file.find(".creature.json") == std::string::npos) continue;
+    const nlohmann::json written = nlohmann::json::parse(creature_to_json_text(load_creature(file)));
+    EXPECT_EQ(written, nlohmann::json::parse(read_file(file))) << file;
+    ++count;
+  }
+  EXPECT_GE(count, 10);
 }
 
 TEST(CreatureFileErrors, EmptyNotJsonNotAnObject) {
