@@ -34,17 +34,13 @@ std::string shortest(double x) {
   return text;
 }
 
-}  // namespace
-
-std::string in_quotes(const std::string& s) { return '"' + printable(s, 40) + '"'; }
-
-namespace {
-
 std::string outside(const std::string& x, const std::string& lo, const std::string& hi) {
   return x + " is outside [" + lo + ", " + hi + "]";
 }
 
 }  // namespace
+
+std::string in_quotes(const std::string& s) { return '"' + printable(s, 40) + '"'; }
 
 template <class Json>
 void JsonField<Json>::fail(const std::string& problem) const {
