@@ -11,8 +11,8 @@
 #include "core/error.h"
 #include "core/fnv.h"
 #include "core/json_fields.h"
+#include "core/json_parse.h"
 #include "genome/creature_file.h"
-#include "genome/json_dom.h"
 
 namespace evo {
 
@@ -99,7 +99,8 @@ TrainSettings settings_from(const Field& j) {
     // Older checkpoints have neither: no ramp, the fitness in metres.
     if (j.find("curriculum_loose_heading_failure_bl"))
       s.curriculum.loose_heading_failure_bl = j["curriculum_loose_heading_failure_bl"].number(0.0, 1e3);
-    if (!layout_from_name(j["layout"].string(), &s.layout)) j["layout"].fail("not \"paper\" or \"bend\"");
+    if (const std::string name = j["layout"].string(); !layout_from_name(name, &s.layout))
+      j["layout"].fail(in_quotes(name) + " is not \"paper\" or \"bend\"");
   }
   return s;
 }
@@ -239,11 +240,9 @@ std::string train_checkpoint_to_json_text(const TrainState& st, uint64_t hash) {
 }
 
 TrainState train_checkpoint_from_json_text(const std::string& text, const std::string& source, uint64_t* hash) {
-  JsonParseResult parsed = parse_json_guarded(text);
-  if (!parsed.ok) throw InputError(input_message(source, parsed.field, parsed.problem));
-  const Field doc(parsed.value, source);
-  if (doc["format"].string() != kFormat) doc["format"].fail("not a brain training checkpoint");
-  doc["version"].integer(2, kBrainCheckpointVersion);
+  const Json parsed = parse_json_document(text, source);
+  const Field doc(parsed, source);
+  doc.format_and_version(kFormat, 2, kBrainCheckpointVersion);
   TrainState st;
   st.settings = settings_from(doc["settings"]);
   const std::string problem = validate_train_settings(st.settings);
@@ -256,14 +255,14 @@ TrainState train_checkpoint_from_json_text(const std::string& text, const std::s
   st.check_time = doc["check_time"].number(0.0, 1e12);
   const size_t weights = NetworkShape{st.dof, st.hidden, st.settings.layout}.weight_count();
   const Field pop = doc["population"];
-  const size_t n = pop.array_size(size_t(st.settings.population));
+  const size_t n = pop.array_size(0, size_t(st.settings.population), "individuals");
   if (st.generation >= 0 && n != size_t(st.settings.population))
     pop.fail(std::to_string(n) + " individuals, settings.population is " + std::to_string(st.settings.population));
   for (size_t i = 0; i < n; ++i) {
     const Field e = pop[i];
     BrainIndividual ind;
     const Field w = e["weights"];
-    if (w.array_size(weights) != weights) w.fail("expected " + std::to_string(weights) + " weights");
+    w.array_size(weights, weights, "weights");
     ind.weights.resize(weights);
     for (size_t k = 0; k < weights; ++k) ind.weights[k] = w[k].number(-kMaxBrainWeight, kMaxBrainWeight);
     ind.evaluated = e["evaluated"].boolean();
@@ -272,7 +271,7 @@ TrainState train_checkpoint_from_json_text(const std::string& text, const std::s
     st.population.push_back(std::move(ind));
   }
   const Field history = doc["history"];
-  const size_t h = history.array_size(1000000);
+  const size_t h = history.array_size(0, 1000000, "rows");
   if (h != size_t(st.generation + 1))
     history.fail(std::to_string(h) + " rows for " + std::to_string(st.generation + 1) + " completed generations");
   for (size_t i = 0; i < h; ++i) st.history.push_back(stats_from(history[i]));
