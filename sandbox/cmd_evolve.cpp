@@ -8,6 +8,7 @@
 
 #include "commands.h"
 #include "core/error.h"
+#include "core/number_text.h"
 #include "distributed.h"
 #include "evolve/checkpoint.h"
 #include "evolve/evaluator.h"
@@ -49,22 +50,12 @@ void check_same(const CLI::App* app, const char* option, const std::string& chec
                                        std::to_string(given) + " given (omit it to resume)"));
 }
 
-// The shortest decimal that reads back as x.
-std::string shortest(double x) {
-  char text[32];
-  for (int digits = 1; digits <= 17; ++digits) {
-    std::snprintf(text, sizeof text, "%.*g", digits, x);
-    if (std::strtod(text, nullptr) == x) break;
-  }
-  return text;
-}
-
 void check_same_number(const CLI::App* app, const char* option, const std::string& checkpoint, const char* field,
                        double given, double saved) {
   if (app->count(option) && given != saved)
-    throw InputError(input_message(
-        checkpoint, std::string("settings.") + field,
-        shortest(saved) + " in the checkpoint, " + option + " " + shortest(given) + " given (omit it to resume)"));
+    throw InputError(input_message(checkpoint, std::string("settings.") + field,
+                                   shortest_decimal(saved) + " in the checkpoint, " + option + " " +
+                                       shortest_decimal(given) + " given (omit it to resume)"));
 }
 
 // The start line's words for the fitness terms beyond the paper's (", cost of transport budget
@@ -72,10 +63,10 @@ void check_same_number(const CLI::App* app, const char* option, const std::strin
 std::string fitness_terms_text(const SwimTrial& t) {
   std::string text;
   if (t.params.max_cost_of_transport > 0.0)
-    text += ", cost of transport budget " + shortest(t.params.max_cost_of_transport);
+    text += ", cost of transport budget " + shortest_decimal(t.params.max_cost_of_transport);
   if (t.steer.radius_bl > 0.0)
-    text += ", steering aim " + shortest(t.steer.radius_bl) + " BL at " + shortest(t.steer.speed_bl) + " BL/s over " +
-            std::to_string(t.steer.samples) + " commands";
+    text += ", steering aim " + shortest_decimal(t.steer.radius_bl) + " BL at " + shortest_decimal(t.steer.speed_bl) +
+            " BL/s over " + std::to_string(t.steer.samples) + " commands";
   return text;
 }
 

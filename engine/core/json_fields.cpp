@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/json_parse.h"
+#include "core/number_text.h"
 
 namespace evo {
 
@@ -22,16 +23,6 @@ std::string what_it_is(const Json& v) {
   if (v.is_array()) return "an array";
   if (v.is_object()) return "an object";
   return "binary data";
-}
-
-// The fewest significant digits that read back as the same double: 0.25, 1e+300, 0.1.
-std::string shortest(double x) {
-  char text[32];
-  for (int digits = 1; digits <= 17; ++digits) {
-    std::snprintf(text, sizeof text, "%.*g", digits, x);
-    if (std::strtod(text, nullptr) == x) break;
-  }
-  return text;
 }
 
 std::string outside(const std::string& x, const std::string& lo, const std::string& hi) {
@@ -127,7 +118,7 @@ double JsonField<Json>::number() const {
 template <class Json>
 double JsonField<Json>::number(double lo, double hi) const {
   const double x = number();
-  if (x < lo || x > hi) fail(outside(shortest(x), shortest(lo), shortest(hi)));
+  if (x < lo || x > hi) fail(outside(shortest_decimal(x), shortest_decimal(lo), shortest_decimal(hi)));
   return x;
 }
 
