@@ -40,16 +40,8 @@ struct EvolveOptions {
   double mpi_timeout = kDefaultMpiTimeout;
 };
 
-// With --resume the checkpoint's settings rule; an option given again must agree with them
-// (only --generations, to extend the run, and --threads may change).
-void check_same(const CLI::App* app, const char* option, const std::string& checkpoint, const char* field,
-                long long given, long long saved) {
-  if (app->count(option) && given != saved)
-    throw InputError(input_message(checkpoint, std::string("settings.") + field,
-                                   std::to_string(saved) + " in the checkpoint, " + option + " " +
-                                       std::to_string(given) + " given (omit it to resume)"));
-}
-
+// With --resume only --generations (to extend the run) and --threads may differ from the
+// checkpoint; the others are checked by check_same (commands.h) and check_same_number.
 void check_same_number(const CLI::App* app, const char* option, const std::string& checkpoint, const char* field,
                        double given, double saved) {
   if (app->count(option) && given != saved)

@@ -48,15 +48,6 @@ struct TrainOptions {
   }
 };
 
-// With --resume the checkpoint's settings rule; an option given again must agree with them.
-void require_same(const CLI::App* app, const char* option, const std::string& file, const char* field, long long given,
-                  long long saved) {
-  if (app->count(option) && given != saved)
-    throw InputError(input_message(file, std::string("settings.") + field,
-                                   std::to_string(saved) + " in the checkpoint, " + option + " " +
-                                       std::to_string(given) + " given (omit it to resume)"));
-}
-
 int run_train(const TrainOptions& o, const CLI::App* app) {
   const Creature creature = load_creature(o.creature);
   const BodyPlan plan = expand(creature.genome);
@@ -68,13 +59,13 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
   if (o.resume) {
     st = load_train_checkpoint(checkpoint, &saved_hash);
     const TrainSettings& s = st.settings;
-    require_same(app, "--population", checkpoint, "population", o.population, s.population);
-    require_same(app, "--steps", checkpoint, "steps", o.steps, s.steps);
-    require_same(app, "--seed", checkpoint, "seed", (long long)o.seed, (long long)s.seed);
-    require_same(app, "--hidden", checkpoint, "hidden", o.hidden, s.hidden);
-    require_same(app, "--curriculum", checkpoint, "curriculum_paths", o.curriculum, s.curriculum.paths);
-    require_same(app, "--curriculum-ramp", checkpoint, "curriculum_ramp", o.curriculum_ramp,
-                 s.curriculum.ramp_generations);
+    check_same(app, "--population", checkpoint, "population", o.population, s.population);
+    check_same(app, "--steps", checkpoint, "steps", o.steps, s.steps);
+    check_same(app, "--seed", checkpoint, "seed", (long long)o.seed, (long long)s.seed);
+    check_same(app, "--hidden", checkpoint, "hidden", o.hidden, s.hidden);
+    check_same(app, "--curriculum", checkpoint, "curriculum_paths", o.curriculum, s.curriculum.paths);
+    check_same(app, "--curriculum-ramp", checkpoint, "curriculum_ramp", o.curriculum_ramp,
+               s.curriculum.ramp_generations);
     if (app->count("--curriculum-length") && o.curriculum_length != s.curriculum.length_bl)
       throw InputError(input_message(checkpoint, "settings.curriculum_length_bl",
                                      "another --curriculum-length given (omit it to resume)"));

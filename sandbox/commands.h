@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/error.h"
 #include "genome/creature.h"
 #include "sim/swimmer.h"
 
@@ -54,6 +55,17 @@ inline CLI::Validator finite_range(double lo, double hi) {
         return why.str();
       },
       description.str());
+}
+
+// With --resume the checkpoint's settings rule: an option given again must agree with the saved
+// value, else "CHECKPOINT: settings.FIELD: SAVED in the checkpoint, OPTION GIVEN given (omit it
+// to resume)".
+inline void check_same(const CLI::App* app, const char* option, const std::string& checkpoint, const char* field,
+                       long long given, long long saved) {
+  if (app->count(option) && given != saved)
+    throw InputError(input_message(checkpoint, std::string("settings.") + field,
+                                   std::to_string(saved) + " in the checkpoint, " + option + " " +
+                                       std::to_string(given) + " given (omit it to resume)"));
 }
 
 // --drag reactive|paper: the water model a stage-1 run evolves in (SimConfig::drag_model).
