@@ -58,7 +58,8 @@ std::string fitness_terms_text(const SwimTrial& t) {
     text += ", cost of transport budget " + shortest_decimal(t.params.max_cost_of_transport);
   if (t.steer.radius_bl > 0.0)
     text += ", steering aim " + shortest_decimal(t.steer.radius_bl) + " BL at " + shortest_decimal(t.steer.speed_bl) +
-            " BL/s over " + std::to_string(t.steer.samples) + " commands";
+            " BL/s over " + std::to_string(t.steer.samples) + " commands" +
+            (t.steer.power != SteerTrial{}.power ? ", power " + shortest_decimal(t.steer.power) : "");
   return text;
 }
 
@@ -79,6 +80,7 @@ int run_evolve(const EvolveOptions& o, const CLI::App* app) {
     check_same_number(app, "--steer-radius", checkpoint, "steer.radius_bl", o.steer.radius_bl, s.trial.steer.radius_bl);
     check_same_number(app, "--steer-speed", checkpoint, "steer.speed_bl", o.steer.speed_bl, s.trial.steer.speed_bl);
     check_same(app, "--steer-samples", checkpoint, "steer.samples", o.steer.samples, s.trial.steer.samples);
+    check_same_number(app, "--steer-power", checkpoint, "steer.power", o.steer.power, s.trial.steer.power);
     if (app->count("--drag") && o.drag != s.trial.sim.drag_model)
       throw InputError(input_message(checkpoint, "settings.sim.drag",
                                      std::string(drag_model_name(s.trial.sim.drag_model)) +
@@ -103,6 +105,7 @@ int run_evolve(const EvolveOptions& o, const CLI::App* app) {
     s.trial.steer.radius_bl = o.steer.radius_bl;
     s.trial.steer.speed_bl = o.steer.speed_bl;
     s.trial.steer.samples = o.steer.samples;
+    s.trial.steer.power = o.steer.power;
     const std::string problem = validate_settings(s);
     if (!problem.empty()) throw InputError(input_message("", "", problem));
     state = start_evolution(s);
@@ -199,8 +202,12 @@ Command add_evolve(CLI::App& root) {
       ->check(finite_range(0.0, kSteerCapBl));
   app->add_option("--steer-speed", o->steer.speed_bl,
                   "The steering aim's speed V, BL/s: a turn scores min(1, R / radius) x min(1, speed / V)\n"
-                  "and the factor is sqrt of the worse side's best score (default 1)")
+                  "and the factor is the worse side's best score to the --steer-power (default 1)")
       ->check(finite_range(0.001, kMaxSteerSpeedBl));
+  app->add_option("--steer-power", o->steer.power,
+                  "The steering factor's exponent: 0.5 (default, sqrt) lets straight speed still count;\n"
+                  "1 weighs a turn twice as fast like a body twice as fast")
+      ->check(finite_range(0.01, kMaxSteerPower));
   app->add_option("--steer-samples", o->steer.samples, "Held commands each steering probe tries (default 6)")
       ->check(CLI::Range(1, kMaxSteerSamples));
   add_drag_option(app, o->drag);

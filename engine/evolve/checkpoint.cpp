@@ -66,6 +66,9 @@ json settings_json(const EvolutionSettings& s) {
                   {"samples", s.trial.steer.samples},
                   {"seconds", s.trial.steer.seconds},
                   {"settle_seconds", s.trial.steer.settle_seconds}};
+  // Written only when not the default, so older steering checkpoints keep their bytes.
+  if (s.trial.steer.radius_bl > 0.0 && s.trial.steer.power != SteerTrial{}.power)
+    j["steer"]["power"] = s.trial.steer.power;
   return j;
 }
 
@@ -89,6 +92,7 @@ EvolutionSettings settings_from(const Field& j) {
     t.samples = (*steer)["samples"].integer(1, kMaxSteerSamples);
     t.seconds = (*steer)["seconds"].number();
     t.settle_seconds = (*steer)["settle_seconds"].number();
+    if (const auto power = steer->find("power")) t.power = power->number();  // absent: 0.5
   }
   s.trial.cutoff_fraction = j["cutoff_fraction"].number();
   s.cutoff_ratio = j["cutoff_ratio"].number();

@@ -42,6 +42,8 @@ std::string validate_settings(const EvolutionSettings& s) {
     return bad("steer.radius_bl", "must be in [0, " + std::to_string(int(kSteerCapBl)) + "] (0: off)");
   if (!(steer.speed_bl > 0.0 && steer.speed_bl <= kMaxSteerSpeedBl))
     return bad("steer.speed_bl", "must be in (0, " + std::to_string(int(kMaxSteerSpeedBl)) + "] BL/s");
+  if (!(steer.power > 0.0 && steer.power <= kMaxSteerPower))
+    return bad("steer.power", "must be in (0, " + std::to_string(int(kMaxSteerPower)) + "]");
   if (steer.samples < 1 || steer.samples > kMaxSteerSamples)
     return bad("steer.samples",
                std::to_string(steer.samples) + " is outside [1, " + std::to_string(kMaxSteerSamples) + "]");

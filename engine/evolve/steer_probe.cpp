@@ -110,7 +110,9 @@ double turn_score(const TurnTrack& t, const SteerTrial& aim) {
 
 double steer_factor(const SteerScore& s, const SteerTrial& aim) {
   if (aim.radius_bl <= 0.0) return 1.0;
-  return std::sqrt(std::max(std::min(s.left, s.right), aim.radius_bl / kSteerCapBl));
+  const double score = std::max(std::min(s.left, s.right), aim.radius_bl / kSteerCapBl);
+  // sqrt as its own call: the default's factors (and the recorded runs) stay bit for bit.
+  return aim.power == 0.5 ? std::sqrt(score) : std::pow(score, aim.power);
 }
 
 }  // namespace evo

@@ -64,7 +64,13 @@ struct SteerTrial {
   int samples = 6;              // commands tried
   double seconds = 6.0;         // each from rest ...
   double settle_seconds = 2.0;  // ... measured from here on
+  // The factor's exponent (steer_factor). 0.5 lets straight speed still count; 1 makes a turn
+  // twice as fast worth a body twice as fast (docs/stage1.md, Steering: the sqrt form bred
+  // bodies that turn at 14-16 deg/s, a fast-turning body 50-57).
+  double power = 0.5;
 };
+
+inline constexpr double kMaxSteerPower = 4.0;
 
 struct SteerScore {
   double left_bl = std::numeric_limits<double>::infinity();  // tightest counted turn each way
@@ -90,9 +96,9 @@ SteerScore steer_probe(const BodyPlan& plan, const SimConfig& sim, const glm::dv
 inline constexpr double kSteerCapBl = 100.0;
 inline constexpr double kMaxSteerSpeedBl = 100.0;
 
-// The fitness factor sqrt(the worse side's best turn_score), at least sqrt(aim radius /
-// kSteerCapBl) (a side without a counted turn): 1 when each way some command turns at the
-// aim. The square root lets straight speed still count: half the score costs 29 %, not 50 %.
+// The fitness factor (the worse side's best turn_score)^power, the score at least aim radius /
+// kSteerCapBl (a side without a counted turn): 1 when each way some command turns at the aim.
+// With the default power 0.5 straight speed still counts: half the score costs 29 %, not 50 %.
 double steer_factor(const SteerScore& s, const SteerTrial& aim);
 
 }  // namespace evo

@@ -166,6 +166,15 @@ TEST(Determinism, ASteeringRunIsTheSameOnOneAndTwoThreadsAndResumes) {
   bad = s;
   bad.trial.steer.seconds = 1.5;  // leaves one sample after the settle time
   EXPECT_EQ(validate_settings(bad).rfind("steer.seconds:", 0), 0u);
+  bad = s;
+  bad.trial.steer.power = 0.0;
+  EXPECT_EQ(validate_settings(bad).rfind("steer.power:", 0), 0u);
+  // A power other than the default goes through the checkpoint.
+  EvolutionSettings linear = two_gens;
+  linear.trial.steer.power = 1.0;
+  const EvolutionState back = checkpoint_from_json_text(checkpoint_to_json_text(run(linear, 1)), "cp.json");
+  EXPECT_EQ(back.settings.trial.steer.power, 1.0);
+  EXPECT_EQ(resumed.settings.trial.steer.power, 0.5);  // absent: the default
 }
 
 TEST(Evolution, StatsAndTheCutOffRule) {

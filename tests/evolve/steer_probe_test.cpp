@@ -69,6 +69,13 @@ TEST(SteerProbe, ATurnScoresItsTightnessTimesItsSpeedAndTheFactorTheRootOfTheWor
   EXPECT_DOUBLE_EQ(steer_factor(s, aim), 0.5);  // the worse side
   s.right = 0.0;                                // no counted turn that way: the floor
   EXPECT_DOUBLE_EQ(steer_factor(s, aim), std::sqrt(2.0 / kSteerCapBl));
+  s.right = 0.25;
+  aim.power = 1.0;  // a turn half as good halves the fitness
+  EXPECT_DOUBLE_EQ(steer_factor(s, aim), 0.25);
+  aim.power = 2.0;
+  EXPECT_DOUBLE_EQ(steer_factor(s, aim), 0.0625);
+  s.right = 0.0;
+  EXPECT_DOUBLE_EQ(steer_factor(s, aim), 0.02 * 0.02);  // the floor, to the power too
   aim.radius_bl = 0.0;
   EXPECT_EQ(steer_factor(s, aim), 1.0);  // off
   s.left_bl = 3.0;

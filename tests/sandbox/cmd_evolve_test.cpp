@@ -136,13 +136,26 @@ TEST(EvolveCommand, TheDragModelIsChosenOnceAndKeptOnResume) {
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("steering aim 2 BL at 1 BL/s over 2 commands"), std::string::npos) << r.out;
   EXPECT_NE(evo::read_file(t + "/checkpoint.json").find("\"radius_bl\": 2.0"), std::string::npos);
-  for (const char* other : {"--steer-radius 3", "--steer-speed 2", "--steer-samples 4"}) {
+  EXPECT_EQ(evo::read_file(t + "/checkpoint.json").find("\"power\""), std::string::npos);  // the default: unwritten
+  for (const char* other : {"--steer-radius 3", "--steer-speed 2", "--steer-samples 4", "--steer-power 1"}) {
     r = run(std::string("evolve --generations 2 --resume ") + other + " --out " + t);
     EXPECT_NE(r.code, 0) << other;
     EXPECT_NE(r.out.find("in the checkpoint, " + std::string(other) + " given"), std::string::npos) << r.out;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
   }
   r = run("evolve --generations 2 --steer-radius 2 --resume --out " + t);
+  EXPECT_EQ(r.code, 0) << r.out;
+  // Another power is written, shown and kept on resume.
+  const std::string p = (d.path() / "p").string();
+  r = run("evolve --population 4 --generations 1 --steps 20 --steer-radius 1 --steer-samples 2 --steer-power 1 --out " +
+          p);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("over 2 commands, power 1"), std::string::npos) << r.out;
+  EXPECT_NE(evo::read_file(p + "/checkpoint.json").find("\"power\": 1.0"), std::string::npos);
+  r = run("evolve --generations 2 --resume --steer-power 0.5 --out " + p);
+  EXPECT_NE(r.out.find("settings.steer.power: 1 in the checkpoint, --steer-power 0.5 given"), std::string::npos)
+      << r.out;
+  r = run("evolve --generations 2 --resume --out " + p);
   EXPECT_EQ(r.code, 0) << r.out;
   r = run("evolve --population 6 --generations 1 --steps 20 --fitness furlongs --out " + f + "x");
   EXPECT_NE(r.code, 0);
