@@ -51,7 +51,9 @@ nlohmann::ordered_json report_json(const std::string& file, const TurningReport&
           {"seed", seed},
           {"straight_bl_per_s", r.straight.speed_bl_per_s},
           {"left", turn_json(r.left)},
-          {"right", turn_json(r.right)}};
+          {"right", turn_json(r.right)},
+          {"quickest_left", turn_json(r.quickest_left)},
+          {"quickest_right", turn_json(r.quickest_right)}};
 }
 
 // The worse side decides how well a body steers: a path turns both ways.
@@ -69,7 +71,8 @@ Command add_turns(CLI::App& root) {
       "turns",
       "How tightly a body can turn (before stage 2): drives it with --samples random constant commands\n"
       "(bends and amplitude scales, as a brain's outputs held still) and prints the tightest steady turn\n"
-      "each way that keeps it moving and level, with its speed. A brain cannot steer it tighter.\n"
+      "each way that keeps it moving and level, with its speed, and the quickest (largest yaw rate).\n"
+      "A brain cannot steer it tighter.\n"
       "With several creatures (e.g. an evolution's DIR/population/*.creature.json) it ranks them by\n"
       "their worse side, the steerable first: a way to choose the body for stage 2.");
   app->add_option("--creature", o->creatures, "Creature file(s) (.creature.json)")->required();
@@ -98,6 +101,9 @@ Command add_turns(CLI::App& root) {
                           r.straight.yaw_deg_per_s);
               print_turn("left", r.left);
               print_turn("right", r.right);
+              std::printf("quickest (what a corner needs):\n");
+              print_turn("left", r.quickest_left);
+              print_turn("right", r.quickest_right);
               if (!o->json.empty()) write_file_atomic(o->json, report_json(o->creatures[0], r, o->seed).dump(2) + "\n");
               return 0;
             }

@@ -82,11 +82,15 @@ TurningReport measure_turning(const BodyPlan& plan, const SimConfig& sim, int sa
   r.samples = samples;
   r.straight = results[0];
   r.left.radius_bl = r.right.radius_bl = std::numeric_limits<double>::infinity();
+  r.quickest_left.radius_bl = r.quickest_right.radius_bl = std::numeric_limits<double>::infinity();
   for (size_t i = 1; i < results.size(); ++i) {
     const TurnSample& t = results[i];
     if (!t.counts()) continue;
-    TurnSample& best = t.yaw_deg_per_s > 0.0 ? r.left : r.right;
-    if (t.radius_bl < best.radius_bl) best = t;
+    const bool left = t.yaw_deg_per_s > 0.0;
+    TurnSample& tightest = left ? r.left : r.right;
+    if (t.radius_bl < tightest.radius_bl) tightest = t;
+    TurnSample& quickest = left ? r.quickest_left : r.quickest_right;
+    if (std::isinf(quickest.radius_bl) || std::fabs(t.yaw_deg_per_s) > std::fabs(quickest.yaw_deg_per_s)) quickest = t;
   }
   return r;
 }

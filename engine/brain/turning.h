@@ -34,6 +34,10 @@ struct TurningReport {
   double body_length_m = 0.0;
   TurnSample straight;     // all outputs 0: the stage-1 gait
   TurnSample left, right;  // the tightest counted turn each way (radius infinity if none)
+  // The quickest counted turn each way (largest |yaw rate|): what a corner needs. The tightest
+  // can be a crawl (sculler: 2.0 BL at 0.33 BL/s, 9 deg/s) where another command turns
+  // faster on a wider arc; a 90-degree corner at 10 deg/s takes 9 s.
+  TurnSample quickest_left, quickest_right;
   int samples = 0;
 };
 

@@ -69,6 +69,19 @@ TEST(Turning, TheFeaturedSwimmerTurnsBothWaysWhereTheOneBredWithoutTheTermDoesNo
   EXPECT_LT(sculler.left.radius_bl, 2.5);
   EXPECT_LT(sculler.right.radius_bl, 2.5);
   EXPECT_GT(std::max(clapper.left.radius_bl, clapper.right.radius_bl), 5.0);
+  // But slowly: its quickest turn each way is under 20 deg/s (`turns`: 16.2 / 17.6), where
+  // swift, the follower's body, turns at 55-61 deg/s. The quickest is never slower, and never
+  // tighter, than the tightest of the same side.
+  const TurningReport swift = report("swift");
+  EXPECT_LT(std::max(std::fabs(sculler.quickest_left.yaw_deg_per_s), std::fabs(sculler.quickest_right.yaw_deg_per_s)),
+            20.0);
+  EXPECT_GT(std::min(swift.quickest_left.yaw_deg_per_s, -swift.quickest_right.yaw_deg_per_s), 40.0);
+  for (const TurningReport* r : {&sculler, &swift, &clapper}) {
+    EXPECT_GE(std::fabs(r->quickest_left.yaw_deg_per_s), std::fabs(r->left.yaw_deg_per_s));
+    EXPECT_GE(std::fabs(r->quickest_right.yaw_deg_per_s), std::fabs(r->right.yaw_deg_per_s));
+    EXPECT_GE(r->quickest_left.radius_bl, r->left.radius_bl);
+    EXPECT_GE(r->quickest_right.radius_bl, r->right.radius_bl);
+  }
 }
 
 }  // namespace

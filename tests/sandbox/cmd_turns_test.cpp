@@ -35,15 +35,23 @@ TEST(TurnsCommand, PrintsAndWritesTheTightestTurnsAndNamesBadInput) {
   const nlohmann::json j = nlohmann::json::parse(read_file(dir.file("t.json")));
   EXPECT_EQ(j["samples"], 8);
   bool any = false;
-  for (const char* side : {"left", "right"}) {
+  for (const char* side : {"left", "right", "quickest_left", "quickest_right"}) {
     if (j[side].is_null()) continue;
     any = true;
     const double r = j[side]["radius_bl"], v = j[side]["speed_bl_per_s"], w = j[side]["yaw_deg_per_s"];
     EXPECT_NEAR(r, v / (std::fabs(w) * 3.14159265358979323846 / 180.0), 1e-9 * r);
-    EXPECT_EQ(w > 0.0, std::string(side) == "left");
+    EXPECT_EQ(w > 0.0, std::string(side).find("left") != std::string::npos);
     EXPECT_EQ(j[side]["outputs"].size(), 7u);  // 3 N + 1 for the darter's 2 motors
   }
   EXPECT_TRUE(any);
+  // A side with a turn has a quickest one, never slower than its tightest.
+  for (const char* side : {"left", "right"}) {
+    const std::string quick = std::string("quickest_") + side;
+    EXPECT_EQ(j[side].is_null(), j[quick].is_null());
+    if (!j[side].is_null())
+      EXPECT_GE(std::fabs(j[quick]["yaw_deg_per_s"].get<double>()), std::fabs(j[side]["yaw_deg_per_s"].get<double>()));
+  }
+  EXPECT_NE(out.find("quickest"), std::string::npos) << out;
   EXPECT_EQ(turns(dir, darter + " --json /nonexistent/dir/t.json", &out, &err), 2);
   EXPECT_NE(err.find("/nonexistent/dir/t.json"), std::string::npos) << err;
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
