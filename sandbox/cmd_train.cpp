@@ -117,10 +117,11 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
     s.curriculum.paths = o.curriculum;
     s.curriculum.length_bl = o.curriculum_length;
     s.curriculum.ramp_generations = o.curriculum_ramp;
-    if (!layout_from_name(o.layout, &s.layout)) throw InputError("--layout: \"" + o.layout + "\" is not paper or bend");
+    if (!layout_from_name(o.layout, &s.layout))
+      throw InputError("--layout: \"" + o.layout + "\" is not paper, bend or preview");
     // Two hidden units per motor with bends: the top of the paper's N..2N, measured better than
     // N on the darter (docs/training.md).
-    if (o.hidden == 0 && s.layout == BrainLayout::Bend) s.hidden = 2 * plan.dof();
+    if (o.hidden == 0 && s.layout != BrainLayout::Paper) s.hidden = 2 * plan.dof();
     const std::string problem = validate_train_settings(s);
     if (!problem.empty()) throw InputError(problem);
     st = start_training(s, plan.dof());
@@ -219,13 +220,16 @@ Command add_train(CLI::App& root) {
   app->add_option("--curriculum-ramp", o->curriculum_ramp,
                   "Generations until the generated paths reach full difficulty (default 15)")
       ->check(CLI::Range(1, 1000000));
-  app->add_option("--layout", o->layout, "Network outputs: bend (the paper's plus a bend per motor, default) or paper")
-      ->check(CLI::IsMember({"paper", "bend"}));
+  app->add_option("--layout", o->layout,
+                  "Network outputs: bend (the paper's plus a bend per motor, default), paper, or preview (bend,\n"
+                  "and it also sees a point 2 body lengths further along the path: corners coming)")
+      ->check(CLI::IsMember({"paper", "bend", "preview"}));
   app->add_option("--population", o->population, "Networks per generation (default 120)")->check(CLI::Range(2, 100000));
   app->add_option("--generations", o->generations, "Generations in total (default 40)")->check(CLI::Range(1, 1000000));
   app->add_option("--steps", o->steps, "Simulation steps of 0.01 s per evaluation (default 4000)")
       ->check(CLI::Range(1, 10000000));
-  app->add_option("--hidden", o->hidden, "Hidden units (default 0: two per motor with --layout bend, one with paper)")
+  app->add_option("--hidden", o->hidden,
+                  "Hidden units (default 0: two per motor with --layout bend or preview, one with paper)")
       ->check(CLI::Range(0, 128));
   app->add_option("--heading-failure", o->heading_failure,
                   "Heading failure in training beyond this distance from the path, in body lengths (default 1.5)")

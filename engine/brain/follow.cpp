@@ -63,7 +63,14 @@ void PathFollower::start_cycle() {
   const glm::dvec3 target = steer_point_ ? *steer_point_ : tracker_.target().point.point;
   const glm::dvec3 t = to_local * (target - tracker_.com()) / bl;
   const double v3[3] = {v.x, v.y, v.z}, t3[3] = {t.x, t.y, t.z};
-  network_inputs(v3, t3, outputs_, inputs_);
+  double p3[3] = {t.x, t.y, t.z};  // steering to a point: the point is its own preview
+  if (brain_->shape().previews() && !steer_point_) {
+    const HeadingTarget& h = tracker_.target();
+    const glm::dvec3 p =
+        to_local * (point_at_arc(course_.path, h.point.arc + kPreviewArcBl * bl).point - tracker_.com()) / bl;
+    p3[0] = p.x, p3[1] = p.y, p3[2] = p.z;
+  }
+  network_inputs(v3, t3, brain_->shape().previews() ? p3 : nullptr, outputs_, inputs_);
   std::vector<double> out(outputs_.size());
   brain_->evaluate(inputs_.data(), out.data());
   outputs_ = std::move(out);

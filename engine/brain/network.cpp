@@ -10,11 +10,19 @@ namespace evo {
 
 double bipolar_sigmoid(double x) { return 2.0 / (1.0 + std::exp(-x)) - 1.0; }
 
-const char* layout_name(BrainLayout l) { return l == BrainLayout::Bend ? "bend" : "paper"; }
+const char* layout_name(BrainLayout l) {
+  switch (l) {
+    case BrainLayout::Bend: return "bend";
+    case BrainLayout::Preview: return "preview";
+    case BrainLayout::Paper: break;
+  }
+  return "paper";
+}
 
 bool layout_from_name(const std::string& name, BrainLayout* out) {
   if (name.empty() || name == "paper") *out = BrainLayout::Paper;
   else if (name == "bend") *out = BrainLayout::Bend;
+  else if (name == "preview") *out = BrainLayout::Preview;
   else return false;
   return true;
 }
@@ -46,11 +54,12 @@ void Network::evaluate(const double* in, double* out) const {
   }
 }
 
-void network_inputs(const double velocity_bl[3], const double target_bl[3], const std::vector<double>& previous_outputs,
-                    std::vector<double>& x) {
+void network_inputs(const double velocity_bl[3], const double target_bl[3], const double* preview_bl,
+                    const std::vector<double>& previous_outputs, std::vector<double>& x) {
   x.clear();
   x.insert(x.end(), velocity_bl, velocity_bl + 3);
   x.insert(x.end(), target_bl, target_bl + 3);
+  if (preview_bl) x.insert(x.end(), preview_bl, preview_bl + 3);
   x.insert(x.end(), previous_outputs.begin(), previous_outputs.end());
   x.push_back(1.0);
 }
@@ -77,12 +86,13 @@ std::string validate_brain(const BrainRecord& r, int dof) {
   if (r.hidden < 1 || r.hidden > kMaxHiddenUnits)
     return "hidden: " + std::to_string(r.hidden) + " is outside [1, " + std::to_string(kMaxHiddenUnits) + "]";
   BrainLayout layout;
-  if (!layout_from_name(r.layout, &layout)) return "layout: \"" + r.layout + "\" is not \"paper\" or \"bend\"";
+  if (!layout_from_name(r.layout, &layout))
+    return "layout: \"" + r.layout + "\" is not \"paper\", \"bend\" or \"preview\"";
   const NetworkShape shape{dof, r.hidden, layout};
   if (r.weights.size() != shape.weight_count())
     return "weights: " + std::to_string(r.weights.size()) + " values, " + std::to_string(dof) + " motors and " +
            std::to_string(r.hidden) + " hidden units need " + std::to_string(shape.weight_count()) +
-           (layout == BrainLayout::Bend ? " (layout bend)" : "");
+           (layout != BrainLayout::Paper ? std::string(" (layout ") + layout_name(layout) + ")" : "");
   for (size_t i = 0; i < r.weights.size(); ++i)
     if (!std::isfinite(r.weights[i]) || std::abs(r.weights[i]) > kMaxBrainWeight)
       return "weights[" + std::to_string(i) + "]: not a finite number within ±" + std::to_string(int(kMaxBrainWeight));

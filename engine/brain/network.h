@@ -23,6 +23,13 @@
 //                 holds its body bent to turn. The paper's s and p can only reshape a stroke
 //                 about the stage-1 centre; docs/training.md has what the bend output buys.
 //   The bend outputs are fed back like the others (I = 3N + 8 inputs).
+// Layout "preview" (BrainLayout::Preview), a further deviation: the bend layout plus 3 inputs
+//   after T - c: P - c, a point kPreviewArcBl body lengths further along the path than T, in
+//   the torso's frame and body lengths (I = 3N + 11). With T alone a brain sees a sharp corner
+//   only once T has passed it, too late for a body that turns no tighter than 1 BL: 11 of
+//   swift-follow's 16 heading failures on the course's generated paths came just after a
+//   corner of 88-117 degrees (docs/training.md, Seeing the corner coming). Steering to a point
+//   (brain/target_follower.h), P is that point.
 // Every output's zero means "as stage 1" (s = 1, no warp, the creature's own period D0), so
 // an all-zero chromosome swims exactly the stage-1 gait and training starts from it.
 //
@@ -49,17 +56,21 @@ inline constexpr double kMaxCyclePeriod = 1.2;    // s, Table 1
 double bipolar_sigmoid(double x);
 
 // Which outputs a brain has. The paper's is what every brain without a "layout" field has.
-enum class BrainLayout { Paper = 0, Bend = 1 };
-const char* layout_name(BrainLayout l);  // "paper", "bend"
+enum class BrainLayout { Paper = 0, Bend = 1, Preview = 2 };
+const char* layout_name(BrainLayout l);  // "paper", "bend", "preview"
 // "" (absent) and "paper" are Paper; false for an unknown name.
 bool layout_from_name(const std::string& name, BrainLayout* out);
+
+inline constexpr double kPreviewArcBl = 2.0;  // layout preview: P's arc beyond T, body lengths
 
 struct NetworkShape {
   int dof = 1;     // N
   int hidden = 1;  // H
   BrainLayout layout = BrainLayout::Paper;
-  int outputs() const { return 2 * dof + 1 + (layout == BrainLayout::Bend ? dof : 0); }
-  int inputs() const { return outputs() + 7; }
+  bool bends() const { return layout != BrainLayout::Paper; }
+  bool previews() const { return layout == BrainLayout::Preview; }
+  int outputs() const { return 2 * dof + 1 + (bends() ? dof : 0); }
+  int inputs() const { return outputs() + 7 + (previews() ? 3 : 0); }
   size_t weight_count() const;        // H·I + O(H+1); paper: H(2N+8) + (2N+1)(H+1)
   size_t paper_weight_count() const;  // (H+1)(4N+9)
 };
@@ -79,10 +90,10 @@ class Network {
   std::vector<double> weights_;
 };
 
-// Fills the input vector x (layout above) from scaled velocity, scaled target and the
-// previous outputs (2N + 1 values).
-void network_inputs(const double velocity_bl[3], const double target_bl[3], const std::vector<double>& previous_outputs,
-                    std::vector<double>& x);
+// Fills the input vector x (layout above) from scaled velocity, scaled target, the scaled
+// preview point (layout preview; null for the others) and the previous outputs.
+void network_inputs(const double velocity_bl[3], const double target_bl[3], const double* preview_bl,
+                    const std::vector<double>& previous_outputs, std::vector<double>& x);
 
 // What a cycle runs with, decoded from the outputs.
 struct CycleCommand {

@@ -100,7 +100,7 @@ TrainSettings settings_from(const Field& j) {
     if (j.find("curriculum_loose_heading_failure_bl"))
       s.curriculum.loose_heading_failure_bl = j["curriculum_loose_heading_failure_bl"].number(0.0, 1e3);
     if (const std::string name = j["layout"].string(); !layout_from_name(name, &s.layout))
-      j["layout"].fail(in_quotes(name) + " is not \"paper\" or \"bend\"");
+      j["layout"].fail(in_quotes(name) + " is not \"paper\", \"bend\" or \"preview\"");
   }
   return s;
 }

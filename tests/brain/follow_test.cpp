@@ -54,6 +54,41 @@ TEST(PathFollower, ABendOutputAddsAConstantPushToItsMotorsTarget) {
   EXPECT_GT(mean_angle_a - mean_angle_b, 0.2 * course.plan.parts[1].range[0]);
 }
 
+// The preview layout feeds, after T - c, the point kPreviewArcBl further along the path than T,
+// in the torso's frame and body lengths; on the s-curve it bends away from T's direction. A
+// zero brain of that layout still swims exactly the stage-1 gait.
+TEST(PathFollower, APreviewBrainSeesThePointTwoBodyLengthsBeyondTheTarget) {
+  const FollowCourse course = make_course(test::darter_plan(), test::preset("s-curve"), test::darter_sim());
+  const NetworkShape shape{course.dof, 2, BrainLayout::Preview};
+  const Network zero(shape, std::vector<double>(shape.weight_count(), 0.0));
+  PathFollower f(course, &zero, test::darter_params());
+  Swimmer stage1(course.plan, test::darter_sim());
+  int checked = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const int cycles = f.cycles();
+    const HeadingTarget target = f.target();
+    const glm::dvec3 com = f.tracker().com();
+    const glm::dmat3 to_local = glm::transpose(f.swimmer().part(course.torso).rotation);
+    ASSERT_TRUE(f.step());
+    stage1.drive_controllers();
+    ASSERT_TRUE(stage1.step());
+    if (f.cycles() == cycles) continue;  // the network ran at the start of this step
+    const double bl = course.body_length;
+    const glm::dvec3 p = to_local * (point_at_arc(course.path, target.point.arc + kPreviewArcBl * bl).point - com) / bl;
+    const glm::dvec3 t = to_local * (target.point.point - com) / bl;
+    const std::vector<double>& x = f.inputs();
+    ASSERT_EQ(x.size(), size_t(shape.inputs()));
+    EXPECT_NEAR(x[3], t.x, 1e-9);
+    EXPECT_NEAR(x[6], p.x, 1e-9);
+    EXPECT_NEAR(x[7], p.y, 1e-9);
+    EXPECT_NEAR(x[8], p.z, 1e-9);
+    EXPECT_GT(glm::length(p - t), 1.0);  // two body lengths of arc beyond T
+    ++checked;
+  }
+  EXPECT_GE(checked, 10);
+  EXPECT_NEAR(glm::length(f.swimmer().centre_of_mass() - stage1.centre_of_mass()), 0.0, 1e-9);
+}
+
 TEST(PathFollower, StartsOnThePathHeadingAlongIt) {
   const Path path = test::preset("s-curve");
   const FollowCourse course = make_course(test::darter_plan(), path, test::darter_sim());

@@ -36,7 +36,7 @@ TEST(Network, EvaluatesTheDocumentedLayout) {
   const Network net(shape, w);
   std::vector<double> x;
   const double v[3] = {0.5, -1, 2}, t[3] = {1, 0.25, -0.5};
-  network_inputs(v, t, {0.1, -0.2, 0.3}, x);
+  network_inputs(v, t, nullptr, {0.1, -0.2, 0.3}, x);
   ASSERT_EQ(x.size(), 10u);
   EXPECT_EQ(x[6], 0.1);
   EXPECT_EQ(x[9], 1.0);
@@ -119,7 +119,28 @@ TEST(Network, LayoutNamesAndTheRecordsLayoutField) {
   r.layout = "";
   EXPECT_EQ(validate_brain(r, 3), "weights: 64 values, 3 motors and 2 hidden units need 49");
   r.layout = "wide";
-  EXPECT_EQ(validate_brain(r, 3), "layout: \"wide\" is not \"paper\" or \"bend\"");
+  EXPECT_EQ(validate_brain(r, 3), "layout: \"wide\" is not \"paper\", \"bend\" or \"preview\"");
+  // The preview layout: the bend layout's outputs, 3 more inputs (P - c after T - c).
+  EXPECT_TRUE(layout_from_name("preview", &l));
+  EXPECT_EQ(l, BrainLayout::Preview);
+  EXPECT_STREQ(layout_name(l), "preview");
+  const NetworkShape preview{3, 2, BrainLayout::Preview}, bend{3, 2, BrainLayout::Bend};
+  EXPECT_EQ(preview.outputs(), bend.outputs());
+  EXPECT_EQ(preview.inputs(), bend.inputs() + 3);
+  EXPECT_EQ(preview.inputs(), 3 * 3 + 11);
+  r.layout = "preview";
+  EXPECT_EQ(validate_brain(r, 3), "weights: 64 values, 3 motors and 2 hidden units need 70 (layout preview)");
+  r.weights.assign(preview.weight_count(), 0.5);
+  EXPECT_EQ(network_from_record(r, 3, "c", 0).shape().layout, BrainLayout::Preview);
+  std::vector<double> x;
+  const double v[3] = {0.5, -1, 2}, t[3] = {1, 0.25, -0.5}, p[3] = {3, -2, 0.75};
+  network_inputs(v, t, p, std::vector<double>(size_t(preview.outputs()), 0.2), x);
+  ASSERT_EQ(x.size(), size_t(preview.inputs()));
+  EXPECT_EQ(x[5], -0.5);
+  EXPECT_EQ(x[6], 3.0);
+  EXPECT_EQ(x[8], 0.75);
+  EXPECT_EQ(x[9], 0.2);
+  EXPECT_EQ(x.back(), 1.0);
 }
 
 }  // namespace
