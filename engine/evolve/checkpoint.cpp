@@ -13,6 +13,7 @@
 #include "core/fnv.h"
 #include "core/json_fields.h"
 #include "core/json_parse.h"
+#include "evolve/settings_fields.h"
 #include "genome/creature_file.h"
 
 namespace evo {
@@ -26,110 +27,14 @@ constexpr const char* kFormat = "evoquarium-evolution-checkpoint";
 // Written with sorted keys (json), read in file order like every file (core/json_parse.h).
 using Field = JsonField<nlohmann::ordered_json>;
 
-json settings_json(const EvolutionSettings& s) {
-  const SimConfig& c = s.trial.sim;
-  json j{
-      {"population", s.population},
-      {"generations", s.generations},
-      {"seed", s.seed},
-      {"phase_offsets", s.phase_offsets},
-      {"steps", s.trial.steps},
-      {"k_a", s.trial.params.k_a},
-      {"k_b", s.trial.params.k_b},
-      {"cutoff_fraction", s.trial.cutoff_fraction},
-      {"cutoff_ratio", s.cutoff_ratio},
-      {"elite_fraction", s.selection.elite_fraction},
-      {"tournament_win", s.selection.tournament_win},
-      {"reproduction", s.selection.reproduction},
-      {"crossover", s.selection.crossover},
-      {"mutation_strength", s.selection.mutation_strength},
-      {"sim",
-       {{"dt", c.dt},
-        {"water_density", c.water_density},
-        {"physics", physics_name(c.physics)},
-        {"drag", drag_model_name(c.drag_model)},
-        {"max_joint_speed", c.max_joint_speed},
-        {"stepper", c.stepper == Stepper::Step ? "step" : "quickstep"},
-        {"quick_iterations", c.quick_iterations},
-        {"self_collision", c.self_collision},
-        {"max_speed", c.max_speed},
-        {"max_spin", c.max_spin},
-        {"max_distance", c.max_distance},
-        {"max_joint_separation", c.max_joint_separation}}},
-  };
-  // Written only when set, so paper-fitness checkpoints keep their bytes.
-  if (s.trial.params.in_body_lengths) j["fitness_in_body_lengths"] = true;
-  if (s.trial.params.max_cost_of_transport > 0.0) j["max_cost_of_transport"] = s.trial.params.max_cost_of_transport;
-  if (s.trial.steer.radius_bl > 0.0)
-    j["steer"] = {{"radius_bl", s.trial.steer.radius_bl},
-                  {"speed_bl", s.trial.steer.speed_bl},
-                  {"samples", s.trial.steer.samples},
-                  {"seconds", s.trial.steer.seconds},
-                  {"settle_seconds", s.trial.steer.settle_seconds}};
-  // Written only when not the default, so older steering checkpoints keep their bytes.
-  if (s.trial.steer.radius_bl > 0.0 && s.trial.steer.power != SteerTrial{}.power)
-    j["steer"]["power"] = s.trial.steer.power;
-  return j;
-}
+// Both by the one field table (evolve/settings_fields.h): a field cannot be written and not
+// read, or read with other bounds than validate_settings' (docs/formats.md).
+json settings_json(const EvolutionSettings& s) { return setting_fields_json<json>(evolution_fields(), s); }
 
 EvolutionSettings settings_from(const Field& j) {
   EvolutionSettings s;
-  s.population = j["population"].integer(2, 100000);
-  s.generations = j["generations"].integer(1, 1000000);
-  s.seed = j["seed"].unsigned_integer();
-  s.phase_offsets = j["phase_offsets"].boolean();
-  s.trial.steps = j["steps"].integer(1, 10000000);
-  s.trial.params.k_a = j["k_a"].number();
-  s.trial.params.k_b = j["k_b"].number();
-  if (const auto unit = j.find("fitness_in_body_lengths")) s.trial.params.in_body_lengths = unit->boolean();
-  // Absent: no cost budget (the paper's fitness).
-  if (const auto budget = j.find("max_cost_of_transport")) s.trial.params.max_cost_of_transport = budget->number();
-  // Absent: no steering term.
-  if (const auto steer = j.find("steer")) {
-    SteerTrial& t = s.trial.steer;
-    t.radius_bl = (*steer)["radius_bl"].number();
-    t.speed_bl = (*steer)["speed_bl"].number();
-    t.samples = (*steer)["samples"].integer(1, kMaxSteerSamples);
-    t.seconds = (*steer)["seconds"].number();
-    t.settle_seconds = (*steer)["settle_seconds"].number();
-    if (const auto power = steer->find("power")) t.power = power->number();  // absent: 0.5
-  }
-  s.trial.cutoff_fraction = j["cutoff_fraction"].number();
-  s.cutoff_ratio = j["cutoff_ratio"].number();
-  s.selection.elite_fraction = j["elite_fraction"].number();
-  s.selection.tournament_win = j["tournament_win"].number();
-  s.selection.reproduction = j["reproduction"].number();
-  s.selection.crossover = j["crossover"].number();
-  s.selection.mutation_strength = j["mutation_strength"].number();
-  const Field sim = j["sim"];
-  SimConfig& c = s.trial.sim;
-  c.dt = sim["dt"].number();
-  c.water_density = sim["water_density"].number();
-  // Absent in checkpoints written before the choices existed: those ran servo physics, the
-  // cross-flow model and 15 rad/s joints.
-  c.physics = Physics::Servo;
-  c.drag_model = DragModel::CrossFlow;
-  if (const auto physics = sim.find("physics")) {
-    const std::string name = physics->string();
-    if (!parse_physics(name, &c.physics)) physics->fail(in_quotes(name) + " is not \"muscle\" or \"servo\"");
-  }
-  if (const auto speed = sim.find("max_joint_speed")) c.max_joint_speed = speed->number();
-  if (const auto drag = sim.find("drag")) {
-    const std::string name = drag->string();
-    if (!parse_drag_model(name, &c.drag_model)) drag->fail(in_quotes(name) + " is not " + drag_model_choices());
-  }
-  const Field stepper = sim["stepper"];
-  const std::string name = stepper.string();
-  if (name == "step") c.stepper = Stepper::Step;
-  else if (name == "quickstep") c.stepper = Stepper::QuickStep;
-  else stepper.fail(in_quotes(name) + " is not \"step\" or \"quickstep\"");
-  c.quick_iterations = sim["quick_iterations"].integer(1, 10000);
-  c.self_collision = sim["self_collision"].boolean();
-  c.max_speed = sim["max_speed"].number();
-  c.max_spin = sim["max_spin"].number();
-  c.max_distance = sim["max_distance"].number();
-  c.max_joint_separation = sim["max_joint_separation"].number();
-  const std::string problem = validate_settings(s);  // "FIELD: what"
+  read_setting_fields(evolution_fields(), j, s);
+  const std::string problem = validate_settings(s);  // the rules that join fields: "FIELD: what"
   if (!problem.empty()) j.fail_member(problem);
   return s;
 }
@@ -149,15 +54,17 @@ json stats_json(const GenerationStats& g) {
 }
 
 GenerationStats stats_from(const Field& j) {
+  // Counts of a population and generation numbers within the settings' bounds.
+  const int most = int(evolution_field("population").bounds.hi);
   GenerationStats g;
-  g.generation = j["generation"].integer(0, 1000000);
+  g.generation = j["generation"].integer(0, int(evolution_field("generations").bounds.hi) - 1);
   g.best = j["best"].number();
   g.mean = j["mean"].number();
   g.min = j["min"].number();
-  g.blowups = j["blowups"].integer(0, 100000);
-  g.cutoffs = j["cutoffs"].integer(0, 100000);
-  g.evaluations = j["evaluations"].integer(0, 100000);
-  if (j.find("reused")) g.reused = j["reused"].integer(0, 100000);  // absent before score reuse
+  g.blowups = j["blowups"].integer(0, most);
+  g.cutoffs = j["cutoffs"].integer(0, most);
+  g.evaluations = j["evaluations"].integer(0, most);
+  if (j.find("reused")) g.reused = j["reused"].integer(0, most);  // absent before score reuse
   if (j.find("best_bl_per_s")) g.best_bl_per_s = j["best_bl_per_s"].number();
   g.evals_per_s = j["evals_per_s"].number();
   g.seconds = j["seconds"].number();

@@ -7,56 +7,31 @@
 #include <string>
 #include <unordered_map>
 
+#include "core/number_text.h"
 #include "evolve/score_reuse.h"
+#include "evolve/settings_fields.h"
 #include "genome/expand.h"
 
 namespace evo {
 
 namespace {
-bool in01(double x) { return x >= 0.0 && x <= 1.0; }
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 }  // namespace
 
 std::string validate_settings(const EvolutionSettings& s) {
-  auto bad = [](const char* field, const std::string& what) { return std::string(field) + ": " + what; };
-  if (s.population < 2 || s.population > 100000)
-    return bad("population", std::to_string(s.population) + " is outside [2, 100000]");
-  if (s.generations < 1 || s.generations > 1000000)
-    return bad("generations", std::to_string(s.generations) + " is outside [1, 1000000]");
-  if (s.trial.steps < 1 || s.trial.steps > 10000000)
-    return bad("steps", std::to_string(s.trial.steps) + " is outside [1, 10000000]");
-  if (!(s.trial.sim.dt > 0.0 && s.trial.sim.dt <= 0.1)) return bad("dt", "must be in (0, 0.1] s");
-  if (!in01(s.trial.cutoff_fraction)) return bad("cutoff_fraction", "must be in [0, 1]");
-  if (!(s.cutoff_ratio >= 0.0 && s.cutoff_ratio <= 1.0)) return bad("cutoff_ratio", "must be in [0, 1]");
-  if (!(std::isfinite(s.trial.params.k_a) && std::isfinite(s.trial.params.k_b)))
-    return bad("k_a", "fitness weights must be finite");
-  const double budget = s.trial.params.max_cost_of_transport;
-  if (!(budget >= 0.0 && budget <= 1000.0)) return bad("max_cost_of_transport", "must be in [0, 1000] (0: off)");
+  // Each field against its bounds (evolve/settings_fields.h), then the rules that join fields.
+  if (std::string problem = check_setting_fields(evolution_fields(), s); !problem.empty()) return problem;
   // Servo motors report no work, so a budget there would be silently ignored: refused instead.
-  if (budget > 0.0 && s.trial.sim.physics != Physics::Muscle)
-    return bad("max_cost_of_transport", "needs muscle physics (servo motors report no work)");
+  if (s.trial.params.max_cost_of_transport > 0.0 && s.trial.sim.physics != Physics::Muscle)
+    return "max_cost_of_transport: needs muscle physics (servo motors report no work)";
   const SteerTrial& steer = s.trial.steer;
-  if (!(steer.radius_bl >= 0.0 && steer.radius_bl <= kSteerCapBl))
-    return bad("steer.radius_bl", "must be in [0, " + std::to_string(int(kSteerCapBl)) + "] (0: off)");
-  if (!(steer.speed_bl > 0.0 && steer.speed_bl <= kMaxSteerSpeedBl))
-    return bad("steer.speed_bl", "must be in (0, " + std::to_string(int(kMaxSteerSpeedBl)) + "] BL/s");
-  if (!(steer.power > 0.0 && steer.power <= kMaxSteerPower))
-    return bad("steer.power", "must be in (0, " + std::to_string(int(kMaxSteerPower)) + "]");
-  if (steer.samples < 1 || steer.samples > kMaxSteerSamples)
-    return bad("steer.samples",
-               std::to_string(steer.samples) + " is outside [1, " + std::to_string(kMaxSteerSamples) + "]");
-  if (!(steer.settle_seconds >= 0.0 && steer.seconds >= steer.settle_seconds + 3 * kTurnSampleSeconds &&
-        steer.seconds <= 120.0))
-    return bad("steer.seconds", "must be at most 120 s and leave three samples after the settle time");
+  if (steer.seconds < steer.settle_seconds + 3 * kTurnSampleSeconds)
+    return "steer.seconds: must leave three samples after the settle time (steer.settle_seconds + " +
+           shortest_decimal(3 * kTurnSampleSeconds) + " s)";
   const SelectionSettings& q = s.selection;
-  if (!in01(q.elite_fraction)) return bad("elite_fraction", "must be in [0, 1]");
-  if (!in01(q.tournament_win)) return bad("tournament_win", "must be in [0, 1]");
-  if (!in01(q.reproduction) || !in01(q.crossover) || q.reproduction + q.crossover > 1.0)
-    return bad("reproduction", "reproduction and crossover shares must be in [0, 1] and sum to at most 1");
-  if (!(q.mutation_strength >= 0.0 && q.mutation_strength <= 100.0))
-    return bad("mutation_strength", "must be in [0, 100]");
+  if (q.reproduction + q.crossover > 1.0) return "reproduction: reproduction and crossover shares sum to more than 1";
   return "";
 }
 
