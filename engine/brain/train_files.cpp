@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "brain/network.h"
+#include "brain/train_settings_fields.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/fnv.h"
@@ -29,79 +30,13 @@ void fnv(uint64_t& h, const glm::dvec3& v) {
   for (int i = 0; i < 3; ++i) fnv(h, v[i]);
 }
 
-Json settings_json(const TrainSettings& s) {
-  const FollowParams& f = s.follow;
-  return Json{{"population", s.population},
-              {"generations", s.generations},
-              {"steps", s.steps},
-              {"seed", s.seed},
-              {"hidden", s.hidden},
-              {"alpha", s.alpha},
-              {"elite_fraction", s.elite_fraction},
-              {"tournament_win", s.tournament_win},
-              {"reproduction", s.reproduction},
-              {"max_crossover_points", s.max_crossover_points},
-              {"mutation_rate", s.mutation_rate},
-              {"mutation_sigma", s.mutation_sigma},
-              {"init_sigma", s.init_sigma},
-              {"dt", f.sim.dt},
-              {"lookahead_time", f.lookahead_time},
-              {"min_lookahead_bl", f.min_lookahead_bl},
-              {"heading_failure_bl", f.heading_failure_bl},
-              {"min_pace", f.min_pace},
-              {"k1", f.fitness.k1},
-              {"k2", f.fitness.k2},
-              {"k3", f.fitness.k3},
-              {"k4", f.fitness.k4},
-              {"heading_penalty", f.fitness.heading_penalty},
-              {"blowup_penalty", f.fitness.blowup_penalty},
-              {"curriculum_paths", s.curriculum.paths},
-              {"curriculum_length_bl", s.curriculum.length_bl},
-              {"curriculum_ramp", s.curriculum.ramp_generations},
-              {"curriculum_loose_heading_failure_bl", s.curriculum.loose_heading_failure_bl},
-              {"relative_fitness", f.fitness.relative},
-              {"layout", layout_name(s.layout)}};
-}
+// Both by the one field table (brain/train_settings_fields.h), the writer in its order: a field
+// cannot be written and not read, or read with other bounds than the validator's.
+Json settings_json(const TrainSettings& s) { return setting_fields_json<Json>(train_fields(), s); }
 
 TrainSettings settings_from(const Field& j) {
   TrainSettings s;
-  s.population = j["population"].integer(2, 100000);
-  s.generations = j["generations"].integer(1, 1000000);
-  s.steps = j["steps"].integer(1, 100000000);
-  s.seed = j["seed"].unsigned_integer();
-  s.hidden = j["hidden"].integer(0, kMaxHiddenUnits);
-  s.alpha = j["alpha"].number(0.0, 1.0);
-  s.elite_fraction = j["elite_fraction"].number(0.0, 1.0);
-  s.tournament_win = j["tournament_win"].number(0.0, 1.0);
-  s.reproduction = j["reproduction"].number(0.0, 1.0);
-  s.max_crossover_points = j["max_crossover_points"].integer(1, 1000000);
-  s.mutation_rate = j["mutation_rate"].number(0.0, 1.0);
-  s.mutation_sigma = j["mutation_sigma"].number(0.0, 100.0);
-  s.init_sigma = j["init_sigma"].number(0.0, 100.0);
-  FollowParams& f = s.follow;
-  f.sim.dt = j["dt"].number(1e-5, 1.0);
-  f.lookahead_time = j["lookahead_time"].number(0.0, 1e3);
-  f.min_lookahead_bl = j["min_lookahead_bl"].number(0.0, 1e3);
-  f.heading_failure_bl = j["heading_failure_bl"].number(0.0, 1e6);
-  f.fitness.k1 = j["k1"].number();
-  f.fitness.k2 = j["k2"].number();
-  f.fitness.k3 = j["k3"].number();
-  f.fitness.heading_penalty = j["heading_penalty"].number();
-  f.fitness.blowup_penalty = j["blowup_penalty"].number();
-  // Version 2 checkpoints have none of these: the paper's form.
-  if (j.find("k4")) f.fitness.k4 = j["k4"].number(0.0, 1000.0);
-  if (j.find("relative_fitness")) f.fitness.relative = j["relative_fitness"].boolean();
-  if (j.find("min_pace")) f.min_pace = j["min_pace"].number(0.0, 10.0);
-  if (j.find("curriculum_paths")) {
-    s.curriculum.paths = j["curriculum_paths"].integer(0, 64);
-    s.curriculum.length_bl = j["curriculum_length_bl"].number(2.0, 1000.0);
-    s.curriculum.ramp_generations = j["curriculum_ramp"].integer(1, 1000000);
-    // Older checkpoints have neither: no ramp, the fitness in metres.
-    if (j.find("curriculum_loose_heading_failure_bl"))
-      s.curriculum.loose_heading_failure_bl = j["curriculum_loose_heading_failure_bl"].number(0.0, 1e3);
-    if (const std::string name = j["layout"].string(); !layout_from_name(name, &s.layout))
-      j["layout"].fail(in_quotes(name) + " is not \"paper\", \"bend\" or \"preview\"");
-  }
+  read_setting_fields(train_fields(), j, s);
   return s;
 }
 
@@ -147,19 +82,21 @@ Json stats_json(const TrainGenerationStats& g) {
 }
 
 TrainGenerationStats stats_from(const Field& j) {
+  // Counts of a population and generation numbers within the settings' bounds.
+  const int most = int(train_field("population").bounds.hi);
   TrainGenerationStats g;
-  g.generation = j["generation"].integer(0, 1000000);
+  g.generation = j["generation"].integer(0, int(train_field("generations").bounds.hi) - 1);
   g.best = j["best"].number();
   g.mean = j["mean"].number();
   g.median = j["median"].number();
-  g.normal = j["normal"].integer(0, 100000);
-  g.heading_failures = j["heading_failures"].integer(0, 100000);
-  g.stayed = j["stayed"].integer(0, 100000);
-  g.blowups = j["blowups"].integer(0, 100000);
+  g.normal = j["normal"].integer(0, most);
+  g.heading_failures = j["heading_failures"].integer(0, most);
+  g.stayed = j["stayed"].integer(0, most);
+  g.blowups = j["blowups"].integer(0, most);
   g.check_time = j["check_time"].number();
   g.best_mean_distance_bl = j["best_mean_distance_bl"].number();
   g.best_progress = j["best_progress"].number(0.0, 1.0);
-  g.evaluations = j["evaluations"].integer(0, 100000);
+  g.evaluations = j["evaluations"].integer(0, most);
   return g;
 }
 
@@ -245,7 +182,7 @@ TrainState train_checkpoint_from_json_text(const std::string& text, const std::s
   doc.format_and_version(kFormat, 2, kBrainCheckpointVersion);
   TrainState st;
   st.settings = settings_from(doc["settings"]);
-  const std::string problem = validate_train_settings(st.settings);
+  const std::string problem = validate_train_fields(st.settings);
   // problem is "FIELD: what": the message reads "SOURCE: settings.FIELD: what".
   if (!problem.empty()) doc["settings"].fail_member(problem);
   if (hash) *hash = doc["course_hash"].unsigned_integer();

@@ -1,0 +1,175 @@
+// Stage 2's field table (brain/train_settings_fields.h) walked field by field: each bound is
+// accepted and the value just outside it refused, with one line naming the field, by
+// validate_train_fields and by the brain checkpoint's reader alike; every field survives a
+// checkpoint round trip; the checkpoint's settings keep the bytes of the hand-listed writer; and
+// the table is never looser than trainer.h's validate_train_settings.
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "brain/train_files.h"
+#include "brain/train_settings_fields.h"
+#include "core/error.h"
+
+namespace evo {
+namespace {
+
+using S = TrainSettings;
+using F = SettingField<S>;
+
+constexpr int kDof = 3;
+
+struct Edge {
+  double inside, outside;
+};
+Edge low_edge(const F& f) {
+  const Bounds& b = f.bounds;
+  if (f.kind == FieldKind::Integer) return {b.lo, b.lo - 1};
+  return b.lo_open ? Edge{std::nextafter(b.lo, b.hi), b.lo} : Edge{b.lo, std::nextafter(b.lo, -HUGE_VAL)};
+}
+Edge high_edge(const F& f) {
+  const Bounds& b = f.bounds;
+  if (f.kind == FieldKind::Integer) return {b.hi, b.hi + 1};
+  return b.hi_open ? Edge{std::nextafter(b.hi, b.lo), b.hi} : Edge{b.hi, std::nextafter(b.hi, HUGE_VAL)};
+}
+
+void set(const F& f, S& s, double v) {
+  if (f.kind == FieldKind::Integer) f.integer_at(s) = int(v);
+  else f.number_at(s) = v;
+}
+
+// A checkpoint of no generation yet, field `f` then set to `v` in its text.
+std::string checkpoint_with(const F& f, double v) {
+  nlohmann::ordered_json doc = nlohmann::ordered_json::parse(train_checkpoint_to_json_text(start_training(S{}, kDof), 7));
+  nlohmann::ordered_json& slot = doc["settings"][f.name];
+  if (f.kind == FieldKind::Integer) slot = static_cast<long long>(v);
+  else slot = v;
+  return doc.dump();
+}
+
+std::string read_problem(const std::string& text) {
+  try {
+    train_checkpoint_from_json_text(text, "c.json", nullptr);
+    return "";
+  } catch (const InputError& e) {
+    return e.what();
+  }
+}
+
+bool one_line(const std::string& m) { return m.find('\n') == std::string::npos; }
+
+TEST(TrainFields, EveryBoundIsAcceptedAndJustBeyondItRefusedByValidatorAndReader) {
+  int walked = 0;
+  for (const F& f : train_fields()) {
+    if (f.kind != FieldKind::Integer && f.kind != FieldKind::Number) continue;
+    if (!f.bounds.bounded()) {
+      for (double bad : {HUGE_VAL, std::nan("")}) {
+        S s;
+        f.number_at(s) = bad;
+        EXPECT_EQ(validate_train_fields(s).rfind(std::string(f.name) + ": must be a finite number", 0), 0u) << f.name;
+      }
+      continue;
+    }
+    ASSERT_TRUE(std::isfinite(f.bounds.lo) && std::isfinite(f.bounds.hi)) << f.name;
+    for (const Edge& e : {low_edge(f), high_edge(f)}) {
+      S s;
+      set(f, s, e.inside);
+      EXPECT_EQ(validate_train_fields(s), "") << f.name << " = " << e.inside;
+      // The trainer's own checks are never stricter than the table (it allows what the table does).
+      EXPECT_EQ(validate_train_settings(s), "") << f.name << " = " << e.inside;
+      EXPECT_EQ(read_problem(checkpoint_with(f, e.inside)), "") << f.name << " = " << e.inside;
+
+      set(f, s, e.outside);
+      const std::string refused = validate_train_fields(s);
+      EXPECT_EQ(refused.rfind(std::string(f.name) + ": ", 0), 0u) << refused;
+      EXPECT_NE(refused.find(" is outside " + f.bounds.text()), std::string::npos) << refused;
+      EXPECT_TRUE(one_line(refused)) << refused;
+      const std::string unread = read_problem(checkpoint_with(f, e.outside));
+      EXPECT_EQ(unread.rfind("c.json: settings." + std::string(f.name) + ": ", 0), 0u) << unread;
+      EXPECT_NE(unread.find(" is outside " + f.bounds.text()), std::string::npos) << unread;
+      EXPECT_TRUE(one_line(unread)) << unread;
+    }
+    ++walked;
+  }
+  EXPECT_GE(walked, 24);  // population ... curriculum_loose_heading_failure_bl
+}
+
+TEST(TrainFields, EveryFieldSurvivesTheCheckpoint) {
+  S s;
+  for (const F& f : train_fields()) {
+    switch (f.kind) {
+      case FieldKind::Integer: f.integer_at(s) = int(f.bounds.lo + std::floor(0.37 * (f.bounds.hi - f.bounds.lo)));
+        break;
+      case FieldKind::Number:
+        f.number_at(s) = f.bounds.bounded() ? f.bounds.lo + 0.37 * (f.bounds.hi - f.bounds.lo) : 1.25;
+        break;
+      case FieldKind::Unsigned: f.unsigned_at(s) = std::numeric_limits<uint64_t>::max() - 7; break;
+      case FieldKind::Boolean: f.boolean_at(s) = !f.boolean_at(s); break;
+      case FieldKind::Choice: break;
+    }
+  }
+  s.layout = BrainLayout::Bend;
+  ASSERT_EQ(validate_train_fields(s), "");
+  TrainState st = start_training(s, kDof);
+  st.check_time = 1.0;  // the run's own t_c(0) would be α T of 18 hours
+  const S back = train_checkpoint_from_json_text(train_checkpoint_to_json_text(st, 7), "c.json", nullptr).settings;
+  S& b = const_cast<S&>(back);
+  for (const F& f : train_fields()) {
+    switch (f.kind) {
+      case FieldKind::Integer: EXPECT_EQ(f.integer_at(b), f.integer_at(s)) << f.name; break;
+      case FieldKind::Number: EXPECT_EQ(f.number_at(b), f.number_at(s)) << f.name; break;
+      case FieldKind::Unsigned: EXPECT_EQ(f.unsigned_at(b), f.unsigned_at(s)) << f.name; break;
+      case FieldKind::Boolean: EXPECT_EQ(f.boolean_at(b), f.boolean_at(s)) << f.name; break;
+      case FieldKind::Choice: EXPECT_STREQ(f.choice_name(b), f.choice_name(s)) << f.name; break;
+    }
+  }
+}
+
+// The settings part of a brain checkpoint's text.
+std::string settings_text(const S& s) {
+  const std::string t = train_checkpoint_to_json_text(start_training(s, kDof), 7);
+  const size_t from = t.find("\"settings\":{");
+  return t.substr(from, t.find('}', from) + 1 - from);
+}
+
+// Written by the hand-listed writer the table replaced (evoquarium train --population 2
+// --generations 1 --steps 10 with --curriculum 0 --path ..., then with the curriculum and --k4 2
+// --min-pace 0.3 --heading-failure-start 3 --fitness relative): the same bytes, in the same order.
+TEST(TrainFields, TheCheckpointKeepsItsBytes) {
+  S s;
+  s.population = 2;
+  s.generations = 1;
+  s.steps = 10;
+  s.hidden = 4;
+  s.follow.fitness.k4 = 1.5;
+  s.layout = BrainLayout::Bend;
+  EXPECT_EQ(settings_text(s), R"("settings":{"population":2,"generations":1,"steps":10,"seed":1,"hidden":4,"alpha":0.25,"elite_fraction":0.2,"tournament_win":0.9,"reproduction":0.4,"max_crossover_points":4,"mutation_rate":0.1,"mutation_sigma":0.2,"init_sigma":0.1,"dt":0.01,"lookahead_time":1.0,"min_lookahead_bl":1.0,"heading_failure_bl":1.5,"min_pace":0.0,"k1":0.1,"k2":2.0,"k3":1.0,"k4":1.5,"heading_penalty":10000.0,"blowup_penalty":100000.0,"curriculum_paths":0,"curriculum_length_bl":10.0,"curriculum_ramp":15,"curriculum_loose_heading_failure_bl":0.0,"relative_fitness":false,"layout":"bend"})");
+  s.curriculum.paths = 3;
+  s.follow.fitness.k4 = 2.0;
+  s.follow.min_pace = 0.3;
+  s.curriculum.loose_heading_failure_bl = 3.0;
+  s.follow.fitness.relative = true;
+  EXPECT_EQ(settings_text(s), R"("settings":{"population":2,"generations":1,"steps":10,"seed":1,"hidden":4,"alpha":0.25,"elite_fraction":0.2,"tournament_win":0.9,"reproduction":0.4,"max_crossover_points":4,"mutation_rate":0.1,"mutation_sigma":0.2,"init_sigma":0.1,"dt":0.01,"lookahead_time":1.0,"min_lookahead_bl":1.0,"heading_failure_bl":1.5,"min_pace":0.3,"k1":0.1,"k2":2.0,"k3":1.0,"k4":2.0,"heading_penalty":10000.0,"blowup_penalty":100000.0,"curriculum_paths":3,"curriculum_length_bl":10.0,"curriculum_ramp":15,"curriculum_loose_heading_failure_bl":3.0,"relative_fitness":true,"layout":"bend"})");
+}
+
+TEST(TrainFields, AVersionTwoCheckpointReadsAsThePapersForm) {
+  // Version 2 had no k4, min_pace, relative fitness or curriculum: all absent, the defaults.
+  nlohmann::ordered_json doc = nlohmann::ordered_json::parse(train_checkpoint_to_json_text(start_training(S{}, kDof), 7));
+  for (const char* later : {"k4", "min_pace", "relative_fitness", "curriculum_paths", "curriculum_length_bl",
+                            "curriculum_ramp", "curriculum_loose_heading_failure_bl", "layout"})
+    doc["settings"].erase(later);
+  doc["version"] = 2;
+  const S s = train_checkpoint_from_json_text(doc.dump(), "c.json", nullptr).settings;
+  EXPECT_EQ(s.follow.fitness.k4, 0.0);
+  EXPECT_EQ(s.curriculum.paths, 0);
+  EXPECT_EQ(s.layout, BrainLayout::Paper);
+  // With curriculum_paths present, its companions are required.
+  doc["settings"]["curriculum_paths"] = 3;
+  EXPECT_EQ(read_problem(doc.dump()), "c.json: settings.curriculum_length_bl: missing");
+}
+
+}  // namespace
+}  // namespace evo
