@@ -151,7 +151,7 @@ evq_tests(brain   DEPS evq_brain)
 evq_tests(export  DEPS evq_export)
 evq_tests(scene   DEPS evq_scene)
 evq_tests(app     DEPS evq_app)
-evq_tests(sandbox DEPS evq_genome)  # the command line, run as a program
+evq_tests(sandbox DEPS evq_brain)  # the command line, run as a program (and the field tables it checks by)
 evq_tests(video   DEPS evq_video)
 if(EVQ_GUI)
   evq_tests(render DEPS evq_render)

@@ -8,6 +8,7 @@
 
 #include "brain/curriculum.h"
 #include "brain/torso.h"
+#include "brain/train_settings_fields.h"
 #include "commands.h"
 #include "core/error.h"
 #include "genome/creature_file.h"
@@ -60,9 +61,12 @@ Command add_curriculum(CLI::App& root) {
   app->add_option("--seed", o->seed, "Run seed (default 1)");
   app->add_option("--generation", o->generation, "Generation (default 0)")->check(CLI::Range(0, 1000000));
   app->add_option("--paths", o->paths, "How many paths (default 3)")->check(CLI::Range(1, 1000));
+  // The bounds `train` gives the same settings (brain/train_settings_fields.h).
   app->add_option("--length", o->length, "Length of each path in body lengths (default 10)")
-      ->check(finite_range(2.0, 1000.0));
-  app->add_option("--ramp", o->ramp, "Generations to full difficulty (default 15)")->check(CLI::Range(1, 1000000));
+      ->check(in_bounds(train_field("curriculum_length_bl").bounds));
+  const Bounds ramp = train_field("curriculum_ramp").bounds;
+  app->add_option("--ramp", o->ramp, "Generations to full difficulty (default 15)")
+      ->check(CLI::Range(int(ramp.lo), int(ramp.hi)));
   app->add_option("--difficulty", o->difficulty, "Difficulty 0-1 (default: the generation's)")
       ->check(finite_range(0.0, 1.0));
   app->add_option("--out", o->out, "Output directory")->required();

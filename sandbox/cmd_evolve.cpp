@@ -9,12 +9,14 @@
 #include "commands.h"
 #include "core/error.h"
 #include "core/number_text.h"
+#include "core/thread_pool.h"
 #include "distributed.h"
 #include "evolve/checkpoint.h"
 #include "evolve/evaluator.h"
 #include "evolve/evolution.h"
 #include "evolve/evolve_run.h"
 #include "evolve/selection.h"
+#include "evolve/settings_fields.h"
 #include "evolve/swim_fitness.h"
 #include "genome/expand.h"
 
@@ -170,16 +172,18 @@ Command add_evolve(CLI::App& root) {
       "and DIR/checkpoint.json (after every generation; --resume continues from it exactly).\n"
       "The defaults (100 creatures, 50 generations, 1000 steps) take a few minutes on a 2-core\n"
       "machine; the paper's scale is --population 300..500 --steps 1000..2000 (50-300 generations).");
-  app->add_option("--population", o->population, "Creatures per generation (default 100; paper 300-500)")
-      ->check(CLI::Range(2, 100000));
-  app->add_option("--generations", o->generations, "Generations to run in total (default 50; paper 50-300)")
-      ->check(CLI::Range(1, 1000000));
-  app->add_option("--steps", o->steps, "Simulation steps of 0.01 s per evaluation (default 1000; paper 1000-2000)")
-      ->check(CLI::Range(1, 10000000));
-  app->add_option("--seed", o->seed, "Run seed: the same seed gives the same run on any thread count (default 1)");
+  // The settings' options are named and range-checked by evolve/settings_fields.h.
+  add_field_option(app, evolution_field("population"), o->population,
+                   "Creatures per generation (default 100; paper 300-500)");
+  add_field_option(app, evolution_field("generations"), o->generations,
+                   "Generations to run in total (default 50; paper 50-300)");
+  add_field_option(app, evolution_field("steps"), o->steps,
+                   "Simulation steps of 0.01 s per evaluation (default 1000; paper 1000-2000)");
+  add_field_option(app, evolution_field("seed"), o->seed,
+                   "Run seed: the same seed gives the same run on any thread count (default 1)");
   app->add_option("--threads", o->threads,
                   "Evaluation threads (default 0: every core it may use; under mpirun, of each rank)")
-      ->check(CLI::Range(0, 1024));
+      ->check(CLI::Range(0, kMaxThreads));
   app->add_flag("--phase-offsets", o->phase_offsets,
                 "Evolve a phase shift per motor (paper §9) and a wave gene per recursive node\n"
                 "(each further copy runs later, so tails can carry a travelling wave); default off");
@@ -187,29 +191,25 @@ Command add_evolve(CLI::App& root) {
                   "Distances in the fitness: metres (the paper's) or body-lengths (f divided by the body\n"
                   "length: rewards speed for the size, the BL/s the reports give; docs/stage1.md)")
       ->check(CLI::IsMember({"metres", "body-lengths"}));
-  app->add_option("--max-cost-of-transport", o->max_cost_of_transport,
-                  "Cost-of-transport budget C (not the paper's): the fitness times min(1, C / CoT), CoT the\n"
-                  "muscles' positive work / (m g distance) as `swim --json` reports it, so evolution breeds the\n"
-                  "farthest swimmer within the budget (docs/stage1.md, Cost budget). Muscle physics only;\n"
-                  "default 0: off")
-      ->check(finite_range(0.0, 1000.0));
-  app->add_option("--steer-radius", o->steer.radius_bl,
-                  "Steering aim R in body lengths (not the paper's): each creature that swims the whole trial\n"
-                  "also swims under a few fixed held commands (bends, amplitude scales: what a stage-2 brain\n"
-                  "outputs) and its fitness is multiplied by how tightly and fast it turns its worse way (below),\n"
-                  "so stage 1 breeds bodies a brain can steer (docs/stage1.md, Steering). Costs about\n"
-                  "samples x 6 s of simulation more per creature; default 0: off")
-      ->check(finite_range(0.0, kSteerCapBl));
-  app->add_option("--steer-speed", o->steer.speed_bl,
-                  "The steering aim's speed V, BL/s: a turn scores min(1, R / radius) x min(1, speed / V)\n"
-                  "and the factor is the worse side's best score to the --steer-power (default 1)")
-      ->check(finite_range(0.001, kMaxSteerSpeedBl));
-  app->add_option("--steer-power", o->steer.power,
-                  "The steering factor's exponent: 0.5 (default, sqrt) lets straight speed still count;\n"
-                  "1 weighs a turn twice as fast like a body twice as fast")
-      ->check(finite_range(0.01, kMaxSteerPower));
-  app->add_option("--steer-samples", o->steer.samples, "Held commands each steering probe tries (default 6)")
-      ->check(CLI::Range(1, kMaxSteerSamples));
+  add_field_option(app, evolution_field("max_cost_of_transport"), o->max_cost_of_transport,
+                   "Cost-of-transport budget C (not the paper's): the fitness times min(1, C / CoT), CoT the\n"
+                   "muscles' positive work / (m g distance) as `swim --json` reports it, so evolution breeds the\n"
+                   "farthest swimmer within the budget (docs/stage1.md, Cost budget). Muscle physics only;\n"
+                   "default 0: off");
+  add_field_option(app, evolution_field("steer.radius_bl"), o->steer.radius_bl,
+                   "Steering aim R in body lengths (not the paper's): each creature that swims the whole trial\n"
+                   "also swims under a few fixed held commands (bends, amplitude scales: what a stage-2 brain\n"
+                   "outputs) and its fitness is multiplied by how tightly and fast it turns its worse way (below),\n"
+                   "so stage 1 breeds bodies a brain can steer (docs/stage1.md, Steering). Costs about\n"
+                   "samples x 6 s of simulation more per creature; default 0: off");
+  add_field_option(app, evolution_field("steer.speed_bl"), o->steer.speed_bl,
+                   "The steering aim's speed V, BL/s: a turn scores min(1, R / radius) x min(1, speed / V)\n"
+                   "and the factor is the worse side's best score to the --steer-power (default 1)");
+  add_field_option(app, evolution_field("steer.power"), o->steer.power,
+                   "The steering factor's exponent: 0.5 (default, sqrt) lets straight speed still count;\n"
+                   "1 weighs a turn twice as fast like a body twice as fast");
+  add_field_option(app, evolution_field("steer.samples"), o->steer.samples,
+                   "Held commands each steering probe tries (default 6)");
   add_drag_option(app, o->drag);
   app->add_option("--out", o->out, "Output directory")->required();
   app->add_flag("--resume", o->resume, "Continue the run saved in DIR/checkpoint.json");

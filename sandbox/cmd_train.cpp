@@ -12,8 +12,10 @@
 #include "brain/path.h"
 #include "brain/train_files.h"
 #include "brain/train_run.h"
+#include "brain/train_settings_fields.h"
 #include "commands.h"
 #include "core/error.h"
+#include "core/thread_pool.h"
 #include "distributed.h"
 #include "genome/creature_file.h"
 #include "genome/expand.h"
@@ -122,7 +124,7 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
     // Two hidden units per motor with bends: the top of the paper's N..2N, measured better than
     // N on the darter (docs/training.md).
     if (o.hidden == 0 && s.layout != BrainLayout::Paper) s.hidden = 2 * plan.dof();
-    const std::string problem = validate_train_settings(s);
+    const std::string problem = validate_train_fields(s);
     if (!problem.empty()) throw InputError(problem);
     st = start_training(s, plan.dof());
   }
@@ -210,62 +212,56 @@ Command add_train(CLI::App& root) {
       "--curriculum 0 --layout paper --k4 0 --path FILE is the paper's form.");
   app->add_option("--creature", o->creature, "Stage-1 creature file (.creature.json)")->required();
   app->add_option("--path", o->path, "Training path (.path.json), with --curriculum 0 (the paper's form)");
-  app->add_option("--curriculum", o->curriculum,
-                  "Generated training paths per generation, new every generation, from the seed (default 3; "
-                  "0: train on --path alone, as the paper)")
-      ->check(CLI::Range(0, 64));
-  app->add_option("--curriculum-length", o->curriculum_length,
-                  "Length of each generated path in body lengths (default 10)")
-      ->check(finite_range(2.0, 1000.0));
-  app->add_option("--curriculum-ramp", o->curriculum_ramp,
-                  "Generations until the generated paths reach full difficulty (default 15)")
-      ->check(CLI::Range(1, 1000000));
+  // The settings' options are named and range-checked by brain/train_settings_fields.h.
+  add_field_option(app, train_field("curriculum_paths"), o->curriculum,
+                   "Generated training paths per generation, new every generation, from the seed (default 3; "
+                   "0: train on --path alone, as the paper)");
+  add_field_option(app, train_field("curriculum_length_bl"), o->curriculum_length,
+                   "Length of each generated path in body lengths (default 10)");
+  add_field_option(app, train_field("curriculum_ramp"), o->curriculum_ramp,
+                   "Generations until the generated paths reach full difficulty (default 15)");
   app->add_option("--layout", o->layout,
                   "Network outputs: bend (the paper's plus a bend per motor, default), paper, or preview (bend,\n"
                   "and it also sees a point 2 body lengths further along the path: corners coming)")
       ->check(CLI::IsMember({"paper", "bend", "preview"}));
-  app->add_option("--population", o->population, "Networks per generation (default 120)")->check(CLI::Range(2, 100000));
-  app->add_option("--generations", o->generations, "Generations in total (default 40)")->check(CLI::Range(1, 1000000));
-  app->add_option("--steps", o->steps, "Simulation steps of 0.01 s per evaluation (default 4000)")
-      ->check(CLI::Range(1, 10000000));
-  app->add_option("--hidden", o->hidden,
-                  "Hidden units (default 0: two per motor with --layout bend or preview, one with paper)")
-      ->check(CLI::Range(0, 128));
-  app->add_option("--heading-failure", o->heading_failure,
-                  "Heading failure in training beyond this distance from the path, in body lengths (default 1.5)")
-      ->check(finite_range(0.1, 100.0));
-  app->add_option("--heading-failure-start", o->heading_failure_start,
+  add_field_option(app, train_field("population"), o->population, "Networks per generation (default 120)");
+  add_field_option(app, train_field("generations"), o->generations, "Generations in total (default 40)");
+  add_field_option(app, train_field("steps"), o->steps, "Simulation steps of 0.01 s per evaluation (default 4000)");
+  add_field_option(app, train_field("hidden"), o->hidden,
+                   "Hidden units (default 0: two per motor with --layout bend or preview, one with paper)");
+  add_field_option(app, train_field("heading_failure_bl"), o->heading_failure,
+                   "Heading failure in training beyond this distance from the path, in body lengths (default 1.5)");
+  // 0 (no ramp) or from 0.1 up: the table's bounds with validate_curriculum's gap.
+  const SettingField<TrainSettings>& start = train_field("curriculum_loose_heading_failure_bl");
+  app->add_option(start.option, o->heading_failure_start,
                   "With a curriculum: the heading-failure distance of generation 0, in body lengths, tightening\n"
                   "to --heading-failure as the paths reach full difficulty (default 0: no ramp)")
-      ->check(CLI::Range(0.0, 0.0) | finite_range(0.1, 1000.0));
+      ->check(CLI::Range(0.0, 0.0) | in_bounds(closed(0.1, start.bounds.hi)));
   app->add_option("--fitness", o->fitness_units,
                   "Units of the fitness terms: metres (the paper's: k1 per m, k2 per m/s) or relative (distance in\n"
                   "body lengths, speed as a share of the creature's straight-line speed; docs/training.md)")
       ->check(CLI::IsMember({"metres", "relative"}));
-  app->add_option("--min-pace", o->min_pace,
-                  "A training run that falls 1.5 body lengths behind this share of the straight-line speed fails\n"
-                  "like one that strays (default 0: off)")
-      ->check(finite_range(0.0, 10.0));
-  app->add_option("--init-sigma", o->init_sigma,
-                  "Deviation of generation 0's weights (default 0.1: near the stage-1 gait)")
-      ->check(finite_range(0.0, 100.0));
-  app->add_option("--mutation-sigma", o->mutation_sigma, "Deviation of a weight's mutation (default 0.2)")
-      ->check(finite_range(0.0, 100.0));
-  app->add_option("--k1", o->fitness.k1, "Fitness weight of the distance to the path, per m (default 0.1, the paper's)")
-      ->check(finite_range(0.0, 1000.0));
-  app->add_option("--k2", o->fitness.k2, "Fitness weight of the speed along the path, per m/s (default 2, the paper's)")
-      ->check(finite_range(0.0, 1000.0));
-  app->add_option("--k3", o->fitness.k3,
-                  "Fitness weight of the acceleration towards the target, per m/s^2 (default 1, the paper's)")
-      ->check(finite_range(0.0, 1000.0));
-  app->add_option("--k4", o->fitness.k4,
-                  "Fitness weight of the speed along the path times the distance from it in body lengths (up to 1):\n"
-                  "with k4 = k2 speed counts fully at the path and not at all 1 BL off (default 1.5; 0 the paper's)")
-      ->check(finite_range(0.0, 1000.0));
-  app->add_option("--seed", o->seed, "Run seed: the same seed gives the same run on any thread count (default 1)");
+  add_field_option(app, train_field("min_pace"), o->min_pace,
+                   "A training run that falls 1.5 body lengths behind this share of the straight-line speed fails\n"
+                   "like one that strays (default 0: off)");
+  add_field_option(app, train_field("init_sigma"), o->init_sigma,
+                   "Deviation of generation 0's weights (default 0.1: near the stage-1 gait)");
+  add_field_option(app, train_field("mutation_sigma"), o->mutation_sigma,
+                   "Deviation of a weight's mutation (default 0.2)");
+  add_field_option(app, train_field("k1"), o->fitness.k1,
+                   "Fitness weight of the distance to the path, per m (default 0.1, the paper's)");
+  add_field_option(app, train_field("k2"), o->fitness.k2,
+                   "Fitness weight of the speed along the path, per m/s (default 2, the paper's)");
+  add_field_option(app, train_field("k3"), o->fitness.k3,
+                   "Fitness weight of the acceleration towards the target, per m/s^2 (default 1, the paper's)");
+  add_field_option(app, train_field("k4"), o->fitness.k4,
+                   "Fitness weight of the speed along the path times the distance from it in body lengths (up to 1):\n"
+                   "with k4 = k2 speed counts fully at the path and not at all 1 BL off (default 1.5; 0 the paper's)");
+  add_field_option(app, train_field("seed"), o->seed,
+                   "Run seed: the same seed gives the same run on any thread count (default 1)");
   app->add_option("--threads", o->threads,
                   "Evaluation threads (default 0: every core it may use; under mpirun, of each rank)")
-      ->check(CLI::Range(0, 1024));
+      ->check(CLI::Range(0, kMaxThreads));
   app->add_option("--brain-name", o->brain_name, "Name of the brain in the output creature (default \"follow\")");
   app->add_option("--out", o->out, "Output directory")->required();
   app->add_flag("--resume", o->resume, "Continue the run saved in DIR/checkpoint.json");

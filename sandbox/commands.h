@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/settings_table.h"
 #include "genome/creature.h"
 #include "sim/swimmer.h"
 
@@ -55,6 +56,30 @@ inline CLI::Validator finite_range(double lo, double hi) {
         return why.str();
       },
       description.str());
+}
+
+// A real number within `b` (an open end refused, NaN and infinities too): "Value 0 not in range
+// (0, 100]", the interval as the engine's messages write it.
+inline CLI::Validator in_bounds(const Bounds& b) {
+  return CLI::Validator(
+      [b](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (end == text.c_str() || *end != '\0') return {};
+        if (b.contains(v)) return {};
+        return "Value " + text + " not in range " + b.text();
+      },
+      "FLOAT in " + b.text());
+}
+
+// The option that sets settings field `f` (core/settings_table.h), named and range-checked as the
+// table says, so the command line refuses exactly what the engine refuses.
+template <class S, class T>
+CLI::Option* add_field_option(CLI::App* app, const SettingField<S>& f, T& value, const std::string& help) {
+  CLI::Option* option = app->add_option(f.option, value, help);
+  if (f.kind == FieldKind::Integer) option->check(CLI::Range(int(f.bounds.lo), int(f.bounds.hi)));
+  if (f.kind == FieldKind::Number) option->check(in_bounds(f.bounds));
+  return option;
 }
 
 // With --resume the checkpoint's settings rule: an option given again must agree with the saved

@@ -13,6 +13,9 @@
 
 namespace evo {
 
+// The most threads a run may be given (--threads, the GUI's field); 0 means every core.
+inline constexpr int kMaxThreads = 1024;
+
 class ThreadPool {
  public:
   // threads <= 0 means default_threads(): the cores this process may run on. `on_thread_start`
