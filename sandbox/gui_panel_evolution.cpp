@@ -8,10 +8,13 @@
 #include <filesystem>
 #include <string>
 
+#include "brain/train_settings_fields.h"
 #include "core/error.h"
 #include "core/progress.h"
+#include "core/thread_pool.h"
 #include "evolve/checkpoint.h"
 #include "evolve/evolution.h"
+#include "evolve/settings_fields.h"
 #include "gui_app.h"
 #include "gui_plot.h"
 #include "gui_script.h"
@@ -61,10 +64,10 @@ void run_fields(int* population, int* threads, int* generations, uint64_t* seed,
   ImGui::InputInt("population", population, 10);
   ImGui::SameLine(kColumn);
   ImGui::InputInt("threads", threads, 1);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Evaluation threads; 0 = every core.");
   ImGui::InputInt("generations", generations, 5);
   ImGui::SameLine(kColumn);
-  int v = int(*seed);
-  if (ImGui::InputInt("seed", &v)) *seed = uint64_t(std::max(v, 0));
+  ImGui::InputScalar("seed", ImGuiDataType_U64, seed);  // every seed the engine takes
   ImGui::InputInt("steps", steps, 100);
   ImGui::SameLine(kColumn);
 }
@@ -101,7 +104,7 @@ void cost_budget_field(EvolutionSettings& s) {
   ImGui::InputDouble("max CoT", budget, 0.0, 0.0, "%.2f");
   probe("Evolution/max CoT");
   ImGui::EndDisabled();
-  *budget = std::clamp(std::isfinite(*budget) ? *budget : 0.0, 0.0, 1000.0);
+  evolution_field("max_cost_of_transport").clamp(s);
   if (!ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) return;
   if (servo) {
     ImGui::SetTooltip(
@@ -222,10 +225,9 @@ void stage1(App& app) {
         "On by default (see phase genes).");
   ImGui::PopItemWidth();
   ImGui::EndDisabled();
-  s.population = std::clamp(s.population, 2, 5000);
-  s.generations = std::clamp(s.generations, 1, 10000);
-  s.trial.steps = std::clamp(s.trial.steps, 10, 20000);
-  app.threads = std::clamp(app.threads, 1, 64);
+  // The engine's bounds (evolve/settings_fields.h): nothing it accepts is rewritten here.
+  for (const char* field : {"population", "generations", "steps"}) evolution_field(field).clamp(s);
+  app.threads = std::clamp(app.threads, 0, kMaxThreads);
 
   const std::string problem = validate_settings(s);
   run_buttons(
@@ -295,14 +297,13 @@ void stage2(App& app) {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Hidden units; 0 = the body's degrees of freedom.");
   ImGui::PopItemWidth();
   ImGui::EndDisabled();
-  s.population = std::clamp(s.population, 2, 5000);
-  s.generations = std::clamp(s.generations, 1, 10000);
-  s.steps = std::clamp(s.steps, 10, 20000);
-  s.hidden = std::clamp(s.hidden, 0, kMaxHiddenUnits);
+  // The engine's bounds (brain/train_settings_fields.h), as in stage 1.
+  for (const char* field : {"population", "generations", "steps", "hidden"}) train_field(field).clamp(s);
+  app.threads = std::clamp(app.threads, 0, kMaxThreads);
 
   const bool has_path = current_path(app).has_value();
   run_buttons(
-      status, app.has_creature && has_path && validate_train_settings(s).empty(), "Train",
+      status, app.has_creature && has_path && validate_train_fields(s).empty(), "Train",
       [&] { start_training_run(app); }, [&] { app.training->pause(); }, [&] { app.training->resume(); },
       [&] {
         app.training->stop();
