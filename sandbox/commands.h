@@ -67,9 +67,9 @@ inline CLI::Validator in_bounds(const Bounds& b) {
         const double v = std::strtod(text.c_str(), &end);
         if (end == text.c_str() || *end != '\0') return {};
         if (b.contains(v)) return {};
-        return "Value " + text + " not in range " + b.text();
+        return std::string("Value ").append(text).append(" not in range ").append(b.text());
       },
-      "FLOAT in " + b.text());
+      std::string("FLOAT in ").append(b.text()));
 }
 
 // The option that sets settings field `f` (core/settings_table.h), named and range-checked as the

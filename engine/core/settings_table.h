@@ -29,7 +29,10 @@ struct Bounds {
   }
   // "[2, 100000]", "(0, 4]", "[0, 1)": whole numbers in full, others in the shortest digits
   // that read back as the same double.
-  std::string text() const { return (lo_open ? "(" : "[") + end_text(lo) + ", " + end_text(hi) + (hi_open ? ")" : "]"); }
+  std::string text() const {
+    std::string t(lo_open ? "(" : "[");
+    return t.append(end_text(lo)).append(", ").append(end_text(hi)).append(hi_open ? ")" : "]");
+  }
   static std::string end_text(double x) {
     return std::abs(x) < 1e15 && x == std::floor(x) ? std::to_string((long long)x) : shortest_decimal(x);
   }
@@ -59,8 +62,8 @@ struct SettingField {
   // message ("steer.power: 5 is outside (0, 4]").
   const char* name = "";
   FieldKind kind = FieldKind::Number;
-  Bounds bounds;          // Integer (whole ends) and Number
-  const char* unit = "";  // after the bounds in messages and help: "s", "BL/s"
+  Bounds bounds;            // Integer (whole ends) and Number
+  const char* unit = "";    // after the bounds in messages and help: "s", "BL/s"
   const char* option = "";  // the command-line option that sets it, "" for none
 
   // Where the value lives: the one of these that matches `kind`.
@@ -104,8 +107,8 @@ struct SettingField {
     f.boolean_at = at;
     return f;
   }
-  static SettingField choice(const char* name, const char* (*name_of)(const S&),
-                             bool (*parse)(const std::string&, S&), std::string (*list)()) {
+  static SettingField choice(const char* name, const char* (*name_of)(const S&), bool (*parse)(const std::string&, S&),
+                             std::string (*list)()) {
     SettingField f = make(name, FieldKind::Choice);
     f.choice_name = name_of;
     f.choice_parse = parse;
@@ -138,13 +141,14 @@ struct SettingField {
     const double x = kind == FieldKind::Integer ? double(integer_at(m)) : number_at(m);
     if (bounds.contains(x)) return "";
     const std::string shown = kind == FieldKind::Integer ? std::to_string(integer_at(m)) : shortest_decimal(x);
-    if (!bounds.bounded()) return "must be a finite number, not " + shown;
-    return shown + " is outside " + bounds.text() + (*unit ? std::string(" ") + unit : "");
+    if (!bounds.bounded()) return std::string("must be a finite number, not ").append(shown);
+    std::string outside = shown + " is outside " + bounds.text();
+    return *unit ? outside.append(" ").append(unit) : outside;
   }
   // The same, naming the field: "steer.power: 5 is outside (0, 4]".
   std::string check(const S& s) const {
     const std::string p = problem(s);
-    return p.empty() ? p : std::string(name) + ": " + p;
+    return p.empty() ? p : std::string(name).append(": ").append(p);
   }
 
  private:

@@ -27,9 +27,10 @@ std::string validate_settings(const EvolutionSettings& s) {
   if (s.trial.params.max_cost_of_transport > 0.0 && s.trial.sim.physics != Physics::Muscle)
     return "max_cost_of_transport: needs muscle physics (servo motors report no work)";
   const SteerTrial& steer = s.trial.steer;
-  if (steer.seconds < steer.settle_seconds + 3 * kTurnSampleSeconds)
-    return "steer.seconds: must leave three samples after the settle time (steer.settle_seconds + " +
-           shortest_decimal(3 * kTurnSampleSeconds) + " s)";
+  if (steer.seconds < steer.settle_seconds + 3 * kTurnSampleSeconds) {
+    std::string problem = "steer.seconds: must leave three samples after the settle time (steer.settle_seconds + ";
+    return problem.append(shortest_decimal(3 * kTurnSampleSeconds)).append(" s)");
+  }
   const SelectionSettings& q = s.selection;
   if (q.reproduction + q.crossover > 1.0) return "reproduction: reproduction and crossover shares sum to more than 1";
   return "";

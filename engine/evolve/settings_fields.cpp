@@ -8,7 +8,8 @@ using S = EvolutionSettings;
 using F = SettingField<S>;
 
 // Where a field lives in EvolutionSettings, as the accessor the table keeps.
-#define AT(member) [](S & s) -> auto& { return s.member; }
+#define AT(member) \
+  [](S & s) -> auto& { return s.member; }
 
 bool steering(const S& s) { return s.trial.steer.radius_bl > 0.0; }
 
@@ -74,14 +75,13 @@ SettingTable<S> make_fields() {
       // Absent in checkpoints written before the choices existed: those ran servo physics, the
       // cross-flow model and 15 rad/s joints (the default).
       F::choice(
-           "sim.physics", [](const S& s) { return physics_name(s.trial.sim.physics); },
-           [](const std::string& n, S& s) { return parse_physics(n, &s.trial.sim.physics); },
-           [] { return std::string("\"muscle\" or \"servo\""); })
+          "sim.physics", [](const S& s) { return physics_name(s.trial.sim.physics); },
+          [](const std::string& n, S& s) { return parse_physics(n, &s.trial.sim.physics); },
+          [] { return std::string("\"muscle\" or \"servo\""); })
           .optional([](S& s) { s.trial.sim.physics = Physics::Servo; }),
       F::choice(
-           "sim.drag", [](const S& s) { return drag_model_name(s.trial.sim.drag_model); },
-           [](const std::string& n, S& s) { return parse_drag_model(n, &s.trial.sim.drag_model); },
-           drag_model_choices)
+          "sim.drag", [](const S& s) { return drag_model_name(s.trial.sim.drag_model); },
+          [](const std::string& n, S& s) { return parse_drag_model(n, &s.trial.sim.drag_model); }, drag_model_choices)
           .optional([](S& s) { s.trial.sim.drag_model = DragModel::CrossFlow; }),
       F::number("sim.max_joint_speed", any_finite(), AT(trial.sim.max_joint_speed)).in("rad/s").optional(),
       F::choice(
