@@ -231,12 +231,12 @@ Command add_train(CLI::App& root) {
                    "Hidden units (default 0: two per motor with --layout bend or preview, one with paper)");
   add_field_option(app, train_field("heading_failure_bl"), o->heading_failure,
                    "Heading failure in training beyond this distance from the path, in body lengths (default 1.5)");
-  // 0 (no ramp) or from 0.1 up: the table's bounds with validate_curriculum's gap.
+  // 0 (no ramp) or from kMinHeadingFailureBl up: the table's bounds with validate_curriculum's gap.
   const SettingField<TrainSettings>& start = train_field("curriculum_loose_heading_failure_bl");
   app->add_option(start.option, o->heading_failure_start,
                   "With a curriculum: the heading-failure distance of generation 0, in body lengths, tightening\n"
                   "to --heading-failure as the paths reach full difficulty (default 0: no ramp)")
-      ->check(CLI::Range(0.0, 0.0) | in_bounds(closed(0.1, start.bounds.hi)));
+      ->check(CLI::Range(0.0, 0.0) | in_bounds(closed(kMinHeadingFailureBl, start.bounds.hi)));
   app->add_option("--fitness", o->fitness_units,
                   "Units of the fitness terms: metres (the paper's: k1 per m, k2 per m/s) or relative (distance in\n"
                   "body lengths, speed as a share of the creature's straight-line speed; docs/training.md)")

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "brain/train_settings_fields.h"
+#include "core/number_text.h"
 #include "core/rng.h"
 
 namespace evo {
@@ -70,12 +72,16 @@ class PathBuilder {
 }  // namespace
 
 std::string validate_curriculum(const CurriculumSettings& c) {
-  if (c.paths < 0 || c.paths > 64) return "curriculum_paths: " + std::to_string(c.paths) + " is outside [0, 64]";
-  if (!(c.length_bl >= 2.0 && c.length_bl <= 1000.0)) return "curriculum_length_bl: must be in [2, 1000]";
-  if (c.ramp_generations < 1 || c.ramp_generations > 1000000)
-    return "curriculum_ramp: " + std::to_string(c.ramp_generations) + " is outside [1, 1000000]";
-  if (!(c.loose_heading_failure_bl == 0.0 || (c.loose_heading_failure_bl >= 0.1 && c.loose_heading_failure_bl <= 1e3)))
-    return "curriculum_loose_heading_failure_bl: must be 0 (none) or in [0.1, 1000]";
+  // The bounds are the rows of stage 2's settings table (brain/train_settings_fields.h).
+  TrainSettings s;
+  s.curriculum = c;
+  for (const char* field :
+       {"curriculum_paths", "curriculum_length_bl", "curriculum_ramp", "curriculum_loose_heading_failure_bl"})
+    if (std::string problem = train_field(field).check(s); !problem.empty()) return problem;
+  // A start below the tightest final distance could only loosen as the paths get harder.
+  if (c.loose_heading_failure_bl > 0.0 && c.loose_heading_failure_bl < kMinHeadingFailureBl)
+    return std::string("curriculum_loose_heading_failure_bl: must be 0 (none) or at least ")
+        .append(shortest_decimal(kMinHeadingFailureBl));
   return "";
 }
 

@@ -10,7 +10,8 @@ using S = TrainSettings;
 using F = SettingField<S>;
 
 // Where a field lives in TrainSettings, as the accessor the table keeps.
-#define AT(member) [](S & s) -> auto& { return s.member; }
+#define AT(member) \
+  [](S & s) -> auto& { return s.member; }
 
 SettingTable<S> make_fields() {
   // Version 2 checkpoints lack k4, min_pace, relative_fitness and the curriculum (from
@@ -33,7 +34,9 @@ SettingTable<S> make_fields() {
       F::number("dt", closed(1e-5, 1), AT(follow.sim.dt)).in("s"),
       F::number("lookahead_time", closed(0, 1000), AT(follow.lookahead_time)).in("s"),
       F::number("min_lookahead_bl", closed(0, 1000), AT(follow.min_lookahead_bl)).in("BL"),
-      F::number("heading_failure_bl", closed(0.1, 100), AT(follow.heading_failure_bl)).in("BL").cli("--heading-failure"),
+      F::number("heading_failure_bl", closed(kMinHeadingFailureBl, 100), AT(follow.heading_failure_bl))
+          .in("BL")
+          .cli("--heading-failure"),
       F::number("min_pace", closed(0, 10), AT(follow.min_pace)).cli("--min-pace").optional(),
       F::number("k1", closed(0, 1000), AT(follow.fitness.k1)).cli("--k1"),
       F::number("k2", closed(0, 1000), AT(follow.fitness.k2)).cli("--k2"),
@@ -49,7 +52,8 @@ SettingTable<S> make_fields() {
       F::integer("curriculum_ramp", closed(1, 1000000), AT(curriculum.ramp_generations))
           .cli("--curriculum-ramp")
           .with("curriculum_paths"),
-      // 0 (none) or at least 0.1: validate_curriculum checks the gap. Older curricula have none.
+      // 0 (none) or at least kMinHeadingFailureBl: validate_curriculum checks the gap. Older
+      // curricula have none.
       F::number("curriculum_loose_heading_failure_bl", closed(0, 1000), AT(curriculum.loose_heading_failure_bl))
           .in("BL")
           .cli("--heading-failure-start")
@@ -57,9 +61,9 @@ SettingTable<S> make_fields() {
           .optional(),
       F::boolean("relative_fitness", AT(follow.fitness.relative)).optional(),
       F::choice(
-           "layout", [](const S& s) { return layout_name(s.layout); },
-           [](const std::string& n, S& s) { return layout_from_name(n, &s.layout); },
-           [] { return std::string("\"paper\", \"bend\" or \"preview\""); })
+          "layout", [](const S& s) { return layout_name(s.layout); },
+          [](const std::string& n, S& s) { return layout_from_name(n, &s.layout); },
+          [] { return std::string("\"paper\", \"bend\" or \"preview\""); })
           .with("curriculum_paths"),
   };
 }

@@ -10,6 +10,9 @@
 
 namespace evo {
 
+// The tightest heading-failure distance a run trains with, final or at a curriculum's start, BL.
+inline constexpr double kMinHeadingFailureBl = 0.1;
+
 // In the order the checkpoint's "settings" lists them (the writer keeps this order).
 const SettingTable<TrainSettings>& train_fields();
 
