@@ -13,37 +13,26 @@
 #include "brain/train_files.h"
 #include "brain/train_settings_fields.h"
 #include "core/error.h"
+#include "setting_edges.h"
 
 namespace evo {
 namespace {
 
 using S = TrainSettings;
 using F = SettingField<S>;
+using test::Edge;
+using test::expect_same_fields;
+using test::high_edge;
+using test::low_edge;
+using test::move_every_field;
+using test::set_field;
 
 constexpr int kDof = 3;
 
-struct Edge {
-  double inside, outside;
-};
-Edge low_edge(const F& f) {
-  const Bounds& b = f.bounds;
-  if (f.kind == FieldKind::Integer) return {b.lo, b.lo - 1};
-  return b.lo_open ? Edge{std::nextafter(b.lo, b.hi), b.lo} : Edge{b.lo, std::nextafter(b.lo, -HUGE_VAL)};
-}
-Edge high_edge(const F& f) {
-  const Bounds& b = f.bounds;
-  if (f.kind == FieldKind::Integer) return {b.hi, b.hi + 1};
-  return b.hi_open ? Edge{std::nextafter(b.hi, b.lo), b.hi} : Edge{b.hi, std::nextafter(b.hi, HUGE_VAL)};
-}
-
-void set(const F& f, S& s, double v) {
-  if (f.kind == FieldKind::Integer) f.integer_at(s) = int(v);
-  else f.number_at(s) = v;
-}
-
 // A checkpoint of no generation yet, field `f` then set to `v` in its text.
 std::string checkpoint_with(const F& f, double v) {
-  nlohmann::ordered_json doc = nlohmann::ordered_json::parse(train_checkpoint_to_json_text(start_training(S{}, kDof), 7));
+  nlohmann::ordered_json doc =
+      nlohmann::ordered_json::parse(train_checkpoint_to_json_text(start_training(S{}, kDof), 7));
   nlohmann::ordered_json& slot = doc["settings"][f.name];
   if (f.kind == FieldKind::Integer) slot = static_cast<long long>(v);
   else slot = v;
@@ -76,13 +65,13 @@ TEST(TrainFields, EveryBoundIsAcceptedAndJustBeyondItRefusedByValidatorAndReader
     ASSERT_TRUE(std::isfinite(f.bounds.lo) && std::isfinite(f.bounds.hi)) << f.name;
     for (const Edge& e : {low_edge(f), high_edge(f)}) {
       S s;
-      set(f, s, e.inside);
+      set_field(f, s, e.inside);
       EXPECT_EQ(validate_train_fields(s), "") << f.name << " = " << e.inside;
       // The trainer's own checks are never stricter than the table (it allows what the table does).
       EXPECT_EQ(validate_train_settings(s), "") << f.name << " = " << e.inside;
       EXPECT_EQ(read_problem(checkpoint_with(f, e.inside)), "") << f.name << " = " << e.inside;
 
-      set(f, s, e.outside);
+      set_field(f, s, e.outside);
       const std::string refused = validate_train_fields(s);
       EXPECT_EQ(refused.rfind(std::string(f.name) + ": ", 0), 0u) << refused;
       EXPECT_NE(refused.find(" is outside " + f.bounds.text()), std::string::npos) << refused;
@@ -99,33 +88,13 @@ TEST(TrainFields, EveryBoundIsAcceptedAndJustBeyondItRefusedByValidatorAndReader
 
 TEST(TrainFields, EveryFieldSurvivesTheCheckpoint) {
   S s;
-  for (const F& f : train_fields()) {
-    switch (f.kind) {
-      case FieldKind::Integer: f.integer_at(s) = int(f.bounds.lo + std::floor(0.37 * (f.bounds.hi - f.bounds.lo)));
-        break;
-      case FieldKind::Number:
-        f.number_at(s) = f.bounds.bounded() ? f.bounds.lo + 0.37 * (f.bounds.hi - f.bounds.lo) : 1.25;
-        break;
-      case FieldKind::Unsigned: f.unsigned_at(s) = std::numeric_limits<uint64_t>::max() - 7; break;
-      case FieldKind::Boolean: f.boolean_at(s) = !f.boolean_at(s); break;
-      case FieldKind::Choice: break;
-    }
-  }
+  move_every_field(train_fields(), s);
   s.layout = BrainLayout::Bend;
   ASSERT_EQ(validate_train_fields(s), "");
   TrainState st = start_training(s, kDof);
   st.check_time = 1.0;  // the run's own t_c(0) would be α T of 18 hours
   const S back = train_checkpoint_from_json_text(train_checkpoint_to_json_text(st, 7), "c.json", nullptr).settings;
-  S& b = const_cast<S&>(back);
-  for (const F& f : train_fields()) {
-    switch (f.kind) {
-      case FieldKind::Integer: EXPECT_EQ(f.integer_at(b), f.integer_at(s)) << f.name; break;
-      case FieldKind::Number: EXPECT_EQ(f.number_at(b), f.number_at(s)) << f.name; break;
-      case FieldKind::Unsigned: EXPECT_EQ(f.unsigned_at(b), f.unsigned_at(s)) << f.name; break;
-      case FieldKind::Boolean: EXPECT_EQ(f.boolean_at(b), f.boolean_at(s)) << f.name; break;
-      case FieldKind::Choice: EXPECT_STREQ(f.choice_name(b), f.choice_name(s)) << f.name; break;
-    }
-  }
+  expect_same_fields(train_fields(), s, back);
 }
 
 // The settings part of a brain checkpoint's text.
@@ -146,18 +115,23 @@ TEST(TrainFields, TheCheckpointKeepsItsBytes) {
   s.hidden = 4;
   s.follow.fitness.k4 = 1.5;
   s.layout = BrainLayout::Bend;
-  EXPECT_EQ(settings_text(s), R"("settings":{"population":2,"generations":1,"steps":10,"seed":1,"hidden":4,"alpha":0.25,"elite_fraction":0.2,"tournament_win":0.9,"reproduction":0.4,"max_crossover_points":4,"mutation_rate":0.1,"mutation_sigma":0.2,"init_sigma":0.1,"dt":0.01,"lookahead_time":1.0,"min_lookahead_bl":1.0,"heading_failure_bl":1.5,"min_pace":0.0,"k1":0.1,"k2":2.0,"k3":1.0,"k4":1.5,"heading_penalty":10000.0,"blowup_penalty":100000.0,"curriculum_paths":0,"curriculum_length_bl":10.0,"curriculum_ramp":15,"curriculum_loose_heading_failure_bl":0.0,"relative_fitness":false,"layout":"bend"})");
+  EXPECT_EQ(
+      settings_text(s),
+      R"("settings":{"population":2,"generations":1,"steps":10,"seed":1,"hidden":4,"alpha":0.25,"elite_fraction":0.2,"tournament_win":0.9,"reproduction":0.4,"max_crossover_points":4,"mutation_rate":0.1,"mutation_sigma":0.2,"init_sigma":0.1,"dt":0.01,"lookahead_time":1.0,"min_lookahead_bl":1.0,"heading_failure_bl":1.5,"min_pace":0.0,"k1":0.1,"k2":2.0,"k3":1.0,"k4":1.5,"heading_penalty":10000.0,"blowup_penalty":100000.0,"curriculum_paths":0,"curriculum_length_bl":10.0,"curriculum_ramp":15,"curriculum_loose_heading_failure_bl":0.0,"relative_fitness":false,"layout":"bend"})");
   s.curriculum.paths = 3;
   s.follow.fitness.k4 = 2.0;
   s.follow.min_pace = 0.3;
   s.curriculum.loose_heading_failure_bl = 3.0;
   s.follow.fitness.relative = true;
-  EXPECT_EQ(settings_text(s), R"("settings":{"population":2,"generations":1,"steps":10,"seed":1,"hidden":4,"alpha":0.25,"elite_fraction":0.2,"tournament_win":0.9,"reproduction":0.4,"max_crossover_points":4,"mutation_rate":0.1,"mutation_sigma":0.2,"init_sigma":0.1,"dt":0.01,"lookahead_time":1.0,"min_lookahead_bl":1.0,"heading_failure_bl":1.5,"min_pace":0.3,"k1":0.1,"k2":2.0,"k3":1.0,"k4":2.0,"heading_penalty":10000.0,"blowup_penalty":100000.0,"curriculum_paths":3,"curriculum_length_bl":10.0,"curriculum_ramp":15,"curriculum_loose_heading_failure_bl":3.0,"relative_fitness":true,"layout":"bend"})");
+  EXPECT_EQ(
+      settings_text(s),
+      R"("settings":{"population":2,"generations":1,"steps":10,"seed":1,"hidden":4,"alpha":0.25,"elite_fraction":0.2,"tournament_win":0.9,"reproduction":0.4,"max_crossover_points":4,"mutation_rate":0.1,"mutation_sigma":0.2,"init_sigma":0.1,"dt":0.01,"lookahead_time":1.0,"min_lookahead_bl":1.0,"heading_failure_bl":1.5,"min_pace":0.3,"k1":0.1,"k2":2.0,"k3":1.0,"k4":2.0,"heading_penalty":10000.0,"blowup_penalty":100000.0,"curriculum_paths":3,"curriculum_length_bl":10.0,"curriculum_ramp":15,"curriculum_loose_heading_failure_bl":3.0,"relative_fitness":true,"layout":"bend"})");
 }
 
 TEST(TrainFields, AVersionTwoCheckpointReadsAsThePapersForm) {
   // Version 2 had no k4, min_pace, relative fitness or curriculum: all absent, the defaults.
-  nlohmann::ordered_json doc = nlohmann::ordered_json::parse(train_checkpoint_to_json_text(start_training(S{}, kDof), 7));
+  nlohmann::ordered_json doc =
+      nlohmann::ordered_json::parse(train_checkpoint_to_json_text(start_training(S{}, kDof), 7));
   for (const char* later : {"k4", "min_pace", "relative_fitness", "curriculum_paths", "curriculum_length_bl",
                             "curriculum_ramp", "curriculum_loose_heading_failure_bl", "layout"})
     doc["settings"].erase(later);

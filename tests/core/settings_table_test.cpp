@@ -59,13 +59,13 @@ const SettingTable<Toy>& toy_fields() {
           .written_when([](const Toy& t) { return t.fast; })
           .optional(),
       F::choice(
-           "mode", [](const Toy& t) { return t.mode ? "quick" : "slow"; },
-           [](const std::string& n, Toy& t) {
-             if (n != "slow" && n != "quick") return false;
-             t.mode = n == "quick";
-             return true;
-           },
-           [] { return std::string("\"slow\" or \"quick\""); })
+          "mode", [](const Toy& t) { return t.mode ? "quick" : "slow"; },
+          [](const std::string& n, Toy& t) {
+            if (n != "slow" && n != "quick") return false;
+            t.mode = n == "quick";
+            return true;
+          },
+          [] { return std::string("\"slow\" or \"quick\""); })
           .optional([](Toy& t) { t.mode = 1; }),  // files before the choice ran quick
       F::number("aim.radius", closed(0, 100), [](Toy& t) -> double& { return t.aim.radius; })
           .written_when([](const Toy& t) { return t.aim.radius > 0.0; })

@@ -12,12 +12,19 @@
 #include "core/error.h"
 #include "evolve/checkpoint.h"
 #include "evolve/settings_fields.h"
+#include "setting_edges.h"
 
 namespace evo {
 namespace {
 
 using S = EvolutionSettings;
 using F = SettingField<S>;
+using test::Edge;
+using test::expect_same_fields;
+using test::high_edge;
+using test::low_edge;
+using test::move_every_field;
+using test::set_field;
 
 // The steering group is written only when the term is on: on here, so the reader sees it.
 S base_settings() {
@@ -35,33 +42,14 @@ void make_room(const F& f, double v, S& s) {
   if (name == "steer.seconds") s.trial.steer.settle_seconds = 0.0;
 }
 
-// The lowest and highest allowed values and the nearest refused ones beyond them.
-struct Edge {
-  double inside, outside;
-};
-Edge low_edge(const F& f) {
-  const Bounds& b = f.bounds;
-  if (f.kind == FieldKind::Integer) return {b.lo, b.lo - 1};
-  return b.lo_open ? Edge{std::nextafter(b.lo, b.hi), b.lo} : Edge{b.lo, std::nextafter(b.lo, -HUGE_VAL)};
-}
-Edge high_edge(const F& f) {
-  const Bounds& b = f.bounds;
-  if (f.kind == FieldKind::Integer) return {b.hi, b.hi + 1};
-  return b.hi_open ? Edge{std::nextafter(b.hi, b.lo), b.hi} : Edge{b.hi, std::nextafter(b.hi, HUGE_VAL)};
-}
-
-void set(const F& f, S& s, double v) {
-  if (f.kind == FieldKind::Integer) f.integer_at(s) = int(v);
-  else f.number_at(s) = v;
-}
-
 // A checkpoint of no generation yet whose settings hold `s`, field `f` then set to `v` in the text.
 std::string checkpoint_with(const S& s, const F& f, double v) {
   nlohmann::json doc = nlohmann::json::parse(checkpoint_to_json_text(start_evolution(s)));
   nlohmann::json& settings = doc["settings"];
   const std::string name = f.name;
   const size_t dot = name.find('.');
-  nlohmann::json& slot = dot == std::string::npos ? settings[name] : settings[name.substr(0, dot)][name.substr(dot + 1)];
+  nlohmann::json& slot =
+      dot == std::string::npos ? settings[name] : settings[name.substr(0, dot)][name.substr(dot + 1)];
   if (f.kind == FieldKind::Integer) slot = static_cast<long long>(v);
   else slot = v;
   return doc.dump(1);
@@ -95,13 +83,13 @@ TEST(EvolutionFields, EveryBoundIsAcceptedAndJustBeyondItRefusedByValidatorAndRe
     for (const Edge& e : {low_edge(f), high_edge(f)}) {
       S s = base_settings();
       make_room(f, e.inside, s);
-      set(f, s, e.inside);
+      set_field(f, s, e.inside);
       EXPECT_EQ(validate_settings(s), "") << f.name << " = " << e.inside;
       S room = base_settings();
       make_room(f, e.inside, room);
       EXPECT_EQ(read_problem(checkpoint_with(room, f, e.inside)), "") << f.name << " = " << e.inside;
 
-      set(f, s, e.outside);
+      set_field(f, s, e.outside);
       const std::string refused = validate_settings(s);
       EXPECT_EQ(refused.rfind(std::string(f.name) + ": ", 0), 0u) << refused;
       EXPECT_NE(refused.find(" is outside " + f.bounds.text()), std::string::npos) << refused;
@@ -134,32 +122,12 @@ TEST(EvolutionFields, EveryFieldSurvivesTheCheckpoint) {
   // Every field away from its default (and inside its bounds): a field the writer left out, or
   // the reader, would come back as the default.
   S s;
-  for (const F& f : evolution_fields()) {
-    switch (f.kind) {
-      case FieldKind::Integer: f.integer_at(s) = int(f.bounds.lo + std::floor(0.37 * (f.bounds.hi - f.bounds.lo)));
-        break;
-      case FieldKind::Number:
-        f.number_at(s) = f.bounds.bounded() ? f.bounds.lo + 0.37 * (f.bounds.hi - f.bounds.lo) : 1.25;
-        break;
-      case FieldKind::Unsigned: f.unsigned_at(s) = std::numeric_limits<uint64_t>::max() - 7; break;
-      case FieldKind::Boolean: f.boolean_at(s) = !f.boolean_at(s); break;
-      case FieldKind::Choice: break;
-    }
-  }
+  move_every_field(evolution_fields(), s);
   s.trial.sim.drag_model = DragModel::Paper;
   s.trial.sim.stepper = Stepper::QuickStep;
   ASSERT_EQ(validate_settings(s), "");
   const S back = checkpoint_from_json_text(checkpoint_to_json_text(start_evolution(s)), "cp.json").settings;
-  S& b = const_cast<S&>(back);
-  for (const F& f : evolution_fields()) {
-    switch (f.kind) {
-      case FieldKind::Integer: EXPECT_EQ(f.integer_at(b), f.integer_at(s)) << f.name; break;
-      case FieldKind::Number: EXPECT_EQ(f.number_at(b), f.number_at(s)) << f.name; break;
-      case FieldKind::Unsigned: EXPECT_EQ(f.unsigned_at(b), f.unsigned_at(s)) << f.name; break;
-      case FieldKind::Boolean: EXPECT_EQ(f.boolean_at(b), f.boolean_at(s)) << f.name; break;
-      case FieldKind::Choice: EXPECT_STREQ(f.choice_name(b), f.choice_name(s)) << f.name; break;
-    }
-  }
+  expect_same_fields(evolution_fields(), s, back);
 }
 
 // The settings part of a checkpoint's text: from its key to its closing brace.

@@ -14,29 +14,15 @@
 #include "evolve/settings_fields.h"
 #include "run_command.h"
 #include "scratch_dir.h"
+#include "setting_edges.h"
 
 namespace evo {
 namespace {
 
 using Result = test::CommandResult;
+using test::Edge;
 
 Result run(const std::string& args) { return test::run_command(std::string(EVQ_BINARY) + " " + args); }
-
-struct Edge {
-  double inside, outside;
-};
-template <class S>
-Edge low_edge(const SettingField<S>& f) {
-  const Bounds& b = f.bounds;
-  if (f.kind == FieldKind::Integer) return {b.lo, b.lo - 1};
-  return b.lo_open ? Edge{std::nextafter(b.lo, b.hi), b.lo} : Edge{b.lo, std::nextafter(b.lo, -HUGE_VAL)};
-}
-template <class S>
-Edge high_edge(const SettingField<S>& f) {
-  const Bounds& b = f.bounds;
-  if (f.kind == FieldKind::Integer) return {b.hi, b.hi + 1};
-  return b.hi_open ? Edge{std::nextafter(b.hi, b.lo), b.hi} : Edge{b.hi, std::nextafter(b.hi, HUGE_VAL)};
-}
 
 template <class S>
 std::string text_of(const SettingField<S>& f, double v) {
@@ -57,7 +43,7 @@ int walk(const SettingTable<S>& table, const std::function<Probe(const SettingFi
   int walked = 0;
   for (const SettingField<S>& f : table) {
     if (!*f.option || (f.kind != FieldKind::Integer && f.kind != FieldKind::Number)) continue;
-    for (const Edge& e : {low_edge(f), high_edge(f)}) {
+    for (const Edge& e : {test::low_edge(f), test::high_edge(f)}) {
       const std::string at = std::string(f.option) + "=" + text_of(f, e.inside);
       const Probe p = probe(f, e.inside);
       Result r = run(p.command + " " + at);
@@ -89,13 +75,13 @@ TEST(SettingsOptions, TrainTakesEachFieldsBoundsAndRefusesBeyondThem) {
   if (!std::filesystem::exists(EVQ_BINARY)) GTEST_SKIP() << "evoquarium not built";
   const test::ScratchDir d("cmd_field_bounds");
   const std::string assets = std::string(EVQ_SOURCE_DIR) + "/assets/";
-  const std::string train =
-      "train --creature " + assets + "creatures/darter.creature.json --out " + d.file("train");
+  const std::string train = "train --creature " + assets + "creatures/darter.creature.json --out " + d.file("train");
   // --path beside the curriculum that is on by default is refused once the settings pass; with
   // --curriculum 0, --path is required.
   const int walked = walk<TrainSettings>(train_fields(), [&](const SettingField<TrainSettings>& f, double v) {
     if (std::string(f.name) == "curriculum_paths" && v == 0.0) return Probe{train, "evoquarium: --path: required"};
-    return Probe{train + " --path " + assets + "paths/train-wave.path.json", "evoquarium: --path: the curriculum generates"};
+    return Probe{train + " --path " + assets + "paths/train-wave.path.json",
+                 "evoquarium: --path: the curriculum generates"};
   });
   EXPECT_GE(walked, 16);
   EXPECT_EQ(d.entries(), 0);  // nothing written
