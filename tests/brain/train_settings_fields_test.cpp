@@ -29,13 +29,10 @@ using test::set_field;
 
 constexpr int kDof = 3;
 
-// A checkpoint of no generation yet, field `f` then set to `v` in its text.
-std::string checkpoint_with(const F& f, double v) {
-  nlohmann::ordered_json doc =
-      nlohmann::ordered_json::parse(train_checkpoint_to_json_text(start_training(S{}, kDof), 7));
-  nlohmann::ordered_json& slot = doc["settings"][f.name];
-  if (f.kind == FieldKind::Integer) slot = static_cast<long long>(v);
-  else slot = v;
+// A checkpoint of no generation yet whose settings hold `s`, field `f` then set to `v` in its text.
+std::string checkpoint_with(const S& s, const F& f, double v) {
+  nlohmann::ordered_json doc = nlohmann::ordered_json::parse(train_checkpoint_to_json_text(start_training(s, kDof), 7));
+  test::set_in_json(doc["settings"], f, v);
   return doc.dump();
 }
 
@@ -48,42 +45,29 @@ std::string read_problem(const std::string& text) {
   }
 }
 
-bool one_line(const std::string& m) { return m.find('\n') == std::string::npos; }
-
 TEST(TrainFields, EveryBoundIsAcceptedAndJustBeyondItRefusedByValidatorAndReader) {
-  int walked = 0;
+  test::BoundsWalk<S> w;
+  w.at = [](const F& f, double v) {
+    S s;
+    set_field(f, s, v);
+    return s;
+  };
+  w.validate = validate_train_fields;
+  w.read = [](const F& f, const S& s, double v) { return read_problem(checkpoint_with(s, f, v)); };
+  w.file_prefix = "c.json: settings.";
+  EXPECT_GE(test::walk_bounds(train_fields(), w), 24);  // population ... curriculum_loose_heading_failure_bl
+}
+
+TEST(TrainFields, TheTrainersOwnChecksAcceptEveryBoundOfTheTable) {
+  // validate_train_settings (brain/trainer.h) still checks some fields itself: never stricter.
   for (const F& f : train_fields()) {
-    if (f.kind != FieldKind::Integer && f.kind != FieldKind::Number) continue;
-    if (!f.bounds.bounded()) {
-      for (double bad : {HUGE_VAL, std::nan("")}) {
-        S s;
-        f.number_at(s) = bad;
-        EXPECT_EQ(validate_train_fields(s).rfind(std::string(f.name) + ": must be a finite number", 0), 0u) << f.name;
-      }
-      continue;
-    }
-    ASSERT_TRUE(std::isfinite(f.bounds.lo) && std::isfinite(f.bounds.hi)) << f.name;
+    if ((f.kind != FieldKind::Integer && f.kind != FieldKind::Number) || !f.bounds.bounded()) continue;
     for (const Edge& e : {low_edge(f), high_edge(f)}) {
       S s;
       set_field(f, s, e.inside);
-      EXPECT_EQ(validate_train_fields(s), "") << f.name << " = " << e.inside;
-      // The trainer's own checks are never stricter than the table (it allows what the table does).
       EXPECT_EQ(validate_train_settings(s), "") << f.name << " = " << e.inside;
-      EXPECT_EQ(read_problem(checkpoint_with(f, e.inside)), "") << f.name << " = " << e.inside;
-
-      set_field(f, s, e.outside);
-      const std::string refused = validate_train_fields(s);
-      EXPECT_EQ(refused.rfind(std::string(f.name) + ": ", 0), 0u) << refused;
-      EXPECT_NE(refused.find(" is outside " + f.bounds.text()), std::string::npos) << refused;
-      EXPECT_TRUE(one_line(refused)) << refused;
-      const std::string unread = read_problem(checkpoint_with(f, e.outside));
-      EXPECT_EQ(unread.rfind("c.json: settings." + std::string(f.name) + ": ", 0), 0u) << unread;
-      EXPECT_NE(unread.find(" is outside " + f.bounds.text()), std::string::npos) << unread;
-      EXPECT_TRUE(one_line(unread)) << unread;
     }
-    ++walked;
   }
-  EXPECT_GE(walked, 24);  // population ... curriculum_loose_heading_failure_bl
 }
 
 TEST(TrainFields, EveryFieldSurvivesTheCheckpoint) {

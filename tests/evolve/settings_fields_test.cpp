@@ -19,7 +19,6 @@ namespace {
 
 using S = EvolutionSettings;
 using F = SettingField<S>;
-using test::Edge;
 using test::expect_same_fields;
 using test::high_edge;
 using test::low_edge;
@@ -45,13 +44,7 @@ void make_room(const F& f, double v, S& s) {
 // A checkpoint of no generation yet whose settings hold `s`, field `f` then set to `v` in the text.
 std::string checkpoint_with(const S& s, const F& f, double v) {
   nlohmann::json doc = nlohmann::json::parse(checkpoint_to_json_text(start_evolution(s)));
-  nlohmann::json& settings = doc["settings"];
-  const std::string name = f.name;
-  const size_t dot = name.find('.');
-  nlohmann::json& slot =
-      dot == std::string::npos ? settings[name] : settings[name.substr(0, dot)][name.substr(dot + 1)];
-  if (f.kind == FieldKind::Integer) slot = static_cast<long long>(v);
-  else slot = v;
+  test::set_in_json(doc["settings"], f, v);
   return doc.dump(1);
 }
 
@@ -65,43 +58,22 @@ std::string read_problem(const std::string& text) {
   }
 }
 
-bool one_line(const std::string& m) { return m.find('\n') == std::string::npos; }
-
 TEST(EvolutionFields, EveryBoundIsAcceptedAndJustBeyondItRefusedByValidatorAndReader) {
-  int walked = 0;
-  for (const F& f : evolution_fields()) {
-    if (f.kind != FieldKind::Integer && f.kind != FieldKind::Number) continue;
-    if (!f.bounds.bounded()) {  // any finite number: infinity and NaN refused
-      for (double bad : {HUGE_VAL, std::nan("")}) {
-        S s = base_settings();
-        f.number_at(s) = bad;
-        EXPECT_EQ(validate_settings(s).rfind(std::string(f.name) + ": must be a finite number", 0), 0u) << f.name;
-      }
-      continue;
-    }
-    ASSERT_TRUE(std::isfinite(f.bounds.lo) && std::isfinite(f.bounds.hi)) << f.name;
-    for (const Edge& e : {low_edge(f), high_edge(f)}) {
-      S s = base_settings();
-      make_room(f, e.inside, s);
-      set_field(f, s, e.inside);
-      EXPECT_EQ(validate_settings(s), "") << f.name << " = " << e.inside;
-      S room = base_settings();
-      make_room(f, e.inside, room);
-      EXPECT_EQ(read_problem(checkpoint_with(room, f, e.inside)), "") << f.name << " = " << e.inside;
-
-      set_field(f, s, e.outside);
-      const std::string refused = validate_settings(s);
-      EXPECT_EQ(refused.rfind(std::string(f.name) + ": ", 0), 0u) << refused;
-      EXPECT_NE(refused.find(" is outside " + f.bounds.text()), std::string::npos) << refused;
-      EXPECT_TRUE(one_line(refused)) << refused;
-      const std::string unread = read_problem(checkpoint_with(room, f, e.outside));
-      EXPECT_EQ(unread.rfind("cp.json: settings." + std::string(f.name) + ": ", 0), 0u) << unread;
-      EXPECT_NE(unread.find(" is outside " + f.bounds.text()), std::string::npos) << unread;
-      EXPECT_TRUE(one_line(unread)) << unread;
-    }
-    ++walked;
-  }
-  EXPECT_GE(walked, 19);  // population ... sim.quick_iterations
+  test::BoundsWalk<S> w;
+  w.at = [](const F& f, double v) {
+    S s = base_settings();
+    make_room(f, f.bounds.clamp(v), s);  // for the nearest allowed value: beyond it, the row alone is wrong
+    set_field(f, s, v);
+    return s;
+  };
+  w.validate = validate_settings;
+  w.read = [](const F& f, const S& s, double v) {
+    S room = s;  // the row written at its base value first, so the steering group is written
+    set_field(f, room, test::field_value(f, base_settings()));
+    return read_problem(checkpoint_with(room, f, v));
+  };
+  w.file_prefix = "cp.json: settings.";
+  EXPECT_GE(test::walk_bounds(evolution_fields(), w), 19);  // population ... sim.quick_iterations
 }
 
 TEST(EvolutionFields, TheRulesJoiningFieldsStillRefuseWhatEachBoundAllows) {
