@@ -105,6 +105,11 @@ double script_quantity(const App& app, const std::string& name) {
   // stage (0: none).
   if (name == "tank_creatures") return app.tank_shown && app.tank_frame ? double(app.tank_frame->members.size()) : 0.0;
   if (name == "tank_count") return app.tank_count;
+  // The Evolution panel's stage-1 fields as it left them (its clamps: evolve/settings_fields.h).
+  if (name == "population_setting") return app.settings.population;
+  if (name == "generations_setting") return app.settings.generations;
+  if (name == "steps_setting") return app.settings.trial.steps;
+  if (name == "threads_setting") return app.threads;
   if (name == "tank_hovered_rank")
     return app.tank_frame && app.tank_hovered >= 0 && app.tank_hovered < int(app.tank_frame->members.size())
                ? app.tank_frame->members[size_t(app.tank_hovered)].rank + 1

@@ -282,6 +282,14 @@ TEST(Gui, AScriptedSessionClicksThroughTheWholeWorkflow) {
   EXPECT_EQ(img.w, 1280);
 }
 
+TEST(Gui, TheEvolutionPanelKeepsEveryValueTheEngineTakes) {
+  const evo::test::ScratchDir scratch("gui_setting_bounds");
+  const std::string script = std::string(EVQ_SOURCE_DIR) + "/tests/render/setting_bounds.script";
+  const CommandResult r = run_in_window("EVQ_RENDER_SCALE=0.25 " +
+                                        under_xvfb("--script " + script + " --out-dir " + scratch.path().string()));
+  ASSERT_EQ(r.code, 0) << r.out;  // the script's expects hold: both bounds kept, beyond them clamped
+}
+
 TEST(Gui, ACostBudgetSetInTheEvolutionPanelIsTheRunsFitness) {
   const evo::test::ScratchDir scratch("gui_cost_budget");
   const fs::path& dir = scratch.path();
