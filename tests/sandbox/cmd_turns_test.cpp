@@ -48,8 +48,9 @@ TEST(TurnsCommand, PrintsAndWritesTheTightestTurnsAndNamesBadInput) {
   for (const char* side : {"left", "right"}) {
     const std::string quick = std::string("quickest_") + side;
     EXPECT_EQ(j[side].is_null(), j[quick].is_null());
-    if (!j[side].is_null())
+    if (!j[side].is_null()) {
       EXPECT_GE(std::fabs(j[quick]["yaw_deg_per_s"].get<double>()), std::fabs(j[side]["yaw_deg_per_s"].get<double>()));
+    }
   }
   EXPECT_NE(out.find("quickest"), std::string::npos) << out;
   EXPECT_EQ(turns(dir, darter + " --json /nonexistent/dir/t.json", &out, &err), 2);
