@@ -32,10 +32,19 @@ bool active(RunStatus s) { return s == RunStatus::Running || s == RunStatus::Pau
 
 // ", cost of transport budget 0.3" when there is one, as `evoquarium evolve` says it.
 std::string cost_budget_words(const EvolutionSettings& s) {
-  if (s.trial.params.max_cost_of_transport <= 0.0) return "";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, ", cost of transport budget %g", s.trial.params.max_cost_of_transport);
-  return buf;
+  std::string words;
+  char buf[128];
+  if (s.trial.params.max_cost_of_transport > 0.0) {
+    std::snprintf(buf, sizeof buf, ", cost of transport budget %g", s.trial.params.max_cost_of_transport);
+    words += buf;
+  }
+  const SteerTrial& t = s.trial.steer;
+  if (t.radius_bl > 0.0) {
+    std::snprintf(buf, sizeof buf, ", steering aim %g BL at %g BL/s over %d commands, power %g", t.radius_bl,
+                  t.speed_bl, t.samples, t.power);
+    words += buf;
+  }
+  return words;
 }
 
 void run_buttons(RunStatus status, bool can_start, const char* start_label, const std::function<void()>& start,
@@ -119,6 +128,36 @@ void cost_budget_field(EvolutionSettings& s) {
       "60 x 40 x 600, C = 0.3 bred 0.87 / 0.52 / 2.21 BL/s with seeds 1-3, against\n"
       "3.58 / 2.30 / 1.71 without, so the first run keeps none; at the paper's\n"
       "300 x 100 x 1500, C = 0.26 bred the bundled clapper (1.89 BL/s at CoT 0.27).");
+}
+
+// The steering term (docs/stage1.md, Steering; `evolve --steer-radius --steer-speed
+// --steer-samples --steer-power`): off by default. Its four fields open from a button beside
+// Stop, in a popup, because the panel has no line left above the plot.
+void steering_button(EvolutionSettings& s) {
+  SteerTrial& t = s.trial.steer;
+  if (ImGui::Button(t.radius_bl > 0.0 ? "steer*" : "steer")) ImGui::OpenPopup("steering term");
+  probe("Evolution/steer");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "The steering term (off: the paper's fitness). Each creature that swims the whole\n"
+        "trial also swims under a few held commands, as a stage-2 brain would drive it, and\n"
+        "its fitness is multiplied by how tightly and quickly it turns its worse way. Costs\n"
+        "commands x 6 s more simulation per creature. Measured: sculler (2 BL, 1 BL/s, 8\n"
+        "commands, C 0.26) turns 2.0 BL at 16-18 deg/s; power 1 breeds 41-43 deg/s turners.");
+  if (!ImGui::BeginPopup("steering term")) return;
+  ImGui::PushItemWidth(90);
+  ImGui::InputDouble("aim radius R, BL (0: off)", &t.radius_bl, 0.0, 0.0, "%.2f");
+  probe("Evolution/steer radius");
+  ImGui::InputDouble("aim speed V, BL/s", &t.speed_bl, 0.0, 0.0, "%.2f");
+  ImGui::InputInt("held commands", &t.samples, 2);
+  ImGui::InputDouble("power (0.5: sqrt)", &t.power, 0.0, 0.0, "%.2f");
+  ImGui::PopItemWidth();
+  ImGui::TextDisabled(
+      "a turn scores min(1, R / radius) x min(1, speed / V);\nthe factor is the worse side's best, to the power");
+  ImGui::EndPopup();
+  // The engine's bounds (evolve/settings_fields.h).
+  for (const char* field : {"steer.radius_bl", "steer.speed_bl", "steer.samples", "steer.power"})
+    evolution_field(field).clamp(s);
 }
 
 void progress_line(const RunProgress& p, int generations) {
@@ -248,6 +287,10 @@ void stage1(App& app) {
         app.run->stop();
         app.say("evolution stopped");
       });
+  ImGui::SameLine();  // after Stop, the one free place on the panel's lines
+  ImGui::BeginDisabled(active(status));
+  steering_button(s);
+  ImGui::EndDisabled();
   if (!problem.empty()) ImGui::TextColored(ImVec4(1, 0.5f, 0.4f, 1), "%s", problem.c_str());
   saved_run_fields(app.run_dir, sizeof app.run_dir, status, [&] { continue_saved_run(app); });
   tank_count_field(app);

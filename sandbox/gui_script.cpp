@@ -150,6 +150,9 @@ double script_quantity(const App& app, const std::string& name) {
   if (name == "cost_budget") return app.settings.trial.params.max_cost_of_transport;
   if (name == "cost_budget_possible") return cost_budget_possible(app.settings) ? 1.0 : 0.0;  // else greyed
   if (name == "run_cost_budget") return app.run ? app.run_settings.trial.params.max_cost_of_transport : 0.0;
+  if (name == "steer_radius") return app.settings.trial.steer.radius_bl;
+  if (name == "run_steer_radius") return app.run ? app.run_settings.trial.steer.radius_bl : 0.0;
+  if (name == "run_steer_power") return app.run ? app.run_settings.trial.steer.power : 0.0;
   if (name == "running") return app.run && app.run->status() == RunStatus::Running ? 1.0 : 0.0;
   if (name == "paused") return app.run && app.run->status() == RunStatus::Paused ? 1.0 : 0.0;
   if (name == "training")  // a stage-2 run under way (running or paused)
@@ -355,6 +358,17 @@ void Script::inject(App& app, ImGuiIO& io) {
       if (++phase_ > 1) next();
     } else if (s.op == "set" && s.args[0] == "max_cost_of_transport") {  // the Evolution panel's budget
       app.settings.trial.params.max_cost_of_transport = number(s.args[1]);
+      next();
+    } else if (s.op == "set" && s.args[0].rfind("steer_", 0) == 0) {  // the steering popup's fields
+      SteerTrial& t = app.settings.trial.steer;
+      const std::string& k = s.args[0];
+      if (k == "steer_radius") t.radius_bl = number(s.args[1]);
+      else if (k == "steer_speed") t.speed_bl = number(s.args[1]);
+      else if (k == "steer_samples") t.samples = int(number(s.args[1]));
+      else if (k == "steer_power") t.power = number(s.args[1]);
+      else
+        throw std::invalid_argument("unknown setting " + k +
+                                    " (steer_radius, steer_speed, steer_samples, steer_power)");
       next();
     } else if (s.op == "set" && s.args[0] == "water") {  // a name of kWaters: reactive or paper
       DragModel water = app.settings.trial.sim.drag_model;

@@ -290,6 +290,26 @@ TEST(Gui, TheEvolutionPanelKeepsEveryValueTheEngineTakes) {
   ASSERT_EQ(r.code, 0) << r.out;  // the script's expects hold: both bounds kept, beyond them clamped
 }
 
+TEST(Gui, TheSteeringTermSetInTheEvolutionPanelIsTheRunsFitness) {
+  const evo::test::ScratchDir scratch("gui_steering");
+  const fs::path& dir = scratch.path();
+  const std::string script = std::string(EVQ_SOURCE_DIR) + "/tests/render/steering.script";
+  const CommandResult r =
+      run_in_window("EVQ_RENDER_SCALE=0.25 " + under_xvfb("--script " + script + " --out-dir " + dir.string()));
+  ASSERT_EQ(r.code, 0) << r.out;  // the script's expects hold: off, then the run's own aim
+  EXPECT_NE(r.out.find("steering aim 2 BL at 1 BL/s over 2 commands, power 1, saved to "), std::string::npos) << r.out;
+  const evo::EvolutionState st = evo::load_checkpoint((dir / "evolution-001" / "checkpoint.json").string());
+  EXPECT_EQ(st.settings.trial.steer.radius_bl, 2.0);
+  EXPECT_EQ(st.settings.trial.steer.samples, 2);
+  EXPECT_EQ(st.settings.trial.steer.power, 1.0);
+  EXPECT_EQ(st.generation, 1);
+  // The engine's run for the same settings is the panel's, bit for bit.
+  evo::EvolutionState unbroken = evo::start_evolution(st.settings);
+  evo::ThreadEvaluator ev(2);
+  while (!unbroken.finished()) evo::run_generation(unbroken, ev);
+  EXPECT_EQ(evo::population_hash(unbroken.population), evo::population_hash(st.population));
+}
+
 TEST(Gui, ACostBudgetSetInTheEvolutionPanelIsTheRunsFitness) {
   const evo::test::ScratchDir scratch("gui_cost_budget");
   const fs::path& dir = scratch.path();
