@@ -52,19 +52,6 @@ void check_same_number(const CLI::App* app, const char* option, const std::strin
                                        shortest_decimal(given) + " given (omit it to resume)"));
 }
 
-// The start line's words for the fitness terms beyond the paper's (", cost of transport budget
-// 0.26, steering aim 2 BL at 1 BL/s over 8 commands"), empty for the paper's fitness.
-std::string fitness_terms_text(const SwimTrial& t) {
-  std::string text;
-  if (t.params.max_cost_of_transport > 0.0)
-    text += ", cost of transport budget " + shortest_decimal(t.params.max_cost_of_transport);
-  if (t.steer.radius_bl > 0.0)
-    text += ", steering aim " + shortest_decimal(t.steer.radius_bl) + " BL at " + shortest_decimal(t.steer.speed_bl) +
-            " BL/s over " + std::to_string(t.steer.samples) + " commands" +
-            (t.steer.power != SteerTrial{}.power ? ", power " + shortest_decimal(t.steer.power) : "");
-  return text;
-}
-
 int run_evolve(const EvolveOptions& o, const CLI::App* app) {
   const std::string checkpoint = o.out + "/checkpoint.json";
   EvolutionState state;

@@ -120,7 +120,7 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
     s.curriculum.length_bl = o.curriculum_length;
     s.curriculum.ramp_generations = o.curriculum_ramp;
     if (!layout_from_name(o.layout, &s.layout))
-      throw InputError("--layout: \"" + o.layout + "\" is not paper, bend or preview");
+      throw InputError("--layout: \"" + o.layout + "\" is not " + layout_choices());
     // Two hidden units per motor with bends: the top of the paper's N..2N, measured better than
     // N on the darter (docs/training.md).
     if (o.hidden == 0 && s.layout != BrainLayout::Paper) s.hidden = 2 * plan.dof();
@@ -220,10 +220,12 @@ Command add_train(CLI::App& root) {
                    "Length of each generated path in body lengths (default 10)");
   add_field_option(app, train_field("curriculum_ramp"), o->curriculum_ramp,
                    "Generations until the generated paths reach full difficulty (default 15)");
+  std::vector<std::string> layouts;  // brain/network.h kBrainLayouts
+  for (BrainLayout l : kBrainLayouts) layouts.push_back(layout_name(l));
   app->add_option("--layout", o->layout,
                   "Network outputs: bend (the paper's plus a bend per motor, default), paper, or preview (bend,\n"
                   "and it also sees a point 2 body lengths further along the path: corners coming)")
-      ->check(CLI::IsMember({"paper", "bend", "preview"}));
+      ->check(CLI::IsMember(layouts));
   add_field_option(app, train_field("population"), o->population, "Networks per generation (default 120)");
   add_field_option(app, train_field("generations"), o->generations, "Generations in total (default 40)");
   add_field_option(app, train_field("steps"), o->steps, "Simulation steps of 0.01 s per evaluation (default 4000)");

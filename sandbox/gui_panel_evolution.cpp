@@ -30,23 +30,6 @@ constexpr float kMinPlotHeight = 80.0f;
 
 bool active(RunStatus s) { return s == RunStatus::Running || s == RunStatus::Paused; }
 
-// ", cost of transport budget 0.3" when there is one, as `evoquarium evolve` says it.
-std::string cost_budget_words(const EvolutionSettings& s) {
-  std::string words;
-  char buf[128];
-  if (s.trial.params.max_cost_of_transport > 0.0) {
-    std::snprintf(buf, sizeof buf, ", cost of transport budget %g", s.trial.params.max_cost_of_transport);
-    words += buf;
-  }
-  const SteerTrial& t = s.trial.steer;
-  if (t.radius_bl > 0.0) {
-    std::snprintf(buf, sizeof buf, ", steering aim %g BL at %g BL/s over %d commands, power %g", t.radius_bl,
-                  t.speed_bl, t.samples, t.power);
-    words += buf;
-  }
-  return words;
-}
-
 void run_buttons(RunStatus status, bool can_start, const char* start_label, const std::function<void()>& start,
                  const std::function<void()>& pause, const std::function<void()>& resume,
                  const std::function<void()>& stop) {
@@ -278,7 +261,7 @@ void stage1(App& app) {
         launch_run(app, start_evolution(s), dir);
         const std::string what = "evolution started: population " + std::to_string(s.population) + ", " +
                                  std::to_string(s.generations) + " generations, seed " + std::to_string(s.seed) + ", " +
-                                 drag_model_name(s.trial.sim.drag_model) + " water" + cost_budget_words(s);
+                                 drag_model_name(s.trial.sim.drag_model) + " water" + fitness_terms_text(s.trial);
         if (not_saved.empty()) app.say(what + ", saved to " + dir);
         else app.say(what + "; not saved: " + not_saved, true);
       },

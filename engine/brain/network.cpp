@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <stdexcept>
 
 #include "core/error.h"
@@ -20,11 +21,20 @@ const char* layout_name(BrainLayout l) {
 }
 
 bool layout_from_name(const std::string& name, BrainLayout* out) {
-  if (name.empty() || name == "paper") *out = BrainLayout::Paper;
-  else if (name == "bend") *out = BrainLayout::Bend;
-  else if (name == "preview") *out = BrainLayout::Preview;
-  else return false;
-  return true;
+  for (BrainLayout l : kBrainLayouts)
+    if (name == layout_name(l) || (name.empty() && l == BrainLayout::Paper)) {
+      *out = l;
+      return true;
+    }
+  return false;
+}
+
+std::string layout_choices() {
+  std::string text;
+  const size_t n = std::size(kBrainLayouts);
+  for (size_t i = 0; i < n; ++i)
+    text += (i == 0 ? "" : i + 1 == n ? " or " : ", ") + std::string("\"") + layout_name(kBrainLayouts[i]) + "\"";
+  return text;
 }
 
 size_t NetworkShape::weight_count() const {
@@ -86,8 +96,7 @@ std::string validate_brain(const BrainRecord& r, int dof) {
   if (r.hidden < 1 || r.hidden > kMaxHiddenUnits)
     return "hidden: " + std::to_string(r.hidden) + " is outside [1, " + std::to_string(kMaxHiddenUnits) + "]";
   BrainLayout layout;
-  if (!layout_from_name(r.layout, &layout))
-    return "layout: \"" + r.layout + "\" is not \"paper\", \"bend\" or \"preview\"";
+  if (!layout_from_name(r.layout, &layout)) return "layout: \"" + r.layout + "\" is not " + layout_choices();
   const NetworkShape shape{dof, r.hidden, layout};
   if (r.weights.size() != shape.weight_count())
     return "weights: " + std::to_string(r.weights.size()) + " values, " + std::to_string(dof) + " motors and " +

@@ -57,9 +57,12 @@ double bipolar_sigmoid(double x);
 
 // Which outputs a brain has. The paper's is what every brain without a "layout" field has.
 enum class BrainLayout { Paper = 0, Bend = 1, Preview = 2 };
+inline constexpr BrainLayout kBrainLayouts[] = {BrainLayout::Paper, BrainLayout::Bend, BrainLayout::Preview};
 const char* layout_name(BrainLayout l);  // "paper", "bend", "preview"
 // "" (absent) and "paper" are Paper; false for an unknown name.
 bool layout_from_name(const std::string& name, BrainLayout* out);
+// The names, for messages: "paper", "bend" or "preview" (quoted).
+std::string layout_choices();
 
 inline constexpr double kPreviewArcBl = 2.0;  // layout preview: P's arc beyond T, body lengths
 

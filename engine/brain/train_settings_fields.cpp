@@ -62,8 +62,7 @@ SettingTable<S> make_fields() {
       F::boolean("relative_fitness", AT(follow.fitness.relative)).optional(),
       F::choice(
           "layout", [](const S& s) { return layout_name(s.layout); },
-          [](const std::string& n, S& s) { return layout_from_name(n, &s.layout); },
-          [] { return std::string("\"paper\", \"bend\" or \"preview\""); })
+          [](const std::string& n, S& s) { return layout_from_name(n, &s.layout); }, layout_choices)
           .with("curriculum_paths"),
   };
 }

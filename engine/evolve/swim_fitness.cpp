@@ -5,6 +5,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "core/number_text.h"
 #include "evolve/torso_swing.h"
 
 namespace evo {
@@ -125,6 +126,17 @@ SwimReport measure_swim(const BodyPlan& plan, double seconds, const SimConfig& s
   r.torso_roll_deg = swing.roll_deg;
   r.torso_yaw_deg = swing.yaw_deg;
   return r;
+}
+
+std::string fitness_terms_text(const SwimTrial& t) {
+  std::string text;
+  if (t.params.max_cost_of_transport > 0.0)
+    text += ", cost of transport budget " + shortest_decimal(t.params.max_cost_of_transport);
+  if (t.steer.radius_bl > 0.0)
+    text += ", steering aim " + shortest_decimal(t.steer.radius_bl) + " BL at " + shortest_decimal(t.steer.speed_bl) +
+            " BL/s over " + std::to_string(t.steer.samples) + " commands" +
+            (t.steer.power != SteerTrial{}.power ? ", power " + shortest_decimal(t.steer.power) : "");
+  return text;
 }
 
 }  // namespace evo

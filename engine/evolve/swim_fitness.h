@@ -4,6 +4,7 @@
 //   f = k_a Σ_i |p_i - p_{i-1}| + k_b |p_end - p_start|,  p_i the centre of mass after step i
 // The first term rewards any motion, the second moving away from the start (straightness).
 #include <limits>
+#include <string>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -119,5 +120,10 @@ struct SwimReport {
   double torso_yaw_deg = 0.0;
 };
 SwimReport measure_swim(const BodyPlan& plan, double seconds, const SimConfig& sim = {}, SwimFitnessParams params = {});
+
+// The words for the fitness terms beyond the paper's (", cost of transport budget 0.26,
+// steering aim 2 BL at 1 BL/s over 8 commands"; the power when not the default), empty for
+// the paper's fitness: the command line's start line and the sandbox's say the same.
+std::string fitness_terms_text(const SwimTrial& t);
 
 }  // namespace evo
