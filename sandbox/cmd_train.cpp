@@ -11,6 +11,7 @@
 #include "brain/follow.h"
 #include "brain/path.h"
 #include "brain/train_files.h"
+#include "brain/train_recipe.h"
 #include "brain/train_run.h"
 #include "brain/train_settings_fields.h"
 #include "commands.h"
@@ -24,30 +25,22 @@ namespace evo::cli {
 
 namespace {
 
-// The command's defaults go beyond the paper (docs/training.md): generated paths and the bend
-// outputs. --curriculum 0 --layout paper --path FILE is the paper's form.
+// The command's defaults go beyond the paper (docs/training.md): the recipe "paths" (brain/
+// train_recipe.h), generated paths and the bend outputs; --recipe paper --path FILE is the
+// paper's form. The settings' members below only hold what an option parsed: an option not
+// given leaves its field to the recipe (and, resuming, to the checkpoint).
 struct TrainOptions {
-  std::string creature, path, out, brain_name = "follow", layout = "bend";
-  int population = TrainSettings{}.population, generations = TrainSettings{}.generations, steps = TrainSettings{}.steps,
-      hidden = 0, threads = 0;
-  int curriculum = 3, curriculum_ramp = CurriculumSettings{}.ramp_generations;
-  double curriculum_length = CurriculumSettings{}.length_bl;
-  uint64_t seed = 1;
-  double heading_failure = kTrainHeadingFailureBl;
-  double heading_failure_start = 0.0, min_pace = 0.0;
-  double init_sigma = TrainSettings{}.init_sigma, mutation_sigma = TrainSettings{}.mutation_sigma;
-  std::string fitness_units = "metres";
-  FollowFitnessParams fitness = default_fitness();
+  std::string creature, path, out, brain_name = "follow", layout, recipe = "paths";
+  int population = 0, generations = 0, steps = 0, hidden = 0, threads = 0;
+  int curriculum = 0, curriculum_ramp = 0;
+  double curriculum_length = 0.0;
+  uint64_t seed = 0;
+  double heading_failure = 0.0, heading_failure_start = 0.0, min_pace = 0.0;
+  double init_sigma = 0.0, mutation_sigma = 0.0;
+  std::string fitness_units;
+  FollowFitnessParams fitness;
   bool resume = false;
   double mpi_timeout = kDefaultMpiTimeout;
-
-  // k4 = 1.5: the paper's k1 k2 k3 plus speed discounted by distance, measured best of 0-2 on
-  // the darter (docs/training.md).
-  static FollowFitnessParams default_fitness() {
-    FollowFitnessParams f = training_follow_params().fitness;
-    f.k4 = 1.5;
-    return f;
-  }
 };
 
 int run_train(const TrainOptions& o, const CLI::App* app) {
@@ -59,6 +52,8 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
   TrainState st;
   uint64_t saved_hash = 0;
   if (o.resume) {
+    if (app->count("--recipe"))
+      throw InputError("--recipe: a resumed run keeps the settings of " + checkpoint + " (omit it to resume)");
     st = load_train_checkpoint(checkpoint, &saved_hash);
     const TrainSettings& s = st.settings;
     check_same(app, "--population", checkpoint, "population", o.population, s.population);
@@ -100,30 +95,33 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
                                      std::to_string(st.generation + 1) + " generations already done, --generations " +
                                          std::to_string(st.settings.generations) + " asks for fewer"));
   } else {
-    TrainSettings s;
-    s.population = o.population;
-    s.generations = o.generations;
-    s.steps = o.steps;
-    s.seed = o.seed;
-    s.hidden = o.hidden;
-    s.follow.heading_failure_bl = o.heading_failure;
-    s.follow.fitness.k1 = o.fitness.k1;
-    s.follow.fitness.k2 = o.fitness.k2;
-    s.follow.fitness.k3 = o.fitness.k3;
-    s.follow.fitness.k4 = o.fitness.k4;
-    s.follow.fitness.relative = o.fitness_units == "relative";
-    s.follow.min_pace = o.min_pace;
-    s.init_sigma = o.init_sigma;
-    s.mutation_sigma = o.mutation_sigma;
-    s.curriculum.loose_heading_failure_bl = o.heading_failure_start;
-    s.curriculum.paths = o.curriculum;
-    s.curriculum.length_bl = o.curriculum_length;
-    s.curriculum.ramp_generations = o.curriculum_ramp;
-    if (!layout_from_name(o.layout, &s.layout))
+    TrainRecipe recipe = TrainRecipe::Paths;
+    if (!recipe_from_name(o.recipe, &recipe))
+      throw InputError("--recipe: \"" + o.recipe + "\" is not " + recipe_choices());
+    // The recipe's settings (brain/train_recipe.h); an option given changes its own field.
+    TrainSettings s = recipe_settings(recipe);
+    auto given = [&](const char* option) { return app->count(option) > 0; };
+    if (given("--population")) s.population = o.population;
+    if (given("--generations")) s.generations = o.generations;
+    if (given("--steps")) s.steps = o.steps;
+    if (given("--seed")) s.seed = o.seed;
+    if (given("--hidden")) s.hidden = o.hidden;
+    if (given("--heading-failure")) s.follow.heading_failure_bl = o.heading_failure;
+    if (given("--k1")) s.follow.fitness.k1 = o.fitness.k1;
+    if (given("--k2")) s.follow.fitness.k2 = o.fitness.k2;
+    if (given("--k3")) s.follow.fitness.k3 = o.fitness.k3;
+    if (given("--k4")) s.follow.fitness.k4 = o.fitness.k4;
+    if (given("--fitness")) s.follow.fitness.relative = o.fitness_units == "relative";
+    if (given("--min-pace")) s.follow.min_pace = o.min_pace;
+    if (given("--init-sigma")) s.init_sigma = o.init_sigma;
+    if (given("--mutation-sigma")) s.mutation_sigma = o.mutation_sigma;
+    if (given("--heading-failure-start")) s.curriculum.loose_heading_failure_bl = o.heading_failure_start;
+    if (given("--curriculum")) s.curriculum.paths = o.curriculum;
+    if (given("--curriculum-length")) s.curriculum.length_bl = o.curriculum_length;
+    if (given("--curriculum-ramp")) s.curriculum.ramp_generations = o.curriculum_ramp;
+    if (given("--layout") && !layout_from_name(o.layout, &s.layout))
       throw InputError("--layout: \"" + o.layout + "\" is not " + layout_choices());
-    // Two hidden units per motor with bends: the top of the paper's N..2N, measured better than
-    // N on the darter (docs/training.md).
-    if (o.hidden == 0 && s.layout != BrainLayout::Paper) s.hidden = 2 * plan.dof();
+    resolve_hidden_units(s, plan.dof());
     const std::string problem = validate_train_fields(s);
     if (!problem.empty()) throw InputError(problem);
     st = start_training(s, plan.dof());
@@ -131,8 +129,11 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
   // A curriculum generates the paths (from the seed); the paper's form trains on --path.
   const bool curriculum = st.settings.curriculum.active();
   if (curriculum && !o.path.empty())
-    throw InputError("--path: the curriculum generates the training paths; --curriculum 0 trains on --path instead");
-  if (!curriculum && o.path.empty()) throw InputError("--path: required with --curriculum 0");
+    throw InputError(
+        "--path: the curriculum generates the training paths; --recipe paper (or --curriculum 0) trains on --path "
+        "instead");
+  if (!curriculum && o.path.empty())
+    throw InputError("--path: required without a curriculum (--recipe paper or --curriculum 0)");
   const SimConfig sim = creature_sim(creature);  // in its own water
   const CreatureProbe probe = probe_creature(plan, sim);
   const Path path = curriculum
@@ -149,10 +150,7 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
   st.settings.follow.sim.drag_model = creature.drag;
 
   const TrainSettings& s = st.settings;
-  const std::string trained_on = curriculum ? "curriculum: " + std::to_string(s.curriculum.paths) +
-                                                  " generated paths of " + std::to_string(int(s.curriculum.length_bl)) +
-                                                  " BL a generation, seed " + std::to_string(s.seed)
-                                            : std::filesystem::path(o.path).filename().string();
+  const std::string trained_on = trained_on_text(s, std::filesystem::path(o.path).filename().string());
   std::fprintf(
       stderr,
       "train: %s on %s: %d motors, %d hidden units (%zu weights, layout %s), body %.2f m, torso part %d\n"
@@ -206,12 +204,20 @@ Command add_train(CLI::App& root) {
       "Train a path-following brain for a stage-1 creature (stage 2, Shim & Kim 2005 §7).\n"
       "Writes DIR/best.creature.json (the creature with the brain added, or replacing the brain\n"
       "of the same name), DIR/generations.csv and DIR/checkpoint.json (after every generation;\n"
-      "--resume continues from it exactly). By default every generation trains on new generated\n"
-      "paths (turns to 1 body length, corners to 120 degrees, hairpins, 3D) with a bend output per\n"
-      "motor and speed discounted by distance (k4): beyond the paper, see docs/training.md.\n"
-      "--curriculum 0 --layout paper --k4 0 --path FILE is the paper's form.");
+      "--resume continues from it exactly). By default (--recipe paths) every generation trains on\n"
+      "new generated paths (turns to 1 body length, corners to 120 degrees, hairpins, 3D) with a bend\n"
+      "output per motor and speed discounted by distance (k4): beyond the paper, see docs/training.md.\n"
+      "--recipe fast is for bodies of 2 BL/s and more; --recipe paper --path FILE is the paper's form.\n"
+      "The defaults below are the paths recipe's; an option given changes the chosen recipe.");
   app->add_option("--creature", o->creature, "Stage-1 creature file (.creature.json)")->required();
   app->add_option("--path", o->path, "Training path (.path.json), with --curriculum 0 (the paper's form)");
+  std::vector<std::string> recipes;  // brain/train_recipe.h kTrainRecipes
+  std::string recipe_help = "Where the settings start (default paths):";
+  for (TrainRecipe r : kTrainRecipes) {
+    recipes.push_back(recipe_name(r));
+    recipe_help += std::string("\n") + recipe_name(r) + ": " + recipe_summary(r);
+  }
+  app->add_option("--recipe", o->recipe, recipe_help)->check(CLI::IsMember(recipes));
   // The settings' options are named and range-checked by brain/train_settings_fields.h.
   add_field_option(app, train_field("curriculum_paths"), o->curriculum,
                    "Generated training paths per generation, new every generation, from the seed (default 3; "

@@ -24,6 +24,7 @@
 #include "app/speed_meter.h"
 #include "app/tank_generation.h"
 #include "brain/path.h"
+#include "brain/train_recipe.h"
 #include "brain/training_run.h"
 #include "evolve/evolution_run.h"
 #include "genome/creature.h"
@@ -182,8 +183,10 @@ struct App {
   float tank_framed_radius = 0.0f;              // of the group when the camera last framed it
   int tank_hovered = -1;                        // member under the pointer (-1: none)
 
-  // Stage 2 (Stages panel; its run shows in the Evolution panel as stage 2).
-  TrainSettings train_settings;
+  // Stage 2 (Stages panel; its run shows in the Evolution panel as stage 2). The settings start
+  // from a recipe as `train`'s do (brain/train_recipe.h), the same default.
+  TrainRecipe train_recipe = TrainRecipe::Paths;
+  TrainSettings train_settings = recipe_settings(TrainRecipe::Paths);
   std::unique_ptr<TrainingRun> training;
   std::shared_ptr<const TrainingSnapshot> training_snapshot;
   Creature training_creature;  // the body being trained, as it was at the start
@@ -360,8 +363,10 @@ void evolution_panel(App& app);
 void population_panel(App& app);
 void poll_evolution(App& app);
 void stages_panel(App& app);
-void start_training_run(App& app);     // stage 2 on the creature on stage and the path
-void continue_training_run(App& app);  // stage 2 carried on from the folder in train_dir
+void start_training_run(App& app);  // stage 2 on the creature on stage (and the path, in the paper's form)
+void choose_train_recipe(App& app, TrainRecipe recipe);  // the stage-2 settings start again from it
+bool training_needs_path(const App& app);                // the settings train on the path drawn
+void continue_training_run(App& app);                    // stage 2 carried on from the folder in train_dir
 void poll_stages(App& app);
 void path_panel(App& app);
 void export_panel(App& app);

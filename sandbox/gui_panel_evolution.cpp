@@ -317,17 +317,32 @@ void stage2(App& app) {
   const RunStatus status = app.training ? app.training->status() : RunStatus::Idle;
   TrainSettings& s = app.train_settings;
   ImGui::BeginDisabled(active(status));
+  // Where the settings start, as `train --recipe` (brain/train_recipe.h).
+  ImGui::SetNextItemWidth(96);
+  if (ImGui::BeginCombo("recipe", recipe_name(app.train_recipe))) {
+    for (TrainRecipe r : kTrainRecipes) {
+      if (ImGui::Selectable(recipe_name(r), r == app.train_recipe)) choose_train_recipe(app, r);
+      probe(std::string("Evolution/recipe ") + recipe_name(r));
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", recipe_summary(r));
+    }
+    ImGui::EndCombo();
+  }
+  probe("Evolution/recipe");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("%s: %s.\nChoosing one sets every field below but the seed, as `train --recipe`.",
+                      recipe_name(app.train_recipe), recipe_summary(app.train_recipe));
   ImGui::PushItemWidth(96);
   run_fields(&s.population, &app.threads, &s.generations, &s.seed, &s.steps);
   ImGui::InputInt("hidden", &s.hidden, 1);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Hidden units; 0 = the body's degrees of freedom.");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Hidden units; 0 = one per motor in the paper's form, two with the bend outputs.");
   ImGui::PopItemWidth();
   ImGui::EndDisabled();
   // The engine's bounds (brain/train_settings_fields.h), as in stage 1.
   for (const char* field : {"population", "generations", "steps", "hidden"}) train_field(field).clamp(s);
   app.threads = std::clamp(app.threads, 0, kMaxThreads);
 
-  const bool has_path = current_path(app).has_value();
+  const bool has_path = current_path(app).has_value() || !training_needs_path(app);
   run_buttons(
       status, app.has_creature && has_path && validate_train_fields(s).empty(), "Train",
       [&] { start_training_run(app); }, [&] { app.training->pause(); }, [&] { app.training->resume(); },
@@ -336,7 +351,8 @@ void stage2(App& app) {
         app.say("training stopped: the best brain so far is kept");
       });
   if (!app.has_creature || !has_path)
-    ImGui::TextColored(ImVec4(1, 0.7f, 0.4f, 1), "Needs a creature on stage and a path.");
+    ImGui::TextColored(ImVec4(1, 0.7f, 0.4f, 1), training_needs_path(app) ? "Needs a creature on stage and a path."
+                                                                          : "Needs a creature on stage.");
   saved_run_fields(app.train_dir, sizeof app.train_dir, status, [&] { continue_training_run(app); });
   if (app.training) progress_line(app.training->progress(), s.generations);
 

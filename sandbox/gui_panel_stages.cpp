@@ -110,16 +110,25 @@ void race_fields(App& app, bool brains, bool has_path) {
 
 }  // namespace
 
+void choose_train_recipe(App& app, TrainRecipe recipe) {
+  const uint64_t seed = app.train_settings.seed;
+  app.train_recipe = recipe;
+  app.train_settings = recipe_settings(recipe);
+  app.train_settings.seed = seed;  // the seed is the user's, not the recipe's
+}
+
+bool training_needs_path(const App& app) { return !app.train_settings.curriculum.active(); }
+
 void start_training_run(App& app) {
   std::optional<Path> path = current_path(app);
-  if (!app.has_creature || !path) return;
-  TrainingJob job = new_training_job(app.train_settings, app.creature, *path);
+  if (!app.has_creature || (!path && training_needs_path(app))) return;
+  TrainingJob job = new_training_job(app.train_settings, app.creature, path ? *path : Path{});
   job.brain_name = app.training_brain_name;
   std::string not_saved;
   job.out_dir = new_run_folder(app, "training", &not_saved);
-  if (!job.out_dir.empty()) {
+  if (!job.out_dir.empty() && training_needs_path(app)) {
     // The path goes with the run, so Continue trains on it whatever the editor holds then; in
-    // metres, so it reads back bit for bit.
+    // metres, so it reads back bit for bit. (A curriculum makes its own paths.)
     Path saved = *path;
     saved.units = PathUnits::Metres;
     saved.unit_m = 1.0;
@@ -132,7 +141,10 @@ void start_training_run(App& app) {
   }
   launch_training(app, std::move(job));
   app.training_creature_id = app.creature_id;
-  const std::string what = "training a brain for " + app.creature_label + " on path \"" + app.path_name + "\"";
+  const std::string what =
+      "training a brain for " + app.creature_label +
+      (training_needs_path(app) ? " on path \"" + app.path_name + "\""
+                                : std::string(" on generated paths (recipe ") + recipe_name(app.train_recipe) + ")");
   if (not_saved.empty()) app.say(what);
   else app.say(what + "; its result will not be saved: " + not_saved, true);
 }
@@ -308,10 +320,20 @@ void stages_panel(App& app) {
   ImGui::SameLine();
   const bool training =
       app.training && (app.training->status() == RunStatus::Running || app.training->status() == RunStatus::Paused);
-  ImGui::BeginDisabled(training || !has_path);
-  if (ImGui::Button("Train on this path")) start_training_run(app);
+  const bool on_path = training_needs_path(app);
+  ImGui::BeginDisabled(training || (on_path && !has_path));
+  if (ImGui::Button(on_path ? "Train on this path###train" : "Train###train")) start_training_run(app);
   probe("Stages/Train");
   ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+    if (on_path) ImGui::SetTooltip("Shim & Kim's form: trains on the path drawn.");
+    else
+      ImGui::SetTooltip(
+          "Recipe %s: trains on new generated paths every generation (turns, corners,\n"
+          "hairpins, climbs), so the brain follows paths it never saw, this one too.\n"
+          "The recipe is in the Evolution panel, stage 2.",
+          recipe_name(app.train_recipe));
+  }
   if (training) {
     const RunProgress p = app.training->progress();
     ImGui::TextDisabled("training: generation %d / %d, ETA %s", p.generation, app.train_settings.generations,

@@ -85,6 +85,8 @@ double script_quantity(const App& app, const std::string& name) {
   if (name == "following") return app.live && app.live->following() ? 1.0 : 0.0;
   if (name == "brains") return double(app.creature.brains.size());
   if (name == "paper_water") return app.creature.drag == DragModel::Paper ? 1.0 : 0.0;  // on stage
+  if (name.rfind("train_recipe_", 0) == 0)  // 1 while the stage-2 recipe is the one named
+    return name.substr(13) == recipe_name(app.train_recipe) ? 1.0 : 0.0;
   if (name == "training_generations")
     return app.training_snapshot ? double(app.training_snapshot->history.size()) : 0.0;
   if (name == "kept" || name == "removed") {
@@ -376,6 +378,12 @@ void Script::inject(App& app, ImGuiIO& io) {
           std::find(std::begin(kWaters), std::end(kWaters), water) == std::end(kWaters))
         throw std::invalid_argument("unknown water " + s.args[1] + " (" + water_choices() + ")");
       app.settings.trial.sim.drag_model = water;
+      next();
+    } else if (s.op == "set" && s.args[0] == "train_recipe") {  // as the stage-2 recipe combo
+      TrainRecipe recipe = TrainRecipe::Paths;
+      if (!recipe_from_name(s.args[1], &recipe))
+        throw std::invalid_argument("unknown recipe " + s.args[1] + " (" + recipe_choices() + ")");
+      choose_train_recipe(app, recipe);
       next();
     } else if (s.op == "set" && s.args[0] == "run_dir") {  // the folder Continue reads
       std::snprintf(app.run_dir, sizeof app.run_dir, "%s", s.args[1].c_str());

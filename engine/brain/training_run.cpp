@@ -8,6 +8,7 @@
 #include "brain/follow.h"
 #include "brain/torso.h"
 #include "brain/train_files.h"
+#include "brain/train_recipe.h"
 #include "brain/train_run.h"
 #include "core/error.h"
 #include "genome/creature_file.h"
@@ -47,10 +48,13 @@ int saved_brain(const Creature& c, const TrainState& st) {
 
 TrainingJob new_training_job(const TrainSettings& settings, const Creature& creature, const Path& path) {
   TrainingJob job;
-  job.state = start_training(settings, expand(creature.genome).dof());
+  const int dof = expand(creature.genome).dof();
+  TrainSettings s = settings;
+  resolve_hidden_units(s, dof);
+  job.state = start_training(s, dof);
   job.creature = creature;
   job.path = path;
-  job.trained_on = path.name;
+  job.trained_on = trained_on_text(s, path.name);
   return job;
 }
 

@@ -46,8 +46,9 @@ struct TrainingJob {
   std::string checkpoint_file;
 };
 
-// A new run of `settings` for `creature` on `path`: the creature's physics and water, hidden
-// units as the settings say (0: one per degree of freedom).
+// A new run of `settings` for `creature` on `path` (unused with a curriculum): the creature's
+// physics and water, hidden units as the settings say (0: brain/train_recipe.h's
+// resolve_hidden_units), trained_on as `train` records it.
 TrainingJob new_training_job(const TrainSettings& settings, const Creature& creature, const Path& path);
 
 // The run saved in `dir` (checkpoint.json and best.creature.json, from the sandbox or `train

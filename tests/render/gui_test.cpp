@@ -265,12 +265,14 @@ TEST(Gui, AScriptedSessionClicksThroughTheWholeWorkflow) {
       std::count_if(run.population.begin(), run.population.end(), [](const evo::Individual& i) { return i.pinned; }),
       1);
   EXPECT_NE(r.out.find("training a brain"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("brain \"follow\" trained on sketch"), std::string::npos) << r.out;
+  // The default recipe trains on generated paths (as `train`); the brain then follows the sketch.
+  EXPECT_NE(r.out.find("brain \"follow\" trained on curriculum: 3 generated paths"), std::string::npos) << r.out;
   // The trained creature was saved as soon as training ended, with the run's statistics.
   const evo::Creature trained = evo::load_creature((dir / "training-001" / "best.creature.json").string());
   ASSERT_EQ(trained.brains.size(), 1u);
   EXPECT_EQ(trained.brains[0].name, "follow");
-  EXPECT_EQ(trained.brains[0].trained_on, "sketch");
+  EXPECT_EQ(trained.brains[0].trained_on, "curriculum: 3 generated paths of 10 BL a generation, seed 1");
+  EXPECT_EQ(trained.brains[0].layout, "bend");
   EXPECT_TRUE(fs::exists(dir / "training-001" / "generations.csv"));
   // The export is a real binary glTF and holds both clips: the creature follows the sketch
   // with its new brain, so "follow" comes after "swim".
@@ -308,6 +310,33 @@ TEST(Gui, TheSteeringTermSetInTheEvolutionPanelIsTheRunsFitness) {
   evo::ThreadEvaluator ev(2);
   while (!unbroken.finished()) evo::run_generation(unbroken, ev);
   EXPECT_EQ(evo::population_hash(unbroken.population), evo::population_hash(st.population));
+}
+
+TEST(Gui, TheFastRecipeChosenInTheTrainingPanelTrainsWhatTrainRecipeFastTrains) {
+  const evo::test::ScratchDir scratch("gui_recipe");
+  const fs::path& dir = scratch.path();
+  const std::string script = std::string(EVQ_SOURCE_DIR) + "/tests/render/recipe.script";
+  // From the repository's root: the script drops swift by its path there.
+  const CommandResult r = run_in_window(std::string("cd ") + EVQ_SOURCE_DIR + " && EVQ_RENDER_SCALE=0.25 " +
+                                        under_xvfb("--script " + script + " --out-dir " + dir.string()));
+  ASSERT_EQ(r.code, 0) << r.out;  // the script's expects hold: the combo chose fast, no error
+  EXPECT_NE(r.out.find("on generated paths (recipe fast)"), std::string::npos) << r.out;
+  const fs::path run_dir = dir / "training-001";
+  const evo::TrainState st = evo::load_train_checkpoint((run_dir / "checkpoint.json").string(), nullptr);
+  EXPECT_EQ(st.settings.layout, evo::BrainLayout::Preview);
+  EXPECT_TRUE(st.settings.follow.fitness.relative);
+  EXPECT_EQ(st.settings.follow.min_pace, 0.33);
+  EXPECT_EQ(st.settings.hidden, 8);                            // two per motor with bends
+  EXPECT_FALSE(fs::exists(run_dir / evo::kTrainingPathFile));  // the curriculum makes its own paths
+  // The command line's run of the same recipe writes the same files, byte for byte.
+  const std::string cli = (dir / "cli").string();
+  const CommandResult t = evo::test::run_command(std::string(EVQ_BINARY) + " train --creature " + EVQ_SOURCE_DIR +
+                                                 "/assets/creatures/swift.creature.json --recipe fast --population 6"
+                                                 " --generations 1 --steps 150 --threads 2 --out " +
+                                                 cli);
+  ASSERT_EQ(t.code, 0) << t.out;
+  for (const char* f : {"checkpoint.json", "generations.csv", "best.creature.json"})
+    EXPECT_EQ(evo::read_file((run_dir / f).string()), evo::read_file(cli + "/" + f)) << f;
 }
 
 TEST(Gui, ACostBudgetSetInTheEvolutionPanelIsTheRunsFitness) {

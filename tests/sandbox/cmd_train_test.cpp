@@ -72,8 +72,52 @@ TEST(TrainCommand, APathWithTheCurriculumOrNoneWithoutItIsAnError) {
   EXPECT_EQ(r.out.rfind("evoquarium: --path: the curriculum generates the training paths", 0), 0u) << r.out;
   r = run("train" + kDarter + " --curriculum 0 --out " + d.file("x"));
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.out.find("--path: required with --curriculum 0"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--path: required without a curriculum (--recipe paper or --curriculum 0)"), std::string::npos)
+      << r.out;
   EXPECT_EQ(d.entries(), 0);
+}
+
+TEST(TrainCommand, ARecipeIsItsOptionsAndAnOptionGivenChangesIt) {
+  if (!std::filesystem::exists(EVQ_BINARY)) GTEST_SKIP() << "evoquarium not built";
+  const evo::test::ScratchDir d("cmd_train_recipe");
+  const std::string swift = " --creature " + kAssets + "creatures/swift.creature.json";
+  const std::string small = " --population 6 --steps 150 --curriculum-length 3 --seed 4 --generations 1 --threads 1";
+  // fast: the fast-body recipe of docs/training.md, spelled out; --generations 1 overrides its 100.
+  ASSERT_EQ(run("train" + swift + small + " --recipe fast --out " + d.file("fast")).code, 0);
+  ASSERT_EQ(run("train" + swift + small +
+                " --layout preview --curriculum-ramp 30 --heading-failure-start 5 --fitness relative --k1 0.32"
+                " --k2 2 --k3 0.32 --k4 1.5 --min-pace 0.33 --out " +
+                d.file("flags"))
+                .code,
+            0);
+  for (const char* f : {"/checkpoint.json", "/best.creature.json"})
+    EXPECT_EQ(evo::read_file(d.file("fast") + f), evo::read_file(d.file("flags") + f)) << f;
+  const nlohmann::json settings =
+      nlohmann::json::parse(evo::read_file(d.file("fast") + "/checkpoint.json"))["settings"];
+  EXPECT_EQ(settings["layout"], "preview");
+  EXPECT_EQ(settings["generations"], 1);
+  EXPECT_EQ(settings["hidden"], 8);  // two per motor with bends: swift has 4
+  EXPECT_EQ(brain_of(d.file("fast") + "/best.creature.json")["layout"], "preview");
+
+  // paper: the paper's form as the options always gave it.
+  const std::string path = " --path " + kAssets + "paths/circle.path.json";
+  ASSERT_EQ(run("train" + kDarter + small + path + " --recipe paper --out " + d.file("paper")).code, 0);
+  ASSERT_EQ(run("train" + kDarter + small + path + " --curriculum 0 --layout paper --k4 0 --out " + d.file("old")).code,
+            0);
+  for (const char* f : {"/checkpoint.json", "/best.creature.json"})
+    EXPECT_EQ(evo::read_file(d.file("paper") + f), evo::read_file(d.file("old") + f)) << f;
+  EXPECT_EQ(brain_of(d.file("paper") + "/best.creature.json")["trained_on"], "circle.path.json");
+
+  // A resumed run keeps its checkpoint's settings; an unknown recipe is refused.
+  Result r = run("train" + swift + " --recipe fast --generations 2 --resume --out " + d.file("fast"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("--recipe: a resumed run keeps the settings of " + d.file("fast") + "/checkpoint.json"),
+            std::string::npos)
+      << r.out;
+  r = run("train" + swift + " --recipe quick --out " + d.file("q"));
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find("--recipe"), std::string::npos) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(d.file("q")));
 }
 
 TEST(CurriculumCommand, WritesTheGeneratedPathsSizedForTheCreature) {
