@@ -72,27 +72,9 @@ int run_demo(const DemoOptions& o) {
                 "--steps", "800", "--seed", "1", "--threads", threads, "--out", out + "/stage1"});
   if (rc) return rc;
   if ((rc = run_self({"swim", "--creature", out + "/stage1/best.creature.json"}))) return rc;
-  if ((rc = run_self({"train",
-                      "--creature",
-                      bundled,
-                      "--path",
-                      train_path,
-                      "--curriculum",
-                      "0",
-                      "--layout",
-                      "paper",
-                      "--k4",
-                      "0",
-                      "--population",
-                      std::to_string(o.train_population),
-                      "--generations",
-                      std::to_string(o.train_generations),
-                      "--seed",
-                      "1",
-                      "--threads",
-                      threads,
-                      "--out",
-                      out + "/stage2"})))
+  if ((rc = run_self({"train", "--creature", bundled, "--path", train_path, "--recipe", "paper", "--population",
+                      std::to_string(o.train_population), "--generations", std::to_string(o.train_generations),
+                      "--seed", "1", "--threads", threads, "--out", out + "/stage2"})))
     return rc;
   if ((rc = run_self({"follow", "--creature", out + "/stage2/best.creature.json", "--path", unseen_path, "--report",
                       out + "/follow-s-curve.json"})))

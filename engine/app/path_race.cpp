@@ -113,6 +113,7 @@ PathRace::~PathRace() = default;
 
 void PathRace::start_heat() {
   time_ = 0.0;
+  heat_limit_ = limit_;
   for (auto& r : lanes_) {
     r->follower = std::make_unique<PathFollower>(r->course, r->brain ? &*r->brain : nullptr, r->params);
     r->finish = -1.0;
@@ -129,10 +130,13 @@ int PathRace::advance(double seconds, int max_steps) {
     for (auto& r : lanes_) {
       if (r->done()) continue;
       if (!r->follower->step()) r->blew_up = true;
-      else if (r->follower->reached_end()) r->finish = time_;
+      else if (r->follower->reached_end()) {
+        r->finish = time_;
+        heat_limit_ = std::min(heat_limit_, kRaceCloseFactor * time_);
+      }
       all_done = all_done && r->done();
     }
-    if (all_done || time_ >= limit_) {
+    if (all_done || time_ >= heat_limit_) {
       ++heats_;
       start_heat();
       break;
@@ -144,7 +148,7 @@ int PathRace::advance(double seconds, int max_steps) {
 PathRace::Frame PathRace::frame() const {
   Frame f;
   f.seconds = time_;
-  f.limit_seconds = limit_;
+  f.limit_seconds = heat_limit_;
   f.heats = heats_;
   for (const auto& r : lanes_) {
     CreatureLook look;

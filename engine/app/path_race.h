@@ -12,7 +12,10 @@
 //
 // A heat ends when every lane has reached its path's end or blown up, or at the time limit
 // (three times what the stage-1 gait needs for the path's length, as `evoquarium follow`
-// runs); then all start again together. A lane that is done waits where it stopped.
+// runs), which the first lane home brings forward to kRaceCloseFactor times its own time: a
+// slow racer (the darter, 506 s on the hairpin) no longer holds every heat for minutes after
+// the race is decided. Then all start again together. A lane that is done waits where it
+// stopped.
 #include <memory>
 #include <optional>
 #include <string>
@@ -28,6 +31,8 @@
 #include "scene/scene.h"
 
 namespace evo {
+
+inline constexpr double kRaceCloseFactor = 1.5;  // the heat closes at this times the winner's time
 
 struct RaceEntrant {
   std::string label;             // e.g. the brain's name
@@ -59,7 +64,7 @@ class PathRace {
     RenderScene scene;  // the lanes' creatures and their lanes' paths (thin, in their colours)
     std::vector<Lane> lanes;
     double seconds = 0.0;        // into the heat
-    double limit_seconds = 0.0;  // the heat's time limit
+    double limit_seconds = 0.0;  // the heat's time limit (brought forward once a lane is home)
     int heats = 0;               // heats finished
   };
 
@@ -88,7 +93,8 @@ class PathRace {
   void start_heat();
 
   double dt_ = 0.01;
-  double limit_ = 60.0;
+  double limit_ = 60.0;       // every heat's, from the paths and the bodies' speeds
+  double heat_limit_ = 60.0;  // this heat's: limit_, or kRaceCloseFactor x the winner's time
   double time_ = 0.0;
   StepClock clock_;
   int heats_ = 0;

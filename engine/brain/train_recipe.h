@@ -20,7 +20,7 @@ inline constexpr TrainRecipe kTrainRecipes[] = {TrainRecipe::Paths, TrainRecipe:
 
 const char* recipe_name(TrainRecipe r);  // "paths", "fast", "paper"
 bool recipe_from_name(const std::string& name, TrainRecipe* out);
-std::string recipe_choices();           // "paths", "fast" or "paper" (quoted), for messages
+std::string recipe_choices();               // "paths", "fast" or "paper" (quoted), for messages
 const char* recipe_summary(TrainRecipe r);  // one line, for --help and the panel's tooltip
 
 // The recipe's settings; hidden stays 0 (resolve_hidden_units picks it for the body).

@@ -103,6 +103,39 @@ TEST(PathRace, BodiesOfOtherSizesRaceTheirOwnScaleOfAPathInBodyLengthsSideBySide
   }
 }
 
+TEST(PathRace, TheFirstLaneHomeClosesTheHeatAtHalfAsLongAgainAsItsOwnTime) {
+  const char* kSwift = EVQ_SOURCE_DIR "/assets/creatures/swift-follow.creature.json";
+  const Creature c = load_creature(kSwift);
+  const BodyPlan plan = expand(c.genome);
+  const double bl = body_length(plan);
+  FollowParams params;
+  params.sim = creature_sim(c);
+  // Out and back round a wide hairpin: the brain takes it, the stage-1 gait swims on straight
+  // and never gets home, so without the close the heat would run to its limit.
+  const Path path = make_path({{0.0, 0.0, 0.0},
+                               {0.0, 0.0, 4.0 * bl},
+                               {2.0 * bl, 0.0, 6.0 * bl},
+                               {4.0 * bl, 0.0, 4.0 * bl},
+                               {4.0 * bl, 0.0, 0.0}},
+                              "test", "hairpin");
+  PathRace race(plan, path,
+                {{"brain", network_from_record(c.brains[0], plan.dof(), kSwift, 0)}, {"gait", std::nullopt}}, params);
+  const double limit = race.frame().limit_seconds;
+  PathRace::Frame last = race.frame();
+  for (int i = 0; i < 100000 && race.heats() == 0; ++i) {
+    last = race.frame();
+    race.advance(0.05, 100000);
+  }
+  ASSERT_EQ(race.heats(), 1);
+  const double won = last.lanes[0].finish_seconds;
+  ASSERT_GT(won, 0.0);                            // the brain got home
+  EXPECT_EQ(last.lanes[1].finish_seconds, -1.0);  // the gait did not
+  EXPECT_EQ(last.limit_seconds, kRaceCloseFactor * won);
+  EXPECT_LT(last.limit_seconds, limit);
+  EXPECT_GT(last.seconds, last.limit_seconds - 0.05 - 1e-9);  // it ran until the close, not longer
+  EXPECT_EQ(race.frame().limit_seconds, limit);               // the next heat starts with the full limit
+}
+
 TEST(PathRace, BodiesMustShareATimeStepAndARaceNeedsAnEntrant) {
   const Creature c = load_creature(kFollower);
   const BodyPlan plan = expand(c.genome);
