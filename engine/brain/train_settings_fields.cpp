@@ -76,9 +76,4 @@ const SettingTable<TrainSettings>& train_fields() {
   return table;
 }
 
-std::string validate_train_fields(const TrainSettings& s) {
-  if (std::string problem = check_setting_fields(train_fields(), s); !problem.empty()) return problem;
-  return validate_train_settings(s);
-}
-
 }  // namespace evo

@@ -1,7 +1,7 @@
 #pragma once
 // Stage 2's settings, field by field (core/settings_table.h): the one place that gives each
 // field of TrainSettings its checkpoint name, bounds, unit and command-line option. The brain
-// checkpoint's writer and reader (brain/train_files.cpp), validate_train_fields, `train`'s range
+// checkpoint's writer and reader (brain/train_files.cpp), validate_train_settings, `train`'s range
 // checks and the Training panel's clamps all read it (docs/formats.md, docs/decisions.md).
 #include <string>
 
@@ -19,8 +19,9 @@ const SettingTable<TrainSettings>& train_fields();
 // train_fields()'s field `name` ("population", "k4"); std::logic_error for another.
 inline const SettingField<TrainSettings>& train_field(const char* name) { return setting_field(train_fields(), name); }
 
-// Every field against its bounds, then validate_train_settings' rules (and the curriculum's):
-// "" or the first problem, naming the field ("population: 1 is outside [2, 100000]").
-std::string validate_train_fields(const TrainSettings& s);
+// validate_train_settings (brain/trainer.h) by the name `train` and the Training panel call:
+// every field against its bounds, then the curriculum's rules; "" or the first problem, naming
+// the field ("population: 1 is outside [2, 100000]").
+inline std::string validate_train_fields(const TrainSettings& s) { return validate_train_settings(s); }
 
 }  // namespace evo

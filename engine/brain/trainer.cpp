@@ -5,27 +5,16 @@
 
 #include "brain/brain_evaluator.h"
 #include "brain/network.h"
+#include "brain/train_settings_fields.h"
 #include "core/thread_pool.h"
 #include "evolve/selection.h"
 
 namespace evo {
 
 std::string validate_train_settings(const TrainSettings& s) {
-  auto bad = [](const std::string& field, const std::string& what) { return field + ": " + what; };
-  if (s.population < 2) return bad("population", std::to_string(s.population) + " is below 2");
-  if (s.population > 100000) return bad("population", std::to_string(s.population) + " is above 100000");
-  if (s.generations < 1) return bad("generations", std::to_string(s.generations) + " is below 1");
-  if (s.steps < 1) return bad("steps", std::to_string(s.steps) + " is below 1");
-  if (s.hidden < 0 || s.hidden > kMaxHiddenUnits)
-    return bad("hidden", std::to_string(s.hidden) + " is outside [0, " + std::to_string(kMaxHiddenUnits) + "]");
-  if (!(s.alpha >= 0.0 && s.alpha <= 1.0)) return bad("alpha", "must be in [0, 1]");
-  if (!(s.elite_fraction >= 0.0 && s.elite_fraction < 1.0)) return bad("elite_fraction", "must be in [0, 1)");
-  if (!(s.tournament_win >= 0.0 && s.tournament_win <= 1.0)) return bad("tournament_win", "must be in [0, 1]");
-  if (!(s.reproduction >= 0.0 && s.reproduction <= 1.0)) return bad("reproduction", "must be in [0, 1]");
-  if (s.max_crossover_points < 1) return bad("max_crossover_points", "must be at least 1");
-  if (!(s.mutation_rate >= 0.0 && s.mutation_rate <= 1.0)) return bad("mutation_rate", "must be in [0, 1]");
-  if (!(s.mutation_sigma >= 0.0 && s.mutation_sigma < 100.0)) return bad("mutation_sigma", "must be in [0, 100)");
-  if (!(s.init_sigma >= 0.0 && s.init_sigma < 100.0)) return bad("init_sigma", "must be in [0, 100)");
+  // Each field against its bounds (brain/train_settings_fields.h), then the rules that join
+  // fields: the curriculum's.
+  if (std::string problem = check_setting_fields(train_fields(), s); !problem.empty()) return problem;
   return validate_curriculum(s.curriculum);
 }
 

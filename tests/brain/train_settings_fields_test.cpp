@@ -1,8 +1,7 @@
 // Stage 2's field table (brain/train_settings_fields.h) walked field by field: each bound is
 // accepted and the value just outside it refused, with one line naming the field, by
-// validate_train_fields and by the brain checkpoint's reader alike; every field survives a
-// checkpoint round trip; the checkpoint's settings keep the bytes of the hand-listed writer; and
-// the table is never looser than trainer.h's validate_train_settings.
+// validate_train_settings and by the brain checkpoint's reader alike; every field survives a
+// checkpoint round trip; and the checkpoint's settings keep the bytes of the hand-listed writer.
 #include <cmath>
 #include <limits>
 #include <string>
@@ -20,10 +19,7 @@ namespace {
 
 using S = TrainSettings;
 using F = SettingField<S>;
-using test::Edge;
 using test::expect_same_fields;
-using test::high_edge;
-using test::low_edge;
 using test::move_every_field;
 using test::set_field;
 
@@ -52,29 +48,17 @@ TEST(TrainFields, EveryBoundIsAcceptedAndJustBeyondItRefusedByValidatorAndReader
     set_field(f, s, v);
     return s;
   };
-  w.validate = validate_train_fields;
+  w.validate = validate_train_settings;
   w.read = [](const F& f, const S& s, double v) { return read_problem(checkpoint_with(s, f, v)); };
   w.file_prefix = "c.json: settings.";
   EXPECT_GE(test::walk_bounds(train_fields(), w), 24);  // population ... curriculum_loose_heading_failure_bl
-}
-
-TEST(TrainFields, TheTrainersOwnChecksAcceptEveryBoundOfTheTable) {
-  // validate_train_settings (brain/trainer.h) still checks some fields itself: never stricter.
-  for (const F& f : train_fields()) {
-    if ((f.kind != FieldKind::Integer && f.kind != FieldKind::Number) || !f.bounds.bounded()) continue;
-    for (const Edge& e : {low_edge(f), high_edge(f)}) {
-      S s;
-      set_field(f, s, e.inside);
-      EXPECT_EQ(validate_train_settings(s), "") << f.name << " = " << e.inside;
-    }
-  }
 }
 
 TEST(TrainFields, EveryFieldSurvivesTheCheckpoint) {
   S s;
   move_every_field(train_fields(), s);
   s.layout = BrainLayout::Bend;
-  ASSERT_EQ(validate_train_fields(s), "");
+  ASSERT_EQ(validate_train_settings(s), "");
   TrainState st = start_training(s, kDof);
   st.check_time = 1.0;  // the run's own t_c(0) would be α T of 18 hours
   const S back = train_checkpoint_from_json_text(train_checkpoint_to_json_text(st, 7), "c.json", nullptr).settings;
