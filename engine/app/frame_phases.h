@@ -18,7 +18,6 @@ class FramePhases {
   void add(int phase, double seconds);
 
   size_t frames() const { return rows_.size(); }
-  int phase_count() const { return int(names_.size()); }
   const std::string& name(int phase) const { return names_[size_t(phase)]; }
   // One frame's total over its phases, s.
   double total(size_t frame) const;

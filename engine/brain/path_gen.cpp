@@ -82,18 +82,6 @@ double side(Rng& rng) { return rng.chance(0.5) ? 1.0 : -1.0; }
 
 }  // namespace
 
-const char* piece_name(PieceKind kind) {
-  switch (kind) {
-    case PieceKind::Straight: return "straight";
-    case PieceKind::Turn: return "turn";
-    case PieceKind::Corner: return "corner";
-    case PieceKind::Hairpin: return "hairpin";
-    case PieceKind::Cusp: return "cusp";
-    case PieceKind::Climb: return "climb";
-  }
-  return "?";
-}
-
 GeneratedPath generate_path(uint64_t seed, const PathGenParams& g) {
   Rng rng(seed);
   GeneratedPath out;

@@ -40,7 +40,6 @@ struct PathGenParams {
 };
 
 enum class PieceKind { Straight, Turn, Corner, Hairpin, Cusp, Climb };
-const char* piece_name(PieceKind kind);
 
 struct PathPiece {
   PieceKind kind = PieceKind::Straight;

@@ -44,7 +44,6 @@ class MpiSession {
   // each rank (0: every core of that host) and `timeout_s` as the longest a busy worker may
   // stay silent (dist/task_farm.h).
   TaskFarm& farm(int threads, double timeout_s);
-  bool has_farm() const { return farm_ != nullptr; }
 
   // Ends the process's part in the job and returns `code`: rank 0 tells the workers to stop,
   // then everyone finalises. After a worker was lost (it may hang any collective step) rank 0

@@ -1,7 +1,6 @@
 #include "sim/ode_context.h"
 
 #include <ode/ode.h>
-#include <atomic>
 #include <cstdarg>
 #include <cstdio>
 #include <mutex>
@@ -23,12 +22,9 @@ struct ThreadData {
 }
 // ODE reports recoverable solver trouble ("LCP internal error, s <= 0") through dMessage and
 // carries on; a creature whose solve fails that way is caught by the blow-up checks if its
-// state goes bad. Counted, not printed, so it does not tear through progress bars.
-std::atomic<long> g_ode_messages{0};
-void count_message(int, const char*, va_list) { g_ode_messages.fetch_add(1, std::memory_order_relaxed); }
+// state goes bad. Not printed, so it does not tear through progress bars.
+void ignore_message(int, const char*, va_list) {}
 }  // namespace
-
-long ode_message_count() { return g_ode_messages.load(std::memory_order_relaxed); }
 
 void ensure_ode_thread() {
   static std::once_flag once;
@@ -36,7 +32,7 @@ void ensure_ode_thread() {
     dInitODE2(0);
     dSetErrorHandler(throw_failure);
     dSetDebugHandler(throw_failure);
-    dSetMessageHandler(count_message);
+    dSetMessageHandler(ignore_message);
   });
   thread_local ThreadData data;
   (void)data;

@@ -12,9 +12,6 @@ struct OdeFailure {
   char message[256];
 };
 
-// How many recoverable solver messages ODE has sent (they are counted, not printed).
-long ode_message_count();
-
 // ODE's configuration string (dGetConfiguration), e.g. "ODE ... ODE_double_precision".
 const char* ode_configuration();
 

@@ -1,7 +1,7 @@
 #pragma once
 // One creature in its own ODE world in still water: the changing state of a simulation, built
-// from a shared read-only BodyPlan. A Swimmer is used by one thread at a time; separate
-// Swimmers may step on separate threads at once.
+// from a BodyPlan (the Swimmer keeps its own copy, so the plan may go away). A Swimmer is used
+// by one thread at a time; separate Swimmers may step on separate threads at once.
 #include <array>
 #include <memory>
 #include <string>
