@@ -53,19 +53,6 @@ Genome cross_once(const Genome& a, const Genome& b, Rng& rng) {
 
 }  // namespace
 
-Genome crossover(const Genome& a, const Genome& b, Rng& rng) {
-  if (a.nodes.empty() || b.nodes.empty()) {
-    Genome c = a.nodes.empty() ? b : a;
-    repair_genome(c, rng);
-    return c;
-  }
-  for (int attempt = 0; attempt < 8; ++attempt) {
-    Genome child = cross_once(a, b, rng);
-    if (repair_genome(child, rng).empty()) return child;
-  }
-  Genome c = a;  // no valid child found: the first parent, as reproduction would give
-  repair_genome(c, rng);
-  return c;
-}
+Genome crossover(const Genome& a, const Genome& b, Rng& rng) { return first_valid_child(a, b, rng, cross_once); }
 
 }  // namespace evo

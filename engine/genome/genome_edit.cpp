@@ -214,4 +214,20 @@ std::string repair_genome(Genome& g, Rng& rng) {
   return validate_genome(g);
 }
 
+Genome first_valid_child(const Genome& a, const Genome& b, Rng& rng,
+                         Genome (*one_try)(const Genome&, const Genome&, Rng&)) {
+  if (a.nodes.empty() || b.nodes.empty()) {
+    Genome c = a.nodes.empty() ? b : a;
+    repair_genome(c, rng);
+    return c;
+  }
+  for (int attempt = 0; attempt < 8; ++attempt) {
+    Genome child = one_try(a, b, rng);
+    if (repair_genome(child, rng).empty()) return child;
+  }
+  Genome c = a;
+  repair_genome(c, rng);
+  return c;
+}
+
 }  // namespace evo

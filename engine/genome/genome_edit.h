@@ -44,4 +44,10 @@ void clamp_to_limits(Genome& g);
 // root while the body has fewer than kMinLinks links. Returns validate_genome's verdict.
 std::string repair_genome(Genome& g, Rng& rng);
 
+// What a two-parent operator returns: `one_try(a, b, rng)` repaired, up to 8 tries until one
+// is valid; else the first parent repaired, as reproduction would give. A parent with no nodes
+// gives the other, repaired.
+Genome first_valid_child(const Genome& a, const Genome& b, Rng& rng,
+                         Genome (*one_try)(const Genome&, const Genome&, Rng&));
+
 }  // namespace evo

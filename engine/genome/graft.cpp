@@ -31,20 +31,7 @@ Genome graft_once(const Genome& a, const Genome& b, Rng& rng) {
 
 }  // namespace
 
-Genome graft(const Genome& a, const Genome& b, Rng& rng) {
-  if (a.nodes.empty() || b.nodes.empty()) {
-    Genome c = a.nodes.empty() ? b : a;
-    repair_genome(c, rng);
-    return c;
-  }
-  for (int attempt = 0; attempt < 8; ++attempt) {
-    Genome child = graft_once(a, b, rng);
-    // repair_genome trims a graft that would pass kMaxNodes, farthest nodes first.
-    if (repair_genome(child, rng).empty()) return child;
-  }
-  Genome c = a;
-  repair_genome(c, rng);
-  return c;
-}
+// repair_genome trims a graft that would pass kMaxNodes, farthest nodes first.
+Genome graft(const Genome& a, const Genome& b, Rng& rng) { return first_valid_child(a, b, rng, graft_once); }
 
 }  // namespace evo
