@@ -17,6 +17,7 @@
 #include <sys/wait.h>
 #include <nlohmann/json.hpp>
 
+#include "assets.h"
 #include "core/atomic_file.h"
 #include "evolve/checkpoint.h"
 #include "run_command.h"
@@ -43,7 +44,7 @@ std::string mpirun(int ranks) { return mpiexec() + "-np " + std::to_string(ranks
 
 bool have_mpirun() { return fs::exists(EVQ_BINARY) && fs::exists(EVQ_MPIEXEC); }
 
-std::string asset(const std::string& rel) { return std::string(EVQ_SOURCE_DIR) + "/assets/" + rel; }
+using evo::test::asset;
 
 // generations.csv without its wall-clock columns (evals_per_s, seconds), which vary run to run.
 std::string csv_without_timing(const std::string& csv) {

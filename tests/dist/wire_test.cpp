@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "assets.h"
 #include "brain/train_files.h"
 #include "brain/trainer.h"
 #include "core/rng.h"
@@ -22,7 +23,7 @@ namespace {
 using namespace evo;
 using namespace evo::dist;
 
-std::string asset(const std::string& rel) { return std::string(EVQ_SOURCE_DIR) + "/assets/" + rel; }
+using evo::test::asset;
 
 // Bit-for-bit equality of doubles (NaN equal to the same NaN, 0.0 unequal to -0.0).
 bool same(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
@@ -86,7 +87,7 @@ TEST(SwimJob, AScoreTravelsBitForBitIncludingNaN) {
 }
 
 TEST(FollowJob, AWorkerMakesTheCourseFromItsRecipeAndRunsTheSameBits) {
-  const Creature creature = load_creature(asset("creatures/darter.creature.json"));
+  const Creature creature = test::darter_creature();
   const Path path = load_path(asset("paths/s-curve.path.json"));
   const FollowCourse course = course_from_recipe(creature, path);
   TrainSettings s;
@@ -114,7 +115,7 @@ TEST(FollowJob, AWorkerMakesTheCourseFromItsRecipeAndRunsTheSameBits) {
 }
 
 TEST(FollowJob, AWorkerRefusesACourseThatIsNotRankZeros) {
-  const Creature creature = load_creature(asset("creatures/darter.creature.json"));
+  const Creature creature = test::darter_creature();
   const Path path = load_path(asset("paths/s-curve.path.json"));
   const FollowCourse other = course_from_recipe(creature, load_path(asset("paths/zigzag.path.json")));
   const std::string context = WireWriter()

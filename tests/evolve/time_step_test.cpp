@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "assets.h"
 #include "evolve/swim_fitness.h"
 #include "genome/creature_file.h"
 #include "genome/expand.h"
@@ -40,7 +41,7 @@ TEST(TimeStep, TheDarterThatLivedOnTheDragLagSwimsTheSameAtAFinerStep) {
 // (300 x 100 x 1500, seed 1): its speed is the swimmer's, 0.533 m/s at dt = 0.01 and
 // 0.521 m/s at 0.00125.
 TEST(TimeStep, TheBundledChampionSwimsTheSameAtAFinerStep) {
-  const Creature c = load_creature(std::string(EVQ_SOURCE_DIR) + "/assets/creatures/darter.creature.json");
+  const Creature c = test::darter_creature();
   const double coarse = speed_at(c, 0.01), fine = speed_at(c, 0.00125);
   EXPECT_GT(fine, 0.5);
   EXPECT_NEAR(coarse, fine, 0.03 * fine);

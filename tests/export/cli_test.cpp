@@ -39,7 +39,7 @@ Proc run(const std::string& command, const test::ScratchDir& dir) {
 
 class ExportCli : public ::testing::Test {
  protected:
-  void SetUp() override { save_creature(creature_, test::fish_creature()); }
+  void SetUp() override { save_creature(creature_, test::finned_creature()); }
   Proc export_to(const std::string& args) {
     return run(std::string(EVQ_BINARY) + " export --creature " + quote(creature_) + " " + args, dir_);
   }
@@ -62,11 +62,11 @@ class ExportCli : public ::testing::Test {
   }
 
   test::ScratchDir dir_{"cli"};
-  std::string creature_ = dir_.file("fish.creature.json");
+  std::string creature_ = dir_.file("finned.creature.json");
 };
 
-TEST_F(ExportCli, SwimGlbValidates) { expect_valid("", dir_.file("fish.glb")); }
-TEST_F(ExportCli, SwimEmbeddedGltfValidates) { expect_valid("--fps 24", dir_.file("fish.gltf")); }
+TEST_F(ExportCli, SwimGlbValidates) { expect_valid("", dir_.file("finned.glb")); }
+TEST_F(ExportCli, SwimEmbeddedGltfValidates) { expect_valid("--fps 24", dir_.file("finned.gltf")); }
 TEST_F(ExportCli, SwimSideBufferGltfValidates) {
   expect_valid("--side-buffer", dir_.file("side.gltf"));
   EXPECT_TRUE(std::filesystem::exists(dir_.file("side.bin")));
@@ -75,7 +75,7 @@ TEST_F(ExportCli, SkinnedGlbValidates) { expect_valid("--skinned", dir_.file("sk
 TEST_F(ExportCli, SkinnedGltfValidates) { expect_valid("--skinned --fps 60", dir_.file("skinned.gltf")); }
 
 TEST_F(ExportCli, FollowClipValidates) {
-  save_creature(creature_, test::fish_with_brain());
+  save_creature(creature_, test::finned_with_brain());
   const std::string path = dir_.file("curve.path.json");
   write_file_atomic(path, "{\"points\": [[0, 0, 0], [2, 0, 0], [3, 1, 1]]}");
   const std::string out = dir_.file("follow.glb");

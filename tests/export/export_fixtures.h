@@ -1,5 +1,6 @@
 #pragma once
-// A hand-made fish genome for the export tests.
+// A hand-made finned body for the export tests: branches, a reflected pair and a recursed node,
+// which the fish (tests/assets.h, a chain of three) lacks and a rig and its skin must handle.
 #include <string>
 
 #include "brain/network.h"
@@ -12,7 +13,7 @@ namespace evo::test {
 
 // Torso, a two-segment tapering tail (one node, recursion 2) beating side to side, and a
 // mirrored pair of pectoral fins rowing: 5 parts, hinges only.
-inline Genome fish_genome() {
+inline Genome finned_genome() {
   Genome g;
   g.period = 0.6;
   g.phase_offsets = true;
@@ -56,16 +57,16 @@ inline Genome fish_genome() {
   return g;
 }
 
-inline Creature fish_creature() {
+inline Creature finned_creature() {
   Creature c;
-  c.name = "fish";
-  c.genome = fish_genome();
+  c.name = "finned";
+  c.genome = finned_genome();
   return c;
 }
 
-// The fish with an all-zero brain: it drives exactly the stage-1 gait (brain/network.h).
-inline Creature fish_with_brain() {
-  Creature c = fish_creature();
+// The finned body with an all-zero brain: it drives exactly the stage-1 gait (brain/network.h).
+inline Creature finned_with_brain() {
+  Creature c = finned_creature();
   BrainRecord b;
   b.name = "follow";
   b.hidden = 4;

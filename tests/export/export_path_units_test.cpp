@@ -12,7 +12,7 @@ namespace evo::exporter {
 namespace {
 
 TEST(ExportCreature, ScalesAPathInBodyLengthsToTheBody) {
-  const Creature creature = test::fish_with_brain();
+  const Creature creature = test::finned_with_brain();
   const double bl = body_length(expand(creature.genome));
   const test::ScratchDir dir("export_units");
   const std::string file = dir.file("bl.path.json");

@@ -13,7 +13,7 @@ namespace evo::exporter {
 namespace {
 
 struct FollowFixture {
-  Creature creature = test::fish_with_brain();
+  Creature creature = test::finned_with_brain();
   BodyPlan plan = expand(creature.genome);
   Network brain{NetworkShape{plan.dof(), creature.brains[0].hidden}, creature.brains[0].weights};
   Path path = make_path({{0, 0, 0}, {3, 0, 0}, {5, 1, 2}}, "test");

@@ -43,9 +43,9 @@ std::vector<float> floats(const tinygltf::Model& m, int accessor) {
 }
 
 struct Fixture {
-  BodyPlan plan = expand(test::fish_genome());
+  BodyPlan plan = expand(test::finned_genome());
   SwimSample swim = sample_swim(plan);
-  Rig rig = make_rig(plan, swim.torso, "fish");
+  Rig rig = make_rig(plan, swim.torso, "finned");
 };
 const Fixture& fixture() {
   static const Fixture f;
@@ -138,7 +138,7 @@ void expect_names_and_materials(const tinygltf::Model& m, const Fixture& f) {
 TEST(GltfRoundTrip, RigidGlb) {
   const Fixture& f = fixture();
   test::ScratchDir dir("rigid");
-  const std::string file = dir.file("fish.glb");
+  const std::string file = dir.file("finned.glb");
   write_model(build_model(f.rig, {f.swim.clip}), file);
   EXPECT_EQ(dir.entries(), 1);  // no temporary left behind
   const tinygltf::Model m = load(file);
@@ -194,7 +194,7 @@ TEST(GltfRoundTrip, EmbeddedAndSideBufferGltf) {
 TEST(GltfRoundTrip, SkinnedGlb) {
   const Fixture& f = fixture();
   test::ScratchDir dir("skinned");
-  const std::string file = dir.file("fish.glb");
+  const std::string file = dir.file("finned.glb");
   ExportOptions opt;
   opt.skinned = true;
   write_model(build_model(f.rig, {f.swim.clip}, opt), file);
@@ -233,7 +233,7 @@ TEST(GltfRoundTrip, SkinnedGlb) {
 
 TEST(GltfRoundTrip, SwimAndFollowClips) {
   const Fixture& f = fixture();
-  const Creature creature = test::fish_with_brain();
+  const Creature creature = test::finned_with_brain();
   const Network brain(NetworkShape{f.plan.dof(), creature.brains[0].hidden}, creature.brains[0].weights);
   const FollowCourse course = make_course(f.plan, make_path({{0, 0, 0}, {2, 0, 0}, {3, 1, 1}}, "test"));
   FollowSampling opt;
@@ -259,19 +259,19 @@ TEST(GltfWrite, FailuresLeaveNoFile) {
   const Fixture& f = fixture();
   test::ScratchDir dir("fail");
   const tinygltf::Model built = build_model(f.rig, {f.swim.clip});
-  EXPECT_THROW(write_model(built, dir.file("missing_dir/fish.glb")), InputError);
-  EXPECT_THROW(write_model(built, dir.file("fish.obj")), InputError);
-  EXPECT_THROW(write_model(built, dir.file("missing_dir/fish.gltf"), true), InputError);
+  EXPECT_THROW(write_model(built, dir.file("missing_dir/finned.glb")), InputError);
+  EXPECT_THROW(write_model(built, dir.file("finned.obj")), InputError);
+  EXPECT_THROW(write_model(built, dir.file("missing_dir/finned.gltf"), true), InputError);
   EXPECT_EQ(dir.entries(), 0);
   // A directory in the way of the output: nothing is written, the directory stays.
   std::filesystem::create_directory(dir.file("taken.glb"));
   EXPECT_THROW(write_model(built, dir.file("taken.glb")), InputError);
   EXPECT_EQ(dir.entries(), 1);
   try {
-    write_model(built, dir.file("missing_dir/fish.glb"));
+    write_model(built, dir.file("missing_dir/finned.glb"));
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
-    EXPECT_NE(std::string(e.what()).find("fish.glb"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("finned.glb"), std::string::npos);
   }
 }
 

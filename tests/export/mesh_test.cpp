@@ -68,7 +68,7 @@ TEST(Capsule, ClosedAndWoundCounterClockwiseFromOutside) {
 }
 
 TEST(SkinnedMesh, SmoothClosedSurfaceOverTheWholeBody) {
-  const Rig rig = make_rig(expand(test::fish_genome()), 0);
+  const Rig rig = make_rig(expand(test::finned_genome()), 0);
   const double cell = 0.04;
   const SkinnedMesh s = make_skinned_mesh(rig, cell);
   const TriangleMesh& m = s.mesh;
@@ -99,7 +99,7 @@ TEST(SkinnedMesh, SmoothClosedSurfaceOverTheWholeBody) {
 }
 
 TEST(SkinnedMesh, MidPartVerticesFollowOnePartAndJointsBlendTwo) {
-  const Rig rig = make_rig(expand(test::fish_genome()), 0);
+  const Rig rig = make_rig(expand(test::finned_genome()), 0);
   const SkinnedMesh s = make_skinned_mesh(rig, 0.04);
   // The tail's first segment (part 1) joins the torso (part 0) at the torso's end.
   const RigPart& tail = rig.parts[1];
@@ -140,8 +140,8 @@ TEST(SkinnedMesh, MidPartVerticesFollowOnePartAndJointsBlendTwo) {
 }
 
 TEST(Rig, ColoursPerGenomeNodeAndTorsoStandsOut) {
-  const BodyPlan plan = expand(test::fish_genome());
-  const Rig rig = make_rig(plan, 0, "fish");
+  const BodyPlan plan = expand(test::finned_genome());
+  const Rig rig = make_rig(plan, 0, "finned");
   ASSERT_EQ(rig.parts.size(), 5u);  // torso, two tail segments, two fins
   EXPECT_EQ(rig.parts[0].name, "torso");
   EXPECT_EQ(validate(rig, {}), "");

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
+#include "assets.h"
 #include "brain/torso.h"
-#include "darter_snapshot.h"
 #include "export/sample.h"
 #include "export_fixtures.h"
 #include "genome/creature_file.h"
@@ -39,7 +39,7 @@ TEST(SwimTiming, WholeStepsAndKeysPerPeriod) {
 class SwimSampleTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    plan_ = new BodyPlan(expand(test::fish_genome()));
+    plan_ = new BodyPlan(expand(test::finned_genome()));
     sample_ = new SwimSample(sample_swim(*plan_));
   }
   static void TearDownTestSuite() {
@@ -123,7 +123,7 @@ TEST_F(SwimSampleTest, NoRootDriftAndSwimsAlongPlusZ) {
     ASSERT_TRUE(sim.step());
   }
   const glm::dvec3 travel = sim.centre_of_mass() - com0;
-  ASSERT_GT(glm::length(travel), 0.01) << "the fixture fish must swim";
+  ASSERT_GT(glm::length(travel), 0.01) << "the finned body must swim";
   const glm::dvec3 dir = c.to_clip[0].rotation * glm::normalize(travel);
   EXPECT_NEAR(dir.z, 1.0, 1e-9);
   // And the clip frame keeps the creature in place: the same displacement is undone by the end.
@@ -148,9 +148,18 @@ TEST(SwimCycles, ShortestLoopThatClosesAsWellAsTheBest) {
   EXPECT_EQ(choose_swim_cycles({0, 0.2, 0.3, 0.25, 0.4}), 1);  // nothing closes: the best, shortest
 }
 
+// The darter (tests/assets.h) sampled in the physics and water it was bred in, as `export` does.
+SwimSampling darter_sampling() {
+  const Creature darter = test::darter_creature();
+  SwimSampling opt;
+  opt.physics = darter.physics;
+  opt.drag = darter.drag;
+  return opt;
+}
+
 TEST(SwimCycles, EvolvedGaitClosesInOnePeriod) {
-  const BodyPlan plan = expand(creature_from_json_text(test::darter_json(), "darter").genome);
-  const SwimSample s = sample_swim(plan);
+  const BodyPlan plan = test::darter_plan();
+  const SwimSample s = sample_swim(plan, darter_sampling());
   EXPECT_EQ(s.cycles, 1);
   EXPECT_EQ(s.clip.times.back(), plan.period);
   EXPECT_LT(s.loop_error_m, 1e-3);
@@ -159,7 +168,7 @@ TEST(SwimCycles, EvolvedGaitClosesInOnePeriod) {
 }
 
 TEST(SwimCycles, LoopOverSeveralPeriods) {
-  const BodyPlan plan = expand(test::fish_genome());
+  const BodyPlan plan = expand(test::finned_genome());
   SwimSampling opt;
   opt.cycles = 2;
   const SwimSample s = sample_swim(plan, opt);
@@ -182,8 +191,8 @@ TEST(SwimCycles, LoopOverSeveralPeriods) {
 
 // A gait that repeats keeps the first start after settling; the loop error is that start's.
 TEST(SwimStart, ARepeatingGaitLoopsFromTheFirstSettledKey) {
-  const BodyPlan plan = expand(creature_from_json_text(test::darter_json(), "darter").genome);
-  const SwimSampling opt;
+  const BodyPlan plan = test::darter_plan();
+  const SwimSampling opt = darter_sampling();
   const SwimSample s = sample_swim(plan, opt);
   EXPECT_EQ(s.first_step, opt.settle_periods * s.stride * (int(s.clip.times.size()) - 1));
 }

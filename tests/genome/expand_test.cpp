@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 #include <cmath>
 
+#include "assets.h"
 #include "genome/operators.h"
 #include "genome_test_util.h"
+#include "sim/sim_fixtures.h"
 
 namespace evo {
 namespace {
@@ -323,6 +325,34 @@ TEST(Expand, CopiesJointsMotorsAndRanges) {
   EXPECT_EQ(p.period, 1.1);
   EXPECT_TRUE(p.phase_offsets);
   EXPECT_EQ(p.dof(), 2);
+}
+
+// The sim tests' fish (tests/sim/sim_fixtures.h, a BodyPlan: they link no genome) is the bundled
+// fish's body, part for part, to the bit: one fish, spelled twice.
+TEST(Expand, TheBundledFishIsTheSimTestsFish) {
+  const BodyPlan file = expand(test::fish_creature().genome), spelled = test_fish();
+  ASSERT_EQ(file.parts.size(), spelled.parts.size());
+  EXPECT_EQ(file.period, spelled.period);
+  EXPECT_EQ(file.phase_offsets, spelled.phase_offsets);
+  for (size_t i = 0; i < file.parts.size(); ++i) {
+    const PartPlan &a = file.parts[i], &b = spelled.parts[i];
+    EXPECT_EQ(a.parent, b.parent) << i;
+    EXPECT_EQ(a.depth, b.depth) << i;
+    EXPECT_EQ(a.length, b.length) << i;
+    EXPECT_EQ(a.radius, b.radius) << i;
+    EXPECT_EQ(a.start, b.start) << i;
+    EXPECT_EQ(a.rotation, b.rotation) << i;
+    EXPECT_EQ(a.mirror_sign, b.mirror_sign) << i;
+    EXPECT_EQ(a.max_torque, b.max_torque) << i;
+    if (i == 0) continue;  // the root has no joint
+    EXPECT_EQ(a.joint, b.joint) << i;
+    for (int k = 0; k < dof_count(a.joint); ++k) {
+      EXPECT_EQ(a.range[size_t(k)], b.range[size_t(k)]) << i;
+      EXPECT_EQ(a.motor[size_t(k)].curve.count, b.motor[size_t(k)].curve.count) << i;
+      EXPECT_EQ(a.motor[size_t(k)].curve.points, b.motor[size_t(k)].curve.points) << i;
+      EXPECT_EQ(a.motor[size_t(k)].phase, b.motor[size_t(k)].phase) << i;
+    }
+  }
 }
 
 }  // namespace

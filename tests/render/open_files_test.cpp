@@ -6,6 +6,7 @@
 #include <fstream>
 #include <string>
 
+#include "assets.h"
 #include "brain/path.h"
 #include "genome/creature_file.h"
 #include "genome/expand.h"
@@ -19,7 +20,7 @@ using evo::test::run_command;
 using evo::test::run_in_window;
 using evo::test::under_xvfb;
 
-std::string asset(const std::string& name) { return std::string(EVQ_SOURCE_DIR) + "/assets/" + name; }
+using evo::test::asset;
 
 size_t links_of(const std::string& creature_file) {
   return evo::expand(evo::load_creature(creature_file).genome).parts.size();

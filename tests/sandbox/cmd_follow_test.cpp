@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "assets.h"
 #include "core/atomic_file.h"
 #include "genome/creature_file.h"
 #include "genome/expand.h"
@@ -16,7 +17,7 @@
 namespace evo {
 namespace {
 
-std::string asset(const std::string& rel) { return std::string(EVQ_SOURCE_DIR) + "/assets/" + rel; }
+using evo::test::asset;
 
 TEST(FollowCommand, ReportsTheSpeedAlongThePathInBodyLengthsPerSecond) {
   const test::ScratchDir dir("follow_cmd");

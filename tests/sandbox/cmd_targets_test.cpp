@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "assets.h"
 #include "core/atomic_file.h"
 #include "scratch_dir.h"
 #include "subcommand.h"
@@ -12,7 +13,7 @@
 namespace evo {
 namespace {
 
-std::string asset(const std::string& rel) { return std::string(EVQ_SOURCE_DIR) + "/assets/" + rel; }
+using evo::test::asset;
 
 int targets(const test::ScratchDir& dir, const std::string& args, std::string* out, std::string* err) {
   const test::Outcome r = test::run_subcommand(dir, "targets", args);

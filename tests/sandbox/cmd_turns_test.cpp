@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "assets.h"
 #include "core/atomic_file.h"
 #include "scratch_dir.h"
 #include "subcommand.h"
@@ -15,7 +16,7 @@
 namespace evo {
 namespace {
 
-std::string asset(const std::string& rel) { return std::string(EVQ_SOURCE_DIR) + "/assets/" + rel; }
+using evo::test::asset;
 
 int turns(const test::ScratchDir& dir, const std::string& args, std::string* out, std::string* err) {
   const test::Outcome r = test::run_subcommand(dir, "turns", args);

@@ -1,10 +1,12 @@
 #pragma once
-// Small hand-built bodies shared by the sim, evolve and sandbox tests.
+// Small hand-built bodies shared by the sim, evolve, scene and app tests.
 #include "sim/body_plan.h"
 
 namespace evo {
 
-// Body 0.6 m, two tail segments beating side to side with a quarter-period lag.
+// The fish (assets/creatures/fish.creature.json, tests/assets.h) as the body it expands to, for
+// tests that read no creature file (tests/genome Expand.TheBundledFishIsTheSimTestsFish checks
+// it): body 0.6 m, two tail segments beating side to side with a quarter-period lag.
 inline BodyPlan test_fish() {
   BodyPlan plan;
   plan.period = 0.4;
