@@ -25,8 +25,8 @@ struct EvolutionSettings {
   SelectionSettings selection;
 };
 
-// Checks ranges (population >= 2, steps >= 1, fractions in [0, 1], ...); "" or the first problem
-// naming the field.
+// Each field against its row of evolve/settings_fields.h, then the rules that join fields; "" or
+// the first problem naming the field ("population: 1 is outside [2, 100000]").
 std::string validate_settings(const EvolutionSettings& s);
 
 struct GenerationStats {

@@ -10,6 +10,7 @@
 #include <iterator>
 #include <nlohmann/json.hpp>
 
+#include "assets.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "genome/expand.h"
@@ -187,8 +188,8 @@ TEST(CreatureFile, AFileWithoutAPhysicsStampIsServoEraAndIsWrittenBackAsItWas) {
 TEST(CreatureFile, TheReferenceFish) {
   // The hand-made reference fish (assets/creatures/fish.creature.json): it loads, has three
   // links, and survives a save and load unchanged.
-  const std::string path = std::string(EVQ_SOURCE_DIR) + "/assets/creatures/fish.creature.json";
-  const Creature fish = load_creature(path);
+  const std::string path = test::asset("creatures/fish.creature.json");
+  const Creature fish = test::fish_creature();
   const BodyPlan plan = expand(fish.genome);
   ASSERT_EQ(plan.parts.size(), 3u);
   EXPECT_EQ(plan.dof(), dof_count(plan.parts[1].joint) + dof_count(plan.parts[2].joint));
