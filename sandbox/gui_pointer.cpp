@@ -202,37 +202,34 @@ bool pointer_mouse(App& app, bool over_ui) {
   return true;
 }
 
+namespace {
+
+// One tank mode's simulation thread, polled for a frame: its newest frame kept and drawn, its
+// error ending every mode (false: the tank went back to the creature on stage).
+template <class Model>
+bool poll_tank_mode(App& app, RenderScene& scene, SimThread<Model>& sim,
+                    std::shared_ptr<const typename Model::Frame>& frame, const char* doing) {
+  sim.set_speed(app.sim_speed);
+  if (auto f = sim.frame()) frame = f;
+  if (const std::string problem = sim.error(); !problem.empty()) {
+    app.say(std::string("cannot ").append(doing).append(": ").append(problem), true);
+    leave_tank_modes(app);
+    stop_tank_sims(app);
+    restart_live(app);
+    return false;
+  }
+  if (frame) {
+    app.pending_mode.clear();
+    append_part(scene, frame->scene);
+  }
+  return true;
+}
+
+}  // namespace
+
 void fill_tank_modes(App& app, RenderScene& scene) {
-  if (app.pointer) {
-    app.pointer->set_speed(app.sim_speed);
-    if (auto f = app.pointer->frame()) app.pointer_frame = f;
-    if (!app.pointer->error().empty()) {
-      app.say("cannot follow the pointer: " + app.pointer->error(), true);
-      leave_tank_modes(app);
-      stop_tank_sims(app);
-      restart_live(app);
-      return;
-    }
-    if (app.pointer_frame) {
-      app.pending_mode.clear();
-      append_part(scene, app.pointer_frame->scene);
-    }
-  }
-  if (app.race) {
-    app.race->set_speed(app.sim_speed);
-    if (auto f = app.race->frame()) app.race_frame = f;
-    if (!app.race->error().empty()) {
-      app.say("cannot race: " + app.race->error(), true);
-      leave_tank_modes(app);
-      stop_tank_sims(app);
-      restart_live(app);
-      return;
-    }
-    if (app.race_frame) {
-      app.pending_mode.clear();
-      append_part(scene, app.race_frame->scene);
-    }
-  }
+  if (app.pointer && !poll_tank_mode(app, scene, *app.pointer, app.pointer_frame, "follow the pointer")) return;
+  if (app.race) poll_tank_mode(app, scene, *app.race, app.race_frame, "race");
 }
 
 void frame_race(RenderScene& scene) {
