@@ -9,12 +9,10 @@
 #include "commands.h"
 #include "core/error.h"
 #include "distributed.h"
+#include "gui.h"
 #if EVQ_HAVE_MPI
 #include "dist/job_kinds.h"
 #include "dist/mpi_session.h"
-#endif
-#if EVQ_HAVE_GUI
-#include "gui.h"
 #endif
 
 namespace {
@@ -24,19 +22,9 @@ int run_command(int argc, char** argv) {
       "Evoquarium: virtual sea creatures that evolve to swim, then learn to follow any path.\n"
       "Run with no command to open the sandbox (or, with no display, the headless demo)."};
   app.require_subcommand(0, 1);
-  // Top-level flags: the windowed sandbox (ignored when a subcommand is given).
-  struct {
-    bool demo = false;
-    int frames = -1;
-    std::string screenshot, script, out_dir = ".";
-    int width = 1280, height = 720;
-    std::string record;
-    bool record_ui = false;
-    int record_fps = 30;
-    std::vector<std::string> files;
-    int demo_loops = 0;
-    double demo_seconds = 30.0;
-  } gui_flags;
+  // Top-level flags: the windowed sandbox's options, bound as they are (ignored when a
+  // subcommand is given).
+  evo::gui::Options gui_flags;
   app.add_flag("--demo", gui_flags.demo,
                "Open straight into a bundled creature following a preset path, then loop an unattended demo:\n"
                "a short stage 1, a brain following a path, the brain following a wandering pointer");
@@ -93,24 +81,9 @@ int run_command(int argc, char** argv) {
     }
     // No subcommand: the sandbox when a window can open, else the headless demo.
 #if EVQ_HAVE_GUI
-    evo::gui::Options o;
-    o.record = gui_flags.record;
+    const evo::gui::Options& o = gui_flags;
     if (!o.record.empty() && !evo::gui::record_target_ok(o)) return 2;
-    if (evo::gui::display_available()) {
-      o.demo = gui_flags.demo;
-      o.demo_loops = gui_flags.demo_loops;
-      o.demo_seconds = gui_flags.demo_seconds;
-      o.frames = gui_flags.frames;
-      o.screenshot = gui_flags.screenshot;
-      o.script = gui_flags.script;
-      o.out_dir = gui_flags.out_dir;
-      o.width = gui_flags.width;
-      o.height = gui_flags.height;
-      o.record_ui = gui_flags.record_ui;
-      o.record_fps = gui_flags.record_fps;
-      o.files = gui_flags.files;
-      return evo::gui::run(o);
-    }
+    if (evo::gui::display_available()) return evo::gui::run(o);
     const char* why = std::getenv("DISPLAY") ? "cannot open a window" : "DISPLAY is not set";
     if (!o.record.empty()) {  // the headless demo has no frames to record
       std::fprintf(stderr, "evoquarium: %s: no display to record (%s)\n", o.record.c_str(), why);
