@@ -122,7 +122,7 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
     if (given("--layout") && !layout_from_name(o.layout, &s.layout))
       throw InputError("--layout: \"" + o.layout + "\" is not " + layout_choices());
     resolve_hidden_units(s, plan.dof());
-    const std::string problem = validate_train_fields(s);
+    const std::string problem = validate_train_settings(s);
     if (!problem.empty()) throw InputError(problem);
     st = start_training(s, plan.dof());
   }

@@ -344,7 +344,7 @@ void stage2(App& app) {
 
   const bool has_path = current_path(app).has_value() || !training_needs_path(app);
   run_buttons(
-      status, app.has_creature && has_path && validate_train_fields(s).empty(), "Train",
+      status, app.has_creature && has_path && validate_train_settings(s).empty(), "Train",
       [&] { start_training_run(app); }, [&] { app.training->pause(); }, [&] { app.training->resume(); },
       [&] {
         app.training->stop();

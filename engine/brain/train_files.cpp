@@ -182,7 +182,7 @@ TrainState train_checkpoint_from_json_text(const std::string& text, const std::s
   doc.format_and_version(kFormat, 2, kBrainCheckpointVersion);
   TrainState st;
   st.settings = settings_from(doc["settings"]);
-  const std::string problem = validate_train_fields(st.settings);
+  const std::string problem = validate_train_settings(st.settings);
   // problem is "FIELD: what": the message reads "SOURCE: settings.FIELD: what".
   if (!problem.empty()) doc["settings"].fail_member(problem);
   if (hash) *hash = doc["course_hash"].unsigned_integer();

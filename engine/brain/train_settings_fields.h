@@ -19,9 +19,4 @@ const SettingTable<TrainSettings>& train_fields();
 // train_fields()'s field `name` ("population", "k4"); std::logic_error for another.
 inline const SettingField<TrainSettings>& train_field(const char* name) { return setting_field(train_fields(), name); }
 
-// validate_train_settings (brain/trainer.h) by the name `train` and the Training panel call:
-// every field against its bounds, then the curriculum's rules; "" or the first problem, naming
-// the field ("population: 1 is outside [2, 100000]").
-inline std::string validate_train_fields(const TrainSettings& s) { return validate_train_settings(s); }
-
 }  // namespace evo

@@ -78,7 +78,8 @@ struct TrainSettings {
   double run_seconds() const { return steps * follow.sim.dt; }
 };
 
-// "" or the first problem, naming the setting, e.g. "population: 1 is below 2".
+// "" or the first problem, naming the setting, e.g. "population: 1 is outside [2, 100000]": every
+// field against its bounds (brain/train_settings_fields.h), then the curriculum's rules.
 std::string validate_train_settings(const TrainSettings& s);
 
 struct BrainIndividual {

@@ -59,7 +59,7 @@ TEST(TrainRecipe, ThePaperRecipeIsThePapersFormAndPathsAddsTheCurriculumBendsAnd
   EXPECT_EQ(paths.curriculum.paths, 3);
   EXPECT_EQ(paths.follow.fitness.k4, 1.5);
   EXPECT_EQ(paths.layout, evo::BrainLayout::Bend);
-  for (TrainRecipe r : evo::kTrainRecipes) EXPECT_EQ(evo::validate_train_fields(evo::recipe_settings(r)), "");
+  for (TrainRecipe r : evo::kTrainRecipes) EXPECT_EQ(evo::validate_train_settings(evo::recipe_settings(r)), "");
 }
 
 TEST(TrainRecipe, TheFastRecipeIsTheFastBodyRecipeOfTheTrainingNotes) {
