@@ -8,13 +8,16 @@
 #include <string>
 #include <tuple>
 
+#include "brain/course.h"
 #include "brain/follow.h"
+#include "brain/network.h"
 #include "brain/path.h"
 #include "brain/train_files.h"
 #include "brain/train_recipe.h"
 #include "brain/train_run.h"
 #include "brain/train_settings_fields.h"
 #include "commands.h"
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/thread_pool.h"
 #include "distributed.h"
@@ -35,6 +38,8 @@ struct TrainOptions {
   int curriculum = 0, curriculum_ramp = 0;
   double curriculum_length = 0.0;
   uint64_t seed = 0;
+  bool seed_given = false;  // --seed given (a restart sets its own)
+  int restarts = 1, restart_paths = 50;
   double heading_failure = 0.0, heading_failure_start = 0.0, min_pace = 0.0;
   double init_sigma = 0.0, mutation_sigma = 0.0;
   std::string fitness_units;
@@ -43,7 +48,76 @@ struct TrainOptions {
   double mpi_timeout = kDefaultMpiTimeout;
 };
 
+int run_train(const TrainOptions& o, const CLI::App* app);
+
+// --restarts N: N runs of seeds S, S+1, ... (S = --seed, default 1) in DIR/restart-1/ to
+// DIR/restart-N/, each a
+// whole `train` run (resumable), then the one whose brain follows best on the course's
+// generated paths of set 1 (brain/course.h: not the benchmark's set 0, not a training or
+// validation path) is copied to DIR/best.creature.json, and DIR/restarts.csv says how each
+// did. The seed is a lottery for fast bodies (swift, the fast recipe: 2 to 30 heading
+// failures on the benchmark over six seeds; docs/training.md, Restarts), and set 1 ranks
+// the seeds as set 0 does.
+constexpr int kRestartCourseSet = 1;
+
+int run_restarts(const TrainOptions& o, const CLI::App* app) {
+  if (mpi_ranks() > 1) throw InputError("--restarts: not under mpirun (run each seed as its own job)");
+  const uint64_t first = o.seed_given ? o.seed : recipe_settings(TrainRecipe::Paths).seed;
+  std::vector<std::string> dirs;
+  for (int k = 0; k < o.restarts; ++k) {
+    TrainOptions one = o;
+    one.restarts = 1;
+    one.seed = first + uint64_t(k);
+    one.seed_given = true;
+    one.out = o.out + "/restart-" + std::to_string(k + 1);
+    one.resume = o.resume && std::filesystem::exists(one.out + "/checkpoint.json");
+    std::fprintf(stderr, "train: restart %d of %d, seed %llu -> %s\n", k + 1, o.restarts, (unsigned long long)one.seed,
+                 one.out.c_str());
+    if (int rc = run_train(one, app)) return rc;
+    dirs.push_back(one.out);
+  }
+  std::string csv =
+      "restart,seed,heading_failures,blow_ups,median_distance_bl,worst_distance_bl,median_progress,"
+      "worst_progress,median_speed_bl_per_s,kept\n";
+  std::vector<CourseSummary> scores;
+  int kept = 0;
+  for (int k = 0; k < o.restarts; ++k) {
+    const std::string file = dirs[size_t(k)] + "/best.creature.json";
+    const Creature c = load_creature(file);
+    const BodyPlan plan = expand(c.genome);
+    const int b = find_brain(c, o.brain_name);
+    const Network net = network_from_record(c.brains[size_t(b)], plan.dof(), file, b);
+    FollowParams params;
+    params.sim = creature_sim(c);
+    CourseOptions co;
+    co.threads = o.threads;
+    scores.push_back(
+        summarise_course(run_course(plan, params, &net, generated_course(o.restart_paths, kRestartCourseSet), co)));
+    const CourseSummary& s = scores.back();
+    std::fprintf(stderr,
+                 "train: restart %d (seed %llu) on %d paths of the course's set %d: %d heading failures, mean distance "
+                 "median %.2f BL, worst %.2f, %.2f BL/s along\n",
+                 k + 1, (unsigned long long)(first + uint64_t(k)), s.paths, kRestartCourseSet, s.heading_failures,
+                 s.median_distance_bl, s.worst_distance_bl, s.median_speed_bl_per_s);
+    if (follows_better(s, scores[size_t(kept)])) kept = k;
+  }
+  for (int k = 0; k < o.restarts; ++k) {
+    const CourseSummary& s = scores[size_t(k)];
+    char row[256];
+    std::snprintf(row, sizeof row, "%d,%llu,%d,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%d\n", k + 1,
+                  (unsigned long long)(first + uint64_t(k)), s.heading_failures, s.blow_ups, s.median_distance_bl,
+                  s.worst_distance_bl, s.median_progress, s.worst_progress, s.median_speed_bl_per_s, k == kept);
+    csv += row;
+  }
+  write_file_atomic(o.out + "/restarts.csv", csv);
+  write_file_atomic(o.out + "/best.creature.json", read_file(dirs[size_t(kept)] + "/best.creature.json"));
+  std::fprintf(stderr, "train: kept restart %d (seed %llu) -> %s/best.creature.json\n", kept + 1,
+               (unsigned long long)(first + uint64_t(kept)), o.out.c_str());
+  return 0;
+}
+
 int run_train(const TrainOptions& o, const CLI::App* app) {
+  if (o.restarts > 1) return run_restarts(o, app);
   const Creature creature = load_creature(o.creature);
   const BodyPlan plan = expand(creature.genome);
   if (plan.dof() < 1) throw InputError(input_message(o.creature, "genome", "the body has no joint to steer with"));
@@ -104,7 +178,7 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
     if (given("--population")) s.population = o.population;
     if (given("--generations")) s.generations = o.generations;
     if (given("--steps")) s.steps = o.steps;
-    if (given("--seed")) s.seed = o.seed;
+    if (o.seed_given) s.seed = o.seed;
     if (given("--hidden")) s.hidden = o.hidden;
     if (given("--heading-failure")) s.follow.heading_failure_bl = o.heading_failure;
     if (given("--k1")) s.follow.fitness.k1 = o.fitness.k1;
@@ -273,8 +347,21 @@ Command add_train(CLI::App& root) {
   app->add_option("--brain-name", o->brain_name, "Name of the brain in the output creature (default \"follow\")");
   app->add_option("--out", o->out, "Output directory")->required();
   app->add_flag("--resume", o->resume, "Continue the run saved in DIR/checkpoint.json");
+  app->add_option(
+         "--restarts", o->restarts,
+         "Train N runs, seeds S, S+1, ... (S = --seed) in DIR/restart-1/ ..., and keep in DIR/best.creature.json\n"
+         "the brain that follows best (fewest heading failures, then smallest median distance) on\n"
+         "generated paths of the course's set 1, which neither training nor the benchmark uses; writes\n"
+         "DIR/restarts.csv (default 1: one run; --resume resumes each). For fast bodies the seed is a\n"
+         "lottery (docs/training.md, Restarts)")
+      ->check(CLI::Range(1, 64));
+  app->add_option("--restart-paths", o->restart_paths, "Set-1 paths that choose among the restarts (default 50)")
+      ->check(CLI::Range(1, kMaxCoursePaths));
   add_mpi_timeout_option(app, o->mpi_timeout);
-  return {app, [o, app] { return run_train(*o, app); }};
+  return {app, [o, app] {
+            o->seed_given = app->count("--seed") > 0;
+            return run_train(*o, app);
+          }};
 }
 
 }  // namespace evo::cli

@@ -71,4 +71,10 @@ CourseSummary summarise_course(const std::vector<CourseRun>& runs) {
   return s;
 }
 
+bool follows_better(const CourseSummary& a, const CourseSummary& b) {
+  if (a.heading_failures != b.heading_failures) return a.heading_failures < b.heading_failures;
+  if (a.blow_ups != b.blow_ups) return a.blow_ups < b.blow_ups;
+  return a.median_distance_bl < b.median_distance_bl;
+}
+
 }  // namespace evo

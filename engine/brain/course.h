@@ -58,6 +58,11 @@ struct CourseSummary {
 // Median (the mean of the middle two for an even count) and worst over `runs`.
 CourseSummary summarise_course(const std::vector<CourseRun>& runs);
 
+// Whether a follows better than b on the same paths: fewer heading failures, then fewer
+// blow-ups, then the smaller median mean distance (a failure costs a path; distance ranks
+// brains that finish). Ties are not better.
+bool follows_better(const CourseSummary& a, const CourseSummary& b);
+
 double median(std::vector<double> values);  // 0 for none
 
 }  // namespace evo

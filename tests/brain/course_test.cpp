@@ -36,6 +36,22 @@ TEST(CourseSummary, GivesMedianAndWorstOfEachMeasure) {
   EXPECT_DOUBLE_EQ(s.worst_speed_bl_per_s, 0.1);
 }
 
+TEST(CourseSummary, AFollowerIsBetterForFewerFailuresThenFewerBlowUpsThenLessDistance) {
+  CourseSummary a, b;
+  a.heading_failures = 1, a.median_distance_bl = 0.1;
+  b.heading_failures = 2, b.median_distance_bl = 0.05;
+  EXPECT_TRUE(follows_better(a, b));  // a failure costs more than any distance
+  EXPECT_FALSE(follows_better(b, a));
+  b.heading_failures = 1, b.blow_ups = 1;
+  EXPECT_TRUE(follows_better(a, b));
+  b.blow_ups = 0;
+  EXPECT_FALSE(follows_better(a, b));  // then the nearer median
+  EXPECT_TRUE(follows_better(b, a));
+  b.median_distance_bl = 0.1;
+  EXPECT_FALSE(follows_better(a, b));  // a tie is not better
+  EXPECT_FALSE(follows_better(b, a));
+}
+
 TEST(RunCourse, IsEachPathRunAsFollowRunsItWhateverTheThreadCount) {
   const Creature c = load_creature(test::asset("creatures/darter-follow.creature.json"));
   const BodyPlan plan = expand(c.genome);

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -118,6 +119,59 @@ TEST(TrainCommand, ARecipeIsItsOptionsAndAnOptionGivenChangesIt) {
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.out.find("--recipe"), std::string::npos) << r.out;
   EXPECT_FALSE(std::filesystem::exists(d.file("q")));
+}
+
+TEST(TrainCommand, RestartsTrainOneRunPerSeedAndKeepTheOneThatFollowsBestOnSetOne) {
+  if (!std::filesystem::exists(EVQ_BINARY)) GTEST_SKIP() << "evoquarium not built";
+  const evo::test::ScratchDir d("cmd_train_restarts");
+  const std::string small = kDarter + " --population 6 --steps 150 --curriculum-length 3 --generations 1 --threads 2";
+  Result r = run("train" + small + " --seed 4 --restarts 2 --restart-paths 2 --out " + d.file("r"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("restart 2 of 2, seed 5"), std::string::npos) << r.out;
+  // Each restart is the run `train --seed S` makes on its own.
+  ASSERT_EQ(run("train" + small + " --seed 5 --out " + d.file("alone")).code, 0);
+  EXPECT_EQ(evo::read_file(d.file("r") + "/restart-2/checkpoint.json"),
+            evo::read_file(d.file("alone") + "/checkpoint.json"));
+  EXPECT_EQ(nlohmann::json::parse(evo::read_file(d.file("r") + "/restart-1/checkpoint.json"))["settings"]["seed"], 4);
+  // restarts.csv: a row per restart, one kept, and the kept one's file is the result.
+  const std::string csv = evo::read_file(d.file("r") + "/restarts.csv");
+  std::vector<std::vector<std::string>> rows;
+  size_t start = csv.find('\n') + 1;
+  while (start < csv.size()) {
+    const size_t end = csv.find('\n', start);
+    std::vector<std::string> cells;
+    size_t a = start;
+    for (size_t comma; (comma = csv.find(',', a)) < end; a = comma + 1) cells.push_back(csv.substr(a, comma - a));
+    cells.push_back(csv.substr(a, end - a));
+    rows.push_back(cells);
+    start = end + 1;
+  }
+  ASSERT_EQ(rows.size(), 2u) << csv;
+  int kept = -1;
+  for (size_t k = 0; k < rows.size(); ++k) {
+    ASSERT_EQ(rows[k].size(), 10u) << csv;
+    EXPECT_EQ(rows[k][0], std::to_string(1 + k));
+    EXPECT_EQ(rows[k][1], std::to_string(4 + k));
+    if (rows[k][9] == "1") {
+      EXPECT_EQ(kept, -1) << csv;
+      kept = int(k);
+    }
+  }
+  ASSERT_GE(kept, 0) << csv;
+  EXPECT_EQ(evo::read_file(d.file("r") + "/best.creature.json"),
+            evo::read_file(d.file("r") + "/restart-" + std::to_string(kept + 1) + "/best.creature.json"));
+  // The kept one is no worse than the other: fewer heading failures, or as many and no farther.
+  const auto& k = rows[size_t(kept)];
+  const auto& o = rows[size_t(1 - kept)];
+  EXPECT_TRUE(
+      std::stoi(k[2]) < std::stoi(o[2]) ||
+      (k[2] == o[2] && (std::stoi(k[3]) < std::stoi(o[3]) || (k[3] == o[3] && std::stod(k[4]) <= std::stod(o[4])))))
+      << csv;
+  // Resumed, each restart is finished already: the same choice and files.
+  const std::string before = evo::read_file(d.file("r") + "/restarts.csv");
+  r = run("train" + kDarter + " --restarts 2 --restart-paths 2 --seed 4 --resume --out " + d.file("r"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(evo::read_file(d.file("r") + "/restarts.csv"), before);
 }
 
 TEST(CurriculumCommand, WritesTheGeneratedPathsSizedForTheCreature) {
