@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "brain/target_follower.h"
 #include "brain/target_jumps.h"
 #include "brain/train_files.h"
 #include "commands.h"
@@ -27,7 +28,8 @@ Command add_targets(CLI::App& root) {
                           "away every --interval seconds; print for each jump the closest it came and whether it came\n"
                           "within --reach body lengths before the next, and how many it reached.");
   app->add_option("--creature", o->creature, "Creature file with a brain (.creature.json)")->required();
-  app->add_option("--brain", o->brain, "Name of the brain to use (default: the creature's first)");
+  app->add_option("--brain", o->brain,
+                  "Name of the brain to use (default: its brain named \"target\" if it has one, else its first)");
   app->add_option("--jumps", o->jumps.jumps, "How many targets (default 10)")->check(CLI::Range(1, 10000));
   app->add_option("--interval", o->jumps.interval, "Seconds between jumps (default 10)")
       ->check(finite_range(0.1, 3600.0));
@@ -42,7 +44,9 @@ Command add_targets(CLI::App& root) {
   return {app, [o] {
             const Creature c = load_creature(o->creature);
             const BodyPlan plan = expand(c.genome);
-            const int index = brain_to_use(c, o->brain, o->creature);
+            // By default its brain for points (brain/target_follower.h), else its first.
+            const int target = o->brain.empty() ? find_brain(c, kTargetBrainName) : -1;
+            const int index = target >= 0 ? target : brain_to_use(c, o->brain, o->creature);
             if (index < 0) throw InputError(input_message(o->creature, "brains", "the creature has no brain"));
             const Network net = network_from_record(c.brains[size_t(index)], plan.dof(), o->creature, index);
             FollowParams params;

@@ -11,6 +11,8 @@
 #include <glm/geometric.hpp>
 
 #include "app/pointer_pick.h"
+#include "brain/target_follower.h"
+#include "brain/train_files.h"
 #include "core/error.h"
 #include "genome/expand.h"
 #include "gui_app.h"
@@ -90,9 +92,12 @@ bool start_pointer_mode(App& app) {
   app.follow_pointer = true;
   app.racing = false;
   app.follow_path = false;
+  // Its brain for points if it has one (brain/target_follower.h), else the one chosen.
+  if (const int target = find_brain(app.creature, kTargetBrainName); target >= 0) app.brain_index = target;
   if (app.brain_index < 0) app.brain_index = 0;
   restart_live(app);
-  app.say("follow the pointer: click or hold on the water and " + app.creature_label + " swims there");
+  app.say("follow the pointer: click or hold on the water and " + app.creature_label + " swims there with brain \"" +
+          app.creature.brains[size_t(app.brain_index)].name + "\"");
   return true;
 }
 

@@ -18,6 +18,12 @@
 
 namespace evo {
 
+// A creature may carry a brain for points beside its brain for paths (one body, several
+// brains): the one of this name is what steering to a point uses unless told otherwise
+// (`targets`, the sandbox's pointer mode). swift-follow's path brain reaches 4-7 of 10 jumping
+// targets, its target brain 10 of 10 (docs/training.md, Restarts and a second brain).
+inline constexpr const char* kTargetBrainName = "target";
+
 struct TargetSteering {
   bool raw = false;  // feed the target itself, not a point one look-ahead towards it
 };

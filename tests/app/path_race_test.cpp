@@ -104,22 +104,20 @@ TEST(PathRace, BodiesOfOtherSizesRaceTheirOwnScaleOfAPathInBodyLengthsSideBySide
 }
 
 TEST(PathRace, TheFirstLaneHomeClosesTheHeatAtHalfAsLongAgainAsItsOwnTime) {
+  // swift-follow (about 1.2 m/s along a path) against the darter (about 0.5 m/s), whose slow
+  // gait sets the heat's limit: without the close every heat would wait minutes for it.
   const char* kSwift = EVQ_SOURCE_DIR "/assets/creatures/swift-follow.creature.json";
-  const Creature c = load_creature(kSwift);
-  const BodyPlan plan = expand(c.genome);
-  const double bl = body_length(plan);
-  FollowParams params;
-  params.sim = creature_sim(c);
-  // Out and back round a wide hairpin: the brain takes it, the stage-1 gait swims on straight
-  // and never gets home, so without the close the heat would run to its limit.
-  const Path path = make_path({{0.0, 0.0, 0.0},
-                               {0.0, 0.0, 4.0 * bl},
-                               {2.0 * bl, 0.0, 6.0 * bl},
-                               {4.0 * bl, 0.0, 4.0 * bl},
-                               {4.0 * bl, 0.0, 0.0}},
-                              "test", "hairpin");
-  PathRace race(plan, path,
-                {{"brain", network_from_record(c.brains[0], plan.dof(), kSwift, 0)}, {"gait", std::nullopt}}, params);
+  const char* kDarter = EVQ_SOURCE_DIR "/assets/creatures/darter-follow.creature.json";
+  const Creature fast = load_creature(kSwift), slow = load_creature(kDarter);
+  const Path path = make_path({{0.0, 0.0, 0.0}, {0.0, 0.0, 12.0}}, "test", "straight");
+  std::vector<RaceBody> bodies(2);
+  bodies[0] = {expand(fast.genome), path, FollowParams{}, {}};
+  bodies[0].params.sim = creature_sim(fast);
+  bodies[0].entrants = {{"swift", network_from_record(fast.brains[0], bodies[0].plan.dof(), kSwift, 0)}};
+  bodies[1] = {expand(slow.genome), path, FollowParams{}, {}};
+  bodies[1].params.sim = creature_sim(slow);
+  bodies[1].entrants = {{"darter", network_from_record(slow.brains[0], bodies[1].plan.dof(), kDarter, 0)}};
+  PathRace race(bodies);
   const double limit = race.frame().limit_seconds;
   PathRace::Frame last = race.frame();
   for (int i = 0; i < 100000 && race.heats() == 0; ++i) {
@@ -128,10 +126,10 @@ TEST(PathRace, TheFirstLaneHomeClosesTheHeatAtHalfAsLongAgainAsItsOwnTime) {
   }
   ASSERT_EQ(race.heats(), 1);
   const double won = last.lanes[0].finish_seconds;
-  ASSERT_GT(won, 0.0);                            // the brain got home
-  EXPECT_EQ(last.lanes[1].finish_seconds, -1.0);  // the gait did not
+  ASSERT_GT(won, 0.0);                            // swift got home
+  EXPECT_EQ(last.lanes[1].finish_seconds, -1.0);  // the darter had not
   EXPECT_EQ(last.limit_seconds, kRaceCloseFactor * won);
-  EXPECT_LT(last.limit_seconds, limit);
+  EXPECT_LT(last.limit_seconds, 0.5 * limit);
   EXPECT_GT(last.seconds, last.limit_seconds - 0.05 - 1e-9);  // it ran until the close, not longer
   EXPECT_EQ(race.frame().limit_seconds, limit);               // the next heat starts with the full limit
 }

@@ -93,15 +93,17 @@ TEST(RunCourse, IsEachPathRunAsFollowRunsItWhateverTheThreadCount) {
 }
 
 // The bundled follower on the whole benchmark, as `evoquarium course --creature
-// assets/creatures/swift-follow.creature.json --presets` runs it (docs/training.md, Seeing the
-// corner coming: 2 heading failures of 63, mean distance median 0.32 BL and worst 0.78, progress
-// worst 0.74, 1.21 BL/s along the paths). Its earlier brain, without the preview input, failed
-// 17 of the 63 and went 0.93 BL/s.
-TEST(RunCourse, TheBundledFollowerKeepsToPathsItNeverSawAtOverABodyLengthASecond) {
+// assets/creatures/swift-follow.creature.json --presets` runs it (docs/training.md, Restarts
+// and a second brain: no heading failure of 63, every path to its end, mean distance median
+// 0.31 BL and worst 0.59, 1.11 BL/s along the paths). The brain before it (now its "target"
+// brain) failed 2 of the 63 and reached 74 % of the tight slalom; the one before the preview
+// input failed 17.
+TEST(RunCourse, TheBundledFollowerTakesEveryPathItNeverSawToItsEndAtOverABodyLengthASecond) {
   const Creature c = load_creature(test::asset("creatures/swift-follow.creature.json"));
   const BodyPlan plan = expand(c.genome);
   FollowParams params;
   params.sim = creature_sim(c);
+  ASSERT_EQ(c.brains.at(0).name, "follow");  // paths; "target" is for points (targets_test)
   const Network net = network_from_record(c.brains.at(0), plan.dof(), "swift-follow", 0);
   EXPECT_EQ(net.shape().layout, BrainLayout::Preview);
   std::vector<CoursePath> paths = generated_course(50);
@@ -112,13 +114,13 @@ TEST(RunCourse, TheBundledFollowerKeepsToPathsItNeverSawAtOverABodyLengthASecond
   o.threads = 2;
   const CourseSummary s = summarise_course(run_course(plan, params, &net, paths, o));
   EXPECT_EQ(s.paths, 63);
-  EXPECT_LE(s.heading_failures, 2);
+  EXPECT_EQ(s.heading_failures, 0);
   EXPECT_EQ(s.blow_ups, 0);
-  EXPECT_LT(s.median_distance_bl, 0.35);
-  EXPECT_LT(s.worst_distance_bl, 0.8);
+  EXPECT_LT(s.median_distance_bl, 0.33);  // 0.31
+  EXPECT_LT(s.worst_distance_bl, 0.62);   // 0.59, the tight slalom
   EXPECT_EQ(s.median_progress, 1.0);
-  EXPECT_GT(s.worst_progress, 0.7);
-  EXPECT_GT(s.median_speed_bl_per_s, 1.0);
+  EXPECT_GT(s.worst_progress, 0.99);         // every path to its end
+  EXPECT_GT(s.median_speed_bl_per_s, 1.05);  // 1.11
 }
 
 }  // namespace

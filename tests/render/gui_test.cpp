@@ -425,24 +425,23 @@ TEST(Gui, CreaturesDroppedFromFilesRaceTheirBrainsSideBySide) {
   const CommandResult r = run_in_window(
       std::string("cd ") + EVQ_SOURCE_DIR + " && " +
       under_xvfb("--script " + script + " --out-dir " + scratch.str() + " --screenshot " + shot.string()));
-  ASSERT_EQ(r.code, 0) << r.out;  // the script's expects hold: 3 racers of 2 creatures
-  EXPECT_NE(r.out.find("race: 2 brain(s) of 2 creature(s) and the stage-1 gait of swift-follow on path"),
+  ASSERT_EQ(r.code, 0) << r.out;  // the script's expects hold: 4 racers of 2 creatures
+  EXPECT_NE(r.out.find("race: 3 brain(s) of 2 creature(s) and the stage-1 gait of swift-follow on path"),
             std::string::npos)
       << r.out;
-  // The darter races in the third lane's colour, a green (creature_colour(3)) that neither
-  // swift-follow's two lanes (coral, yellow) nor the blue-green water has: measured 1631
-  // such pixels between the side panels with it, none with it unticked.
+  // The darter races in the fourth lane's colour, a pink (creature_colour(4)) that neither
+  // swift-follow's three lanes (coral, yellow, green) nor the blue-green water has.
   const Picture img = load_png(shot);
   ASSERT_EQ(img.w, 1280);
-  int green = 0;
+  int pink = 0;
   for (int y = 80; y < 660; ++y)
     for (int x = 400; x < 910; ++x) {
       double hue, sat;
       const Rgb c = img.at(x, y);
       hue_sat(c, &hue, &sat);
-      green += sat > 0.45 && std::max({c.r, c.g, c.b}) > 60 && hue > 0.21 && hue < 0.42;
+      pink += sat > 0.45 && std::max({c.r, c.g, c.b}) > 60 && hue > 0.8 && hue < 0.97;
     }
-  EXPECT_GT(green, 400);
+  EXPECT_GT(pink, 400);
 }
 
 TEST(Gui, AnEvolutionIsSavedAsItGoesAndContinuesWhereItStopped) {
