@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <tuple>
 
@@ -40,6 +41,7 @@ struct TrainOptions {
   uint64_t seed = 0;
   bool seed_given = false;  // --seed given (a restart sets its own)
   int restarts = 1, restart_paths = 50;
+  std::optional<TrainSettings> start_from;  // a restart begun on resume (run_restarts)
   double heading_failure = 0.0, heading_failure_start = 0.0, min_pace = 0.0;
   double init_sigma = 0.0, mutation_sigma = 0.0;
   std::string fitness_units;
@@ -62,7 +64,14 @@ constexpr int kRestartCourseSet = 1;
 
 int run_restarts(const TrainOptions& o, const CLI::App* app) {
   if (mpi_ranks() > 1) throw InputError("--restarts: not under mpirun (run each seed as its own job)");
-  const uint64_t first = o.seed_given ? o.seed : recipe_settings(TrainRecipe::Paths).seed;
+  uint64_t first = o.seed_given ? o.seed : recipe_settings(TrainRecipe::Paths).seed;
+  // Resuming, the restarts carry on as they began: the first's settings and seed give those
+  // of any restart not begun yet (the recipe is not given again with --resume).
+  std::optional<TrainSettings> began;
+  if (o.resume) {
+    began = load_train_checkpoint(o.out + "/restart-1/checkpoint.json", nullptr).settings;
+    if (!o.seed_given) first = began->seed;
+  }
   std::vector<std::string> dirs;
   for (int k = 0; k < o.restarts; ++k) {
     TrainOptions one = o;
@@ -71,6 +80,7 @@ int run_restarts(const TrainOptions& o, const CLI::App* app) {
     one.seed_given = true;
     one.out = o.out + "/restart-" + std::to_string(k + 1);
     one.resume = o.resume && std::filesystem::exists(one.out + "/checkpoint.json");
+    if (o.resume && !one.resume) one.start_from = began;
     std::fprintf(stderr, "train: restart %d of %d, seed %llu -> %s\n", k + 1, o.restarts, (unsigned long long)one.seed,
                  one.out.c_str());
     if (int rc = run_train(one, app)) return rc;
@@ -169,33 +179,42 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
                                      std::to_string(st.generation + 1) + " generations already done, --generations " +
                                          std::to_string(st.settings.generations) + " asks for fewer"));
   } else {
-    TrainRecipe recipe = TrainRecipe::Paths;
-    if (!recipe_from_name(o.recipe, &recipe))
-      throw InputError("--recipe: \"" + o.recipe + "\" is not " + recipe_choices());
-    // The recipe's settings (brain/train_recipe.h); an option given changes its own field.
-    TrainSettings s = recipe_settings(recipe);
+    TrainSettings s;
     auto given = [&](const char* option) { return app->count(option) > 0; };
-    if (given("--population")) s.population = o.population;
-    if (given("--generations")) s.generations = o.generations;
-    if (given("--steps")) s.steps = o.steps;
-    if (o.seed_given) s.seed = o.seed;
-    if (given("--hidden")) s.hidden = o.hidden;
-    if (given("--heading-failure")) s.follow.heading_failure_bl = o.heading_failure;
-    if (given("--k1")) s.follow.fitness.k1 = o.fitness.k1;
-    if (given("--k2")) s.follow.fitness.k2 = o.fitness.k2;
-    if (given("--k3")) s.follow.fitness.k3 = o.fitness.k3;
-    if (given("--k4")) s.follow.fitness.k4 = o.fitness.k4;
-    if (given("--fitness")) s.follow.fitness.relative = o.fitness_units == "relative";
-    if (given("--min-pace")) s.follow.min_pace = o.min_pace;
-    if (given("--init-sigma")) s.init_sigma = o.init_sigma;
-    if (given("--mutation-sigma")) s.mutation_sigma = o.mutation_sigma;
-    if (given("--heading-failure-start")) s.curriculum.loose_heading_failure_bl = o.heading_failure_start;
-    if (given("--curriculum")) s.curriculum.paths = o.curriculum;
-    if (given("--curriculum-length")) s.curriculum.length_bl = o.curriculum_length;
-    if (given("--curriculum-ramp")) s.curriculum.ramp_generations = o.curriculum_ramp;
-    if (given("--layout") && !layout_from_name(o.layout, &s.layout))
-      throw InputError("--layout: \"" + o.layout + "\" is not " + layout_choices());
-    resolve_hidden_units(s, plan.dof());
+    if (o.start_from) {
+      // A restart its set had not begun when it stopped: the settings the first began with,
+      // its own seed (run_restarts).
+      s = *o.start_from;
+      s.seed = o.seed;
+      if (given("--generations")) s.generations = o.generations;
+    } else {
+      TrainRecipe recipe = TrainRecipe::Paths;
+      if (!recipe_from_name(o.recipe, &recipe))
+        throw InputError("--recipe: \"" + o.recipe + "\" is not " + recipe_choices());
+      // The recipe's settings (brain/train_recipe.h); an option given changes its own field.
+      s = recipe_settings(recipe);
+      if (given("--population")) s.population = o.population;
+      if (given("--generations")) s.generations = o.generations;
+      if (given("--steps")) s.steps = o.steps;
+      if (o.seed_given) s.seed = o.seed;
+      if (given("--hidden")) s.hidden = o.hidden;
+      if (given("--heading-failure")) s.follow.heading_failure_bl = o.heading_failure;
+      if (given("--k1")) s.follow.fitness.k1 = o.fitness.k1;
+      if (given("--k2")) s.follow.fitness.k2 = o.fitness.k2;
+      if (given("--k3")) s.follow.fitness.k3 = o.fitness.k3;
+      if (given("--k4")) s.follow.fitness.k4 = o.fitness.k4;
+      if (given("--fitness")) s.follow.fitness.relative = o.fitness_units == "relative";
+      if (given("--min-pace")) s.follow.min_pace = o.min_pace;
+      if (given("--init-sigma")) s.init_sigma = o.init_sigma;
+      if (given("--mutation-sigma")) s.mutation_sigma = o.mutation_sigma;
+      if (given("--heading-failure-start")) s.curriculum.loose_heading_failure_bl = o.heading_failure_start;
+      if (given("--curriculum")) s.curriculum.paths = o.curriculum;
+      if (given("--curriculum-length")) s.curriculum.length_bl = o.curriculum_length;
+      if (given("--curriculum-ramp")) s.curriculum.ramp_generations = o.curriculum_ramp;
+      if (given("--layout") && !layout_from_name(o.layout, &s.layout))
+        throw InputError("--layout: \"" + o.layout + "\" is not " + layout_choices());
+      resolve_hidden_units(s, plan.dof());
+    }
     const std::string problem = validate_train_settings(s);
     if (!problem.empty()) throw InputError(problem);
     st = start_training(s, plan.dof());

@@ -169,9 +169,22 @@ TEST(TrainCommand, RestartsTrainOneRunPerSeedAndKeepTheOneThatFollowsBestOnSetOn
       << csv;
   // Resumed, each restart is finished already: the same choice and files.
   const std::string before = evo::read_file(d.file("r") + "/restarts.csv");
+  const std::string second = evo::read_file(d.file("r") + "/restart-2/checkpoint.json");
   r = run("train" + kDarter + " --restarts 2 --restart-paths 2 --seed 4 --resume --out " + d.file("r"));
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_EQ(evo::read_file(d.file("r") + "/restarts.csv"), before);
+  // Stopped before the second began: resumed without the seed or the options, it begins as the
+  // first did (its settings, the next seed) and the set ends as an unbroken one.
+  std::filesystem::remove_all(d.file("r") + "/restart-2");
+  r = run("train" + kDarter + " --restarts 2 --restart-paths 2 --resume --threads 2 --out " + d.file("r"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("restart 2 of 2, seed 5"), std::string::npos) << r.out;
+  EXPECT_EQ(evo::read_file(d.file("r") + "/restart-2/checkpoint.json"), second);
+  EXPECT_EQ(evo::read_file(d.file("r") + "/restarts.csv"), before);
+  // Nothing to resume: a one-line error naming the first restart's checkpoint.
+  r = run("train" + kDarter + " --restarts 2 --resume --out " + d.file("none"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find(d.file("none") + "/restart-1/checkpoint.json"), std::string::npos) << r.out;
 }
 
 TEST(CurriculumCommand, WritesTheGeneratedPathsSizedForTheCreature) {
