@@ -187,6 +187,7 @@ struct App {
   // from a recipe as `train`'s do (brain/train_recipe.h), the same default.
   TrainRecipe train_recipe = TrainRecipe::Paths;
   TrainSettings train_settings = recipe_settings(TrainRecipe::Paths);
+  bool train_settings_of_run = false;  // Continue loaded a run's own settings: no recipe names them
   std::unique_ptr<TrainingRun> training;
   std::shared_ptr<const TrainingSnapshot> training_snapshot;
   Creature training_creature;  // the body being trained, as it was at the start

@@ -319,7 +319,7 @@ void stage2(App& app) {
   ImGui::BeginDisabled(active(status));
   // Where the settings start, as `train --recipe` (brain/train_recipe.h).
   ImGui::SetNextItemWidth(96);
-  if (ImGui::BeginCombo("recipe", recipe_name(app.train_recipe))) {
+  if (ImGui::BeginCombo("recipe", app.train_settings_of_run ? "the run's" : recipe_name(app.train_recipe))) {
     for (TrainRecipe r : kTrainRecipes) {
       if (ImGui::Selectable(recipe_name(r), r == app.train_recipe)) choose_train_recipe(app, r);
       probe(std::string("Evolution/recipe ") + recipe_name(r));
@@ -328,9 +328,14 @@ void stage2(App& app) {
     ImGui::EndCombo();
   }
   probe("Evolution/recipe");
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("%s: %s.\nChoosing one sets every field below but the seed, as `train --recipe`.",
-                      recipe_name(app.train_recipe), recipe_summary(app.train_recipe));
+  if (ImGui::IsItemHovered()) {
+    if (app.train_settings_of_run)
+      ImGui::SetTooltip(
+          "The settings of the run Continue carried on.\nChoosing a recipe sets every field below but the seed.");
+    else
+      ImGui::SetTooltip("%s: %s.\nChoosing one sets every field below but the seed, as `train --recipe`.",
+                        recipe_name(app.train_recipe), recipe_summary(app.train_recipe));
+  }
   ImGui::PushItemWidth(96);
   run_fields(&s.population, &app.threads, &s.generations, &s.seed, &s.steps);
   ImGui::InputInt("hidden", &s.hidden, 1);

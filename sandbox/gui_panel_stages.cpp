@@ -113,6 +113,7 @@ void race_fields(App& app, bool brains, bool has_path) {
 void choose_train_recipe(App& app, TrainRecipe recipe) {
   const uint64_t seed = app.train_settings.seed;
   app.train_recipe = recipe;
+  app.train_settings_of_run = false;
   app.train_settings = recipe_settings(recipe);
   app.train_settings.seed = seed;  // the seed is the user's, not the recipe's
 }
@@ -160,6 +161,7 @@ void continue_training_run(App& app) {
   }
   const int done = job.state.generation + 1;
   app.train_settings = job.state.settings;  // the panel shows the run's own settings
+  app.train_settings_of_run = true;
   launch_training(app, std::move(job));
   app.training_creature_id = 0;
   app.say("training continued after generation " + std::to_string(done - 1) + " of " + dir + ", up to " +

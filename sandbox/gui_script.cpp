@@ -86,7 +86,8 @@ double script_quantity(const App& app, const std::string& name) {
   if (name == "brains") return double(app.creature.brains.size());
   if (name == "paper_water") return app.creature.drag == DragModel::Paper ? 1.0 : 0.0;  // on stage
   if (name.rfind("train_recipe_", 0) == 0)  // 1 while the stage-2 recipe is the one named
-    return name.substr(13) == recipe_name(app.train_recipe) ? 1.0 : 0.0;
+    return !app.train_settings_of_run && name.substr(13) == recipe_name(app.train_recipe) ? 1.0 : 0.0;
+  if (name == "train_settings_of_run") return app.train_settings_of_run ? 1.0 : 0.0;  // after Continue
   if (name == "training_generations")
     return app.training_snapshot ? double(app.training_snapshot->history.size()) : 0.0;
   if (name == "kept" || name == "removed") {
