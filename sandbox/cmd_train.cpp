@@ -53,13 +53,12 @@ struct TrainOptions {
 int run_train(const TrainOptions& o, const CLI::App* app);
 
 // --restarts N: N runs of seeds S, S+1, ... (S = --seed, default 1) in DIR/restart-1/ to
-// DIR/restart-N/, each a
-// whole `train` run (resumable), then the one whose brain follows best on the course's
-// generated paths of set 1 (brain/course.h: not the benchmark's set 0, not a training or
-// validation path) is copied to DIR/best.creature.json, and DIR/restarts.csv says how each
-// did. The seed is a lottery for fast bodies (swift, the fast recipe: 2 to 30 heading
-// failures on the benchmark over six seeds; docs/training.md, Restarts), and set 1 ranks
-// the seeds as set 0 does.
+// DIR/restart-N/, each a whole `train` run (resumable); then the one whose brain follows best
+// on the course's generated paths of set 1 (brain/course.h: not the benchmark's set 0, not a
+// training or validation path) is copied to DIR/best.creature.json, and DIR/restarts.csv
+// says how each did. The seed is a lottery for fast bodies (swift, the fast recipe: 2 to 30
+// heading failures on the benchmark over six seeds; docs/training.md, Restarts and a second
+// brain), and set 1 ranks the seeds as set 0 does.
 constexpr int kRestartCourseSet = 1;
 
 int run_restarts(const TrainOptions& o, const CLI::App* app) {
@@ -96,6 +95,7 @@ int run_restarts(const TrainOptions& o, const CLI::App* app) {
     const Creature c = load_creature(file);
     const BodyPlan plan = expand(c.genome);
     const int b = find_brain(c, o.brain_name);
+    if (b < 0) throw InputError(input_message(file, "brains", "no brain named \"" + o.brain_name + "\""));
     const Network net = network_from_record(c.brains[size_t(b)], plan.dof(), file, b);
     FollowParams params;
     params.sim = creature_sim(c);
