@@ -372,7 +372,7 @@ Command add_train(CLI::App& root) {
          "the brain that follows best (fewest heading failures, then smallest median distance) on\n"
          "generated paths of the course's set 1, which neither training nor the benchmark uses; writes\n"
          "DIR/restarts.csv (default 1: one run; --resume resumes each). For fast bodies the seed is a\n"
-         "lottery (docs/training.md, Restarts)")
+         "lottery (docs/training.md, Restarts and a second brain)")
       ->check(CLI::Range(1, 64));
   app->add_option("--restart-paths", o->restart_paths, "Set-1 paths that choose among the restarts (default 50)")
       ->check(CLI::Range(1, kMaxCoursePaths));
