@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iterator>
 #include <stdexcept>
 
 #include "core/error.h"
+#include "core/quoted_list.h"
 
 namespace evo {
 
@@ -29,13 +29,7 @@ bool layout_from_name(const std::string& name, BrainLayout* out) {
   return false;
 }
 
-std::string layout_choices() {
-  std::string text;
-  const size_t n = std::size(kBrainLayouts);
-  for (size_t i = 0; i < n; ++i)
-    text += (i == 0 ? "" : i + 1 == n ? " or " : ", ") + std::string("\"") + layout_name(kBrainLayouts[i]) + "\"";
-  return text;
-}
+std::string layout_choices() { return quoted_list(kBrainLayouts, layout_name); }
 
 size_t NetworkShape::weight_count() const {
   return size_t(hidden) * size_t(inputs()) + size_t(outputs()) * size_t(hidden + 1);

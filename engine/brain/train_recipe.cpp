@@ -1,8 +1,7 @@
 #include "brain/train_recipe.h"
 
-#include <iterator>
-
 #include "brain/network.h"
+#include "core/quoted_list.h"
 
 namespace evo {
 
@@ -24,15 +23,7 @@ bool recipe_from_name(const std::string& name, TrainRecipe* out) {
   return false;
 }
 
-std::string recipe_choices() {
-  std::string text;
-  const size_t n = std::size(kTrainRecipes);
-  for (size_t i = 0; i < n; ++i) {
-    if (i > 0) text += i + 1 == n ? " or " : ", ";
-    text += std::string("\"") + recipe_name(kTrainRecipes[i]) + "\"";
-  }
-  return text;
-}
+std::string recipe_choices() { return quoted_list(kTrainRecipes, recipe_name); }
 
 const char* recipe_summary(TrainRecipe r) {
   switch (r) {

@@ -1,6 +1,6 @@
 #include "sim/joint.h"
 
-#include <iterator>
+#include "core/quoted_list.h"
 
 namespace evo {
 
@@ -14,11 +14,7 @@ bool parse_joint_type(const std::string& name, JointType* type) {
 }
 
 std::string joint_type_choices() {
-  std::string out;
-  const size_t n = std::size(kJointKinds);
-  for (size_t i = 0; i < n; ++i)
-    out += (i == 0 ? "" : i + 1 == n ? " or " : ", ") + std::string("\"") + kJointKinds[i].name + "\"";
-  return out;
+  return quoted_list(kJointKinds, [](const JointKind& k) { return k.name; });
 }
 
 }  // namespace evo

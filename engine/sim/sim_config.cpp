@@ -1,21 +1,9 @@
 #include "sim/sim_config.h"
 
-#include <iterator>
-
+#include "core/quoted_list.h"
 #include "sim/water.h"
 
 namespace evo {
-
-namespace {
-template <typename List, typename Name>
-std::string quoted_list(const List& items, Name name) {
-  std::string out;
-  const size_t n = std::size(items);
-  for (size_t i = 0; i < n; ++i)
-    out += (i == 0 ? "" : i + 1 == n ? " or " : ", ") + std::string("\"") + name(items[i]) + "\"";
-  return out;
-}
-}  // namespace
 
 const char* drag_model_name(DragModel m) { return water_model(m).name; }
 const char* drag_model_description(DragModel m) { return water_model(m).description; }
