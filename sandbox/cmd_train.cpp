@@ -1,13 +1,15 @@
 // evoquarium train: stage 2 (docs/stage2.md): a network that makes a stage-1 creature follow a
 // path, its weights found by a genetic algorithm. Parallel, deterministic for a seed whatever
 // the thread count, resumable.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
-#include <tuple>
+#include <vector>
 
 #include "brain/course.h"
 #include "brain/follow.h"
@@ -31,23 +33,22 @@ namespace {
 
 // The command's defaults go beyond the paper (docs/training.md): the recipe "paths" (brain/
 // train_recipe.h), generated paths and the bend outputs; --recipe paper --path FILE is the
-// paper's form. The settings' members below only hold what an option parsed: an option not
-// given leaves its field to the recipe (and, resuming, to the checkpoint).
+// paper's form.
 struct TrainOptions {
   std::string creature, path, out, brain_name = "follow", layout, recipe = "paths";
-  int population = 0, generations = 0, steps = 0, hidden = 0, threads = 0;
-  int curriculum = 0, curriculum_ramp = 0;
-  double curriculum_length = 0.0;
-  uint64_t seed = 0;
-  bool seed_given = false;  // --seed given (a restart sets its own)
+  // Every option of brain/train_settings_fields.h parses into its field of `values`; only the
+  // options in `given` count: each changes its field of the recipe's settings (copy_given_fields)
+  // or, resuming, must agree with the checkpoint's (check_given_fields_agree).
+  TrainSettings values;
+  std::vector<std::string> given;  // as parsed, and a restart's own --seed (run_restarts)
+  int threads = 0;
   int restarts = 1, restart_paths = 50;
   std::optional<TrainSettings> start_from;  // a restart begun on resume (run_restarts)
-  double heading_failure = 0.0, heading_failure_start = 0.0, min_pace = 0.0;
-  double init_sigma = 0.0, mutation_sigma = 0.0;
   std::string fitness_units;
-  FollowFitnessParams fitness;
   bool resume = false;
   double mpi_timeout = kDefaultMpiTimeout;
+
+  bool was_given(const char* option) const { return std::find(given.begin(), given.end(), option) != given.end(); }
 };
 
 int run_train(const TrainOptions& o, const CLI::App* app);
@@ -63,25 +64,26 @@ constexpr int kRestartCourseSet = 1;
 
 int run_restarts(const TrainOptions& o, const CLI::App* app) {
   if (mpi_ranks() > 1) throw InputError("--restarts: not under mpirun (run each seed as its own job)");
-  uint64_t first = o.seed_given ? o.seed : recipe_settings(TrainRecipe::Paths).seed;
+  const bool seed_given = o.was_given("--seed");
+  uint64_t first = seed_given ? o.values.seed : recipe_settings(TrainRecipe::Paths).seed;
   // Resuming, the restarts carry on as they began: the first's settings and seed give those
   // of any restart not begun yet (the recipe is not given again with --resume).
   std::optional<TrainSettings> began;
   if (o.resume) {
     began = load_train_checkpoint(o.out + "/restart-1/checkpoint.json", nullptr).settings;
-    if (!o.seed_given) first = began->seed;
+    if (!seed_given) first = began->seed;
   }
   std::vector<std::string> dirs;
   for (int k = 0; k < o.restarts; ++k) {
     TrainOptions one = o;
     one.restarts = 1;
-    one.seed = first + uint64_t(k);
-    one.seed_given = true;
+    one.values.seed = first + uint64_t(k);
+    if (!seed_given) one.given.push_back("--seed");
     one.out = o.out + "/restart-" + std::to_string(k + 1);
     one.resume = o.resume && std::filesystem::exists(one.out + "/checkpoint.json");
     if (o.resume && !one.resume) one.start_from = began;
-    std::fprintf(stderr, "train: restart %d of %d, seed %llu -> %s\n", k + 1, o.restarts, (unsigned long long)one.seed,
-                 one.out.c_str());
+    std::fprintf(stderr, "train: restart %d of %d, seed %llu -> %s\n", k + 1, o.restarts,
+                 (unsigned long long)one.values.seed, one.out.c_str());
     if (int rc = run_train(one, app)) return rc;
     dirs.push_back(one.out);
   }
@@ -140,78 +142,41 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
       throw InputError("--recipe: a resumed run keeps the settings of " + checkpoint + " (omit it to resume)");
     st = load_train_checkpoint(checkpoint, &saved_hash);
     const TrainSettings& s = st.settings;
-    check_same(app, "--population", checkpoint, "population", o.population, s.population);
-    check_same(app, "--steps", checkpoint, "steps", o.steps, s.steps);
-    check_same(app, "--seed", checkpoint, "seed", (long long)o.seed, (long long)s.seed);
-    check_same(app, "--hidden", checkpoint, "hidden", o.hidden, s.hidden);
-    check_same(app, "--curriculum", checkpoint, "curriculum_paths", o.curriculum, s.curriculum.paths);
-    check_same(app, "--curriculum-ramp", checkpoint, "curriculum_ramp", o.curriculum_ramp,
-               s.curriculum.ramp_generations);
-    if (app->count("--curriculum-length") && o.curriculum_length != s.curriculum.length_bl)
-      throw InputError(input_message(checkpoint, "settings.curriculum_length_bl",
-                                     "another --curriculum-length given (omit it to resume)"));
+    const auto given = [&o](const char* option) { return o.was_given(option); };
+    // --generations extends the run (below); the other settings are the checkpoint's.
+    check_given_fields_agree(train_fields(), given, o.values, s, checkpoint, {"--generations"});
+    // Not table options: --layout names its value, --fitness sets relative_fitness by a word.
     if (app->count("--layout") && o.layout != layout_name(s.layout))
       throw InputError(input_message(checkpoint, "settings.layout",
                                      std::string(layout_name(s.layout)) + " in the checkpoint, --layout " + o.layout +
                                          " given (omit it to resume)"));
-    if (app->count("--heading-failure") && o.heading_failure != s.follow.heading_failure_bl)
-      throw InputError(input_message(checkpoint, "settings.heading_failure_bl",
-                                     std::to_string(s.follow.heading_failure_bl) +
-                                         " in the checkpoint, another --heading-failure given (omit it to resume)"));
     if (app->count("--fitness") && (o.fitness_units == "relative") != s.follow.fitness.relative)
       throw InputError(
           input_message(checkpoint, "settings.relative_fitness", "another --fitness given (omit it to resume)"));
-    const FollowFitnessParams& k = s.follow.fitness;
-    for (auto [option, field, given, saved] :
-         {std::tuple{"--k1", "k1", o.fitness.k1, k.k1}, std::tuple{"--k2", "k2", o.fitness.k2, k.k2},
-          std::tuple{"--k3", "k3", o.fitness.k3, k.k3}, std::tuple{"--k4", "k4", o.fitness.k4, k.k4},
-          std::tuple{"--init-sigma", "init_sigma", o.init_sigma, s.init_sigma},
-          std::tuple{"--mutation-sigma", "mutation_sigma", o.mutation_sigma, s.mutation_sigma},
-          std::tuple{"--min-pace", "min_pace", o.min_pace, s.follow.min_pace},
-          std::tuple{"--heading-failure-start", "curriculum_loose_heading_failure_bl", o.heading_failure_start,
-                     s.curriculum.loose_heading_failure_bl}})
-      if (app->count(option) && given != saved)
-        throw InputError(input_message(checkpoint, std::string("settings.") + field,
-                                       std::string("another ") + option + " given (omit it to resume)"));
-    if (app->count("--generations")) st.settings.generations = o.generations;
+    if (o.was_given("--generations")) st.settings.generations = o.values.generations;
     if (st.generation + 1 > st.settings.generations)
       throw InputError(input_message(checkpoint, "generation",
                                      std::to_string(st.generation + 1) + " generations already done, --generations " +
                                          std::to_string(st.settings.generations) + " asks for fewer"));
   } else {
     TrainSettings s;
-    auto given = [&](const char* option) { return app->count(option) > 0; };
     if (o.start_from) {
       // A restart its set had not begun when it stopped: the settings the first began with,
       // its own seed (run_restarts).
       s = *o.start_from;
-      s.seed = o.seed;
-      if (given("--generations")) s.generations = o.generations;
+      s.seed = o.values.seed;
+      if (o.was_given("--generations")) s.generations = o.values.generations;
     } else {
       TrainRecipe recipe = TrainRecipe::Paths;
       if (!recipe_from_name(o.recipe, &recipe))
         throw InputError("--recipe: \"" + o.recipe + "\" is not " + recipe_choices());
       // The recipe's settings (brain/train_recipe.h); an option given changes its own field.
       s = recipe_settings(recipe);
-      if (given("--population")) s.population = o.population;
-      if (given("--generations")) s.generations = o.generations;
-      if (given("--steps")) s.steps = o.steps;
-      if (o.seed_given) s.seed = o.seed;
-      if (given("--hidden")) s.hidden = o.hidden;
-      if (given("--heading-failure")) s.follow.heading_failure_bl = o.heading_failure;
-      if (given("--k1")) s.follow.fitness.k1 = o.fitness.k1;
-      if (given("--k2")) s.follow.fitness.k2 = o.fitness.k2;
-      if (given("--k3")) s.follow.fitness.k3 = o.fitness.k3;
-      if (given("--k4")) s.follow.fitness.k4 = o.fitness.k4;
-      if (given("--fitness")) s.follow.fitness.relative = o.fitness_units == "relative";
-      if (given("--min-pace")) s.follow.min_pace = o.min_pace;
-      if (given("--init-sigma")) s.init_sigma = o.init_sigma;
-      if (given("--mutation-sigma")) s.mutation_sigma = o.mutation_sigma;
-      if (given("--heading-failure-start")) s.curriculum.loose_heading_failure_bl = o.heading_failure_start;
-      if (given("--curriculum")) s.curriculum.paths = o.curriculum;
-      if (given("--curriculum-length")) s.curriculum.length_bl = o.curriculum_length;
-      if (given("--curriculum-ramp")) s.curriculum.ramp_generations = o.curriculum_ramp;
-      if (given("--layout") && !layout_from_name(o.layout, &s.layout))
+      copy_given_fields(
+          train_fields(), [&o](const char* option) { return o.was_given(option); }, o.values, s);
+      // Not table options: --fitness sets relative_fitness by a word, --layout names its value.
+      if (app->count("--fitness")) s.follow.fitness.relative = o.fitness_units == "relative";
+      if (app->count("--layout") && !layout_from_name(o.layout, &s.layout))
         throw InputError("--layout: \"" + o.layout + "\" is not " + layout_choices());
       resolve_hidden_units(s, plan.dof());
     }
@@ -303,6 +268,7 @@ Command add_train(CLI::App& root) {
       "--recipe fast is for bodies of 2 BL/s and more; --recipe paper --path FILE is the paper's form.\n"
       "The defaults below are the paths recipe's; an option given changes the chosen recipe.");
   app->add_option("--creature", o->creature, "Stage-1 creature file (.creature.json)")->required();
+  // Not settings: --path and --recipe say where the paths and the settings come from.
   app->add_option("--path", o->path, "Training path (.path.json), with --curriculum 0 (the paper's form)");
   std::vector<std::string> recipes;  // brain/train_recipe.h kTrainRecipes
   std::string recipe_help = "Where the settings start (default paths):";
@@ -311,54 +277,56 @@ Command add_train(CLI::App& root) {
     recipe_help += std::string("\n") + recipe_name(r) + ": " + recipe_summary(r);
   }
   app->add_option("--recipe", o->recipe, recipe_help)->check(CLI::IsMember(recipes));
-  // The settings' options are named and range-checked by brain/train_settings_fields.h.
-  add_field_option(app, train_field("curriculum_paths"), o->curriculum,
+  // The settings' options are named and range-checked by brain/train_settings_fields.h and
+  // parse into o->values; a table row with an option needs its line here (checked below).
+  add_field_option(app, train_field("curriculum_paths"), o->values,
                    "Generated training paths per generation, new every generation, from the seed (default 3; "
                    "0: train on --path alone, as the paper)");
-  add_field_option(app, train_field("curriculum_length_bl"), o->curriculum_length,
+  add_field_option(app, train_field("curriculum_length_bl"), o->values,
                    "Length of each generated path in body lengths (default 10)");
-  add_field_option(app, train_field("curriculum_ramp"), o->curriculum_ramp,
+  add_field_option(app, train_field("curriculum_ramp"), o->values,
                    "Generations until the generated paths reach full difficulty (default 15)");
-  std::vector<std::string> layouts;  // brain/network.h kBrainLayouts
+  // Special: a name from brain/network.h's kBrainLayouts, offered as a list of choices.
+  std::vector<std::string> layouts;
   for (BrainLayout l : kBrainLayouts) layouts.push_back(layout_name(l));
   app->add_option("--layout", o->layout,
                   "Network outputs: bend (the paper's plus a bend per motor, default), paper, or preview (bend,\n"
                   "and it also sees a point 2 body lengths further along the path: corners coming)")
       ->check(CLI::IsMember(layouts));
-  add_field_option(app, train_field("population"), o->population, "Networks per generation (default 120)");
-  add_field_option(app, train_field("generations"), o->generations, "Generations in total (default 40)");
-  add_field_option(app, train_field("steps"), o->steps, "Simulation steps of 0.01 s per evaluation (default 4000)");
-  add_field_option(app, train_field("hidden"), o->hidden,
+  add_field_option(app, train_field("population"), o->values, "Networks per generation (default 120)");
+  add_field_option(app, train_field("generations"), o->values, "Generations in total (default 40)");
+  add_field_option(app, train_field("steps"), o->values, "Simulation steps of 0.01 s per evaluation (default 4000)");
+  add_field_option(app, train_field("hidden"), o->values,
                    "Hidden units (default 0: two per motor with --layout bend or preview, one with paper)");
-  add_field_option(app, train_field("heading_failure_bl"), o->heading_failure,
+  add_field_option(app, train_field("heading_failure_bl"), o->values,
                    "Heading failure in training beyond this distance from the path, in body lengths (default 1.5)");
   // 0 (no ramp) or from kMinHeadingFailureBl up: the table's bounds with validate_curriculum's gap.
   const SettingField<TrainSettings>& start = train_field("curriculum_loose_heading_failure_bl");
-  app->add_option(start.option, o->heading_failure_start,
+  app->add_option(start.option, start.number_at(o->values),
                   "With a curriculum: the heading-failure distance of generation 0, in body lengths, tightening\n"
                   "to --heading-failure as the paths reach full difficulty (default 0: no ramp)")
       ->check(CLI::Range(0.0, 0.0) | in_bounds(closed(kMinHeadingFailureBl, start.bounds.hi)));
+  // Special: a word (metres or relative) for the boolean field relative_fitness.
   app->add_option("--fitness", o->fitness_units,
                   "Units of the fitness terms: metres (the paper's: k1 per m, k2 per m/s) or relative (distance in\n"
                   "body lengths, speed as a share of the creature's straight-line speed; docs/training.md)")
       ->check(CLI::IsMember({"metres", "relative"}));
-  add_field_option(app, train_field("min_pace"), o->min_pace,
+  add_field_option(app, train_field("min_pace"), o->values,
                    "A training run that falls 1.5 body lengths behind this share of the straight-line speed fails\n"
                    "like one that strays (default 0: off)");
-  add_field_option(app, train_field("init_sigma"), o->init_sigma,
+  add_field_option(app, train_field("init_sigma"), o->values,
                    "Deviation of generation 0's weights (default 0.1: near the stage-1 gait)");
-  add_field_option(app, train_field("mutation_sigma"), o->mutation_sigma,
-                   "Deviation of a weight's mutation (default 0.2)");
-  add_field_option(app, train_field("k1"), o->fitness.k1,
+  add_field_option(app, train_field("mutation_sigma"), o->values, "Deviation of a weight's mutation (default 0.2)");
+  add_field_option(app, train_field("k1"), o->values,
                    "Fitness weight of the distance to the path, per m (default 0.1, the paper's)");
-  add_field_option(app, train_field("k2"), o->fitness.k2,
+  add_field_option(app, train_field("k2"), o->values,
                    "Fitness weight of the speed along the path, per m/s (default 2, the paper's)");
-  add_field_option(app, train_field("k3"), o->fitness.k3,
+  add_field_option(app, train_field("k3"), o->values,
                    "Fitness weight of the acceleration towards the target, per m/s^2 (default 1, the paper's)");
-  add_field_option(app, train_field("k4"), o->fitness.k4,
+  add_field_option(app, train_field("k4"), o->values,
                    "Fitness weight of the speed along the path times the distance from it in body lengths (up to 1):\n"
                    "with k4 = k2 speed counts fully at the path and not at all 1 BL off (default 1.5; 0 the paper's)");
-  add_field_option(app, train_field("seed"), o->seed,
+  add_field_option(app, train_field("seed"), o->values,
                    "Run seed: the same seed gives the same run on any thread count (default 1)");
   app->add_option("--threads", o->threads,
                   "Evaluation threads (default 0: every core it may use; under mpirun, of each rank)")
@@ -366,6 +334,7 @@ Command add_train(CLI::App& root) {
   app->add_option("--brain-name", o->brain_name, "Name of the brain in the output creature (default \"follow\")");
   app->add_option("--out", o->out, "Output directory")->required();
   app->add_flag("--resume", o->resume, "Continue the run saved in DIR/checkpoint.json");
+  // Not a setting: --restarts runs the whole command once per seed (run_restarts).
   app->add_option(
          "--restarts", o->restarts,
          "Train N runs, seeds S, S+1, ... (S = --seed) in DIR/restart-1/ ..., and keep in DIR/best.creature.json\n"
@@ -377,8 +346,12 @@ Command add_train(CLI::App& root) {
   app->add_option("--restart-paths", o->restart_paths, "Set-1 paths that choose among the restarts (default 50)")
       ->check(CLI::Range(1, kMaxCoursePaths));
   add_mpi_timeout_option(app, o->mpi_timeout);
+  for (const SettingField<TrainSettings>& f : train_fields())
+    if (*f.option && !app->get_option_no_throw(f.option))
+      throw std::logic_error(std::string("train: no option for the settings field ") + f.name);
   return {app, [o, app] {
-            o->seed_given = app->count("--seed") > 0;
+            for (const SettingField<TrainSettings>& f : train_fields())
+              if (*f.option && app->count(f.option)) o->given.push_back(f.option);
             return run_train(*o, app);
           }};
 }

@@ -1,10 +1,12 @@
 #pragma once
 // The command line: each subcommand lives in its own cmd_*.cpp and registers itself here.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <functional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -80,6 +82,44 @@ CLI::Option* add_field_option(CLI::App* app, const SettingField<S>& f, T& value,
   if (f.kind == FieldKind::Integer) option->check(CLI::Range(int(f.bounds.lo), int(f.bounds.hi)));
   if (f.kind == FieldKind::Number) option->check(in_bounds(f.bounds));
   return option;
+}
+
+// The option that sets settings field `f`, bound to that field of `values` (which must outlive
+// the parse): the options' values gather in a settings struct, and the given ones are copied
+// onto the run's settings by copy_given_fields. Integer, unsigned and number fields only.
+template <class S>
+CLI::Option* add_field_option(CLI::App* app, const SettingField<S>& f, S& values, const std::string& help) {
+  switch (f.kind) {
+    case FieldKind::Integer: return add_field_option(app, f, f.integer_at(values), help);
+    case FieldKind::Unsigned: return add_field_option(app, f, f.unsigned_at(values), help);
+    case FieldKind::Number: return add_field_option(app, f, f.number_at(values), help);
+    case FieldKind::Boolean:
+    case FieldKind::Choice: break;
+  }
+  throw std::logic_error(std::string("add_field_option: ") + f.name + " is neither a number nor an integer");
+}
+
+// The options of `table`'s fields that were given (`given(option)`), copied from `values` onto
+// `s`: the rest of `s` (a recipe's settings, or the defaults) stays as it was.
+template <class S, class Given>
+void copy_given_fields(const SettingTable<S>& table, const Given& given, const S& values, S& s) {
+  for (const SettingField<S>& f : table)
+    if (*f.option && given(f.option)) f.copy(values, s);
+}
+
+// With --resume the checkpoint's settings rule: every option of `table` given again, other
+// than `except`, must agree with the saved value, else "CHECKPOINT: settings.FIELD: SAVED in the
+// checkpoint, OPTION GIVEN given (omit it to resume)".
+template <class S, class Given>
+void check_given_fields_agree(const SettingTable<S>& table, const Given& given, const S& values, const S& saved,
+                              const std::string& checkpoint, const std::vector<std::string>& except = {}) {
+  for (const SettingField<S>& f : table) {
+    if (!*f.option || !given(f.option) || f.same(values, saved)) continue;
+    if (std::find(except.begin(), except.end(), f.option) != except.end()) continue;
+    throw InputError(input_message(checkpoint, std::string("settings.") + f.name,
+                                   f.value_text(saved) + " in the checkpoint, " + f.option + " " +
+                                       f.value_text(values) + " given (omit it to resume)"));
+  }
 }
 
 // With --resume the checkpoint's settings rule: an option given again must agree with the saved

@@ -134,6 +134,44 @@ struct SettingField {
     if (kind == FieldKind::Number) number_at(s) = bounds.clamp(number_at(s));
   }
 
+  // Sets this field of `to` to its value in `from` (an option given, over a recipe's settings).
+  void copy(const S& from, S& to) const {
+    S& f = const_cast<S&>(from);  // the accessors only read here
+    switch (kind) {
+      case FieldKind::Integer: integer_at(to) = integer_at(f); break;
+      case FieldKind::Unsigned: unsigned_at(to) = unsigned_at(f); break;
+      case FieldKind::Number: number_at(to) = number_at(f); break;
+      case FieldKind::Boolean: boolean_at(to) = boolean_at(f); break;
+      case FieldKind::Choice: choice_parse(choice_name(from), to); break;
+    }
+  }
+  // The value as the messages write it: whole numbers in full, others in the shortest digits
+  // that read back as the same double (as Bounds::text), a choice by its name.
+  std::string value_text(const S& s) const {
+    S& m = const_cast<S&>(s);  // the accessors only read here
+    switch (kind) {
+      case FieldKind::Integer: return std::to_string(integer_at(m));
+      case FieldKind::Unsigned: return std::to_string(unsigned_at(m));
+      case FieldKind::Number: return Bounds::end_text(number_at(m));
+      case FieldKind::Boolean: return boolean_at(m) ? "true" : "false";
+      case FieldKind::Choice: return choice_name(s);
+    }
+    return "";
+  }
+  // Whether `a` and `b` hold the same value of this field (numbers compared exactly).
+  bool same(const S& a, const S& b) const {
+    S& x = const_cast<S&>(a);  // the accessors only read here
+    S& y = const_cast<S&>(b);
+    switch (kind) {
+      case FieldKind::Integer: return integer_at(x) == integer_at(y);
+      case FieldKind::Unsigned: return unsigned_at(x) == unsigned_at(y);
+      case FieldKind::Number: return number_at(x) == number_at(y);
+      case FieldKind::Boolean: return boolean_at(x) == boolean_at(y);
+      case FieldKind::Choice: return std::string(choice_name(a)) == choice_name(b);
+    }
+    return false;
+  }
+
   // "" if the value is allowed, else "X is outside BOUNDS UNIT" (kinds with bounds only).
   std::string problem(const S& s) const {
     if (kind != FieldKind::Integer && kind != FieldKind::Number) return "";

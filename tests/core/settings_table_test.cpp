@@ -3,6 +3,7 @@
 // fields written only when set, optional fields, fields read only with another).
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -131,6 +132,32 @@ TEST(SettingsTable, ReadsBackWhatItWrote) {
   EXPECT_EQ(back.mode, 1);
   EXPECT_EQ(back.aim.radius, 3.5);
   EXPECT_EQ(back.aim.speed, 0.75);
+}
+
+TEST(SettingsTable, EachFieldCopiesComparesAndWritesItsOwnValueAlone) {
+  Toy given;
+  given.count = 7;
+  given.rate = 0.1;
+  given.seed = 18446744073709551615u;
+  given.fast = true;
+  given.mode = 1;
+  given.aim.speed = 0.75;
+  given.aim.radius = 20.0;  // whole: in full, not 2e+01
+  const std::vector<std::string> texts = {"7", "0.1", "18446744073709551615", "true", "quick", "20", "0.75"};
+  ASSERT_EQ(toy_fields().size(), texts.size());
+  for (size_t i = 0; i < texts.size(); ++i) {
+    const F& f = toy_fields()[i];
+    EXPECT_EQ(f.value_text(given), texts[i]) << f.name;
+    Toy t;
+    EXPECT_FALSE(f.same(t, given)) << f.name;
+    f.copy(given, t);
+    EXPECT_TRUE(f.same(t, given)) << f.name;
+    // Only this field moved: every other one still holds the default.
+    for (const F& other : toy_fields()) {
+      if (&other == &f) continue;
+      EXPECT_TRUE(other.same(t, Toy{})) << f.name << " moved " << other.name;
+    }
+  }
 }
 
 TEST(SettingsTable, AbsentFieldsAreMissingOrOlderFilesValues) {
