@@ -336,6 +336,10 @@ bool can_follow_pointer(const App& app);  // a creature with a brain on stage
 bool can_race(const App& app);
 // Adds `c` to app.racers if it has brains (replacing one of the same name).
 void remember_racer(App& app, const Creature& c);
+// A brainless `c` (a Population row's creature) becomes the racer of the same body (genome and
+// water) if there is one: its brains, and its name, which a later generation's row does not
+// share. So a creature trained here comes back on stage with its brain, and races once.
+void add_trained_brains(const App& app, Creature& c);
 // The racers that join the one on stage: those that race, other than it (by name).
 std::vector<const Creature*> other_racers(const App& app);
 // Switch the behaviour on (false, and said as an error, when it cannot be).

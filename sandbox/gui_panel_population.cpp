@@ -15,8 +15,10 @@ namespace evo::gui {
 
 void select_population_row(App& app, const PopulationRow& r) {
   if (!app.snapshot) return;
-  const Creature c = snapshot_creature(
+  Creature c = snapshot_creature(
       *app.snapshot, r.slot, "gen" + std::to_string(app.snapshot->generation) + "_rank" + std::to_string(r.rank + 1));
+  add_trained_brains(app, c);  // trained here: it comes back with its brains
+  if (!c.brains.empty() && app.brain_index < 0) app.brain_index = 0;
   app.watch_best = false;
   set_creature(app, c, r.id,
                "rank " + std::to_string(r.rank + 1) + " of generation " + std::to_string(app.snapshot->generation));

@@ -14,6 +14,7 @@
 #include "brain/target_follower.h"
 #include "brain/train_files.h"
 #include "core/error.h"
+#include "genome/creature_file.h"
 #include "genome/expand.h"
 #include "gui_app.h"
 
@@ -62,6 +63,24 @@ void remember_racer(App& app, const Creature& c) {
       return;
     }
   app.racers.push_back({c, true});
+}
+
+void add_trained_brains(const App& app, Creature& c) {
+  if (!c.brains.empty()) return;
+  // One body: the same genome in the same water, as the creature file writes them.
+  auto body = [](const Creature& x) {
+    Creature b;
+    b.genome = x.genome;
+    b.physics = x.physics;
+    b.drag = x.drag;
+    return creature_to_json_text(b);
+  };
+  for (const App::Racer& r : app.racers)
+    if (body(r.creature) == body(c)) {
+      c.brains = r.creature.brains;
+      c.name = r.creature.name;
+      return;
+    }
 }
 
 std::vector<const Creature*> other_racers(const App& app) {

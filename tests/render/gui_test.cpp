@@ -444,6 +444,17 @@ TEST(Gui, CreaturesDroppedFromFilesRaceTheirBrainsSideBySide) {
   EXPECT_GT(pink, 400);
 }
 
+TEST(Gui, AKeptCreatureTrainedHereRacesBesideAnotherAndComesBackWithItsBrain) {
+  const evo::test::ScratchDir scratch("gui_race_kept");
+  const std::string script = std::string(EVQ_SOURCE_DIR) + "/tests/render/race_kept.script";
+  // A quarter-resolution scene: the time goes to evolution and training (as the workflow's).
+  const CommandResult r =
+      run_in_window("EVQ_RENDER_SCALE=0.25 " + under_xvfb("--script " + script + " --out-dir " + scratch.str() +
+                                                          " --screenshot " + (scratch.path() / "race.png").string()));
+  ASSERT_EQ(r.code, 0) << r.out;  // the script's expects hold: two bodies in the race, then the kept one's brain
+  EXPECT_NE(r.out.find("race: 1 brain(s) of 2 creature(s) and the stage-1 gait of gen"), std::string::npos) << r.out;
+}
+
 TEST(Gui, AnEvolutionIsSavedAsItGoesAndContinuesWhereItStopped) {
   const evo::test::ScratchDir scratch("gui_continue");
   const fs::path& dir = scratch.path();
