@@ -51,9 +51,11 @@ void edit_selected(App& app, PopulationEdit edit, bool running) {
   }
 }
 
-// Writes every kept creature of the population shown to <out-dir>/kept/.
+// Writes every kept creature of the population shown to <out-dir>/kept/, with the brains
+// trained here for it.
 void save_kept(App& app) {
-  const std::vector<Creature> kept = kept_creatures(*app.snapshot);
+  std::vector<Creature> kept = kept_creatures(*app.snapshot);
+  for (Creature& c : kept) add_trained_brains(app, c);
   const std::filesystem::path dir = std::filesystem::path(app.options.out_dir) / "kept";
   try {
     std::error_code ec;

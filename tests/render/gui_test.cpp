@@ -453,6 +453,14 @@ TEST(Gui, AKeptCreatureTrainedHereRacesBesideAnotherAndComesBackWithItsBrain) {
                                                           " --screenshot " + (scratch.path() / "race.png").string()));
   ASSERT_EQ(r.code, 0) << r.out;  // the script's expects hold: two bodies in the race, then the kept one's brain
   EXPECT_NE(r.out.find("race: 1 brain(s) of 2 creature(s) and the stage-1 gait of gen"), std::string::npos) << r.out;
+  // Save kept wrote the kept creature with the brain trained for it.
+  std::vector<evo::Creature> kept;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(scratch.path() / "kept", ec))
+    kept.push_back(evo::load_creature(e.path().string()));
+  ASSERT_EQ(kept.size(), 1u);
+  ASSERT_EQ(kept[0].brains.size(), 1u);
+  EXPECT_EQ(kept[0].brains[0].name, "follow");
 }
 
 TEST(Gui, AnEvolutionIsSavedAsItGoesAndContinuesWhereItStopped) {
