@@ -4,11 +4,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "commands.h"
 #include "core/error.h"
-#include "core/number_text.h"
 #include "core/thread_pool.h"
 #include "distributed.h"
 #include "evolve/checkpoint.h"
@@ -24,33 +24,29 @@ namespace evo::cli {
 
 namespace {
 
+// The command's defaults: sized to finish in about 2-4 minutes on 2 cores (10 s swims, as the
+// paper's 1000 steps); the paper's scale is 300-500 creatures, 1000-2000 steps. The other
+// fields are the struct's.
+EvolutionSettings command_defaults() {
+  EvolutionSettings s;
+  s.population = 100;
+  s.generations = 50;
+  s.trial.steps = 1000;
+  return s;
+}
+
 struct EvolveOptions {
-  // Defaults sized to finish in about 2-4 minutes on 2 cores (10 s swims, as the paper's
-  // 1000 steps); the paper's scale is 300-500 creatures, 1000-2000 steps.
-  int population = 100;
-  int generations = 50;
-  int steps = 1000;
-  uint64_t seed = 1;
+  // Every option of evolve/settings_fields.h parses into its field of `values`: a new run's
+  // settings; resuming, those given must agree with the checkpoint's (check_given_fields_agree).
+  EvolutionSettings values = command_defaults();
   int threads = 0;
   bool phase_offsets = false;
   std::string fitness = "metres";
-  double max_cost_of_transport = 0.0;
-  SteerTrial steer;
   DragModel drag = SimConfig{}.drag_model;
   std::string out;
   bool resume = false;
   double mpi_timeout = kDefaultMpiTimeout;
 };
-
-// With --resume only --generations (to extend the run) and --threads may differ from the
-// checkpoint; the others are checked by check_same (commands.h) and check_same_number.
-void check_same_number(const CLI::App* app, const char* option, const std::string& checkpoint, const char* field,
-                       double given, double saved) {
-  if (app->count(option) && given != saved)
-    throw InputError(input_message(checkpoint, std::string("settings.") + field,
-                                   shortest_decimal(saved) + " in the checkpoint, " + option + " " +
-                                       shortest_decimal(given) + " given (omit it to resume)"));
-}
 
 int run_evolve(const EvolveOptions& o, const CLI::App* app) {
   const std::string checkpoint = o.out + "/checkpoint.json";
@@ -58,43 +54,29 @@ int run_evolve(const EvolveOptions& o, const CLI::App* app) {
   if (o.resume) {
     state = load_checkpoint(checkpoint);
     const EvolutionSettings& s = state.settings;
-    check_same(app, "--population", checkpoint, "population", o.population, s.population);
-    check_same(app, "--steps", checkpoint, "steps", o.steps, s.trial.steps);
-    check_same(app, "--seed", checkpoint, "seed", (long long)o.seed, (long long)s.seed);
+    // With --resume only --generations (to extend the run, below) and --threads may differ.
+    check_given_fields_agree(evolution_fields(), [app](const char* option) { return app->count(option) > 0; }, o.values,
+                             s, checkpoint, {"--generations"});
+    // Not table options: a flag, a word and a name for their fields.
     check_same(app, "--phase-offsets", checkpoint, "phase_offsets", o.phase_offsets, s.phase_offsets);
     check_same(app, "--fitness", checkpoint, "fitness_in_body_lengths", o.fitness == "body-lengths",
                s.trial.params.in_body_lengths);
-    check_same_number(app, "--max-cost-of-transport", checkpoint, "max_cost_of_transport", o.max_cost_of_transport,
-                      s.trial.params.max_cost_of_transport);
-    check_same_number(app, "--steer-radius", checkpoint, "steer.radius_bl", o.steer.radius_bl, s.trial.steer.radius_bl);
-    check_same_number(app, "--steer-speed", checkpoint, "steer.speed_bl", o.steer.speed_bl, s.trial.steer.speed_bl);
-    check_same(app, "--steer-samples", checkpoint, "steer.samples", o.steer.samples, s.trial.steer.samples);
-    check_same_number(app, "--steer-power", checkpoint, "steer.power", o.steer.power, s.trial.steer.power);
     if (app->count("--drag") && o.drag != s.trial.sim.drag_model)
       throw InputError(input_message(checkpoint, "settings.sim.drag",
                                      std::string(drag_model_name(s.trial.sim.drag_model)) +
                                          " in the checkpoint, --drag " + drag_model_name(o.drag) +
                                          " given (omit it to resume)"));
-    if (app->count("--generations")) state.settings.generations = o.generations;
+    if (app->count("--generations")) state.settings.generations = o.values.generations;
     if (state.generation + 1 > state.settings.generations)
       throw InputError(input_message(checkpoint, "generation",
                                      std::to_string(state.generation + 1) +
                                          " generations already done, --generations " +
                                          std::to_string(state.settings.generations) + " asks for fewer"));
   } else {
-    EvolutionSettings s;
-    s.population = o.population;
-    s.generations = o.generations;
-    s.trial.steps = o.steps;
-    s.seed = o.seed;
+    EvolutionSettings s = o.values;
     s.phase_offsets = o.phase_offsets;
     s.trial.params.in_body_lengths = o.fitness == "body-lengths";
-    s.trial.params.max_cost_of_transport = o.max_cost_of_transport;
     s.trial.sim.drag_model = o.drag;
-    s.trial.steer.radius_bl = o.steer.radius_bl;
-    s.trial.steer.speed_bl = o.steer.speed_bl;
-    s.trial.steer.samples = o.steer.samples;
-    s.trial.steer.power = o.steer.power;
     const std::string problem = validate_settings(s);
     if (!problem.empty()) throw InputError(input_message("", "", problem));
     state = start_evolution(s);
@@ -160,13 +142,13 @@ Command add_evolve(CLI::App& root) {
       "The defaults (100 creatures, 50 generations, 1000 steps) take a few minutes on a 2-core\n"
       "machine; the paper's scale is --population 300..500 --steps 1000..2000 (50-300 generations).");
   // The settings' options are named and range-checked by evolve/settings_fields.h.
-  add_field_option(app, evolution_field("population"), o->population,
+  add_field_option(app, evolution_field("population"), o->values,
                    "Creatures per generation (default 100; paper 300-500)");
-  add_field_option(app, evolution_field("generations"), o->generations,
+  add_field_option(app, evolution_field("generations"), o->values,
                    "Generations to run in total (default 50; paper 50-300)");
-  add_field_option(app, evolution_field("steps"), o->steps,
+  add_field_option(app, evolution_field("steps"), o->values,
                    "Simulation steps of 0.01 s per evaluation (default 1000; paper 1000-2000)");
-  add_field_option(app, evolution_field("seed"), o->seed,
+  add_field_option(app, evolution_field("seed"), o->values,
                    "Run seed: the same seed gives the same run on any thread count (default 1)");
   app->add_option("--threads", o->threads,
                   "Evaluation threads (default 0: every core it may use; under mpirun, of each rank)")
@@ -178,29 +160,32 @@ Command add_evolve(CLI::App& root) {
                   "Distances in the fitness: metres (the paper's) or body-lengths (f divided by the body\n"
                   "length: rewards speed for the size, the BL/s the reports give; docs/stage1.md)")
       ->check(CLI::IsMember({"metres", "body-lengths"}));
-  add_field_option(app, evolution_field("max_cost_of_transport"), o->max_cost_of_transport,
+  add_field_option(app, evolution_field("max_cost_of_transport"), o->values,
                    "Cost-of-transport budget C (not the paper's): the fitness times min(1, C / CoT), CoT the\n"
                    "muscles' positive work / (m g distance) as `swim --json` reports it, so evolution breeds the\n"
                    "farthest swimmer within the budget (docs/stage1.md, Cost budget). Muscle physics only;\n"
                    "default 0: off");
-  add_field_option(app, evolution_field("steer.radius_bl"), o->steer.radius_bl,
+  add_field_option(app, evolution_field("steer.radius_bl"), o->values,
                    "Steering aim R in body lengths (not the paper's): each creature that swims the whole trial\n"
                    "also swims under a few fixed held commands (bends, amplitude scales: what a stage-2 brain\n"
                    "outputs) and its fitness is multiplied by how tightly and fast it turns its worse way (below),\n"
                    "so stage 1 breeds bodies a brain can steer (docs/stage1.md, Steering). Costs about\n"
                    "samples x 6 s of simulation more per creature; default 0: off");
-  add_field_option(app, evolution_field("steer.speed_bl"), o->steer.speed_bl,
+  add_field_option(app, evolution_field("steer.speed_bl"), o->values,
                    "The steering aim's speed V, BL/s: a turn scores min(1, R / radius) x min(1, speed / V)\n"
                    "and the factor is the worse side's best score to the --steer-power (default 1)");
-  add_field_option(app, evolution_field("steer.power"), o->steer.power,
+  add_field_option(app, evolution_field("steer.power"), o->values,
                    "The steering factor's exponent: 0.5 (default, sqrt) lets straight speed still count;\n"
                    "1 weighs a turn twice as fast like a body twice as fast");
-  add_field_option(app, evolution_field("steer.samples"), o->steer.samples,
+  add_field_option(app, evolution_field("steer.samples"), o->values,
                    "Held commands each steering probe tries (default 6)");
   add_drag_option(app, o->drag);
   app->add_option("--out", o->out, "Output directory")->required();
   app->add_flag("--resume", o->resume, "Continue the run saved in DIR/checkpoint.json");
   add_mpi_timeout_option(app, o->mpi_timeout);
+  for (const SettingField<EvolutionSettings>& f : evolution_fields())
+    if (*f.option && !app->get_option_no_throw(f.option))
+      throw std::logic_error(std::string("evolve: no option for the settings field ") + f.name);
   return {app, [o, app] { return run_evolve(*o, app); }};
 }
 
