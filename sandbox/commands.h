@@ -122,9 +122,8 @@ void check_given_fields_agree(const SettingTable<S>& table, const Given& given, 
   }
 }
 
-// With --resume the checkpoint's settings rule: an option given again must agree with the saved
-// value, else "CHECKPOINT: settings.FIELD: SAVED in the checkpoint, OPTION GIVEN given (omit it
-// to resume)".
+// The same check for one option that is no table row (a flag, or a word for a boolean field),
+// its values as integers.
 inline void check_same(const CLI::App* app, const char* option, const std::string& checkpoint, const char* field,
                        long long given, long long saved) {
   if (app->count(option) && given != saved)
