@@ -15,8 +15,10 @@ namespace evo::gui {
 
 void select_population_row(App& app, const PopulationRow& r) {
   if (!app.snapshot) return;
-  const Creature c = snapshot_creature(
+  Creature c = snapshot_creature(
       *app.snapshot, r.slot, "gen" + std::to_string(app.snapshot->generation) + "_rank" + std::to_string(r.rank + 1));
+  add_trained_brains(app, c);  // trained here: it comes back with its brains
+  if (!c.brains.empty() && app.brain_index < 0) app.brain_index = 0;
   app.watch_best = false;
   set_creature(app, c, r.id,
                "rank " + std::to_string(r.rank + 1) + " of generation " + std::to_string(app.snapshot->generation));
@@ -49,9 +51,11 @@ void edit_selected(App& app, PopulationEdit edit, bool running) {
   }
 }
 
-// Writes every kept creature of the population shown to <out-dir>/kept/.
+// Writes every kept creature of the population shown to <out-dir>/kept/, with the brains
+// trained here for it.
 void save_kept(App& app) {
-  const std::vector<Creature> kept = kept_creatures(*app.snapshot);
+  std::vector<Creature> kept = kept_creatures(*app.snapshot);
+  for (Creature& c : kept) add_trained_brains(app, c);
   const std::filesystem::path dir = std::filesystem::path(app.options.out_dir) / "kept";
   try {
     std::error_code ec;
