@@ -24,6 +24,7 @@
 #include "core/error.h"
 #include "core/thread_pool.h"
 #include "distributed.h"
+#include "evolve/swim_fitness.h"
 #include "genome/creature_file.h"
 #include "genome/expand.h"
 
@@ -172,6 +173,15 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
         throw InputError("--recipe: \"" + o.recipe + "\" is not " + recipe_choices());
       // The recipe's settings (brain/train_recipe.h); an option given changes its own field.
       s = recipe_settings(recipe);
+      // The default recipe on a fast body: say which one suits it (brain/train_recipe.h).
+      if (!app->count("--recipe")) {
+        const double speed = measure_swim(plan, kSpeedReportSeconds, creature_sim(creature)).speed_bl_per_s;
+        if (const std::optional<TrainRecipe> better = better_recipe(recipe, speed))
+          std::fprintf(stderr,
+                       "train: hint: this body swims %.2f BL/s; --recipe %s trains bodies of %.3g BL/s and more into "
+                       "better followers (docs/training.md, Fast bodies)\n",
+                       speed, recipe_name(*better), kFastRecipeBlPerS);
+      }
       copy_given_fields(
           train_fields(), [&o](const char* option) { return o.was_given(option); }, o.values, s);
       // Not table options: --fitness sets relative_fitness by a word, --layout names its value.

@@ -370,8 +370,11 @@ void poll_evolution(App& app);
 void stages_panel(App& app);
 void start_training_run(App& app);  // stage 2 on the creature on stage (and the path, in the paper's form)
 void choose_train_recipe(App& app, TrainRecipe recipe);  // the stage-2 settings start again from it
-bool training_needs_path(const App& app);                // the settings train on the path drawn
-void continue_training_run(App& app);                    // stage 2 carried on from the folder in train_dir
+// The recipe the Training panel points to for the body on stage once its speed is measured
+// (brain/train_recipe.h better_recipe, as `train` hints), nullopt for none or after Continue.
+std::optional<TrainRecipe> suggested_train_recipe(const App& app);
+bool training_needs_path(const App& app);  // the settings train on the path drawn
+void continue_training_run(App& app);      // stage 2 carried on from the folder in train_dir
 void poll_stages(App& app);
 void path_panel(App& app);
 void export_panel(App& app);

@@ -336,6 +336,17 @@ void stage2(App& app) {
       ImGui::SetTooltip("%s: %s.\nChoosing one sets every field below but the seed, as `train --recipe`.",
                         recipe_name(app.train_recipe), recipe_summary(app.train_recipe));
   }
+  // A fast body on the paths recipe: say which suits it, as `train` does (brain/train_recipe.h).
+  if (const std::optional<TrainRecipe> better = suggested_train_recipe(app)) {
+    ImGui::SameLine();
+    ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "%s suits this body", recipe_name(*better));
+    probe("Evolution/recipe hint");
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip(
+          "The body on stage swims %.3g BL/s or more: the %s recipe trains such bodies\n"
+          "into better followers than %s (docs/training.md, Fast bodies).",
+          kFastRecipeBlPerS, recipe_name(*better), recipe_name(app.train_recipe));
+  }
   ImGui::PushItemWidth(96);
   run_fields(&s.population, &app.threads, &s.generations, &s.seed, &s.steps);
   ImGui::InputInt("hidden", &s.hidden, 1);

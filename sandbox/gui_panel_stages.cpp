@@ -118,6 +118,13 @@ void choose_train_recipe(App& app, TrainRecipe recipe) {
   app.train_settings.seed = seed;  // the seed is the user's, not the recipe's
 }
 
+std::optional<TrainRecipe> suggested_train_recipe(const App& app) {
+  if (app.train_settings_of_run || !app.has_creature || !app.speed_meter) return std::nullopt;
+  const std::optional<SwimReport> measured = app.speed_meter->get(app.stage_speed_key);
+  if (!measured) return std::nullopt;
+  return better_recipe(app.train_recipe, measured->speed_bl_per_s);
+}
+
 bool training_needs_path(const App& app) { return !app.train_settings.curriculum.active(); }
 
 void start_training_run(App& app) {

@@ -88,6 +88,10 @@ double script_quantity(const App& app, const std::string& name) {
   if (name.rfind("train_recipe_", 0) == 0)  // 1 while the stage-2 recipe is the one named
     return !app.train_settings_of_run && name.substr(13) == recipe_name(app.train_recipe) ? 1.0 : 0.0;
   if (name == "train_settings_of_run") return app.train_settings_of_run ? 1.0 : 0.0;  // after Continue
+  if (name.rfind("recipe_hint_", 0) == 0) {  // 1 while the Training panel points to the recipe named
+    const std::optional<TrainRecipe> hint = suggested_train_recipe(app);
+    return hint && name.substr(12) == recipe_name(*hint) ? 1.0 : 0.0;
+  }
   if (name == "training_generations")
     return app.training_snapshot ? double(app.training_snapshot->history.size()) : 0.0;
   if (name == "kept" || name == "removed") {

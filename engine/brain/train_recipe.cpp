@@ -62,6 +62,11 @@ TrainSettings recipe_settings(TrainRecipe r) {
   return s;
 }
 
+std::optional<TrainRecipe> better_recipe(TrainRecipe chosen, double straight_bl_per_s) {
+  if (chosen == TrainRecipe::Paths && straight_bl_per_s >= kFastRecipeBlPerS) return TrainRecipe::Fast;
+  return std::nullopt;
+}
+
 void resolve_hidden_units(TrainSettings& s, int dof) {
   if (s.hidden == 0 && s.layout != BrainLayout::Paper) s.hidden = 2 * dof;
 }

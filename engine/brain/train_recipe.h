@@ -9,6 +9,7 @@
 //          with the heading-failure distance tightening from 5 BL: the recipe measured on swift
 //          (docs/training.md, Fast bodies; Seeing the corner coming)
 //   paper  Shim & Kim's form: one path (the one drawn, or --path), the paper's outputs, k4 = 0
+#include <optional>
 #include <string>
 
 #include "brain/trainer.h"
@@ -22,6 +23,18 @@ const char* recipe_name(TrainRecipe r);  // "paths", "fast", "paper"
 bool recipe_from_name(const std::string& name, TrainRecipe* out);
 std::string recipe_choices();               // "paths", "fast" or "paper" (quoted), for messages
 const char* recipe_summary(TrainRecipe r);  // one line, for --help and the panel's tooltip
+
+// From this straight speed (BL/s, as `evoquarium swim` measures it) on, the fast recipe suits a
+// body better than paths (docs/training.md, Fast bodies): swift (2.40 BL/s) trains into a
+// follower only with it (with paths its brains stay at the start: progress median 0.10), the
+// darter (0.32) keeps closer to the path with paths.
+inline constexpr double kFastRecipeBlPerS = 2.0;
+
+// The recipe that would suit a body swimming `straight_bl_per_s` better than `chosen`, if one
+// does: fast in place of paths from kFastRecipeBlPerS on. A hint for the user, never applied
+// by itself: a run's settings are what the user chose (the paper's form is chosen on purpose,
+// and the fast recipe on a slow body trades closeness for speed, which may be wanted).
+std::optional<TrainRecipe> better_recipe(TrainRecipe chosen, double straight_bl_per_s);
 
 // The recipe's settings; hidden stays 0 (resolve_hidden_units picks it for the body).
 TrainSettings recipe_settings(TrainRecipe r);

@@ -8,7 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include "assets.h"
 #include "brain/train_settings_fields.h"
+#include "evolve/swim_fitness.h"
 
 namespace {
 
@@ -19,18 +21,8 @@ using evo::TrainSettings;
 // The table's fields whose values differ between a and b.
 std::set<std::string> differing_fields(const TrainSettings& a, const TrainSettings& b) {
   std::set<std::string> names;
-  TrainSettings x = a, y = b;  // the accessors take non-const references
-  for (const SettingField<TrainSettings>& f : evo::train_fields()) {
-    bool same = true;
-    switch (f.kind) {
-      case evo::FieldKind::Integer: same = f.integer_at(x) == f.integer_at(y); break;
-      case evo::FieldKind::Unsigned: same = f.unsigned_at(x) == f.unsigned_at(y); break;
-      case evo::FieldKind::Number: same = f.number_at(x) == f.number_at(y); break;
-      case evo::FieldKind::Boolean: same = f.boolean_at(x) == f.boolean_at(y); break;
-      case evo::FieldKind::Choice: same = std::string(f.choice_name(x)) == f.choice_name(y); break;
-    }
-    if (!same) names.insert(f.name);
-  }
+  for (const SettingField<TrainSettings>& f : evo::train_fields())
+    if (!f.same(a, b)) names.insert(f.name);
   return names;
 }
 
@@ -98,6 +90,24 @@ TEST(TrainRecipe, ABrainRecordsThePathOrTheCurriculumItWasTrainedOn) {
   s.curriculum.length_bl = 12.5;
   EXPECT_EQ(evo::trained_on_text(s, "circle"), "curriculum: 3 generated paths of 12 BL a generation, seed 7");
   EXPECT_EQ(evo::trained_on_text(evo::recipe_settings(TrainRecipe::Paper), "circle"), "circle");
+}
+
+// The hint: paths on a body as fast as swift (2.40 BL/s by `swim`) suggests the fast recipe;
+// the darter (0.32) and every other choice get none.
+TEST(TrainRecipe, ABodyOfTwoBodyLengthsASecondOnThePathsRecipeIsPointedToTheFastOne) {
+  const auto speed = [](const evo::Creature& c) {
+    return evo::measure_swim(evo::expand(c.genome), evo::kSpeedReportSeconds, evo::creature_sim(c)).speed_bl_per_s;
+  };
+  const double swift = speed(evo::load_creature(evo::test::asset("creatures/swift.creature.json")));
+  const double darter = speed(evo::test::darter_creature());
+  EXPECT_NEAR(swift, 2.40, 0.01);
+  EXPECT_NEAR(darter, 0.32, 0.01);
+  EXPECT_EQ(evo::better_recipe(TrainRecipe::Paths, swift), TrainRecipe::Fast);
+  EXPECT_EQ(evo::better_recipe(TrainRecipe::Paths, evo::kFastRecipeBlPerS), TrainRecipe::Fast);
+  EXPECT_EQ(evo::better_recipe(TrainRecipe::Paths, darter), std::nullopt);
+  EXPECT_EQ(evo::better_recipe(TrainRecipe::Paths, 1.99), std::nullopt);
+  EXPECT_EQ(evo::better_recipe(TrainRecipe::Fast, swift), std::nullopt);
+  EXPECT_EQ(evo::better_recipe(TrainRecipe::Paper, swift), std::nullopt);
 }
 
 }  // namespace
