@@ -183,9 +183,7 @@ Command add_evolve(CLI::App& root) {
   app->add_option("--out", o->out, "Output directory")->required();
   app->add_flag("--resume", o->resume, "Continue the run saved in DIR/checkpoint.json");
   add_mpi_timeout_option(app, o->mpi_timeout);
-  for (const SettingField<EvolutionSettings>& f : evolution_fields())
-    if (*f.option && !app->get_option_no_throw(f.option))
-      throw std::logic_error(std::string("evolve: no option for the settings field ") + f.name);
+  require_field_options(app, evolution_fields(), "evolve");
   return {app, [o, app] { return run_evolve(*o, app); }};
 }
 

@@ -356,9 +356,7 @@ Command add_train(CLI::App& root) {
   app->add_option("--restart-paths", o->restart_paths, "Set-1 paths that choose among the restarts (default 50)")
       ->check(CLI::Range(1, kMaxCoursePaths));
   add_mpi_timeout_option(app, o->mpi_timeout);
-  for (const SettingField<TrainSettings>& f : train_fields())
-    if (*f.option && !app->get_option_no_throw(f.option))
-      throw std::logic_error(std::string("train: no option for the settings field ") + f.name);
+  require_field_options(app, train_fields(), "train");
   return {app, [o, app] {
             for (const SettingField<TrainSettings>& f : train_fields())
               if (*f.option && app->count(f.option)) o->given.push_back(f.option);

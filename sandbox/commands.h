@@ -99,6 +99,16 @@ CLI::Option* add_field_option(CLI::App* app, const SettingField<S>& f, S& values
   throw std::logic_error(std::string("add_field_option: ") + f.name + " is neither a number nor an integer");
 }
 
+// Every field of `table` that names an option must have been given one on `app` by
+// add_field_option (or a special option of its own): a table row added without its help line
+// stops the command from starting, so no field can be left without its option.
+template <class S>
+void require_field_options(const CLI::App* app, const SettingTable<S>& table, const char* command) {
+  for (const SettingField<S>& f : table)
+    if (*f.option && !app->get_option_no_throw(f.option))
+      throw std::logic_error(std::string(command) + ": no option for the settings field " + f.name);
+}
+
 // The options of `table`'s fields that were given (`given(option)`), copied from `values` onto
 // `s`: the rest of `s` (a recipe's settings, or the defaults) stays as it was.
 template <class S, class Given>
