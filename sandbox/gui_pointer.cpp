@@ -75,8 +75,9 @@ void add_trained_brains(const App& app, Creature& c) {
     b.drag = x.drag;
     return creature_to_json_text(b);
   };
+  const std::string mine = body(c);
   for (const App::Racer& r : app.racers)
-    if (body(r.creature) == body(c)) {
+    if (body(r.creature) == mine) {
       c.brains = r.creature.brains;
       c.name = r.creature.name;
       return;
