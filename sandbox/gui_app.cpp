@@ -402,12 +402,10 @@ int run(const Options& options) {
       const bool layered = app->ui_refresh_ms > 0 && !(app->recorder && !app->recorder_ui) && fb_w > 0 && fb_h > 0;
       if (layered) {
         if (!app->ui_layer) app->ui_layer = std::make_unique<UiLayer>();
-        if (ui_due(*app, io, fb_w, fb_h, script && script->screenshot_due())) {
-          app->ui_layer->begin(fb_w, fb_h);
-          ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-          app->ui_layer->end();
+        const bool whole = script && script->screenshot_due();
+        if (ui_due(*app, io, fb_w, fb_h, whole)) {
+          draw_ui_layer(*app, fb_w, fb_h, whole);
           app->ui_drawn_at = app->clock;
-          ++app->ui_draws;
         }
       }
       lap(kPhaseImgui);

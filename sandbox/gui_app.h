@@ -30,6 +30,7 @@
 #include "genome/creature.h"
 #include "gui.h"
 #include "render/renderer.h"
+#include "render/ui_damage.h"
 #include "render/ui_layer.h"
 #include "scene/drawn_scene.h"
 #include "scene/orbit_camera.h"
@@ -145,8 +146,14 @@ struct App {
   // window (automated runs, unless a script sets ui_refresh_ms, and recordings without them).
   int ui_refresh_ms = kUiRefreshMs;
   std::unique_ptr<UiLayer> ui_layer;
-  double ui_drawn_at = -1e9;  // app clock, s
-  int ui_draws = 0;           // times the layer was drawn
+  double ui_drawn_at = -1e9;                          // app clock, s
+  int ui_draws = 0;                                   // times the layer was drawn (whole or in part)
+  UiPicture ui_picture;                               // what the layer shows, to find what changed (render/ui_damage.h)
+  double ui_pixels_drawn = 0, ui_pixels_offered = 0;  // drawn again, and the layer's size, summed
+  bool ui_check = false;                              // scripts: compare every partial update with a whole drawing
+  std::unique_ptr<UiLayer> ui_check_layer;
+  int ui_checked = 0;
+  long ui_mismatched = 0;  // pixels where a partial update and the whole drawing differed
   // Sets renderer->settings.render_scale from the frame times; empty: the scale is pinned
   // (EVQ_RENDER_SCALE, or an automated run that did not ask for it: see adapt_resolution).
   std::optional<ResolutionGovernor> governor;
@@ -276,6 +283,9 @@ void adapt_resolution(App& app, bool on);
 // Whether the panels' layer must be drawn again this frame (window size, input, a
 // screenshot, or ui_refresh_ms since the last drawing).
 bool ui_due(const App& app, const struct ImGuiIO& io, int width, int height, bool screenshot);
+// gui_ui_layer.cpp: draws the panels into the layer again, only where they changed since the
+// last drawing (whole: all of it, as for a screenshot).
+void draw_ui_layer(App& app, int width, int height, bool whole);
 
 // A new <out-dir>/<stem>-NNN for a run to save into (core/numbered_dir.h). Empty, with the
 // one-line reason in *why, when it cannot be made: the run then goes on unsaved.

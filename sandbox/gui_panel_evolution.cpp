@@ -429,6 +429,7 @@ void poll_evolution(App& app) {
   app.rows = population_rows(*snap);
   if (snap->generation == app.snapshot_generation) return;
   app.snapshot_generation = snap->generation;
+  app.speed_meter->drop_waiting();  // the last generation's rows are not shown any more
   for (const PopulationRow& r : app.rows)
     app.speed_meter->request(r.id, snap->population[size_t(r.slot)].genome, snap->physics, snap->drag);
   if (app.watch_best && !app.rows.empty()) {

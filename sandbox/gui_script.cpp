@@ -127,8 +127,12 @@ double script_quantity(const App& app, const std::string& name) {
   }
   if (name == "recording") return app.recorder ? 1.0 : 0.0;
   if (name == "recorded_frames") return app.recorder ? app.recorder->frames() : 0.0;  // this recording's
-  if (name == "tank_seconds") return app.tank_clock;    // the tank's clock (exact while recording)
-  if (name == "ui_draws") return double(app.ui_draws);  // the panels' layer drawn anew
+  if (name == "tank_seconds") return app.tank_clock;                     // the tank's clock (exact while recording)
+  if (name == "ui_draws") return double(app.ui_draws);                   // the panels' layer drawn anew
+  if (name == "ui_checked") return double(app.ui_checked);               // partial updates checked
+  if (name == "ui_mismatched_pixels") return double(app.ui_mismatched);  // where they differed
+  if (name == "ui_drawn_share")  // the share of the layer's pixels drawn again, each time it was due
+    return app.ui_draws > 0 ? app.ui_pixels_drawn / app.ui_pixels_offered : 0.0;
   // The pointer mode and the race (gui_pointer.cpp). NaN when there is none: every
   // comparison with it fails, so wait_until waits for it.
   if (name == "target_distance_bl")
@@ -414,6 +418,7 @@ void Script::inject(App& app, ImGuiIO& io) {
         app.camera.pitch = std::clamp(float(v) * 3.14159265f / 180.0f, OrbitCamera::kMinPitch, OrbitCamera::kMaxPitch);
       else if (k == "ui_refresh_ms") app.ui_refresh_ms = std::max(v, 0);
       else if (k == "adaptive_resolution") adapt_resolution(app, v != 0);
+      else if (k == "ui_check") app.ui_check = v != 0;  // every partial update against a whole drawing
       else throw std::invalid_argument("unknown setting " + k);
       next();
     } else if (s.op == "say") {

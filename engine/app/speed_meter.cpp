@@ -21,8 +21,8 @@ void SpeedMeter::request(uint64_t id, const Genome& genome, Physics physics, Dra
     std::lock_guard<std::mutex> lock(mutex_);
     if (done_.count(id) || pending_.count(id)) return;
     pending_[id] = true;
-    if (urgent) queue_.push_front(Request{id, genome, physics, water});
-    else queue_.push_back(Request{id, genome, physics, water});
+    if (urgent) queue_.push_front(Request{id, genome, physics, water, true});
+    else queue_.push_back(Request{id, genome, physics, water, false});
   }
   wake_.notify_one();
 }
@@ -34,6 +34,17 @@ void SpeedMeter::forget() {
   pending_.clear();
   ++epoch_;
   if (!busy_) idle_.notify_all();
+}
+
+void SpeedMeter::drop_waiting() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::deque<Request> kept;
+  for (Request& q : queue_) {
+    if (q.urgent) kept.push_back(std::move(q));
+    else pending_.erase(q.id);
+  }
+  queue_.swap(kept);
+  if (queue_.empty() && !busy_) idle_.notify_all();
 }
 
 std::optional<SwimReport> SpeedMeter::get(uint64_t id) const {

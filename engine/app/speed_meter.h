@@ -34,6 +34,11 @@ class SpeedMeter {
   // Drops every result and request, and the result of the measurement under way: ids are
   // generation and slot, so a new run reuses the ids of the last one for other creatures.
   void forget();
+  // Drops the requests still waiting that were not urgent (results already measured stay). A
+  // run's generations come faster than their swims can be measured (10 s each, a core at most):
+  // each new generation replaces the rows the table shows, so the last one's waiting rows
+  // would only delay the new one's, and keep a core busy long after the run pauses.
+  void drop_waiting();
   size_t queued() const;
   // Blocks until the queue is empty (tests).
   void drain();
@@ -50,6 +55,7 @@ class SpeedMeter {
     Genome genome;
     Physics physics;
     DragModel water;
+    bool urgent;
   };
   std::deque<Request> queue_;
   uint64_t epoch_ = 0;  // counts forget(): a result measured before the last one is dropped

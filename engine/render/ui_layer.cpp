@@ -35,6 +35,28 @@ void UiLayer::begin(int width, int height) {
   drawn_ = true;
 }
 
+void UiLayer::begin_update() {
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glViewport(0, 0, w_, h_);
+}
+
+void UiLayer::clear_rect(int x, int y, int width, int height) {
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(x, y, width, height);
+  glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glDisable(GL_SCISSOR_TEST);
+}
+
 void UiLayer::end() { glBindFramebuffer(GL_FRAMEBUFFER, 0); }
+
+std::vector<unsigned char> UiLayer::read() const {
+  std::vector<unsigned char> pixels(size_t(w_) * size_t(h_) * 4);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, w_, h_, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  return pixels;
+}
 
 }  // namespace evo

@@ -60,5 +60,25 @@ TEST(SpeedMeter, EachRequestSwimsInItsOwnWaterAndForgetStartsAfresh) {
   EXPECT_EQ(meter.get(1)->speed_m_per_s, measure_swim(expand(g), 2.0, open).speed_m_per_s);
 }
 
+TEST(SpeedMeter, DropWaitingKeepsOnlyUrgentRequestsAndADroppedIdCanBeAskedAgain) {
+  SpeedMeter meter({}, 2.0);
+  Genome g;
+  g.nodes.resize(1);
+  g.nodes[0].recursion_limit = 3;
+  g.edges.push_back(EdgeGene{});
+  for (uint64_t id = 1; id <= 40; ++id) meter.request(id, g, Physics::Servo, DragModel::CrossFlow);
+  meter.request(100, g, Physics::Servo, DragModel::CrossFlow, true);
+  meter.drop_waiting();
+  // At most the urgent one waits (the worker may have taken it already).
+  EXPECT_LE(meter.queued(), 1u);
+  meter.drain();
+  EXPECT_TRUE(meter.get(100).has_value());
+  EXPECT_FALSE(meter.get(40).has_value());  // the last queued: dropped before its turn
+  // A dropped id is not left marked as waiting: asked again, it is measured.
+  meter.request(40, g, Physics::Servo, DragModel::CrossFlow);
+  meter.drain();
+  EXPECT_TRUE(meter.get(40).has_value());
+}
+
 }  // namespace
 }  // namespace evo

@@ -176,6 +176,15 @@ TEST(Gui, ThePanelsDrawnOnceIntoTheirLayerLookAsDrawnStraightIntoTheWindow) {
   }
 }
 
+TEST(Gui, ThePanelsDrawnAgainOnlyWhereTheyChangedLookAsAWholeDrawing) {
+  const evo::test::ScratchDir scratch("gui_ui_partial");
+  const std::string script = std::string(EVQ_SOURCE_DIR) + "/tests/render/ui_partial.script";
+  const CommandResult r = run_in_window(under_xvfb("--script " + script + " --out-dir " + scratch.path().string()));
+  // The script's expects: every partial update (evolution running, the pointer moving) has
+  // the same pixels as the whole drawing, and together they drew under half the layer.
+  ASSERT_EQ(r.code, 0) << r.out;
+}
+
 TEST(Gui, TheTankShowsTheGenerationAndAClickOnOnePutsItOnStage) {
   const evo::test::ScratchDir scratch("gui_tank");
   const fs::path& dir = scratch.path();
