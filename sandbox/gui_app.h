@@ -208,6 +208,7 @@ struct App {
   // The creature on stage: what swims in the tank, what Stages trains and Export writes.
   Creature creature;
   bool has_creature = false;
+  std::string stage_body;    // body_key(creature): which racer is the one on stage
   uint64_t creature_id = 0;  // individual id (0: not from the current run)
   // The speed meter's key for the creature on stage: its id, or for a file (id 0) a hash of its
   // text with the top bit set, so it never meets a generation's ids.
@@ -227,10 +228,12 @@ struct App {
   std::shared_ptr<SimThread<PathRace>> race;
   std::shared_ptr<const PathRace::Frame> race_frame;
   // Creatures with brains that came on stage from a file (opened, dropped, bundled) or got a
-  // brain trained here, one per name (a later one of the same name replaces it): they race
-  // beside the one on stage, each brain in a lane of its own, while `races` is on.
+  // brain trained here, one per body (a later one of the same body replaces it; bodies that
+  // share a name are told apart by a number): they race beside the one on stage, each brain
+  // in a lane of its own, while `races` is on.
   struct Racer {
     Creature creature;
+    std::string body;  // body_key(creature)
     bool races = true;
   };
   std::vector<Racer> racers;
@@ -344,13 +347,17 @@ void install_drop_callback(App& app);  // GLFW's drop callback queues into app.d
 bool can_follow_pointer(const App& app);  // a creature with a brain on stage
 // A path, and a brain to race: on the creature on stage or on a creature of `racers` that races.
 bool can_race(const App& app);
-// Adds `c` to app.racers if it has brains (replacing one of the same name).
+// What makes two creatures the same body: the genome in the same physics and water, as the
+// creature file writes them (brains and name aside).
+std::string body_key(const Creature& c);
+// Adds `c` to app.racers if it has brains (replacing the racer of the same body; a name
+// another body has already gets " (2)", " (3)" ..., so lanes and checkboxes are told apart).
 void remember_racer(App& app, const Creature& c);
 // A brainless `c` (a Population row's creature) becomes the racer of the same body (genome and
 // water) if there is one: its brains, and its name, which a later generation's row does not
 // share. So a creature trained here comes back on stage with its brain, and races once.
 void add_trained_brains(const App& app, Creature& c);
-// The racers that join the one on stage: those that race, other than it (by name).
+// The racers that join the one on stage: those that race, other than its body.
 std::vector<const Creature*> other_racers(const App& app);
 // Switch the behaviour on (false, and said as an error, when it cannot be).
 bool start_pointer_mode(App& app);

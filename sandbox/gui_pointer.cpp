@@ -55,29 +55,40 @@ ImU32 colour_u32(const glm::vec3& c, float alpha = 1.0f) {
 
 bool can_follow_pointer(const App& app) { return app.has_creature && !app.creature.brains.empty(); }
 
+std::string body_key(const Creature& c) {
+  Creature b;
+  b.genome = c.genome;
+  b.physics = c.physics;
+  b.drag = c.drag;
+  return creature_to_json_text(b);
+}
+
 void remember_racer(App& app, const Creature& c) {
   if (c.brains.empty()) return;
-  for (App::Racer& r : app.racers)
-    if (r.creature.name == c.name) {
-      r.creature = c;
-      return;
-    }
-  app.racers.push_back({c, true});
+  const std::string body = body_key(c);
+  size_t at = app.racers.size();  // where it goes: in place of the same body, or last
+  for (size_t i = 0; i < app.racers.size(); ++i)
+    if (app.racers[i].body == body) at = i;
+  auto taken = [&](const std::string& name) {
+    for (size_t i = 0; i < app.racers.size(); ++i)
+      if (i != at && app.racers[i].creature.name == name) return true;
+    return false;
+  };
+  App::Racer r{c, body, true};
+  for (int n = 2; taken(r.creature.name); ++n) r.creature.name = c.name + " (" + std::to_string(n) + ")";
+  if (at < app.racers.size()) {
+    r.races = app.racers[at].races;
+    app.racers[at] = std::move(r);
+  } else {
+    app.racers.push_back(std::move(r));
+  }
 }
 
 void add_trained_brains(const App& app, Creature& c) {
   if (!c.brains.empty()) return;
-  // One body: the same genome in the same water, as the creature file writes them.
-  auto body = [](const Creature& x) {
-    Creature b;
-    b.genome = x.genome;
-    b.physics = x.physics;
-    b.drag = x.drag;
-    return creature_to_json_text(b);
-  };
-  const std::string mine = body(c);
+  const std::string mine = body_key(c);
   for (const App::Racer& r : app.racers)
-    if (body(r.creature) == mine) {
+    if (r.body == mine) {
       c.brains = r.creature.brains;
       c.name = r.creature.name;
       return;
@@ -87,7 +98,7 @@ void add_trained_brains(const App& app, Creature& c) {
 std::vector<const Creature*> other_racers(const App& app) {
   std::vector<const Creature*> others;
   for (const App::Racer& r : app.racers)
-    if (r.races && !(app.has_creature && r.creature.name == app.creature.name)) others.push_back(&r.creature);
+    if (r.races && !(app.has_creature && r.body == app.stage_body)) others.push_back(&r.creature);
   return others;
 }
 

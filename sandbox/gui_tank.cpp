@@ -84,6 +84,7 @@ void fit_path_to_creature(App& app) {
 void set_creature(App& app, const Creature& c, uint64_t id, const std::string& label) {
   const bool same_body = app.has_creature && id != 0 && id == app.creature_id;
   app.creature = c;
+  app.stage_body = body_key(c);
   app.has_creature = true;
   app.creature_id = id;
   app.creature_label = label;

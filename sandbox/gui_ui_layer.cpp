@@ -1,7 +1,7 @@
 // The panels' layer drawn again only where the panels changed (render/ui_damage.h): a counter
 // that ticks costs its glyphs, not the 11-13 ms of blending every panel under llvmpipe.
-#include <imgui.h>
 #include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
 
 #include <cmath>
 

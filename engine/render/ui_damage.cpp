@@ -116,8 +116,7 @@ void add_middle(const std::vector<Triangle>& a, const std::vector<Triangle>& b, 
 
 void add_list(const UiList& a, const UiList& b, Box* box) {
   bool per_command = a.commands.size() == b.commands.size();
-  for (size_t c = 0; per_command && c < a.commands.size(); ++c)
-    per_command = same_state(a.commands[c], b.commands[c]);
+  for (size_t c = 0; per_command && c < a.commands.size(); ++c) per_command = same_state(a.commands[c], b.commands[c]);
   std::vector<Triangle> ta, tb;
   if (per_command) {
     // The usual case: the same commands with the same clips, some glyphs or shapes changed.

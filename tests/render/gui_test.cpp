@@ -453,6 +453,27 @@ TEST(Gui, CreaturesDroppedFromFilesRaceTheirBrainsSideBySide) {
   EXPECT_GT(pink, 400);
 }
 
+TEST(Gui, TwoBodiesOfOneNameBothRaceAndTheSecondIsNumbered) {
+  // swift-follow's body under the darter's name: another creature, not the darter again.
+  const evo::test::ScratchDir scratch("gui_race_names");
+  const fs::path dir = scratch.path();
+  const std::string src = EVQ_SOURCE_DIR;
+  nlohmann::json swift = nlohmann::json::parse(std::ifstream(src + "/assets/creatures/swift-follow.creature.json"));
+  swift["name"] = "darter";
+  std::ofstream(dir / "other-darter.creature.json") << swift.dump(2);
+  std::ofstream(dir / "names.script") << "frames 3\ndrop " << src << "/assets/creatures/darter-follow.creature.json\n"
+                                      << "frames 2\ndrop " << (dir / "other-darter.creature.json").string() << " "
+                                      << src << "/assets/paths/hairpin.path.json\nframes 2\n"
+                                      << "expect race_roster == 2\n"    // one per body, not one per name
+                                      << "click Stages/racer darter\n"  // the first darter, beside the one on stage
+                                      << "click Stages/racer darter\n"  // ticked again
+                                      << "click Stages/Race\nwait_until race_creatures == 2 120\n"
+                                      << "expect errors == 0\n";
+  const CommandResult r =
+      run_in_window(under_xvfb("--script " + (dir / "names.script").string() + " --out-dir " + dir.string()));
+  ASSERT_EQ(r.code, 0) << r.out;
+}
+
 TEST(Gui, AKeptCreatureTrainedHereRacesBesideAnotherAndComesBackWithItsBrain) {
   const evo::test::ScratchDir scratch("gui_race_kept");
   const std::string script = std::string(EVQ_SOURCE_DIR) + "/tests/render/race_kept.script";

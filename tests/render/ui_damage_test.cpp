@@ -119,8 +119,8 @@ TEST(UiDamage, AChangedClipComparesTheWholeListAndDamageStaysInsideTheClips) {
   l.commands.push_back(second);
   const std::vector<UiRect> d = ui_damage(a, b);
   ASSERT_EQ(d.size(), 1u);
-  EXPECT_EQ(d[0].x0, 49);   // glyph 5's left edge, less a pixel
-  EXPECT_EQ(d[0].x1, 90);   // glyph 9's right edge (old clip), plus a pixel
+  EXPECT_EQ(d[0].x0, 49);  // glyph 5's left edge, less a pixel
+  EXPECT_EQ(d[0].x1, 90);  // glyph 9's right edge (old clip), plus a pixel
   EXPECT_EQ(d[0].y0, 9);
   EXPECT_EQ(d[0].y1, 23);
 }
