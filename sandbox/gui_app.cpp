@@ -99,6 +99,7 @@ std::atomic<int>& running_jobs() {
 void start_in_background(const std::function<void()>& f, int nice) {
   std::exception_ptr failure;
   std::thread([&] {
+    leave_render_cpu();  // and so do the threads f starts
 #ifdef __linux__
     const id_t self = id_t(syscall(SYS_gettid));
     errno = 0;
@@ -300,6 +301,7 @@ int run(const Options& options) {
     return 1;
   }
   glfwMakeContextCurrent(window);
+  reserve_render_cpu();  // after the context: the renderer's threads, made with it, keep every core
   const bool automated = options.frames > 0 || !options.script.empty();
   glfwSwapInterval(automated ? 0 : 1);
 

@@ -29,6 +29,7 @@
 #include "evolve/evolution_run.h"
 #include "genome/creature.h"
 #include "gui.h"
+#include "gui_cpus.h"
 #include "render/renderer.h"
 #include "render/ui_damage.h"
 #include "render/ui_layer.h"
@@ -50,10 +51,11 @@ namespace evo::gui {
 std::atomic<int>& running_jobs();
 void wait_for_jobs();
 
-// Runs `f` on a short-lived thread `nice` steps lower in CPU priority and waits for it (its
-// exceptions come through). Threads that `f` starts inherit the priority (Linux keeps it per
-// thread), so evolution, training and speed measurement yield to the render loop when cores
-// are short, and still use every idle cycle. Elsewhere `f` runs at normal priority.
+// Runs `f` on a short-lived thread `nice` steps lower in CPU priority and off the render
+// thread's core (gui_cpus.h), and waits for it (its exceptions come through). Threads that
+// `f` starts inherit both (Linux keeps them per thread), so evolution, training and speed
+// measurement yield to the render loop when cores are short, and still use every idle
+// cycle of the other cores. Elsewhere `f` runs at normal priority.
 void start_in_background(const std::function<void()>& f, int nice);
 // Measured under Mesa's llvmpipe on 2 busy cores (population 60): frames 100 -> 55 ms median
 // at nice 5, evolution ~45 % slower; at nice 10 it nearly stopped (5 evaluations/s).
@@ -67,6 +69,7 @@ auto start_job(F f) -> std::future<decltype(f())> {
   std::future<R> result = task.get_future();
   running_jobs().fetch_add(1);
   std::thread([t = std::move(task)]() mutable {
+    leave_render_cpu();
     t();
     running_jobs().fetch_sub(1);
   }).detach();

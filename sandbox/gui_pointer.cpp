@@ -181,6 +181,7 @@ void restart_tank_sim(App& app) {
       glm::dvec3 start(app.camera.target.x, app.path.height, app.camera.target.z);
       if (app.live) start = app.live->centre_of_mass();
       app.pointer = std::make_shared<SimThread<PointerSwim>>([plan, brain, colour, params, start] {
+        leave_render_cpu();  // on the worker, as it starts
         return std::make_unique<PointerSwim>(plan, brain, colour, params, start);
       });
       app.pending_mode = "placing the creature for the pointer";
@@ -204,8 +205,10 @@ void restart_tank_sim(App& app) {
         const BodyPlan body = expand(c->genome);
         add_body(*c, body, scale_to_body(*path, body_length(body), app.path_name), false);
       }
-      app.race = std::make_shared<SimThread<PathRace>>(
-          [bodies = std::move(bodies)] { return std::make_unique<PathRace>(bodies); });
+      app.race = std::make_shared<SimThread<PathRace>>([bodies = std::move(bodies)] {
+        leave_render_cpu();
+        return std::make_unique<PathRace>(bodies);
+      });
       app.pending_mode = "placing the racers on the path";
     }
   } catch (const InputError& e) {

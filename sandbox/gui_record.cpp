@@ -36,6 +36,7 @@ bool start_recording(App& app, const std::string& file, bool with_ui) {
   s.height = even_floor(fb_h);
   s.fps = app.options.record_fps;
   try {
+    const AnyCpu anywhere;  // the encoder's threads work on every core
     app.recorder = std::make_unique<VideoWriter>(file, s);
   } catch (const std::exception& e) {  // a bad target, or no H.264 encoder
     app.say(e.what(), true);

@@ -127,8 +127,11 @@ double script_quantity(const App& app, const std::string& name) {
   }
   if (name == "recording") return app.recorder ? 1.0 : 0.0;
   if (name == "recorded_frames") return app.recorder ? app.recorder->frames() : 0.0;  // this recording's
-  if (name == "tank_seconds") return app.tank_clock;                     // the tank's clock (exact while recording)
-  if (name == "ui_draws") return double(app.ui_draws);                   // the panels' layer drawn anew
+  if (name == "tank_seconds") return app.tank_clock;         // the tank's clock (exact while recording)
+  if (name == "ui_draws") return double(app.ui_draws);       // the panels' layer drawn anew
+  if (name == "render_cpu") return cpu_layout().render_cpu;  // the render thread's core, -1 for none
+  if (name == "background_threads") return cpu_layout().background;
+  if (name == "background_on_render_cpu") return cpu_layout().background_on_render_cpu;
   if (name == "ui_checked") return double(app.ui_checked);               // partial updates checked
   if (name == "ui_mismatched_pixels") return double(app.ui_mismatched);  // where they differed
   if (name == "ui_drawn_share")  // the share of the layer's pixels drawn again, each time it was due

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -183,6 +184,20 @@ TEST(Gui, ThePanelsDrawnAgainOnlyWhereTheyChangedLookAsAWholeDrawing) {
   // The script's expects: every partial update (evolution running, the pointer moving) has
   // the same pixels as the whole drawing, and together they drew under half the layer.
   ASSERT_EQ(r.code, 0) << r.out;
+}
+
+TEST(Gui, TheRenderThreadKeepsACoreThatNoBackgroundThreadRunsOn) {
+  if (std::thread::hardware_concurrency() < 2) GTEST_SKIP() << "one core: nothing to reserve";
+  const evo::test::ScratchDir scratch("gui_cpus");
+  const std::string script = std::string(EVQ_SOURCE_DIR) + "/tests/render/cpus.script";
+  const CommandResult r = run_in_window(under_xvfb("--script " + script + " --out-dir " + scratch.str()));
+  ASSERT_EQ(r.code, 0) << r.out;  // the script's expects: a core reserved, 3+ background threads off it
+  // EVQ_RENDER_CPU=any leaves every thread on every core.
+  const fs::path any = scratch.path() / "any.script";
+  std::ofstream(any) << "frames 3\nexpect render_cpu == -1\n";
+  const CommandResult a =
+      run_in_window("EVQ_RENDER_CPU=any " + under_xvfb("--script " + any.string() + " --out-dir " + scratch.str()));
+  ASSERT_EQ(a.code, 0) << a.out;
 }
 
 TEST(Gui, TheTankShowsTheGenerationAndAClickOnOnePutsItOnStage) {
