@@ -45,6 +45,7 @@ struct TrainOptions {
   int threads = 0;
   int restarts = 1, restart_paths = 50;
   std::optional<TrainSettings> start_from;  // a restart begun on resume (run_restarts)
+  bool recipe_hint = true;                  // the fast-recipe hint: once, not again for each restart
   std::string fitness_units;
   bool resume = false;
   double mpi_timeout = kDefaultMpiTimeout;
@@ -78,6 +79,7 @@ int run_restarts(const TrainOptions& o, const CLI::App* app) {
   for (int k = 0; k < o.restarts; ++k) {
     TrainOptions one = o;
     one.restarts = 1;
+    one.recipe_hint = k == 0;
     one.values.seed = first + uint64_t(k);
     if (!seed_given) one.given.push_back("--seed");
     one.out = o.out + "/restart-" + std::to_string(k + 1);
@@ -174,7 +176,7 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
       // The recipe's settings (brain/train_recipe.h); an option given changes its own field.
       s = recipe_settings(recipe);
       // The default recipe on a fast body: say which one suits it (brain/train_recipe.h).
-      if (!app->count("--recipe")) {
+      if (o.recipe_hint && !app->count("--recipe")) {
         const double speed = measure_swim(plan, kSpeedReportSeconds, creature_sim(creature)).speed_bl_per_s;
         if (const std::optional<TrainRecipe> better = better_recipe(recipe, speed))
           std::fprintf(stderr,

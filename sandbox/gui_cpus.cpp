@@ -20,8 +20,8 @@ namespace {
 constexpr const char* kBackgroundName = "evq-background";  // at most 15 characters
 
 // Written once on the render thread before any background thread starts, read after.
-cpu_set_t g_all;                      // the cores the process could use at the start
-std::atomic<int> g_render_cpu{-1};    // the render thread's, or -1
+cpu_set_t g_all;                    // the cores the process could use at the start
+std::atomic<int> g_render_cpu{-1};  // the render thread's, or -1
 
 }  // namespace
 

@@ -127,6 +127,14 @@ struct SettingField {
     return f;
   }
 
+  // The value, read. The accessors take the settings by reference so that one pointer per
+  // row serves reading and writing; reading through them does not modify, so this is the one
+  // place that lends them a const object.
+  int integer_of(const S& s) const { return integer_at(const_cast<S&>(s)); }
+  uint64_t unsigned_of(const S& s) const { return unsigned_at(const_cast<S&>(s)); }
+  double number_of(const S& s) const { return number_at(const_cast<S&>(s)); }
+  bool boolean_of(const S& s) const { return boolean_at(const_cast<S&>(s)); }
+
   // Brings the value within the bounds (the GUI's fields; kinds with bounds only), so a field
   // offers exactly what the engine accepts.
   void clamp(S& s) const {
@@ -136,37 +144,33 @@ struct SettingField {
 
   // Sets this field of `to` to its value in `from` (an option given, over a recipe's settings).
   void copy(const S& from, S& to) const {
-    S& f = const_cast<S&>(from);  // the accessors only read here
     switch (kind) {
-      case FieldKind::Integer: integer_at(to) = integer_at(f); break;
-      case FieldKind::Unsigned: unsigned_at(to) = unsigned_at(f); break;
-      case FieldKind::Number: number_at(to) = number_at(f); break;
-      case FieldKind::Boolean: boolean_at(to) = boolean_at(f); break;
+      case FieldKind::Integer: integer_at(to) = integer_of(from); break;
+      case FieldKind::Unsigned: unsigned_at(to) = unsigned_of(from); break;
+      case FieldKind::Number: number_at(to) = number_of(from); break;
+      case FieldKind::Boolean: boolean_at(to) = boolean_of(from); break;
       case FieldKind::Choice: choice_parse(choice_name(from), to); break;
     }
   }
   // The value as the messages write it: whole numbers in full, others in the shortest digits
   // that read back as the same double (as Bounds::text), a choice by its name.
   std::string value_text(const S& s) const {
-    S& m = const_cast<S&>(s);  // the accessors only read here
     switch (kind) {
-      case FieldKind::Integer: return std::to_string(integer_at(m));
-      case FieldKind::Unsigned: return std::to_string(unsigned_at(m));
-      case FieldKind::Number: return Bounds::end_text(number_at(m));
-      case FieldKind::Boolean: return boolean_at(m) ? "true" : "false";
+      case FieldKind::Integer: return std::to_string(integer_of(s));
+      case FieldKind::Unsigned: return std::to_string(unsigned_of(s));
+      case FieldKind::Number: return Bounds::end_text(number_of(s));
+      case FieldKind::Boolean: return boolean_of(s) ? "true" : "false";
       case FieldKind::Choice: return choice_name(s);
     }
     return "";
   }
   // Whether `a` and `b` hold the same value of this field (numbers compared exactly).
   bool same(const S& a, const S& b) const {
-    S& x = const_cast<S&>(a);  // the accessors only read here
-    S& y = const_cast<S&>(b);
     switch (kind) {
-      case FieldKind::Integer: return integer_at(x) == integer_at(y);
-      case FieldKind::Unsigned: return unsigned_at(x) == unsigned_at(y);
-      case FieldKind::Number: return number_at(x) == number_at(y);
-      case FieldKind::Boolean: return boolean_at(x) == boolean_at(y);
+      case FieldKind::Integer: return integer_of(a) == integer_of(b);
+      case FieldKind::Unsigned: return unsigned_of(a) == unsigned_of(b);
+      case FieldKind::Number: return number_of(a) == number_of(b);
+      case FieldKind::Boolean: return boolean_of(a) == boolean_of(b);
       case FieldKind::Choice: return std::string(choice_name(a)) == choice_name(b);
     }
     return false;
@@ -175,10 +179,9 @@ struct SettingField {
   // "" if the value is allowed, else "X is outside BOUNDS UNIT" (kinds with bounds only).
   std::string problem(const S& s) const {
     if (kind != FieldKind::Integer && kind != FieldKind::Number) return "";
-    S& m = const_cast<S&>(s);  // the accessors only read here
-    const double x = kind == FieldKind::Integer ? double(integer_at(m)) : number_at(m);
+    const double x = kind == FieldKind::Integer ? double(integer_of(s)) : number_of(s);
     if (bounds.contains(x)) return "";
-    const std::string shown = kind == FieldKind::Integer ? std::to_string(integer_at(m)) : shortest_decimal(x);
+    const std::string shown = kind == FieldKind::Integer ? std::to_string(integer_of(s)) : shortest_decimal(x);
     if (!bounds.bounded()) return std::string("must be a finite number, not ").append(shown);
     std::string outside = shown + " is outside " + bounds.text();
     return *unit ? outside.append(" ").append(unit) : outside;
@@ -242,16 +245,15 @@ template <class Json, class S>
 Json setting_fields_json(const SettingTable<S>& table, const S& s) {
   using namespace settings_table_detail;
   Json j = Json::object();
-  S& m = const_cast<S&>(s);  // the accessors only read here
   for (const SettingField<S>& f : table) {
     if (f.written_if && !f.written_if(s)) continue;
     const std::string group = head(f.name);
     Json& slot = group.empty() ? j[tail(f.name)] : j[group][tail(f.name)];
     switch (f.kind) {
-      case FieldKind::Integer: slot = f.integer_at(m); break;
-      case FieldKind::Unsigned: slot = f.unsigned_at(m); break;
-      case FieldKind::Number: slot = f.number_at(m); break;
-      case FieldKind::Boolean: slot = f.boolean_at(m); break;
+      case FieldKind::Integer: slot = f.integer_of(s); break;
+      case FieldKind::Unsigned: slot = f.unsigned_of(s); break;
+      case FieldKind::Number: slot = f.number_of(s); break;
+      case FieldKind::Boolean: slot = f.boolean_of(s); break;
       case FieldKind::Choice: slot = f.choice_name(s); break;
     }
   }

@@ -121,6 +121,22 @@ TEST(TrainCommand, ARecipeIsItsOptionsAndAnOptionGivenChangesIt) {
   EXPECT_FALSE(std::filesystem::exists(d.file("q")));
 }
 
+TEST(TrainCommand, TheFastRecipeHintComesOnceAlsoWithRestarts) {
+  if (!std::filesystem::exists(EVQ_BINARY)) GTEST_SKIP() << "evoquarium not built";
+  const evo::test::ScratchDir d("cmd_train_hint");
+  // swift swims 2.40 BL/s: the paths recipe on it gets the hint, once for the whole set.
+  const std::string small = " --creature " + kAssets +
+                            "creatures/swift.creature.json --population 6 --steps 150 --curriculum-length 3 "
+                            "--generations 1 --threads 2 --restart-paths 2";
+  const Result r = run("train" + small + " --restarts 2 --out " + d.file("r"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string hint = "train: hint: this body swims 2.40 BL/s; --recipe fast";
+  const size_t first = r.out.find(hint);
+  ASSERT_NE(first, std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find(hint, first + 1), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("restart 2 of 2"), std::string::npos) << r.out;
+}
+
 TEST(TrainCommand, RestartsTrainOneRunPerSeedAndKeepTheOneThatFollowsBestOnSetOne) {
   if (!std::filesystem::exists(EVQ_BINARY)) GTEST_SKIP() << "evoquarium not built";
   const evo::test::ScratchDir d("cmd_train_restarts");
