@@ -29,15 +29,25 @@ int reserve_render_cpu() {
   if (const char* env = std::getenv("EVQ_RENDER_CPU"); env && std::strcmp(env, "any") == 0) return -1;
   CPU_ZERO(&g_all);
   if (sched_getaffinity(0, sizeof g_all, &g_all) != 0 || CPU_COUNT(&g_all) < 2) return -1;
-  int last = -1;
-  for (int c = 0; c < CPU_SETSIZE; ++c)
-    if (CPU_ISSET(c, &g_all)) last = c;
+  // The fastest core (the kernel's cpu_capacity: on big.LITTLE and hybrid chips the small
+  // cores have less), the last of equals.
+  int chosen = -1;
+  long best = -1;
+  for (int c = 0; c < CPU_SETSIZE; ++c) {
+    if (!CPU_ISSET(c, &g_all)) continue;
+    long capacity = 0;
+    std::ifstream("/sys/devices/system/cpu/cpu" + std::to_string(c) + "/cpu_capacity") >> capacity;
+    if (capacity >= best) {
+      best = capacity;
+      chosen = c;
+    }
+  }
   cpu_set_t one;
   CPU_ZERO(&one);
-  CPU_SET(last, &one);
+  CPU_SET(chosen, &one);
   if (sched_setaffinity(0, sizeof one, &one) != 0) return -1;
-  g_render_cpu = last;
-  return last;
+  g_render_cpu = chosen;
+  return chosen;
 }
 
 void leave_render_cpu() {

@@ -9,8 +9,8 @@
 namespace evo::gui {
 
 // On the render thread, once the GL context exists (the renderer's own threads, made with
-// the context, keep every core): binds it to the last core it may use. Returns that core, or
-// -1 when nothing was reserved.
+// the context, keep every core): binds it to the fastest core it may use (the last of
+// equals). Returns that core, or -1 when nothing was reserved.
 int reserve_render_cpu();
 // First thing on a background thread: it may run on every core but the render thread's,
 // and it is named "evq-background".
