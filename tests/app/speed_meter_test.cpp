@@ -11,12 +11,18 @@
 namespace evo {
 namespace {
 
-TEST(SpeedMeter, MeasuresInTheBackgroundOnceAnId) {
-  SpeedMeter meter({}, 2.0);
+// A chain of `links` copies of one capsule: the smallest body the meter can measure.
+Genome chain(int links) {
   Genome g;
   g.nodes.resize(1);
-  g.nodes[0].recursion_limit = 3;
+  g.nodes[0].recursion_limit = links;
   g.edges.push_back(EdgeGene{});
+  return g;
+}
+
+TEST(SpeedMeter, MeasuresInTheBackgroundOnceAnId) {
+  SpeedMeter meter({}, 2.0);
+  const Genome g = chain(3);
   meter.request(7, g, Physics::Servo, DragModel::CrossFlow);
   meter.request(7, g, Physics::Servo, DragModel::CrossFlow);  // already queued: ignored
   meter.drain();
@@ -33,11 +39,8 @@ TEST(SpeedMeter, MeasuresInTheBackgroundOnceAnId) {
 
 TEST(SpeedMeter, EachRequestSwimsInItsOwnWaterAndForgetStartsAfresh) {
   SpeedMeter meter({}, 2.0);
-  Genome g;
-  g.nodes.resize(1);
-  g.nodes[0].recursion_limit = 4;
+  Genome g = chain(4);
   g.nodes[0].motor[0].curve.points = {1.0, -1.0};  // a full-range beat: a chain that swims
-  g.edges.push_back(EdgeGene{});
   meter.request(1, g, Physics::Muscle, DragModel::Water);
   meter.request(2, g, Physics::Servo, DragModel::OpenEnds);
   meter.drain();
@@ -62,10 +65,7 @@ TEST(SpeedMeter, EachRequestSwimsInItsOwnWaterAndForgetStartsAfresh) {
 
 TEST(SpeedMeter, DropWaitingKeepsOnlyUrgentRequestsAndADroppedIdCanBeAskedAgain) {
   SpeedMeter meter({}, 2.0);
-  Genome g;
-  g.nodes.resize(1);
-  g.nodes[0].recursion_limit = 3;
-  g.edges.push_back(EdgeGene{});
+  const Genome g = chain(3);
   for (uint64_t id = 1; id <= 40; ++id) meter.request(id, g, Physics::Servo, DragModel::CrossFlow);
   meter.request(100, g, Physics::Servo, DragModel::CrossFlow, true);
   meter.drop_waiting();

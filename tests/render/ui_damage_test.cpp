@@ -37,6 +37,9 @@ UiList window(uint64_t key, float x, float y, int changed_glyph = -1, bool extra
   return l;
 }
 
+// The rectangle as x0, y0, x1, y1, for one comparison with what a test expects.
+std::vector<int> corners(const UiRect& r) { return {r.x0, r.y0, r.x1, r.y1}; }
+
 UiPicture picture(std::vector<UiList> lists) {
   UiPicture p;
   p.width = 1280;
@@ -56,10 +59,7 @@ TEST(UiDamage, OneGlyphThatChangedIsTheOnlyPartDrawnAgain) {
   const std::vector<UiRect> d = ui_damage(a, b);
   ASSERT_EQ(d.size(), 1u);
   // Glyph 3 of the second window: x 434..441, y 310..322, one pixel more on each side.
-  EXPECT_EQ(d[0].x0, 433);
-  EXPECT_EQ(d[0].x1, 442);
-  EXPECT_EQ(d[0].y0, 309);
-  EXPECT_EQ(d[0].y1, 323);
+  EXPECT_EQ(corners(d[0]), (std::vector<int>{433, 309, 442, 323}));
 }
 
 TEST(UiDamage, AGlyphInsertedShiftsTheOthersInTheBuffersButOnlyItIsDrawnAgain) {
@@ -68,10 +68,7 @@ TEST(UiDamage, AGlyphInsertedShiftsTheOthersInTheBuffersButOnlyItIsDrawnAgain) {
   const std::vector<UiRect> d = ui_damage(a, b);
   ASSERT_EQ(d.size(), 1u);
   // The extra glyph after glyph 4: x 145..152, y 130..142.
-  EXPECT_EQ(d[0].x0, 144);
-  EXPECT_EQ(d[0].x1, 153);
-  EXPECT_EQ(d[0].y0, 129);
-  EXPECT_EQ(d[0].y1, 143);
+  EXPECT_EQ(corners(d[0]), (std::vector<int>{144, 129, 153, 143}));
   // And taken away again.
   EXPECT_EQ(ui_damage(b, a).size(), 1u);
   EXPECT_EQ(ui_damage(b, a)[0].x0, 144);
@@ -95,10 +92,7 @@ TEST(UiDamage, WindowsOpenedClosedOrReorderedRedrawTheWholeDisplay) {
   for (const UiPicture& b : {picture({window(2, 400, 300), window(1, 0, 0)}), picture({window(1, 0, 0)})}) {
     const std::vector<UiRect> d = ui_damage(a, b);
     ASSERT_EQ(d.size(), 1u);
-    EXPECT_EQ(d[0].x0, 0);
-    EXPECT_EQ(d[0].y0, 0);
-    EXPECT_EQ(d[0].x1, 1280);
-    EXPECT_EQ(d[0].y1, 720);
+    EXPECT_EQ(corners(d[0]), (std::vector<int>{0, 0, 1280, 720}));
   }
   UiPicture resized = a;
   resized.width = 1000;
@@ -119,10 +113,8 @@ TEST(UiDamage, AChangedClipComparesTheWholeListAndDamageStaysInsideTheClips) {
   l.commands.push_back(second);
   const std::vector<UiRect> d = ui_damage(a, b);
   ASSERT_EQ(d.size(), 1u);
-  EXPECT_EQ(d[0].x0, 49);  // glyph 5's left edge, less a pixel
-  EXPECT_EQ(d[0].x1, 90);  // glyph 9's right edge (old clip), plus a pixel
-  EXPECT_EQ(d[0].y0, 9);
-  EXPECT_EQ(d[0].y1, 23);
+  // From glyph 5's left edge, less a pixel, to glyph 9's right edge (old clip), plus a pixel.
+  EXPECT_EQ(corners(d[0]), (std::vector<int>{49, 9, 90, 23}));
 }
 
 TEST(UiDamage, ACallbackCountsAsChangedOverItsClip) {
