@@ -62,10 +62,8 @@ int run_evolve(const EvolveOptions& o, const CLI::App* app) {
     check_same(app, "--fitness", checkpoint, "fitness_in_body_lengths", o.fitness == "body-lengths",
                s.trial.params.in_body_lengths);
     if (app->count("--drag") && o.drag != s.trial.sim.drag_model)
-      throw InputError(input_message(checkpoint, "settings.sim.drag",
-                                     std::string(drag_model_name(s.trial.sim.drag_model)) +
-                                         " in the checkpoint, --drag " + drag_model_name(o.drag) +
-                                         " given (omit it to resume)"));
+      throw resume_refusal(checkpoint, "sim.drag", drag_model_name(s.trial.sim.drag_model), "--drag",
+                           drag_model_name(o.drag));
     if (app->count("--generations")) state.settings.generations = o.values.generations;
     if (state.generation + 1 > state.settings.generations)
       throw InputError(input_message(checkpoint, "generation",

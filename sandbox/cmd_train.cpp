@@ -137,6 +137,7 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
   const BodyPlan plan = expand(creature.genome);
   if (plan.dof() < 1) throw InputError(input_message(o.creature, "genome", "the body has no joint to steer with"));
   const std::string checkpoint = o.out + "/checkpoint.json";
+  const auto given = [&o](const char* option) { return o.was_given(option); };  // the table's options
 
   TrainState st;
   uint64_t saved_hash = 0;
@@ -145,14 +146,11 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
       throw InputError("--recipe: a resumed run keeps the settings of " + checkpoint + " (omit it to resume)");
     st = load_train_checkpoint(checkpoint, &saved_hash);
     const TrainSettings& s = st.settings;
-    const auto given = [&o](const char* option) { return o.was_given(option); };
     // --generations extends the run (below); the other settings are the checkpoint's.
     check_given_fields_agree(train_fields(), given, o.values, s, checkpoint, {"--generations"});
     // Not table options: --layout names its value, --fitness sets relative_fitness by a word.
     if (app->count("--layout") && o.layout != layout_name(s.layout))
-      throw InputError(input_message(checkpoint, "settings.layout",
-                                     std::string(layout_name(s.layout)) + " in the checkpoint, --layout " + o.layout +
-                                         " given (omit it to resume)"));
+      throw resume_refusal(checkpoint, "layout", layout_name(s.layout), "--layout", o.layout);
     if (app->count("--fitness") && (o.fitness_units == "relative") != s.follow.fitness.relative)
       throw InputError(
           input_message(checkpoint, "settings.relative_fitness", "another --fitness given (omit it to resume)"));
@@ -184,8 +182,7 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
                        "better followers (docs/training.md, Fast bodies)\n",
                        speed, recipe_name(*better), kFastRecipeBlPerS);
       }
-      copy_given_fields(
-          train_fields(), [&o](const char* option) { return o.was_given(option); }, o.values, s);
+      copy_given_fields(train_fields(), given, o.values, s);
       // Not table options: --fitness sets relative_fitness by a word, --layout names its value.
       if (app->count("--fitness")) s.follow.fitness.relative = o.fitness_units == "relative";
       if (app->count("--layout") && !layout_from_name(o.layout, &s.layout))

@@ -117,18 +117,25 @@ void copy_given_fields(const SettingTable<S>& table, const Given& given, const S
     if (*f.option && given(f.option)) f.copy(values, s);
 }
 
-// With --resume the checkpoint's settings rule: every option of `table` given again, other
-// than `except`, must agree with the saved value, else "CHECKPOINT: settings.FIELD: SAVED in the
-// checkpoint, OPTION GIVEN given (omit it to resume)".
+// With --resume the checkpoint's settings rule, and an option given again that disagrees is
+// refused: "CHECKPOINT: settings.FIELD: SAVED in the checkpoint, OPTION GIVEN given (omit it to
+// resume)". The one wording for every such refusal (the table's rows and the special options).
+inline InputError resume_refusal(const std::string& checkpoint, const std::string& field, const std::string& saved,
+                                 const std::string& option, const std::string& given) {
+  return InputError(
+      input_message(checkpoint, "settings." + field,
+                    saved + " in the checkpoint, " + option + " " + given + " given (omit it to resume)"));
+}
+
+// Every option of `table` given again, other than `except`, must agree with the saved value
+// (resume_refusal).
 template <class S, class Given>
 void check_given_fields_agree(const SettingTable<S>& table, const Given& given, const S& values, const S& saved,
                               const std::string& checkpoint, const std::vector<std::string>& except = {}) {
   for (const SettingField<S>& f : table) {
     if (!*f.option || !given(f.option) || f.same(values, saved)) continue;
     if (std::find(except.begin(), except.end(), f.option) != except.end()) continue;
-    throw InputError(input_message(checkpoint, std::string("settings.") + f.name,
-                                   f.value_text(saved) + " in the checkpoint, " + f.option + " " +
-                                       f.value_text(values) + " given (omit it to resume)"));
+    throw resume_refusal(checkpoint, f.name, f.value_text(saved), f.option, f.value_text(values));
   }
 }
 
@@ -137,9 +144,7 @@ void check_given_fields_agree(const SettingTable<S>& table, const Given& given, 
 inline void check_same(const CLI::App* app, const char* option, const std::string& checkpoint, const char* field,
                        long long given, long long saved) {
   if (app->count(option) && given != saved)
-    throw InputError(input_message(checkpoint, std::string("settings.") + field,
-                                   std::to_string(saved) + " in the checkpoint, " + option + " " +
-                                       std::to_string(given) + " given (omit it to resume)"));
+    throw resume_refusal(checkpoint, field, std::to_string(saved), option, std::to_string(given));
 }
 
 // --drag reactive|paper: the water model a stage-1 run evolves in (SimConfig::drag_model).
