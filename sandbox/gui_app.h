@@ -214,7 +214,8 @@ struct App {
   std::string stage_body;    // body_key(creature): which racer is the one on stage
   uint64_t creature_id = 0;  // individual id (0: not from the current run)
   // The speed meter's key for the creature on stage: its id, or for a file (id 0) a hash of its
-  // text with the top bit set, so it never meets a generation's ids.
+  // body (stage_body: the speed does not depend on name or brains) with the top bit set, so it
+  // never meets a generation's ids.
   uint64_t stage_speed_key = 0;
   std::string creature_label;
   int brain_index = -1;      // -1: stage-1 gait, else creature.brains[i]
@@ -360,6 +361,8 @@ void remember_racer(App& app, const Creature& c);
 // water) if there is one: its brains, and its name, which a later generation's row does not
 // share. So a creature trained here comes back on stage with its brain, and races once.
 void add_trained_brains(const App& app, Creature& c);
+// Whether `r` is the body on stage (it races anyway, in the first lane).
+bool racer_on_stage(const App& app, const App::Racer& r);
 // The racers that join the one on stage: those that race, other than its body.
 std::vector<const Creature*> other_racers(const App& app);
 // Switch the behaviour on (false, and said as an error, when it cannot be).

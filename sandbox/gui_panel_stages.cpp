@@ -68,7 +68,7 @@ void launch_training(App& app, TrainingJob job) {
 // or not).
 bool has_other_racers(const App& app) {
   for (const App::Racer& r : app.racers)
-    if (!app.has_creature || r.body != app.stage_body) return true;
+    if (!racer_on_stage(app, r)) return true;
   return false;
 }
 
@@ -92,7 +92,7 @@ void race_fields(App& app, bool brains, bool has_path) {
   ImGui::Indent();
   ImGui::TextDisabled("with");
   for (App::Racer& r : app.racers) {
-    if (app.has_creature && r.body == app.stage_body) continue;  // on stage: it races anyway
+    if (racer_on_stage(app, r)) continue;  // on stage: it races anyway
     // Side by side while they fit the panel's width.
     const ImGuiStyle& style = ImGui::GetStyle();
     const float w = ImGui::GetFrameHeight() + style.ItemInnerSpacing.x + ImGui::CalcTextSize(r.creature.name.c_str()).x;

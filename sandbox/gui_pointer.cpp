@@ -95,10 +95,12 @@ void add_trained_brains(const App& app, Creature& c) {
     }
 }
 
+bool racer_on_stage(const App& app, const App::Racer& r) { return app.has_creature && r.body == app.stage_body; }
+
 std::vector<const Creature*> other_racers(const App& app) {
   std::vector<const Creature*> others;
   for (const App::Racer& r : app.racers)
-    if (r.races && !(app.has_creature && r.body == app.stage_body)) others.push_back(&r.creature);
+    if (r.races && !racer_on_stage(app, r)) others.push_back(&r.creature);
   return others;
 }
 

@@ -88,7 +88,7 @@ void set_creature(App& app, const Creature& c, uint64_t id, const std::string& l
   app.has_creature = true;
   app.creature_id = id;
   app.creature_label = label;
-  app.stage_speed_key = id != 0 ? id : (uint64_t(1) << 63) | (std::hash<std::string>{}(creature_to_json_text(c)) >> 1);
+  app.stage_speed_key = id != 0 ? id : (uint64_t(1) << 63) | (std::hash<std::string>{}(app.stage_body) >> 1);
   if (app.brain_index >= int(c.brains.size())) app.brain_index = c.brains.empty() ? -1 : 0;
   if (!same_body) fit_path_to_creature(app);
   if (!same_body || !app.live) restart_live(app);
