@@ -18,6 +18,7 @@
 #include "evolve/selection.h"
 #include "evolve/settings_fields.h"
 #include "evolve/swim_fitness.h"
+#include "genome/creature_file.h"
 #include "genome/expand.h"
 
 namespace evo::cli {
@@ -43,15 +44,42 @@ struct EvolveOptions {
   bool phase_offsets = false;
   std::string fitness = "metres";
   DragModel drag = SimConfig{}.drag_model;
+  std::vector<std::string> from;  // founders' creature files (a run bred on from them)
   std::string out;
   bool resume = false;
   double mpi_timeout = kDefaultMpiTimeout;
 };
 
+// The founders of a run bred on from creature files: each must have been bred in the run's
+// physics and water and share its phase-offset switch, or generation 0 would mix worlds.
+std::vector<Genome> load_founders(const std::vector<std::string>& files, const EvolutionSettings& s) {
+  std::vector<Genome> founders;
+  for (const std::string& file : files) {
+    const Creature c = load_creature(file);
+    if (c.physics != s.trial.sim.physics)
+      throw InputError(input_message(
+          file, "physics",
+          std::string(physics_name(c.physics)) + ", the run breeds in " + physics_name(s.trial.sim.physics)));
+    if (c.drag != s.trial.sim.drag_model)
+      throw InputError(input_message(file, "drag",
+                                     std::string(drag_model_name(c.drag)) + ", the run's water is " +
+                                         drag_model_name(s.trial.sim.drag_model) + " (--drag)"));
+    if (c.genome.phase_offsets != s.phase_offsets)
+      throw InputError(
+          input_message(file, "genome.phase_offsets",
+                        c.genome.phase_offsets ? "true: give --phase-offsets" : "false: leave out --phase-offsets"));
+    founders.push_back(c.genome);
+  }
+  return founders;
+}
+
 int run_evolve(const EvolveOptions& o, const CLI::App* app) {
   const std::string checkpoint = o.out + "/checkpoint.json";
   EvolutionState state;
   if (o.resume) {
+    if (!o.from.empty())
+      throw InputError(input_message(
+          checkpoint, "", "--from starts a run; the checkpoint holds its population (omit --from to resume)"));
     state = load_checkpoint(checkpoint);
     const EvolutionSettings& s = state.settings;
     // With --resume only --generations (to extend the run, below) and --threads may differ.
@@ -78,6 +106,7 @@ int run_evolve(const EvolveOptions& o, const CLI::App* app) {
     const std::string problem = validate_settings(s);
     if (!problem.empty()) throw InputError(input_message("", "", problem));
     state = start_evolution(s);
+    state.founders = load_founders(o.from, s);
   }
 
   // Fail before the first generation, not after it, if DIR cannot be made.
@@ -88,10 +117,12 @@ int run_evolve(const EvolveOptions& o, const CLI::App* app) {
   const std::unique_ptr<Evaluator> evaluator = make_swim_evaluator(o.threads, o.mpi_timeout);
   const EvolutionSettings& s = state.settings;
   std::fprintf(
-      stderr, "evolve: population %d, generations %d, %d steps of %.3g s, %s drag, seed %llu, %d threads%s%s%s -> %s\n",
+      stderr,
+      "evolve: population %d, generations %d, %d steps of %.3g s, %s drag, seed %llu, %d threads%s%s%s%s -> %s\n",
       s.population, s.generations, s.trial.steps, s.trial.sim.dt, drag_model_name(s.trial.sim.drag_model),
       (unsigned long long)s.seed, evaluator->concurrency(), fitness_terms_text(s.trial).c_str(),
       mpi_ranks() > 1 ? (" on " + std::to_string(mpi_ranks()) + " MPI ranks").c_str() : "",
+      o.from.empty() ? "" : (", bred on from " + std::to_string(o.from.size()) + " creature file(s)").c_str(),
       o.resume ? " (resumed)" : "", o.out.c_str());
   EvolveRunOptions ro;
   ro.out_dir = o.out;
@@ -178,6 +209,11 @@ Command add_evolve(CLI::App& root) {
   add_field_option(app, evolution_field("steer.samples"), o->values,
                    "Held commands each steering probe tries (default 6)");
   add_drag_option(app, o->drag);
+  app->add_option("--from", o->from,
+                  "Breed on from creature files instead of random genomes: generation 0 holds each file's\n"
+                  "genome unchanged and mutants of them in the other slots (docs/stage1.md, Breeding on).\n"
+                  "Each must share the run's water and --phase-offsets; not with --resume")
+      ->expected(1, -1);
   app->add_option("--out", o->out, "Output directory")->required();
   app->add_flag("--resume", o->resume, "Continue the run saved in DIR/checkpoint.json");
   add_mpi_timeout_option(app, o->mpi_timeout);

@@ -73,9 +73,10 @@ GenerationStats stats_from(const Field& j) {
 
 Origin origin_from(const Field& f) {
   const std::string name = f.string();
-  for (Origin o : {Origin::Random, Origin::Elite, Origin::Reproduction, Origin::Crossover, Origin::Graft})
+  for (Origin o :
+       {Origin::Random, Origin::Elite, Origin::Reproduction, Origin::Crossover, Origin::Graft, Origin::Founder})
     if (name == origin_name(o)) return o;
-  f.fail(in_quotes(name) + " is not \"random\", \"elite\", \"reproduction\", \"crossover\" or \"graft\"");
+  f.fail(in_quotes(name) + " is not \"random\", \"elite\", \"reproduction\", \"crossover\", \"graft\" or \"founder\"");
 }
 
 }  // namespace

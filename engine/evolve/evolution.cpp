@@ -78,7 +78,8 @@ GenerationStats run_generation(EvolutionState& state, Evaluator& evaluator,
   const auto t0 = std::chrono::steady_clock::now();
   const EvolutionSettings& s = state.settings;
   const int gen = state.generation + 1;
-  std::vector<Individual> next = gen == 0 ? initial_population(s.population, s.seed, s.phase_offsets)
+  std::vector<Individual> next = gen == 0 ? initial_population(s.population, s.seed, s.phase_offsets, state.founders,
+                                                               s.selection.mutation_strength)
                                           : next_generation(state.population, s.seed, gen, s.selection);
 
   SwimTrial trial = s.trial;

@@ -47,6 +47,9 @@ struct EvolutionState {
   int generation = -1;                   // last completed generation; -1 before the first
   std::vector<Individual> population;    // that generation, evaluated
   std::vector<GenerationStats> history;  // one entry per completed generation
+  // Generation 0 breeds on from these instead of random genomes (evolve --from; selection.h
+  // initial_population). Read only for generation 0: after it the population holds them.
+  std::vector<Genome> founders;
   bool finished() const { return generation + 1 >= settings.generations; }
 };
 

@@ -16,6 +16,7 @@ enum class Origin : uint8_t {
   Reproduction,  // mutated copy of a tournament winner
   Crossover,     // crossover of a tournament winner and an elite, then mutated
   Graft,         // grafting of a tournament winner and an elite, then mutated
+  Founder,       // generation 0 of a run bred on from a creature (evolve --from): its genome or a mutant
 };
 
 const char* origin_name(Origin o);

@@ -14,6 +14,7 @@ const char* origin_name(Origin o) {
     case Origin::Reproduction: return "reproduction";
     case Origin::Crossover: return "crossover";
     case Origin::Graft: return "graft";
+    case Origin::Founder: return "founder";
   }
   return "?";
 }
@@ -51,15 +52,23 @@ int tournament(const std::vector<int>& ranked, Rng& rng, double p_win) {
   return ranked[size_t(rng.chance(p_win) ? better : worse)];
 }
 
-std::vector<Individual> initial_population(int n, uint64_t seed, bool phase_offsets) {
+std::vector<Individual> initial_population(int n, uint64_t seed, bool phase_offsets,
+                                           const std::vector<Genome>& founders, double mutation_strength) {
   std::vector<Individual> pop(size_t(std::max(n, 0)));
+  const size_t f = founders.size();
   for (int i = 0; i < n; ++i) {
     Rng rng(stream_seed(seed, 0, uint64_t(i)));
     Individual& ind = pop[size_t(i)];
-    ind.genome = random_genome(rng);
-    ind.genome.phase_offsets = phase_offsets;
     ind.id = make_individual_id(0, i);
-    ind.origin = Origin::Random;
+    if (f == 0) {
+      ind.genome = random_genome(rng);
+      ind.genome.phase_offsets = phase_offsets;
+      ind.origin = Origin::Random;
+      continue;
+    }
+    ind.genome = founders[size_t(i) % f];
+    if (size_t(i) >= f) mutate(ind.genome, rng, mutation_strength);
+    ind.origin = Origin::Founder;
   }
   return pop;
 }

@@ -51,7 +51,11 @@ int tournament(const std::vector<int>& ranked, Rng& rng, double p_win);
 std::vector<Individual> next_generation(const std::vector<Individual>& pop, uint64_t seed, int generation,
                                         const SelectionSettings& s);
 
-// Generation 0: n random genomes, slot i from stream_seed(seed, 0, i).
-std::vector<Individual> initial_population(int n, uint64_t seed, bool phase_offsets);
+// Generation 0: n random genomes, slot i from stream_seed(seed, 0, i). With founders (a run bred
+// on from creatures, `evolve --from`): the first slots hold each founder unchanged and slot i
+// after them a mutant of founder i mod F, mutated from the same stream. A founder's own
+// phase-offset switch is kept (the caller checks it against the run's).
+std::vector<Individual> initial_population(int n, uint64_t seed, bool phase_offsets,
+                                           const std::vector<Genome>& founders = {}, double mutation_strength = 1.0);
 
 }  // namespace evo

@@ -142,6 +142,38 @@ TEST(Selection, IsAPureFunctionOfPopulationSeedAndGeneration) {
   EXPECT_LT(same_as_c, 16);  // another generation draws other streams (elites aside)
 }
 
+// evolve --from: the founders fill the first slots unchanged, every other slot is a mutant of
+// founder i mod F drawn from slot i's stream, so the generation is the same on any host.
+TEST(Selection, FoundersStartGenerationZeroUnchangedAndTheirMutantsFillTheRest) {
+  Rng ra(stream_seed(11, 0, 0)), rb(stream_seed(12, 0, 0));
+  const std::vector<Genome> founders = {random_genome(ra, true), random_genome(rb, true)};
+  const auto pop = initial_population(9, 4, true, founders);
+  ASSERT_EQ(pop.size(), 9u);
+  EXPECT_EQ(genome_text(pop[0].genome), genome_text(founders[0]));
+  EXPECT_EQ(genome_text(pop[1].genome), genome_text(founders[1]));
+  std::set<std::string> mutants;
+  for (size_t i = 0; i < pop.size(); ++i) {
+    EXPECT_EQ(pop[i].origin, Origin::Founder);
+    EXPECT_EQ(pop[i].id, make_individual_id(0, int(i)));
+    EXPECT_TRUE(pop[i].genome.phase_offsets);
+    EXPECT_EQ(validate_genome(pop[i].genome), "");
+    if (i < 2) continue;
+    const std::string text = genome_text(pop[i].genome);
+    EXPECT_NE(text, genome_text(founders[i % 2])) << "slot " << i << " is not mutated";
+    mutants.insert(text);
+    // The mutant of slot i is founder i mod 2 mutated from slot i's stream, nothing else.
+    Genome expected = founders[i % 2];
+    Rng rng(stream_seed(4, 0, uint64_t(i)));
+    mutate(expected, rng);
+    EXPECT_EQ(text, genome_text(expected));
+  }
+  EXPECT_EQ(mutants.size(), 7u);
+  // Without founders generation 0 is random, as before.
+  const auto random = initial_population(9, 4, true);
+  for (const Individual& ind : random) EXPECT_EQ(ind.origin, Origin::Random);
+  EXPECT_NE(genome_text(random[0].genome), genome_text(founders[0]));
+}
+
 TEST(Selection, RemovedAreReplacedAndPinnedSurvive) {
   const int n = 15;
   std::vector<Individual> pop = scored_population(n, 9);

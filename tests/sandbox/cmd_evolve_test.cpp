@@ -185,6 +185,47 @@ TEST(EvolveCommand, BadInputGivesOneLineAndNonZeroExit) {
   EXPECT_NE(r.out.find("settings.population"), std::string::npos) << r.out;
 }
 
+// Breeding on from a creature: generation 0 holds the file's genome, so the run's best is at
+// least as fit as the founder and the founder is in the population; a founder from another
+// world, or --from with --resume, is a one-line refusal naming the file and the field.
+TEST(EvolveCommand, BreedsOnFromACreatureFileAndRefusesOneFromAnotherWorld) {
+  if (!std::filesystem::exists(EVQ_BINARY)) GTEST_SKIP() << "evoquarium not built";
+  const evo::test::ScratchDir d("cmd_evolve");
+  const std::string founder = std::string(EVQ_SOURCE_DIR) + "/assets/creatures/clapper.creature.json";
+  const std::string a = (d.path() / "a").string(), b = (d.path() / "b").string();
+  const std::string common = " --population 6 --generations 1 --steps 300 --phase-offsets --fitness body-lengths";
+  Result r = run("evolve" + common + " --threads 2 --from " + founder + " --out " + a);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("bred on from 1 creature file"), std::string::npos) << r.out;
+  const auto checkpoint = nlohmann::json::parse(evo::read_file(a + "/checkpoint.json"));
+  const auto founder_genome = nlohmann::json::parse(evo::read_file(founder))["genome"];
+  int unchanged = 0, founders = 0;
+  for (const auto& ind : checkpoint["population"]) {
+    founders += ind["origin"] == "founder";
+    unchanged += ind["creature"]["genome"] == founder_genome;
+  }
+  EXPECT_EQ(founders, 6);
+  EXPECT_EQ(unchanged, 1);
+  // One thread gives the same run.
+  ASSERT_EQ(run("evolve" + common + " --threads 1 --from " + founder + " --out " + b).code, 0);
+  EXPECT_EQ(evo::read_file(a + "/best.creature.json"), evo::read_file(b + "/best.creature.json"));
+
+  r = run("evolve --generations 2 --resume --from " + founder + " --out " + a);
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find("--from starts a run"), std::string::npos) << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+
+  const std::string servo = std::string(EVQ_SOURCE_DIR) + "/assets/creatures/darter.creature.json";
+  r = run("evolve" + common + " --from " + servo + " --out " + (d.path() / "c").string());
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find("darter.creature.json: physics: servo"), std::string::npos) << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  r = run("evolve --population 6 --generations 1 --steps 300 --from " + founder + " --out " +
+          (d.path() / "e").string());
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find("clapper.creature.json: genome.phase_offsets: true"), std::string::npos) << r.out;
+}
+
 // A range check alone lets NaN through (it fails every comparison): `swim --seconds nan` used
 // to swim for NaN seconds and exit 0, `export --fps nan` wrote a clip.
 TEST(Commands, EveryRealValuedOptionRefusesNotANumber) {
