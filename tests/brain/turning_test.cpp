@@ -56,27 +56,30 @@ TEST(Turning, TheReportKeepsTheTightestCountedTurnEachWayAndIsTheSameOnAPool) {
   EXPECT_FALSE(std::isinf(serial.left.radius_bl) && std::isinf(serial.right.radius_bl));
 }
 
-// The sandbox's first creature was bred with stage 1's steering term (docs/stage1.md,
-// Steering) and a brain can turn it both ways within 2.5 body lengths (`evoquarium turns`:
-// 2.01 / 2.37 BL); clapper, bred before the term with the same budget, turns 31 and 5.9.
-TEST(Turning, TheFeaturedSwimmerTurnsBothWaysWhereTheOneBredWithoutTheTermDoesNot) {
+// The sandbox's first creature turns quickly both ways at speed: skipper's rudder (docs/stage1.md,
+// A rudder) turns it at 42 deg/s each way at 1.2 BL/s (`evoquarium turns --samples 120`), as
+// quickly as swift, the fast follower's body (55-61). sculler, bred with the steering term but
+// no rudder, turns as tightly as 2.5 BL but no quicker than 20 deg/s; clapper, bred without the
+// term, hardly turns one way (31 and 5.9 BL).
+TEST(Turning, TheFeaturedSwimmerTurnsQuicklyBothWaysWhereTheClappersWithoutARudderDoNot) {
   auto report = [](const char* name) {
     const Creature c = load_creature(std::string(EVQ_SOURCE_DIR) + "/assets/creatures/" + name + ".creature.json");
     ThreadPool pool(2);
     return measure_turning(expand(c.genome), creature_sim(c), 120, 1, &pool);
   };
-  const TurningReport sculler = report("sculler"), clapper = report("clapper");
+  const TurningReport skipper = report("skipper"), sculler = report("sculler"), clapper = report("clapper"),
+                      swift = report("swift");
+  EXPECT_GT(skipper.quickest_left.yaw_deg_per_s, 40.0);
+  EXPECT_LT(skipper.quickest_right.yaw_deg_per_s, -40.0);
+  EXPECT_GE(std::min(skipper.quickest_left.speed_bl_per_s, skipper.quickest_right.speed_bl_per_s), 1.0);
   EXPECT_LT(sculler.left.radius_bl, 2.5);
   EXPECT_LT(sculler.right.radius_bl, 2.5);
-  EXPECT_GT(std::max(clapper.left.radius_bl, clapper.right.radius_bl), 5.0);
-  // But slowly: its quickest turn each way is under 20 deg/s (`turns`: 16.2 / 17.6), where
-  // swift, the follower's body, turns at 55-61 deg/s. The quickest is never slower, and never
-  // tighter, than the tightest of the same side.
-  const TurningReport swift = report("swift");
   EXPECT_LT(std::max(std::fabs(sculler.quickest_left.yaw_deg_per_s), std::fabs(sculler.quickest_right.yaw_deg_per_s)),
             20.0);
+  EXPECT_GT(std::max(clapper.left.radius_bl, clapper.right.radius_bl), 5.0);
   EXPECT_GT(std::min(swift.quickest_left.yaw_deg_per_s, -swift.quickest_right.yaw_deg_per_s), 40.0);
-  for (const TurningReport* r : {&sculler, &swift, &clapper}) {
+  // The quickest is never slower, and never tighter, than the tightest of the same side.
+  for (const TurningReport* r : {&skipper, &sculler, &swift, &clapper}) {
     EXPECT_GE(std::fabs(r->quickest_left.yaw_deg_per_s), std::fabs(r->left.yaw_deg_per_s));
     EXPECT_GE(std::fabs(r->quickest_right.yaw_deg_per_s), std::fabs(r->right.yaw_deg_per_s));
     EXPECT_GE(r->quickest_left.radius_bl, r->left.radius_bl);

@@ -16,7 +16,7 @@
 namespace evo {
 namespace {
 
-Creature sculler() { return load_creature(std::string(EVQ_SOURCE_DIR) + "/assets/creatures/sculler.creature.json"); }
+Creature skipper() { return load_creature(std::string(EVQ_SOURCE_DIR) + "/assets/creatures/skipper.creature.json"); }
 
 SwimReport swim_at(const Creature& c, double dt) {
   SimConfig sim = creature_sim(c);
@@ -24,12 +24,11 @@ SwimReport swim_at(const Creature& c, double dt) {
   return measure_swim(expand(c.genome), kSpeedReportSeconds, sim);
 }
 
-// Bred with `evolve --population 300 --generations 140 --steps 1500 --phase-offsets --fitness
-// body-lengths --max-cost-of-transport 0.26 --steer-radius 2 --steer-speed 1 --steer-samples 8
-// --seed 2`: 1.522 BL/s and 1.524 at dt 0.00125, cost of transport 0.283 and 0.269, roll 0.002°
-// and 0.44°, sideways 0.0000 m of 14.0 at both steps.
+// Bred on from clapper with a rudder (docs/stage1.md, A rudder): 1.570 BL/s and 1.566 at dt
+// 0.00125, cost of transport 0.294 and 0.274, roll 0.26° and 0.34°, sideways 0.0000 m of 13.7
+// at both steps.
 TEST(FeaturedSwimmer, SwimsOverOneAndAHalfBodyLengthsASecondForUnderAThirdOfItsWeight) {
-  const Creature c = sculler();
+  const Creature c = skipper();
   const SwimReport coarse = swim_at(c, 0.01), fine = swim_at(c, 0.00125);
   for (const SwimReport* r : {&coarse, &fine}) {
     ASSERT_FALSE(r->blew_up);
@@ -46,7 +45,7 @@ TEST(FeaturedSwimmer, SwimsOverOneAndAHalfBodyLengthsASecondForUnderAThirdOfItsW
 // "The torso" is the part closest to the centre of mass on average; none of the parts rolls
 // more than the aim, whichever is taken.
 TEST(FeaturedSwimmer, NoPartRollsMoreThanTwentyDegrees) {
-  const Creature c = sculler();
+  const Creature c = skipper();
   const BodyPlan plan = expand(c.genome);
   const SimConfig sim = creature_sim(c);
   Swimmer swimmer(plan, sim);
