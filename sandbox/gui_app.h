@@ -88,8 +88,8 @@ struct Pending {
 // The bundled creatures the sandbox opens on (assets/creatures/<name>.creature.json): an
 // honest swimmer (over 1.5 BL/s at any step, cost of transport under 0.3, no roll, no drift;
 // README, Bundled creatures), and with --demo the best path follower.
-inline constexpr const char* kFeaturedSwimmer = "sculler";
-inline constexpr const char* kFeaturedFollower = "swift-follow";
+inline constexpr const char* kFeaturedSwimmer = "skipper";
+inline constexpr const char* kFeaturedFollower = "skipper-follow";
 
 // The Evolution panel's first settings: the engine's (the paper's sizes scaled to a first
 // look), with the phase genes and the fitness in body lengths on. Measured with the command

@@ -92,27 +92,45 @@ TEST(RunCourse, IsEachPathRunAsFollowRunsItWhateverTheThreadCount) {
   EXPECT_DOUBLE_EQ(one[3].run.path_length, test::preset("straight").length());
 }
 
-// The bundled follower on the whole benchmark, as `evoquarium course --creature
-// assets/creatures/swift-follow.creature.json --presets` runs it (docs/training.md, Restarts
-// and a second brain: no heading failure of 63, every path to its end, mean distance median
-// 0.31 BL and worst 0.59, 1.11 BL/s along the paths). The brain before it (now its "target"
-// brain) failed 2 of the 63 and reached 74 % of the tight slalom; the one before the preview
-// input failed 17.
-TEST(RunCourse, TheBundledFollowerTakesEveryPathItNeverSawToItsEndAtOverABodyLengthASecond) {
-  const Creature c = load_creature(test::asset("creatures/swift-follow.creature.json"));
+// A bundled follower's path brain on the whole benchmark: 50 generated paths and every preset,
+// as `evoquarium course --creature assets/creatures/NAME.creature.json --presets` runs it.
+CourseSummary bundled_follower_on_the_course(const char* name) {
+  const Creature c = load_creature(test::asset(std::string("creatures/") + name + ".creature.json"));
   const BodyPlan plan = expand(c.genome);
   FollowParams params;
   params.sim = creature_sim(c);
-  ASSERT_EQ(c.brains.at(0).name, "follow");  // paths; "target" is for points (targets_test)
-  const Network net = network_from_record(c.brains.at(0), plan.dof(), "swift-follow", 0);
+  EXPECT_EQ(c.brains.at(0).name, "follow");  // paths; "target" is for points (targets_test)
+  const Network net = network_from_record(c.brains.at(0), plan.dof(), name, 0);
   EXPECT_EQ(net.shape().layout, BrainLayout::Preview);
   std::vector<CoursePath> paths = generated_course(50);
-  for (const char* name : {"circle", "figure-eight", "hairpin", "heart", "lane-change", "s-curve", "slalom-tight",
-                           "spiral", "square", "straight", "train-turns", "train-wave", "zigzag"})
-    paths.push_back({name, test::preset(name), 0});
+  for (const char* preset : {"circle", "figure-eight", "hairpin", "heart", "lane-change", "s-curve", "slalom-tight",
+                             "spiral", "square", "straight", "train-turns", "train-wave", "zigzag"})
+    paths.push_back({preset, test::preset(preset), 0});
   CourseOptions o;
   o.threads = 2;
-  const CourseSummary s = summarise_course(run_course(plan, params, &net, paths, o));
+  return summarise_course(run_course(plan, params, &net, paths, o));
+}
+
+// The sandbox's follower, on the efficient body (docs/training.md, An efficient body that
+// steers: 4 heading failures of 63, mean distance median 0.26 BL and worst 0.68, 1.34 BL/s
+// along the paths, 85 % of its straight speed; every preset to its end within 0.38 BL).
+TEST(RunCourse, TheFeaturedFollowerKeepsCloseAtThreeQuartersOfItsStraightSpeed) {
+  const CourseSummary s = bundled_follower_on_the_course("skipper-follow");
+  EXPECT_EQ(s.paths, 63);
+  EXPECT_LE(s.heading_failures, 4);
+  EXPECT_EQ(s.blow_ups, 0);
+  EXPECT_LT(s.median_distance_bl, 0.3);  // 0.26
+  EXPECT_LT(s.worst_distance_bl, 0.72);  // 0.68
+  EXPECT_EQ(s.median_progress, 1.0);
+  EXPECT_GT(s.median_speed_bl_per_s, 1.3);  // 1.34; straight 1.57
+}
+
+// swift-follow (docs/training.md, Restarts and a second brain: no heading failure of 63, every
+// path to its end, mean distance median 0.31 BL and worst 0.59, 1.11 BL/s along the paths).
+// The brain before it (now its "target" brain) failed 2 of the 63 and reached 74 % of the
+// tight slalom; the one before the preview input failed 17.
+TEST(RunCourse, TheFastFollowerTakesEveryPathItNeverSawToItsEndAtOverABodyLengthASecond) {
+  const CourseSummary s = bundled_follower_on_the_course("swift-follow");
   EXPECT_EQ(s.paths, 63);
   EXPECT_EQ(s.heading_failures, 0);
   EXPECT_EQ(s.blow_ups, 0);

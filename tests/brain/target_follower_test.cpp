@@ -99,25 +99,27 @@ TEST(TargetJumps, AreDeterministicAndMeasureEachJump) {
   EXPECT_EQ(near.reach_seconds[0], d.params.sim.dt);
 }
 
-// The test on the bundled follower's brain for points: a target jumping to a new point
+// The test on the bundled followers' brains for points: a target jumping to a new point
 // 5 BL away every 10 s, reached within 1 BL at least 9 times in 10, anywhere around it and on
-// its level (`evoquarium targets --creature assets/creatures/swift-follow.creature.json
-// [--horizontal]`: 10 of 10 both ways; its path brain 4-7).
-TEST(TargetJumps, TheBundledFollowersTargetBrainReachesNineJumpingTargetsInTen) {
-  const Creature c = load_creature(test::asset("creatures/swift-follow.creature.json"));
-  const BodyPlan plan = expand(c.genome);
-  const int b = find_brain(c, kTargetBrainName);
-  ASSERT_GE(b, 0);
-  const Network net = network_from_record(c.brains[size_t(b)], plan.dof(), "swift-follow", b);
-  FollowParams params;
-  params.sim = creature_sim(c);
-  const CreatureProbe probe = probe_creature(plan, params.sim);
-  for (bool horizontal : {false, true}) {
-    TargetJumpOptions o;
-    o.horizontal = horizontal;
-    const TargetJumpResult r = run_target_jumps(plan, probe, &net, params, o);
-    EXPECT_FALSE(r.blew_up);
-    EXPECT_GE(r.reached, 9) << (horizontal ? "horizontal" : "anywhere");
+// its level (`evoquarium targets --creature assets/creatures/NAME.creature.json [--horizontal]`:
+// skipper-follow and swift-follow 10 of 10 both ways; their path brains 7).
+TEST(TargetJumps, TheBundledFollowersTargetBrainsReachNineJumpingTargetsInTen) {
+  for (const char* name : {"skipper-follow", "swift-follow"}) {
+    const Creature c = load_creature(test::asset(std::string("creatures/") + name + ".creature.json"));
+    const BodyPlan plan = expand(c.genome);
+    const int b = find_brain(c, kTargetBrainName);
+    ASSERT_GE(b, 0) << name;
+    const Network net = network_from_record(c.brains[size_t(b)], plan.dof(), name, b);
+    FollowParams params;
+    params.sim = creature_sim(c);
+    const CreatureProbe probe = probe_creature(plan, params.sim);
+    for (bool horizontal : {false, true}) {
+      TargetJumpOptions o;
+      o.horizontal = horizontal;
+      const TargetJumpResult r = run_target_jumps(plan, probe, &net, params, o);
+      EXPECT_FALSE(r.blew_up) << name;
+      EXPECT_GE(r.reached, 9) << name << (horizontal ? " horizontal" : " anywhere");
+    }
   }
 }
 
