@@ -50,24 +50,13 @@ struct EvolveOptions {
   double mpi_timeout = kDefaultMpiTimeout;
 };
 
-// The founders of a run bred on from creature files: each must have been bred in the run's
-// physics and water and share its phase-offset switch, or generation 0 would mix worlds.
+// The founders of a run bred on from creature files (evolve/evolution.h founder_mismatch).
 std::vector<Genome> load_founders(const std::vector<std::string>& files, const EvolutionSettings& s) {
   std::vector<Genome> founders;
   for (const std::string& file : files) {
     const Creature c = load_creature(file);
-    if (c.physics != s.trial.sim.physics)
-      throw InputError(input_message(
-          file, "physics",
-          std::string(physics_name(c.physics)) + ", the run breeds in " + physics_name(s.trial.sim.physics)));
-    if (c.drag != s.trial.sim.drag_model)
-      throw InputError(input_message(file, "drag",
-                                     std::string(drag_model_name(c.drag)) + ", the run's water is " +
-                                         drag_model_name(s.trial.sim.drag_model) + " (--drag)"));
-    if (c.genome.phase_offsets != s.phase_offsets)
-      throw InputError(
-          input_message(file, "genome.phase_offsets",
-                        c.genome.phase_offsets ? "true: give --phase-offsets" : "false: leave out --phase-offsets"));
+    const std::string problem = founder_mismatch(c, s);
+    if (!problem.empty()) throw InputError(input_message(file, "", problem + " (--from)"));
     founders.push_back(c.genome);
   }
   return founders;

@@ -180,7 +180,8 @@ struct App {
   // checkpoint there after every generation (nothing is lost when the sandbox closes);
   // Continue reads the folder named here.
   char run_dir[512] = "";
-  int stage = 1;  // which stage the Evolution panel shows and runs
+  int stage = 1;          // which stage the Evolution panel shows and runs
+  bool breed_on = false;  // Start breeds on from the creature on stage (evolve --from), not random genomes
 
   // The generation in the tank (gui_tank_generation.cpp): while a stage-1 run's creature is
   // on stage, the best tank_count of the generation shown swim together in lanes.

@@ -245,6 +245,14 @@ void stage1(App& app) {
         "Fitness in body lengths instead of metres: rewards speed for the size\n"
         "(the BL/s shown), not big bodies. Off is the paper's fitness.\n"
         "On by default (see phase genes).");
+  ImGui::Checkbox("from the stage", &app.breed_on);
+  probe("Evolution/from the stage");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "Breed on from the creature on stage (evoquarium evolve --from): generation 0\n"
+        "holds it and mutants of it instead of random genomes, so evolution starts\n"
+        "where that creature is. It must share the run's water and phase genes.\n"
+        "skipper was bred on this way from clapper with a rudder (docs/stage1.md).");
   ImGui::PopItemWidth();
   ImGui::EndDisabled();
   // The engine's bounds (evolve/settings_fields.h): nothing it accepts is rewritten here.
@@ -255,13 +263,27 @@ void stage1(App& app) {
   run_buttons(
       status, problem.empty(), "Start",
       [&] {
+        EvolutionState st = start_evolution(s);
+        std::string from;
+        if (app.breed_on) {
+          const std::string problem = app.has_creature ? founder_mismatch(app.creature, s) : "no creature on stage";
+          if (!problem.empty()) {
+            app.say("cannot breed on from " + (app.has_creature ? app.creature.name : std::string("the stage")) + ": " +
+                        problem,
+                    true);
+            return;
+          }
+          st.founders = {app.creature.genome};
+          from = ", bred on from " + app.creature.name;
+        }
         std::string not_saved;
         const std::string dir = new_run_folder(app, "evolution", &not_saved);
         if (!dir.empty()) std::snprintf(app.run_dir, sizeof app.run_dir, "%s", dir.c_str());
-        launch_run(app, start_evolution(s), dir);
+        launch_run(app, std::move(st), dir);
         const std::string what = "evolution started: population " + std::to_string(s.population) + ", " +
                                  std::to_string(s.generations) + " generations, seed " + std::to_string(s.seed) + ", " +
-                                 drag_model_name(s.trial.sim.drag_model) + " water" + fitness_terms_text(s.trial);
+                                 drag_model_name(s.trial.sim.drag_model) + " water" + fitness_terms_text(s.trial) +
+                                 from;
         if (not_saved.empty()) app.say(what + ", saved to " + dir);
         else app.say(what + "; not saved: " + not_saved, true);
       },

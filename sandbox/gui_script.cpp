@@ -422,6 +422,7 @@ void Script::inject(App& app, ImGuiIO& io) {
       else if (k == "ui_refresh_ms") app.ui_refresh_ms = std::max(v, 0);
       else if (k == "adaptive_resolution") adapt_resolution(app, v != 0);
       else if (k == "ui_check") app.ui_check = v != 0;  // every partial update against a whole drawing
+      else if (k == "breed_on") app.breed_on = v != 0;  // the Evolution panel's "from the stage"
       else throw std::invalid_argument("unknown setting " + k);
       next();
     } else if (s.op == "say") {

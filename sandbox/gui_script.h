@@ -31,7 +31,7 @@
 //                                  water NAME; run_dir DIR and train_dir DIR, the folders
 //                                  stage 1's and stage 2's Continue read;
 //                                  max_cost_of_transport C, the Evolution panel's cost
-//                                  budget (0: off)
+//                                  budget (0: off); breed_on 1 ticks "from the stage"
 //   hover_tank RANK                the pointer on the tank creature of that rank (1 = best)
 //   click_tank RANK                hover, press, release on it: the tank's picking selects it
 //   measure_frames N               wait N frames, then print their median and p99 frame time

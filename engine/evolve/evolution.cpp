@@ -49,6 +49,19 @@ EvolutionState start_evolution(const EvolutionSettings& s) {
   return st;
 }
 
+std::string founder_mismatch(const Creature& c, const EvolutionSettings& s) {
+  if (c.physics != s.trial.sim.physics)
+    return std::string("physics: ") + physics_name(c.physics) + ", the run breeds in " +
+           physics_name(s.trial.sim.physics);
+  if (c.drag != s.trial.sim.drag_model)
+    return std::string("drag: ") + drag_model_name(c.drag) + ", the run's water is " +
+           drag_model_name(s.trial.sim.drag_model);
+  if (c.genome.phase_offsets != s.phase_offsets)
+    return std::string("genome.phase_offsets: ") + (c.genome.phase_offsets ? "true, the run evolves without phase genes"
+                                                                           : "false, the run evolves phase genes");
+  return "";
+}
+
 GenerationStats population_stats(const std::vector<Individual>& pop, int generation) {
   GenerationStats g;
   g.generation = generation;

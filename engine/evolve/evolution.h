@@ -6,12 +6,14 @@
 // continues exactly as if unbroken.
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "evolve/evaluator.h"
 #include "evolve/population.h"
 #include "evolve/selection.h"
 #include "evolve/swim_fitness.h"
+#include "genome/creature.h"
 
 namespace evo {
 
@@ -63,6 +65,11 @@ struct EvolutionState {
 double cutoff_threshold(const std::vector<Individual>& previous, double ratio);
 
 EvolutionState start_evolution(const EvolutionSettings& s);
+
+// Why a creature cannot found a run of `s` (EvolutionState::founders), as "FIELD: problem"
+// ("physics: servo, the run breeds in muscle"), or "": it must have been bred in the run's
+// physics and water and share its phase-offset switch, or generation 0 would mix worlds.
+std::string founder_mismatch(const Creature& c, const EvolutionSettings& s);
 
 // Thrown from an evaluation progress callback to abandon the generation under way; the state
 // is left at the last completed generation.

@@ -336,6 +336,35 @@ TEST(Gui, TheSteeringTermSetInTheEvolutionPanelIsTheRunsFitness) {
   EXPECT_EQ(evo::population_hash(unbroken.population), evo::population_hash(st.population));
 }
 
+// "from the stage": the run's generation 0 holds the creature on stage and its mutants, as
+// `evolve --from` would; a servo-era creature is refused (the script's expects).
+TEST(Gui, StartFromTheStageBreedsOnFromTheCreatureOnStage) {
+  const evo::test::ScratchDir scratch("gui_breed_on");
+  const fs::path& dir = scratch.path();
+  const std::string script = std::string(EVQ_SOURCE_DIR) + "/tests/render/breed_on.script";
+  const CommandResult r = run_in_window(std::string("cd ") + EVQ_SOURCE_DIR + " && EVQ_RENDER_SCALE=0.25 " +
+                                        under_xvfb("--script " + script + " --out-dir " + dir.string()));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find(", bred on from skipper, saved to "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("cannot breed on from darter: physics: servo, the run breeds in muscle"), std::string::npos)
+      << r.out;
+  const evo::EvolutionState st = evo::load_checkpoint((dir / "evolution-001" / "checkpoint.json").string());
+  ASSERT_EQ(st.population.size(), 6u);
+  const evo::Creature skipper =
+      evo::load_creature(std::string(EVQ_SOURCE_DIR) + "/assets/creatures/skipper.creature.json");
+  evo::Creature founder = skipper;
+  int founders = 0;
+  for (const evo::Individual& ind : st.population) founders += ind.origin == evo::Origin::Founder;
+  EXPECT_EQ(founders, 6);
+  // One of them is the creature itself, unchanged.
+  bool holds_it = false;
+  for (const evo::Individual& ind : st.population) {
+    founder.genome = ind.genome;
+    holds_it = holds_it || evo::creature_to_json_text(founder) == evo::creature_to_json_text(skipper);
+  }
+  EXPECT_TRUE(holds_it);
+}
+
 TEST(Gui, TheFastRecipeChosenInTheTrainingPanelTrainsWhatTrainRecipeFastTrains) {
   const evo::test::ScratchDir scratch("gui_recipe");
   const fs::path& dir = scratch.path();
