@@ -274,7 +274,7 @@ Command add_train(CLI::App& root) {
       "--resume continues from it exactly). By default (--recipe paths) every generation trains on\n"
       "new generated paths (turns to 1 body length, corners to 120 degrees, hairpins, 3D) with a bend\n"
       "output per motor and speed discounted by distance (k4): beyond the paper, see docs/training.md.\n"
-      "--recipe fast is for bodies of 2 BL/s and more; --recipe paper --path FILE is the paper's form.\n"
+      "--recipe fast is for bodies of 1.5 BL/s and more; --recipe paper --path FILE is the paper's form.\n"
       "The defaults below are the paths recipe's; an option given changes the chosen recipe.");
   app->add_option("--creature", o->creature, "Stage-1 creature file (.creature.json)")->required();
   // Not settings: --path and --recipe say where the paths and the settings come from.

@@ -30,7 +30,7 @@ const char* recipe_summary(TrainRecipe r) {
     case TrainRecipe::Paths:
       return "new generated paths every generation, a bend output per motor, speed discounted by distance";
     case TrainRecipe::Fast:
-      return "for bodies of 2 BL/s and more: sees corners 2 BL ahead, fitness relative to its own speed, a pace "
+      return "for bodies of 1.5 BL/s and more: sees corners 2 BL ahead, fitness relative to its own speed, a pace "
              "line, 100 generations";
     case TrainRecipe::Paper: return "Shim & Kim's form: the one path given, the paper's outputs and fitness";
   }

@@ -25,10 +25,12 @@ std::string recipe_choices();               // "paths", "fast" or "paper" (quote
 const char* recipe_summary(TrainRecipe r);  // one line, for --help and the panel's tooltip
 
 // From this straight speed (BL/s, as `evoquarium swim` measures it) on, the fast recipe suits a
-// body better than paths (docs/training.md, Fast bodies): swift (2.40 BL/s) trains into a
-// follower only with it (with paths its brains stay at the start: progress median 0.10), the
-// darter (0.32) keeps closer to the path with paths.
-inline constexpr double kFastRecipeBlPerS = 2.0;
+// body better than paths (docs/training.md, Fast bodies and An efficient body that steers):
+// swift (2.40 BL/s) trains into a follower only with it (with paths its brains stay at the
+// start: progress median 0.10); skipper (1.57) with paths fails 12 of the course's 63 paths at
+// 24 % of its straight speed, with fast (seed 1) none at 77 %; the darter (0.32) and paddler
+// (0.47) keep closer to the path with paths.
+inline constexpr double kFastRecipeBlPerS = 1.5;
 
 // The recipe that would suit a body swimming `straight_bl_per_s` better than `chosen`, if one
 // does: fast in place of paths from kFastRecipeBlPerS on. A hint for the user, never applied

@@ -92,9 +92,9 @@ TEST(TrainRecipe, ABrainRecordsThePathOrTheCurriculumItWasTrainedOn) {
   EXPECT_EQ(evo::trained_on_text(evo::recipe_settings(TrainRecipe::Paper), "circle"), "circle");
 }
 
-// The hint: paths on a body as fast as swift (2.40 BL/s by `swim`) suggests the fast recipe;
-// the darter (0.32) and every other choice get none.
-TEST(TrainRecipe, ABodyOfTwoBodyLengthsASecondOnThePathsRecipeIsPointedToTheFastOne) {
+// The hint: paths on a body as fast as swift (2.40 BL/s by `swim`) or skipper (1.57) suggests the
+// fast recipe; the darter (0.32) and every other choice get none.
+TEST(TrainRecipe, ABodyOfOneAndAHalfBodyLengthsASecondOnThePathsRecipeIsPointedToTheFastOne) {
   const auto speed = [](const evo::Creature& c) {
     return evo::measure_swim(evo::expand(c.genome), evo::kSpeedReportSeconds, evo::creature_sim(c)).speed_bl_per_s;
   };
@@ -105,7 +105,8 @@ TEST(TrainRecipe, ABodyOfTwoBodyLengthsASecondOnThePathsRecipeIsPointedToTheFast
   EXPECT_EQ(evo::better_recipe(TrainRecipe::Paths, swift), TrainRecipe::Fast);
   EXPECT_EQ(evo::better_recipe(TrainRecipe::Paths, evo::kFastRecipeBlPerS), TrainRecipe::Fast);
   EXPECT_EQ(evo::better_recipe(TrainRecipe::Paths, darter), std::nullopt);
-  EXPECT_EQ(evo::better_recipe(TrainRecipe::Paths, 1.99), std::nullopt);
+  EXPECT_EQ(evo::better_recipe(TrainRecipe::Paths, 1.49), std::nullopt);
+  EXPECT_EQ(evo::better_recipe(TrainRecipe::Paths, 1.57), TrainRecipe::Fast);  // skipper
   EXPECT_EQ(evo::better_recipe(TrainRecipe::Fast, swift), std::nullopt);
   EXPECT_EQ(evo::better_recipe(TrainRecipe::Paper, swift), std::nullopt);
 }
