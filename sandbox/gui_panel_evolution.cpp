@@ -424,7 +424,7 @@ void stage2(App& app) {
 
 void evolution_panel(App& app) {
   ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(380, 400), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(380, 430), ImGuiCond_FirstUseEver);
   if (!ImGui::Begin("Evolution")) {
     ImGui::End();
     return;

@@ -72,8 +72,8 @@ void save_kept(App& app) {
 }  // namespace
 
 void population_panel(App& app) {
-  ImGui::SetNextWindowPos(ImVec2(10, 420), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(380, 290), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowPos(ImVec2(10, 450), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(380, 260), ImGuiCond_FirstUseEver);
   if (!ImGui::Begin("Population")) {
     ImGui::End();
     return;
