@@ -93,9 +93,9 @@ inline constexpr const char* kFeaturedFollower = "skipper-follow";
 
 // The Evolution panel's first settings: the engine's (the paper's sizes scaled to a first
 // look), with the phase genes and the fitness in body lengths on. Measured with the command
-// line at the same size (evolve --population 60 --generations 40 --steps 600, seeds 1-3, 11-22 s
-// of evolution each on this 2-core machine, reactive water): 3.58 / 2.30 / 1.71 BL/s with both,
-// 2.17 / 1.84 / 2.06 with neither (the paper's). In the drag-only water before it: 0.24 / 0.60 /
+// line at the same size (evolve --population 60 --generations 40 --steps 600, seeds 1-3, 4-8 s
+// each at --threads 2 on this 2-core machine, reactive water): 2.36 / 2.04 / 1.95 BL/s with both,
+// 1.86 / 1.10 / 1.05 with neither (the paper's). In the drag-only water before it: 0.24 / 0.60 /
 // 0.44 with both, 0.23 / 0.15 / 0.20 with neither.
 inline EvolutionSettings sandbox_evolution_defaults() {
   EvolutionSettings s;

@@ -109,7 +109,7 @@ void cost_budget_field(EvolutionSettings& s) {
       "multiplied by min(1, C / CoT), CoT = muscle work / (weight x distance), so\n"
       "the fastest gait within the budget wins. Measured: at the first run's\n"
       "60 x 40 x 600, C = 0.3 bred 0.87 / 0.52 / 2.21 BL/s with seeds 1-3, against\n"
-      "3.58 / 2.30 / 1.71 without, so the first run keeps none; at the paper's\n"
+      "2.36 / 2.04 / 1.95 without, so the first run keeps none; at the paper's\n"
       "300 x 100 x 1500, C = 0.26 bred the bundled clapper (1.89 BL/s at CoT 0.27).");
 }
 
@@ -235,7 +235,7 @@ void stage1(App& app) {
         "Per-motor phase offsets (paper section 9) and a wave gene that delays each\n"
         "further copy of a recursive node, so tails can carry a travelling wave.\n"
         "Off is paper-faithful: every joint in step. On by default: a first run\n"
-        "(60 x 40 x 600, 11-22 s) breeds a median 2.3 BL/s with both boxes ticked, 2.1 with\n"
+        "(60 x 40 x 600, 4-8 s) breeds a median 2.0 BL/s with both boxes ticked, 1.1 with\n"
         "neither, in the reactive water.");
   water_combo(&s.trial.sim.drag_model);
   ImGui::SameLine();
