@@ -201,7 +201,7 @@ Command add_evolve(CLI::App& root) {
   app->add_option("--from", o->from,
                   "Breed on from creature files instead of random genomes: generation 0 holds each file's\n"
                   "genome unchanged and mutants of them in the other slots (docs/stage1.md, Breeding on).\n"
-                  "Each must share the run's water and --phase-offsets; not with --resume")
+                  "Each must share the run's physics, water and --phase-offsets; not with --resume")
       ->expected(1, -1);
   app->add_option("--out", o->out, "Output directory")->required();
   app->add_flag("--resume", o->resume, "Continue the run saved in DIR/checkpoint.json");

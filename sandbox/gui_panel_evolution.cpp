@@ -266,10 +266,10 @@ void stage1(App& app) {
         EvolutionState st = start_evolution(s);
         std::string from;
         if (app.breed_on) {
-          const std::string problem = app.has_creature ? founder_mismatch(app.creature, s) : "no creature on stage";
-          if (!problem.empty()) {
+          const std::string refusal = app.has_creature ? founder_mismatch(app.creature, s) : "no creature on stage";
+          if (!refusal.empty()) {
             app.say("cannot breed on from " + (app.has_creature ? app.creature.name : std::string("the stage")) + ": " +
-                        problem,
+                        refusal,
                     true);
             return;
           }

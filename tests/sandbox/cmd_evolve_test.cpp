@@ -185,9 +185,9 @@ TEST(EvolveCommand, BadInputGivesOneLineAndNonZeroExit) {
   EXPECT_NE(r.out.find("settings.population"), std::string::npos) << r.out;
 }
 
-// Breeding on from a creature: generation 0 holds the file's genome, so the run's best is at
-// least as fit as the founder and the founder is in the population; a founder from another
-// world, or --from with --resume, is a one-line refusal naming the file and the field.
+// Breeding on from a creature: generation 0 holds the file's genome once, unchanged, and its
+// mutants in the other slots; one thread gives the run two do; a founder from another world, or
+// --from with --resume, is a one-line refusal naming the file and the field.
 TEST(EvolveCommand, BreedsOnFromACreatureFileAndRefusesOneFromAnotherWorld) {
   if (!std::filesystem::exists(EVQ_BINARY)) GTEST_SKIP() << "evoquarium not built";
   const evo::test::ScratchDir d("cmd_evolve");
