@@ -186,8 +186,8 @@ TEST(EvolveCommand, BadInputGivesOneLineAndNonZeroExit) {
 }
 
 // Breeding on from a creature: generation 0 holds the file's genome once, unchanged, and its
-// mutants in the other slots; one thread gives the run two do; a founder from another world, or
-// --from with --resume, is a one-line refusal naming the file and the field.
+// mutants in the other slots; one thread gives the run that two threads give; a founder from
+// another world, or --from with --resume, is a one-line refusal naming the file and the field.
 TEST(EvolveCommand, BreedsOnFromACreatureFileAndRefusesOneFromAnotherWorld) {
   if (!std::filesystem::exists(EVQ_BINARY)) GTEST_SKIP() << "evoquarium not built";
   const evo::test::ScratchDir d("cmd_evolve");
