@@ -49,6 +49,13 @@ PathFollower::PathFollower(const FollowCourse& course, const Network* brain, con
                swimmer_.centre_of_mass(), swimmer_.centre_of_mass_velocity()) {
   outputs_.assign(size_t(brain_ ? brain_->shape().outputs() : 2 * course_.dof + 1), 0.0);
   targets_.assign(size_t(course_.dof), 0.0);
+  rudder_.assign(size_t(course_.dof), 0);
+  if (brain_ && brain_->shape().holds_rudders()) {
+    size_t k = 0;
+    for (size_t i = 1; i < course_.plan.parts.size(); ++i)
+      for (int d = 0; d < dof_count(course_.plan.parts[i].joint); ++d, ++k)
+        rudder_[k] = is_flat(course_.plan.parts[i].motor[size_t(d)].curve);
+  }
   command_ = neutral_command(course_.dof, base_period_);
   start_cycle();
 }
@@ -81,10 +88,17 @@ void PathFollower::compute_motor_targets() {
   const BodyPlan& plan = swimmer_.plan();
   const double tau = std::clamp((swimmer_.time() - cycle_start_) / command_.period, 0.0, 1.0);
   const double rate = 2.0 * kPi / command_.period;
+  const bool any_rudder = std::find(rudder_.begin(), rudder_.end(), 1) != rudder_.end();
+  const std::vector<double> angles = any_rudder ? swimmer_.joint_angles() : std::vector<double>{};
   size_t k = 0;
   for (size_t i = 1; i < plan.parts.size(); ++i) {
     const PartPlan& p = plan.parts[i];
     for (int d = 0; d < dof_count(p.joint); ++d, ++k) {
+      if (rudder_[k]) {  // network.h, layout rudder: a servo to the angle b · r
+        const double lag = command_.period / kRudderLagCycles;
+        targets_[k] = (p.range[size_t(d)] * command_.bend[k] - angles[k]) / lag;
+        continue;
+      }
       const double phase = plan.phase_offsets ? p.motor[size_t(d)].phase : 0.0;
       const double warp = command_.warp[k];
       const double u = controller_value(p.motor[size_t(d)].curve, time_warp(tau, warp) + phase);

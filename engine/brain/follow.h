@@ -115,6 +115,7 @@ class PathFollower {
   std::vector<double> outputs_;
   std::vector<double> targets_;
   std::vector<double> inputs_;
+  std::vector<char> rudder_;  // per DOF: its bend sets the angle (layout rudder, brain/network.h)
   PathTracker tracker_;
   std::optional<glm::dvec3> steer_point_;
 };

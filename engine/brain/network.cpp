@@ -15,6 +15,7 @@ const char* layout_name(BrainLayout l) {
   switch (l) {
     case BrainLayout::Bend: return "bend";
     case BrainLayout::Preview: return "preview";
+    case BrainLayout::Rudder: return "rudder";
     case BrainLayout::Paper: break;
   }
   return "paper";

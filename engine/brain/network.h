@@ -30,6 +30,13 @@
 //   swift-follow's 16 heading failures on the course's generated paths came just after a
 //   corner of 88-117 degrees (docs/training.md, Seeing the corner coming). Steering to a point
 //   (brain/target_follower.h), P is that point.
+// Layout "rudder" (BrainLayout::Rudder), a further deviation: the preview layout, but on a
+//   rudder, a DOF whose stage-1 controller is flat (every point 0, so the gait never moves
+//   it), the bend output sets the joint's angle instead of pushing its velocity: the motor
+//   is driven towards b · r at (b · r - θ) / (D / kRudderLagCycles). With the push a flat
+//   joint integrates the bend and a rudder sits at one stop or the other, a bang-bang steering
+//   that weaves about a straight (docs/training.md, A rudder that holds its angle). Joints
+//   the gait drives keep the push, which on swift was measured better than an angle.
 // Every output's zero means "as stage 1" (s = 1, no warp, the creature's own period D0), so
 // an all-zero chromosome swims exactly the stage-1 gait and training starts from it.
 //
@@ -56,22 +63,27 @@ inline constexpr double kMaxCyclePeriod = 1.2;    // s, Table 1
 double bipolar_sigmoid(double x);
 
 // Which outputs a brain has. The paper's is what every brain without a "layout" field has.
-enum class BrainLayout { Paper = 0, Bend = 1, Preview = 2 };
-inline constexpr BrainLayout kBrainLayouts[] = {BrainLayout::Paper, BrainLayout::Bend, BrainLayout::Preview};
-const char* layout_name(BrainLayout l);  // "paper", "bend", "preview"
+enum class BrainLayout { Paper = 0, Bend = 1, Preview = 2, Rudder = 3 };
+inline constexpr BrainLayout kBrainLayouts[] = {BrainLayout::Paper, BrainLayout::Bend, BrainLayout::Preview,
+                                                BrainLayout::Rudder};
+const char* layout_name(BrainLayout l);  // "paper", "bend", "preview", "rudder"
 // "" (absent) and "paper" are Paper; false for an unknown name.
 bool layout_from_name(const std::string& name, BrainLayout* out);
-// The names, for messages: "paper", "bend" or "preview" (quoted).
+// The names, for messages: "paper", "bend", "preview" or "rudder" (quoted).
 std::string layout_choices();
 
 inline constexpr double kPreviewArcBl = 2.0;  // layout preview: P's arc beyond T, body lengths
+// Layout rudder: the servo's time constant is D / this, so a rudder reaches 86 % of a new
+// angle within a quarter cycle and holds it for the rest.
+inline constexpr double kRudderLagCycles = 8.0;
 
 struct NetworkShape {
   int dof = 1;     // N
   int hidden = 1;  // H
   BrainLayout layout = BrainLayout::Paper;
   bool bends() const { return layout != BrainLayout::Paper; }
-  bool previews() const { return layout == BrainLayout::Preview; }
+  bool previews() const { return layout == BrainLayout::Preview || layout == BrainLayout::Rudder; }
+  bool holds_rudders() const { return layout == BrainLayout::Rudder; }
   int outputs() const { return 2 * dof + 1 + (bends() ? dof : 0); }
   int inputs() const { return outputs() + 7 + (previews() ? 3 : 0); }
   size_t weight_count() const;        // H·I + O(H+1); paper: H(2N+8) + (2N+1)(H+1)

@@ -16,4 +16,9 @@ double controller_value(const ControllerCurve& c, double phase) {
   return 0.5 * (pn + pn1) + 0.5 * (pn - pn1) * std::cos((x - n) * 3.14159265358979323846);
 }
 
+bool is_flat(const ControllerCurve& c) {
+  const int n_points = std::clamp(c.count, kMinControlPoints, kMaxControlPoints);
+  return std::all_of(c.points.begin(), c.points.begin() + n_points, [](double p) { return p == 0.0; });
+}
+
 }  // namespace evo

@@ -21,6 +21,10 @@ struct ControllerCurve {
 // U at phase s = t/D (any real; wrapped into [0, 1)).
 double controller_value(const ControllerCurve& c, double phase);
 
+// Every point 0: U is 0 at every phase, the gait never moves the joint (a rudder, which only
+// a stage-2 brain swings: brain/network.h, layout rudder).
+bool is_flat(const ControllerCurve& c);
+
 // U at time t for period D.
 inline double controller_value(const ControllerCurve& c, double t, double period) {
   return controller_value(c, t / period);

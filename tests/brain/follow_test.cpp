@@ -5,6 +5,8 @@
 
 #include "brain/train_files.h"
 #include "brain_fixtures.h"
+#include "genome/expand.h"
+#include "sim/controller.h"
 
 namespace evo {
 namespace {
@@ -52,6 +54,56 @@ TEST(PathFollower, ABendOutputAddsAConstantPushToItsMotorsTarget) {
     }
   }
   EXPECT_GT(mean_angle_a - mean_angle_b, 0.2 * course.plan.parts[1].range[0]);
+}
+
+// skipper's rudder (docs/stage1.md, A rudder) has a flat controller: the gait never moves it.
+// With the only non-zero weight the bias of its bend output (b = σ(1) = 0.46), the rudder
+// layout holds the rudder at b · r while the preview layout's push, integrated on a joint
+// nothing else drives, carries it to its stop. The gait's joints get the same drive in both.
+TEST(PathFollower, ARudderBrainHoldsAFlatJointAtItsBendWhereAPushCarriesItToTheStop) {
+  const Creature skipper = load_creature(test::asset("creatures/skipper.creature.json"));
+  FollowParams params;
+  params.sim = creature_sim(skipper);
+  const FollowCourse course = make_course(expand(skipper.genome), test::preset("straight"), params.sim);
+  std::vector<int> flat;
+  double range = 0.0;
+  for (size_t i = 1, k = 0; i < course.plan.parts.size(); ++i)
+    for (int d = 0; d < dof_count(course.plan.parts[i].joint); ++d, ++k)
+      if (is_flat(course.plan.parts[i].motor[size_t(d)].curve)) {
+        flat.push_back(int(k));
+        range = course.plan.parts[i].range[size_t(d)];
+      }
+  ASSERT_EQ(flat.size(), 1u);
+  const size_t rudder = size_t(flat[0]);
+  const NetworkShape held{course.dof, 2, BrainLayout::Rudder}, pushed{course.dof, 2, BrainLayout::Preview};
+  ASSERT_EQ(held.weight_count(), pushed.weight_count());
+  std::vector<double> w(held.weight_count(), 0.0);
+  const size_t w2 = size_t(held.hidden * held.inputs());
+  const size_t bend = size_t(2 * course.dof + 1) + rudder;
+  w[w2 + bend * size_t(held.hidden + 1) + size_t(held.hidden)] = 1.0;  // the rudder bend's bias
+  const Network a(held, w), b(pushed, w);
+  PathFollower hold(course, &a, params), push(course, &b, params);
+  const double angle = bipolar_sigmoid(1.0) * range;
+  double mean_hold = 0.0, mean_push = 0.0, worst_hold = 0.0;
+  for (int i = 0; i < 300; ++i) {
+    ASSERT_TRUE(hold.step());
+    ASSERT_TRUE(push.step());
+    if (i == 0) {
+      for (size_t k = 0; k < size_t(course.dof); ++k) {
+        if (k == rudder) continue;
+        EXPECT_EQ(hold.motor_targets()[k], push.motor_targets()[k]) << k;
+      }
+    }
+    if (i >= 100) {
+      const double h = hold.swimmer().joint_angles()[rudder];
+      mean_hold += h / 200.0;
+      mean_push += push.swimmer().joint_angles()[rudder] / 200.0;
+      worst_hold = std::max(worst_hold, std::abs(h - angle));
+    }
+  }
+  EXPECT_NEAR(mean_hold, angle, 0.05 * range);
+  EXPECT_LT(worst_hold, 0.15 * range);
+  EXPECT_GT(mean_push, 0.9 * range);
 }
 
 // The preview layout feeds, after T - c, the point kPreviewArcBl further along the path than T,

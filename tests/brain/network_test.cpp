@@ -119,7 +119,7 @@ TEST(Network, LayoutNamesAndTheRecordsLayoutField) {
   r.layout = "";
   EXPECT_EQ(validate_brain(r, 3), "weights: 64 values, 3 motors and 2 hidden units need 49");
   r.layout = "wide";
-  EXPECT_EQ(validate_brain(r, 3), "layout: \"wide\" is not \"paper\", \"bend\" or \"preview\"");
+  EXPECT_EQ(validate_brain(r, 3), "layout: \"wide\" is not \"paper\", \"bend\", \"preview\" or \"rudder\"");
   // The preview layout: the bend layout's outputs, 3 more inputs (P - c after T - c).
   EXPECT_TRUE(layout_from_name("preview", &l));
   EXPECT_EQ(l, BrainLayout::Preview);
@@ -132,6 +132,17 @@ TEST(Network, LayoutNamesAndTheRecordsLayoutField) {
   EXPECT_EQ(validate_brain(r, 3), "weights: 64 values, 3 motors and 2 hidden units need 70 (layout preview)");
   r.weights.assign(preview.weight_count(), 0.5);
   EXPECT_EQ(network_from_record(r, 3, "c", 0).shape().layout, BrainLayout::Preview);
+  // The rudder layout: the preview layout's inputs and outputs (only what a bend does on a
+  // flat joint differs: tests/brain/follow_test.cpp).
+  EXPECT_TRUE(layout_from_name("rudder", &l));
+  EXPECT_EQ(l, BrainLayout::Rudder);
+  EXPECT_STREQ(layout_name(l), "rudder");
+  const NetworkShape rudder{3, 2, BrainLayout::Rudder};
+  EXPECT_EQ(rudder.weight_count(), preview.weight_count());
+  EXPECT_TRUE(rudder.previews() && rudder.holds_rudders() && !preview.holds_rudders());
+  r.layout = "rudder";
+  EXPECT_EQ(network_from_record(r, 3, "c", 0).shape().layout, BrainLayout::Rudder);
+  r.layout = "preview";
   std::vector<double> x;
   const double v[3] = {0.5, -1, 2}, t[3] = {1, 0.25, -0.5}, p[3] = {3, -2, 0.75};
   network_inputs(v, t, p, std::vector<double>(size_t(preview.outputs()), 0.2), x);
