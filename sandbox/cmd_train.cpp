@@ -246,12 +246,13 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const BrainIndividual& best = st.saved();
   if (st.champion >= 0) {
-    const FollowResult& v = st.champion_validation;
+    const ValidationSummary& v = st.champion_summary;
     std::fprintf(stderr,
-                 "train: saved the elite best on %d validation paths: fitness %.4f (%s), mean distance %.2f BL, "
-                 "progress %.2f; %.1f s -> %s/best.creature.json (brain \"%s\")\n",
-                 kValidationPaths, v.fitness, group_name(v.group), v.mean_distance / course.body_length, v.progress,
-                 wall, o.out.c_str(), o.brain_name.c_str());
+                 "train: saved the elite best on %d validation paths: %d strayed over %.1f BL, %d heading failures, "
+                 "mean distance median %.2f BL, worst %.2f, %.2f BL/s along; %.1f s -> %s/best.creature.json "
+                 "(brain \"%s\")\n",
+                 v.paths, v.strays, kValidationStrayBl, v.heading_failures, v.median_distance_bl, v.worst_distance_bl,
+                 v.median_speed_bl_per_s, wall, o.out.c_str(), o.brain_name.c_str());
   } else {
     std::fprintf(stderr,
                  "train: best fitness %.4f (%s): mean distance %.2f BL, progress %.2f on the training path; "
@@ -295,18 +296,23 @@ Command add_train(CLI::App& root) {
                    "Length of each generated path in body lengths (default 10)");
   add_field_option(app, train_field("curriculum_ramp"), o->values,
                    "Generations until the generated paths reach full difficulty (default 15)");
+  add_field_option(app, train_field("validation_paths"), o->values,
+                   "With a curriculum: the saved brain is the elite that follows best this many generated paths\n"
+                   "of 40-60 body lengths that neither training nor the course benchmark uses (default 50; 0: the\n"
+                   "last generation's best)");
   // Special: a name from brain/network.h's kBrainLayouts, offered as a list of choices.
   std::vector<std::string> layouts;
   for (BrainLayout l : kBrainLayouts) layouts.push_back(layout_name(l));
   app->add_option("--layout", o->layout,
-                  "Network outputs: bend (the paper's plus a bend per motor, default), paper, or preview (bend,\n"
-                  "and it also sees a point 2 body lengths further along the path: corners coming)")
+                  "Network outputs: bend (the paper's plus a bend per motor, default), paper, preview (bend,\n"
+                  "and it also sees a point 2 body lengths further along the path: corners coming), or rudder\n"
+                  "(preview, and a bend sets the angle of a joint the gait never moves instead of pushing it)")
       ->check(CLI::IsMember(layouts));
   add_field_option(app, train_field("population"), o->values, "Networks per generation (default 120)");
   add_field_option(app, train_field("generations"), o->values, "Generations in total (default 40)");
   add_field_option(app, train_field("steps"), o->values, "Simulation steps of 0.01 s per evaluation (default 4000)");
   add_field_option(app, train_field("hidden"), o->values,
-                   "Hidden units (default 0: two per motor with --layout bend or preview, one with paper)");
+                   "Hidden units (default 0: two per motor with --layout bend, preview or rudder, one with paper)");
   add_field_option(app, train_field("heading_failure_bl"), o->values,
                    "Heading failure in training beyond this distance from the path, in body lengths (default 1.5)");
   // 0 (no ramp) or from kMinHeadingFailureBl up: the table's bounds with validate_curriculum's gap.

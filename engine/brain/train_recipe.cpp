@@ -49,8 +49,10 @@ TrainSettings recipe_settings(TrainRecipe r) {
   // The fast-body recipe (docs/training.md, Fast bodies): in the body's own
   // units (distance / BL, speed / straight-line speed) k1 = k3 = 0.32 and k2 = 2 make the trade
   // the paper's weights make in metres on the darter; a run 1.5 BL behind a third of the
-  // straight speed fails, else a fast body learns to stay at the start.
-  s.layout = BrainLayout::Preview;
+  // straight speed fails, else a fast body learns to stay at the start. The rudder layout is
+  // the preview layout on a body without a rudder (swift), and holds a rudder's angle on one
+  // that has one (skipper: docs/training.md, A rudder that holds its angle).
+  s.layout = BrainLayout::Rudder;
   s.generations = 100;
   s.curriculum.ramp_generations = 30;
   s.curriculum.loose_heading_failure_bl = 5.0;

@@ -1,5 +1,6 @@
 #include "brain/train_settings_fields.h"
 
+#include "brain/course.h"
 #include "brain/network.h"
 
 namespace evo {
@@ -57,6 +58,11 @@ SettingTable<S> make_fields() {
       F::number("curriculum_loose_heading_failure_bl", closed(0, 1000), AT(curriculum.loose_heading_failure_bl))
           .in("BL")
           .cli("--heading-failure-start")
+          .with("curriculum_paths")
+          .optional(),
+      // Older checkpoints chose on 6 curriculum paths; they resume with the course's.
+      F::integer("validation_paths", closed(0, kMaxCoursePaths), AT(validation_paths))
+          .cli("--validation-paths")
           .with("curriculum_paths")
           .optional(),
       F::boolean("relative_fitness", AT(follow.fitness.relative)).optional(),

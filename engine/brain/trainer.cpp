@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "brain/brain_evaluator.h"
+#include "brain/course.h"
 #include "brain/network.h"
 #include "brain/train_settings_fields.h"
 #include "core/thread_pool.h"
@@ -244,9 +245,16 @@ namespace evo {
 
 std::vector<Path> validation_paths(const TrainSettings& s, double body_length) {
   std::vector<Path> out;
-  for (int i = 0; i < kValidationPaths; ++i)
-    out.push_back(generated_path(s.seed, -1, i, 1.0, s.curriculum.length_bl, body_length));
+  for (const CoursePath& p : generated_course(s.validation_paths, kValidationSet))
+    out.push_back(scale_to_body(p.path, body_length, p.name));
   return out;
+}
+
+bool validates_better(const ValidationSummary& a, const ValidationSummary& b) {
+  if (a.strays != b.strays) return a.strays < b.strays;
+  if (a.heading_failures != b.heading_failures) return a.heading_failures < b.heading_failures;
+  if (a.blow_ups != b.blow_ups) return a.blow_ups < b.blow_ups;
+  return a.median_distance_bl < b.median_distance_bl;
 }
 
 void choose_champion(TrainState& st, const FollowCourse& course, ThreadPool& pool) {
@@ -257,23 +265,46 @@ void choose_champion(TrainState& st, const FollowCourse& course, ThreadPool& poo
 void choose_champion(TrainState& st, const FollowCourse& course, BrainEvaluator& evaluator) {
   st.champion = -1;
   const TrainSettings& s = st.settings;
-  if (!s.curriculum.active() || st.population.empty()) return;
+  if (!s.curriculum.active() || s.validation_paths < 1 || st.population.empty()) return;
   const std::vector<int> ranked = rank_brains(st.population);
   const int elites = std::max(1, elite_count(int(ranked.size()), s.elite_fraction));
   std::vector<const std::vector<double>*> weights;
   for (int e = 0; e < elites; ++e) weights.push_back(&st.population[size_t(ranked[size_t(e)])].weights);
+  // The course's rules (sandbox/cmd_course.cpp): its heading-failure distance, no pace line,
+  // its time limit, checked all along.
+  TrainSettings rules = s;
+  rules.follow.heading_failure_bl = FollowParams{}.heading_failure_bl;
+  rules.follow.min_pace = 0.0;
+  const double bl = course.body_length;
   std::vector<std::vector<FollowResult>> runs;  // runs[path][elite]
-  for (const Path& p : validation_paths(s, course.body_length))
-    runs.push_back(evaluator.evaluate(weights, course_on_path(course, p), BrainTrial{st.hidden, s, s.run_seconds()}));
-  double best = 0.0;
+  std::vector<double> lengths;
+  for (const Path& p : validation_paths(s, bl)) {
+    const double seconds = follow_seconds_limit(p.length(), course.straight_speed);
+    rules.steps = std::max(1, int(std::lround(seconds / rules.follow.sim.dt)));
+    runs.push_back(evaluator.evaluate(weights, course_on_path(course, p), BrainTrial{st.hidden, rules, seconds}));
+    lengths.push_back(p.length());
+  }
   for (int e = 0; e < elites; ++e) {
     std::vector<FollowResult> mine;
-    for (const auto& path_runs : runs) mine.push_back(path_runs[size_t(e)]);
-    const FollowResult r = combine_results(mine);
-    if (st.champion < 0 || r.fitness < best) {  // ties: the better ranked
-      best = r.fitness;
+    std::vector<double> distances, speeds;
+    ValidationSummary v;
+    v.paths = int(runs.size());
+    for (size_t i = 0; i < runs.size(); ++i) {
+      const FollowResult& r = runs[i][size_t(e)];
+      mine.push_back(r);
+      v.strays += r.max_distance > kValidationStrayBl * bl || r.heading_failure() || r.blew_up();
+      v.heading_failures += r.heading_failure();
+      v.blow_ups += r.blew_up();
+      distances.push_back(r.mean_distance / bl);
+      speeds.push_back(speed_along_path_bl(r, lengths[i], bl));
+      v.worst_distance_bl = std::max(v.worst_distance_bl, r.mean_distance / bl);
+    }
+    v.median_distance_bl = median(distances);
+    v.median_speed_bl_per_s = median(speeds);
+    if (st.champion < 0 || validates_better(v, st.champion_summary)) {  // ties: the better ranked
       st.champion = ranked[size_t(e)];
-      st.champion_validation = r;
+      st.champion_summary = v;
+      st.champion_validation = combine_results(mine);
     }
   }
 }

@@ -74,6 +74,9 @@ struct TrainSettings {
   // one given, and the bend outputs. Off here (the paper's form); `train` turns them on.
   CurriculumSettings curriculum;
   BrainLayout layout = BrainLayout::Paper;
+  // With a curriculum: the paths the saved brain is chosen on (choose_champion); 0: the last
+  // generation's best is saved.
+  int validation_paths = 50;
 
   double run_seconds() const { return steps * follow.sim.dt; }
 };
@@ -100,6 +103,17 @@ struct TrainGenerationStats {
   int evaluations = 0;  // simulations actually run
 };
 
+// An elite's runs on the validation paths (choose_champion).
+struct ValidationSummary {
+  int paths = 0;
+  int strays = 0;  // runs farther than kValidationStrayBl from the path at some time
+  int heading_failures = 0, blow_ups = 0;
+  double median_distance_bl = 0.0, worst_distance_bl = 0.0;  // of each run's mean distance
+  double median_speed_bl_per_s = 0.0;                        // along the path
+};
+// Whether a validates better than b (choose_champion's order, ties excluded).
+bool validates_better(const ValidationSummary& a, const ValidationSummary& b);
+
 struct TrainState {
   TrainSettings settings;
   int dof = 0, hidden = 0;
@@ -109,7 +123,8 @@ struct TrainState {
   std::vector<TrainGenerationStats> history;
   // The brain to save: set by choose_champion (not stored: recomputed), -1 means best().
   int champion = -1;
-  FollowResult champion_validation;  // its runs on the validation paths, combined
+  FollowResult champion_validation;    // its runs on the validation paths, combined
+  ValidationSummary champion_summary;  // and as `course` summarises them
   bool finished() const { return generation + 1 >= settings.generations; }
   const BrainIndividual& best() const;  // of the last completed generation
   const BrainIndividual& saved() const { return champion >= 0 ? population[size_t(champion)] : best(); }
@@ -151,12 +166,21 @@ TrainGenerationStats run_training_generation(TrainState& st, const FollowCourse&
                                              const std::function<void(size_t, size_t)>& on_progress = {});
 
 // Beyond the paper, with a curriculum: the last generation's best is best on that
-// generation's few paths, partly by luck. The brain saved is the elite (best 20 %) with the
-// best mean fitness on kValidationPaths generated paths of full difficulty that no
-// generation trains on (generation -1 of the run's seed), every run checked for heading
-// failures all along. Sets st.champion; a pure function of the state, so a resumed run
-// chooses the same. Without a curriculum it leaves best().
-inline constexpr int kValidationPaths = 6;
+// generation's few short paths, partly by luck. The brain saved is the elite (best 20 %) that
+// follows best the `validation_paths` paths of the course generator's set kValidationSet
+// (brain/course.h: 40-60 BL, every piece the benchmark has; set 0 is the benchmark's, set 1
+// the one `--restarts` ranks seeds by), each run as `course` runs it: for the path's time
+// limit, heading failures at 2 BL checked all along, no pace line. Better is: fewer runs that
+// stray beyond kValidationStrayBl (failures included), then fewer heading failures, then fewer
+// blow-ups, then the smaller median mean distance, then the better ranked. Strays come before
+// failures because they are the commoner event of the same kind: on skipper's elites the
+// stray count on 100 validation paths predicted the benchmark's failures where the failure
+// count (0 for nine elites of which four failed the benchmark) could not tell them apart
+// (docs/training.md, Choosing the brain to save). Sets st.champion and the figures; a pure
+// function of the state, so a resumed run chooses the same. Without a curriculum, or with
+// no validation paths, it leaves best().
+inline constexpr int kValidationSet = 2;
+inline constexpr double kValidationStrayBl = 1.5;
 std::vector<Path> validation_paths(const TrainSettings& s, double body_length);
 void choose_champion(TrainState& st, const FollowCourse& course, BrainEvaluator& evaluator);
 void choose_champion(TrainState& st, const FollowCourse& course, ThreadPool& pool);

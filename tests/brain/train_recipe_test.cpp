@@ -59,7 +59,7 @@ TEST(TrainRecipe, TheFastRecipeIsTheFastBodyRecipeOfTheTrainingNotes) {
   EXPECT_EQ(differing_fields(fast, evo::recipe_settings(TrainRecipe::Paths)),
             (std::set<std::string>{"generations", "curriculum_ramp", "curriculum_loose_heading_failure_bl",
                                    "relative_fitness", "k1", "k3", "min_pace", "layout"}));
-  EXPECT_EQ(fast.layout, evo::BrainLayout::Preview);
+  EXPECT_EQ(fast.layout, evo::BrainLayout::Rudder);
   EXPECT_EQ(fast.generations, 100);
   EXPECT_EQ(fast.curriculum.ramp_generations, 30);
   EXPECT_EQ(fast.curriculum.loose_heading_failure_bl, 5.0);

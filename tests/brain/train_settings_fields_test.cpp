@@ -85,7 +85,7 @@ TEST(TrainFields, TheCheckpointKeepsItsBytes) {
   s.layout = BrainLayout::Bend;
   EXPECT_EQ(
       settings_text(s),
-      R"("settings":{"population":2,"generations":1,"steps":10,"seed":1,"hidden":4,"alpha":0.25,"elite_fraction":0.2,"tournament_win":0.9,"reproduction":0.4,"max_crossover_points":4,"mutation_rate":0.1,"mutation_sigma":0.2,"init_sigma":0.1,"dt":0.01,"lookahead_time":1.0,"min_lookahead_bl":1.0,"heading_failure_bl":1.5,"min_pace":0.0,"k1":0.1,"k2":2.0,"k3":1.0,"k4":1.5,"heading_penalty":10000.0,"blowup_penalty":100000.0,"curriculum_paths":0,"curriculum_length_bl":10.0,"curriculum_ramp":15,"curriculum_loose_heading_failure_bl":0.0,"relative_fitness":false,"layout":"bend"})");
+      R"("settings":{"population":2,"generations":1,"steps":10,"seed":1,"hidden":4,"alpha":0.25,"elite_fraction":0.2,"tournament_win":0.9,"reproduction":0.4,"max_crossover_points":4,"mutation_rate":0.1,"mutation_sigma":0.2,"init_sigma":0.1,"dt":0.01,"lookahead_time":1.0,"min_lookahead_bl":1.0,"heading_failure_bl":1.5,"min_pace":0.0,"k1":0.1,"k2":2.0,"k3":1.0,"k4":1.5,"heading_penalty":10000.0,"blowup_penalty":100000.0,"curriculum_paths":0,"curriculum_length_bl":10.0,"curriculum_ramp":15,"curriculum_loose_heading_failure_bl":0.0,"validation_paths":50,"relative_fitness":false,"layout":"bend"})");
   s.curriculum.paths = 3;
   s.follow.fitness.k4 = 2.0;
   s.follow.min_pace = 0.3;
@@ -93,7 +93,7 @@ TEST(TrainFields, TheCheckpointKeepsItsBytes) {
   s.follow.fitness.relative = true;
   EXPECT_EQ(
       settings_text(s),
-      R"("settings":{"population":2,"generations":1,"steps":10,"seed":1,"hidden":4,"alpha":0.25,"elite_fraction":0.2,"tournament_win":0.9,"reproduction":0.4,"max_crossover_points":4,"mutation_rate":0.1,"mutation_sigma":0.2,"init_sigma":0.1,"dt":0.01,"lookahead_time":1.0,"min_lookahead_bl":1.0,"heading_failure_bl":1.5,"min_pace":0.3,"k1":0.1,"k2":2.0,"k3":1.0,"k4":2.0,"heading_penalty":10000.0,"blowup_penalty":100000.0,"curriculum_paths":3,"curriculum_length_bl":10.0,"curriculum_ramp":15,"curriculum_loose_heading_failure_bl":3.0,"relative_fitness":true,"layout":"bend"})");
+      R"("settings":{"population":2,"generations":1,"steps":10,"seed":1,"hidden":4,"alpha":0.25,"elite_fraction":0.2,"tournament_win":0.9,"reproduction":0.4,"max_crossover_points":4,"mutation_rate":0.1,"mutation_sigma":0.2,"init_sigma":0.1,"dt":0.01,"lookahead_time":1.0,"min_lookahead_bl":1.0,"heading_failure_bl":1.5,"min_pace":0.3,"k1":0.1,"k2":2.0,"k3":1.0,"k4":2.0,"heading_penalty":10000.0,"blowup_penalty":100000.0,"curriculum_paths":3,"curriculum_length_bl":10.0,"curriculum_ramp":15,"curriculum_loose_heading_failure_bl":3.0,"validation_paths":50,"relative_fitness":true,"layout":"bend"})");
 }
 
 TEST(TrainFields, AVersionTwoCheckpointReadsAsThePapersForm) {
@@ -101,7 +101,7 @@ TEST(TrainFields, AVersionTwoCheckpointReadsAsThePapersForm) {
   nlohmann::ordered_json doc =
       nlohmann::ordered_json::parse(train_checkpoint_to_json_text(start_training(S{}, kDof), 7));
   for (const char* later : {"k4", "min_pace", "relative_fitness", "curriculum_paths", "curriculum_length_bl",
-                            "curriculum_ramp", "curriculum_loose_heading_failure_bl", "layout"})
+                            "curriculum_ramp", "curriculum_loose_heading_failure_bl", "validation_paths", "layout"})
     doc["settings"].erase(later);
   doc["version"] = 2;
   const S s = train_checkpoint_from_json_text(doc.dump(), "c.json", nullptr).settings;

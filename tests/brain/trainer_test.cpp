@@ -5,6 +5,7 @@
 #include <cstring>
 #include <nlohmann/json.hpp>
 
+#include "brain/course.h"
 #include "brain/train_files.h"
 #include "brain/train_run.h"
 #include "brain_fixtures.h"
@@ -179,45 +180,91 @@ TEST(Trainer, TheFirstGenerationIsJudgedAtTheLooseHeadingFailureDistance) {
   EXPECT_EQ(loose.history[0].normal, 6);
 }
 
-// The saved brain of a curriculum run: the elite best on the validation paths, which no
-// generation trains on; chosen the same on any thread count; the paper's form keeps best().
-TEST(Trainer, ACurriculumRunSavesTheEliteBestOnValidationPaths) {
+// The saved brain of a curriculum run: the elite that follows best the validation paths,
+// set kValidationSet of the course's generator, which neither training nor the benchmark
+// (set 0) nor --restarts (set 1) uses; each elite's figures are those `course` gives it on
+// those paths; chosen the same on any thread count; the paper's form and 0 validation paths
+// keep best().
+TEST(Trainer, ACurriculumRunSavesTheEliteThatFollowsTheValidationPathsBest) {
   const FollowCourse course = make_course(test::darter_plan(), test::preset("train-wave"));
   TrainSettings s = tiny(10, 1, 200);
   s.curriculum.paths = 1;
   s.curriculum.length_bl = 3.0;
+  s.validation_paths = 3;
   const auto v = validation_paths(s, course.body_length);
-  ASSERT_EQ(v.size(), size_t(kValidationPaths));
-  for (int g = 0; g < 30; ++g)
-    for (const Path& p : curriculum_paths(s.curriculum, s.seed, g, course.body_length))
-      EXPECT_NE(p.points, v[0].points);
+  ASSERT_EQ(v.size(), 3u);
+  const std::vector<CoursePath> set = generated_course(3, kValidationSet);
+  for (size_t i = 0; i < v.size(); ++i) {
+    EXPECT_EQ(v[i].points, scale_to_body(set[i].path, course.body_length, "v").points);
+    for (int other : {0, 1})
+      EXPECT_NE(v[i].points, scale_to_body(generated_course(3, other)[i].path, course.body_length, "o").points);
+  }
   TrainState st = start_training(s, course.dof);
   run_generations(st, course, 2);
   EXPECT_EQ(st.champion, -1);
   ThreadPool one(1, [] { ensure_ode_thread(); }), two(2, [] { ensure_ode_thread(); });
   choose_champion(st, course, one);
   const int champion = st.champion;
-  const double fitness = st.champion_validation.fitness;
+  const ValidationSummary chosen = st.champion_summary;
   ASSERT_GE(champion, 0);
+  EXPECT_EQ(chosen.paths, 3);
   choose_champion(st, course, two);
   EXPECT_EQ(st.champion, champion);
-  EXPECT_EQ(st.champion_validation.fitness, fitness);
-  // An elite (the best 2 of 10), and no elite did better on the validation paths.
+  EXPECT_EQ(st.champion_summary.median_distance_bl, chosen.median_distance_bl);
+  // An elite (the best 2 of 10) whose figures are the course's, and no elite validated better.
   const std::vector<int> ranked = rank_brains(st.population);
   EXPECT_TRUE(champion == ranked[0] || champion == ranked[1]);
+  FollowParams rules;
+  rules.sim = s.follow.sim;
   for (int e : {ranked[0], ranked[1]}) {
-    std::vector<FollowResult> runs;
-    for (const Path& p : v)
-      runs.push_back(
-          evaluate_brain(st.population[size_t(e)].weights, st.hidden, course_on_path(course, p), s, s.run_seconds()));
-    EXPECT_GE(combine_results(runs).fitness, fitness);
+    const Network net({course.dof, st.hidden, s.layout}, st.population[size_t(e)].weights);
+    const std::vector<CourseRun> runs = run_course(test::darter_plan(), rules, &net, set);
+    const CourseSummary c = summarise_course(runs);
+    ValidationSummary mine;
+    mine.paths = c.paths;
+    mine.heading_failures = c.heading_failures;
+    mine.blow_ups = c.blow_ups;
+    mine.median_distance_bl = c.median_distance_bl;
+    for (const CourseRun& r : runs)
+      mine.strays +=
+          r.run.result.max_distance > kValidationStrayBl * r.run.body_length || r.run.result.heading_failure();
+    EXPECT_FALSE(validates_better(mine, chosen)) << e;
+    if (e == champion) {
+      EXPECT_EQ(mine.strays, chosen.strays);
+      EXPECT_EQ(mine.heading_failures, chosen.heading_failures);
+      EXPECT_DOUBLE_EQ(mine.median_distance_bl, chosen.median_distance_bl);
+      EXPECT_DOUBLE_EQ(c.worst_distance_bl, chosen.worst_distance_bl);
+      EXPECT_DOUBLE_EQ(c.median_speed_bl_per_s, chosen.median_speed_bl_per_s);
+    }
   }
   EXPECT_EQ(best_brain_record(st, "b", "").weights, st.population[size_t(champion)].weights);
 
+  st.settings.validation_paths = 0;
+  choose_champion(st, course, one);
+  EXPECT_EQ(st.champion, -1);
   TrainState paper = start_training(tiny(4, 1, 50), course.dof);
   run_generations(paper, course, 1);
   choose_champion(paper, course, one);
   EXPECT_EQ(paper.champion, -1);
+}
+
+// choose_champion's order: strays first (the commoner sign of a brain that loses paths), then
+// failures, blow-ups and the median distance; a tie is not better.
+TEST(Trainer, FewerStraysValidateBetterThanACloserMedian) {
+  ValidationSummary a, b;
+  a.strays = 1, a.heading_failures = 1, a.median_distance_bl = 0.40;
+  b.strays = 4, b.heading_failures = 0, b.median_distance_bl = 0.25;
+  EXPECT_TRUE(validates_better(a, b));
+  EXPECT_FALSE(validates_better(b, a));
+  b.strays = 1;
+  EXPECT_TRUE(validates_better(b, a));  // as many strays, fewer failures
+  b.heading_failures = 1, b.blow_ups = 1;
+  EXPECT_TRUE(validates_better(a, b));
+  b.blow_ups = 0;
+  EXPECT_TRUE(validates_better(b, a));  // closer
+  b.median_distance_bl = a.median_distance_bl;
+  EXPECT_FALSE(validates_better(a, b));
+  EXPECT_FALSE(validates_better(b, a));
 }
 
 // A checkpoint from before the curriculum (version 2, no curriculum, layout or k4 settings)

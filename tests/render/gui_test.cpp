@@ -376,7 +376,7 @@ TEST(Gui, TheFastRecipeChosenInTheTrainingPanelTrainsWhatTrainRecipeFastTrains) 
   EXPECT_NE(r.out.find("on generated paths (recipe fast)"), std::string::npos) << r.out;
   const fs::path run_dir = dir / "training-001";
   const evo::TrainState st = evo::load_train_checkpoint((run_dir / "checkpoint.json").string(), nullptr);
-  EXPECT_EQ(st.settings.layout, evo::BrainLayout::Preview);
+  EXPECT_EQ(st.settings.layout, evo::BrainLayout::Rudder);
   EXPECT_TRUE(st.settings.follow.fitness.relative);
   EXPECT_EQ(st.settings.follow.min_pace, 0.33);
   EXPECT_EQ(st.settings.hidden, 8);                            // two per motor with bends

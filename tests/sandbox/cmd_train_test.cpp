@@ -86,7 +86,7 @@ TEST(TrainCommand, ARecipeIsItsOptionsAndAnOptionGivenChangesIt) {
   // fast: the fast-body recipe of docs/training.md, spelled out; --generations 1 overrides its 100.
   ASSERT_EQ(run("train" + swift + small + " --recipe fast --out " + d.file("fast")).code, 0);
   ASSERT_EQ(run("train" + swift + small +
-                " --layout preview --curriculum-ramp 30 --heading-failure-start 5 --fitness relative --k1 0.32"
+                " --layout rudder --curriculum-ramp 30 --heading-failure-start 5 --fitness relative --k1 0.32"
                 " --k2 2 --k3 0.32 --k4 1.5 --min-pace 0.33 --out " +
                 d.file("flags"))
                 .code,
@@ -95,10 +95,10 @@ TEST(TrainCommand, ARecipeIsItsOptionsAndAnOptionGivenChangesIt) {
     EXPECT_EQ(evo::read_file(d.file("fast") + f), evo::read_file(d.file("flags") + f)) << f;
   const nlohmann::json settings =
       nlohmann::json::parse(evo::read_file(d.file("fast") + "/checkpoint.json"))["settings"];
-  EXPECT_EQ(settings["layout"], "preview");
+  EXPECT_EQ(settings["layout"], "rudder");
   EXPECT_EQ(settings["generations"], 1);
   EXPECT_EQ(settings["hidden"], 8);  // two per motor with bends: swift has 4
-  EXPECT_EQ(brain_of(d.file("fast") + "/best.creature.json")["layout"], "preview");
+  EXPECT_EQ(brain_of(d.file("fast") + "/best.creature.json")["layout"], "rudder");
 
   // paper: the paper's form as the options always gave it.
   const std::string path = " --path " + kAssets + "paths/circle.path.json";
