@@ -101,7 +101,7 @@ CourseSummary bundled_follower_on_the_course(const char* name) {
   params.sim = creature_sim(c);
   EXPECT_EQ(c.brains.at(0).name, "follow");  // paths; "target" is for points (targets_test)
   const Network net = network_from_record(c.brains.at(0), plan.dof(), name, 0);
-  EXPECT_EQ(net.shape().layout, BrainLayout::Preview);
+  EXPECT_TRUE(net.shape().previews());  // preview, or rudder on a body with a rudder
   std::vector<CoursePath> paths = generated_course(50);
   for (const char* preset : {"circle", "figure-eight", "hairpin", "heart", "lane-change", "s-curve", "slalom-tight",
                              "spiral", "square", "straight", "train-turns", "train-wave", "zigzag"})
@@ -111,18 +111,21 @@ CourseSummary bundled_follower_on_the_course(const char* name) {
   return summarise_course(run_course(plan, params, &net, paths, o));
 }
 
-// The sandbox's follower, on the efficient body (docs/training.md, An efficient body that
-// steers: 4 heading failures of 63, mean distance median 0.26 BL and worst 0.68, 1.34 BL/s
-// along the paths, 85 % of its straight speed; every preset to its end within 0.38 BL).
-TEST(RunCourse, TheFeaturedFollowerKeepsCloseAtThreeQuartersOfItsStraightSpeed) {
+// The sandbox's follower, on the efficient body, meets every aim of the steering issue
+// (docs/training.md, Choosing the brain to save): no heading failure of 63, every path to its
+// end, mean distance median 0.29 BL and worst 0.43, 1.45 BL/s along the paths, 93 % of its
+// straight speed. Its brain before (the preview layout, the elite best on 6 short validation
+// paths) failed 4 and kept a worst of 0.68 BL.
+TEST(RunCourse, TheFeaturedFollowerTakesEveryPathToItsEndCloseAtNineTenthsOfItsStraightSpeed) {
   const CourseSummary s = bundled_follower_on_the_course("skipper-follow");
   EXPECT_EQ(s.paths, 63);
-  EXPECT_LE(s.heading_failures, 4);
+  EXPECT_EQ(s.heading_failures, 0);
   EXPECT_EQ(s.blow_ups, 0);
-  EXPECT_LT(s.median_distance_bl, 0.3);  // 0.26
-  EXPECT_LT(s.worst_distance_bl, 0.72);  // 0.68
-  EXPECT_EQ(s.median_progress, 1.0);
-  EXPECT_GT(s.median_speed_bl_per_s, 1.3);  // 1.34; straight 1.57
+  EXPECT_LT(s.median_distance_bl, 0.3);  // 0.29
+  EXPECT_LT(s.worst_distance_bl, 0.5);   // 0.43
+  EXPECT_EQ(s.worst_progress, 1.0);
+  EXPECT_GT(s.median_speed_bl_per_s, 1.4);  // 1.45; straight 1.57
+  EXPECT_GT(s.worst_speed_bl_per_s, 1.0);   // 1.22
 }
 
 // swift-follow (docs/training.md, Restarts and a second brain: no heading failure of 63, every

@@ -102,7 +102,7 @@ TEST(TargetJumps, AreDeterministicAndMeasureEachJump) {
 // The test on the bundled followers' brains for points: a target jumping to a new point
 // 5 BL away every 10 s, reached within 1 BL at least 9 times in 10, anywhere around it and on
 // its level (`evoquarium targets --creature assets/creatures/NAME.creature.json [--horizontal]`:
-// skipper-follow and swift-follow 10 of 10 both ways; their path brains 7).
+// skipper-follow and swift-follow 10 of 10 both ways; their path brains 6 and 7).
 TEST(TargetJumps, TheBundledFollowersTargetBrainsReachNineJumpingTargetsInTen) {
   for (const char* name : {"skipper-follow", "swift-follow"}) {
     const Creature c = load_creature(test::asset(std::string("creatures/") + name + ".creature.json"));
