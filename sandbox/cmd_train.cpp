@@ -45,7 +45,7 @@ struct TrainOptions {
   int threads = 0;
   int restarts = 1, restart_paths = 50;
   std::optional<TrainSettings> start_from;  // a restart begun on resume (run_restarts)
-  bool recipe_hint = true;                  // the fast-recipe hint: once, not again for each restart
+  bool recipe_hint = true;                  // the default recipe's line: once, not again for each restart
   std::string fitness_units;
   bool resume = false;
   double mpi_timeout = kDefaultMpiTimeout;
@@ -171,17 +171,19 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
       TrainRecipe recipe = TrainRecipe::Paths;
       if (!recipe_from_name(o.recipe, &recipe))
         throw InputError("--recipe: \"" + o.recipe + "\" is not " + recipe_choices());
+      // No recipe asked for: the one that suits the body's speed (brain/train_recipe.h
+      // default_recipe), said once, also over restarts.
+      if (!app->count("--recipe")) {
+        const double speed = measure_swim(plan, kSpeedReportSeconds, creature_sim(creature)).speed_bl_per_s;
+        recipe = default_recipe(speed);
+        if (o.recipe_hint && recipe != TrainRecipe::Paths)
+          std::fprintf(stderr,
+                       "train: this body swims %.2f BL/s: --recipe %s, the default for bodies of %.3g BL/s and more "
+                       "(docs/training.md, Fast bodies; --recipe paths for the slower bodies' recipe)\n",
+                       speed, recipe_name(recipe), kFastRecipeBlPerS);
+      }
       // The recipe's settings (brain/train_recipe.h); an option given changes its own field.
       s = recipe_settings(recipe);
-      // The default recipe on a fast body: say which one suits it (brain/train_recipe.h).
-      if (o.recipe_hint && !app->count("--recipe")) {
-        const double speed = measure_swim(plan, kSpeedReportSeconds, creature_sim(creature)).speed_bl_per_s;
-        if (const std::optional<TrainRecipe> better = better_recipe(recipe, speed))
-          std::fprintf(stderr,
-                       "train: hint: this body swims %.2f BL/s; --recipe %s trains bodies of %.3g BL/s and more into "
-                       "better followers (docs/training.md, Fast bodies)\n",
-                       speed, recipe_name(*better), kFastRecipeBlPerS);
-      }
       copy_given_fields(train_fields(), given, o.values, s);
       // Not table options: --fitness sets relative_fitness by a word, --layout names its value.
       if (app->count("--fitness")) s.follow.fitness.relative = o.fitness_units == "relative";
@@ -275,13 +277,14 @@ Command add_train(CLI::App& root) {
       "--resume continues from it exactly). By default (--recipe paths) every generation trains on\n"
       "new generated paths (turns to 1 body length, corners to 120 degrees, hairpins, 3D) with a bend\n"
       "output per motor and speed discounted by distance (k4): beyond the paper, see docs/training.md.\n"
-      "--recipe fast is for bodies of 1.5 BL/s and more; --recipe paper --path FILE is the paper's form.\n"
-      "The defaults below are the paths recipe's; an option given changes the chosen recipe.");
+      "A body of 1.5 BL/s and more trains with --recipe fast unless another is asked for; --recipe\n"
+      "paper --path FILE is the paper's form. The defaults below are the paths recipe's; an option\n"
+      "given changes the chosen recipe.");
   app->add_option("--creature", o->creature, "Stage-1 creature file (.creature.json)")->required();
   // Not settings: --path and --recipe say where the paths and the settings come from.
   app->add_option("--path", o->path, "Training path (.path.json), with --curriculum 0 (the paper's form)");
   std::vector<std::string> recipes;  // brain/train_recipe.h kTrainRecipes
-  std::string recipe_help = "Where the settings start (default paths):";
+  std::string recipe_help = "Where the settings start (default: fast for a body of 1.5 BL/s and more, else paths):";
   for (TrainRecipe r : kTrainRecipes) {
     recipes.push_back(recipe_name(r));
     recipe_help += std::string("\n") + recipe_name(r) + ": " + recipe_summary(r);

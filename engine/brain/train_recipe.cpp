@@ -69,6 +69,10 @@ std::optional<TrainRecipe> better_recipe(TrainRecipe chosen, double straight_bl_
   return std::nullopt;
 }
 
+TrainRecipe default_recipe(double straight_bl_per_s) {
+  return better_recipe(TrainRecipe::Paths, straight_bl_per_s).value_or(TrainRecipe::Paths);
+}
+
 void resolve_hidden_units(TrainSettings& s, int dof) {
   if (s.hidden == 0 && s.layout != BrainLayout::Paper) s.hidden = 2 * dof;
 }

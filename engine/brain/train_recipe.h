@@ -33,10 +33,14 @@ const char* recipe_summary(TrainRecipe r);  // one line, for --help and the pane
 inline constexpr double kFastRecipeBlPerS = 1.5;
 
 // The recipe that would suit a body swimming `straight_bl_per_s` better than `chosen`, if one
-// does: fast in place of paths from kFastRecipeBlPerS on. A hint for the user, never applied
-// by itself: a run's settings are what the user chose (the paper's form is chosen on purpose,
-// and the fast recipe on a slow body trades closeness for speed, which may be wanted).
+// does: fast in place of paths from kFastRecipeBlPerS on. The Training panel shows it as a hint
+// beside the recipe the user chose (a run's settings are what the user chose there: the paper's
+// form is chosen on purpose).
 std::optional<TrainRecipe> better_recipe(TrainRecipe chosen, double straight_bl_per_s);
+
+// `train`'s recipe when none is asked for: fast from kFastRecipeBlPerS on, paths below (the
+// darter and paddler keep closer to the path with paths; docs/training.md, Recipes).
+TrainRecipe default_recipe(double straight_bl_per_s);
 
 // The recipe's settings; hidden stays 0 (resolve_hidden_units picks it for the body).
 TrainSettings recipe_settings(TrainRecipe r);

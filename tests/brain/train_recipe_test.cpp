@@ -109,6 +109,11 @@ TEST(TrainRecipe, ABodyOfOneAndAHalfBodyLengthsASecondOnThePathsRecipeIsPointedT
   EXPECT_EQ(evo::better_recipe(TrainRecipe::Paths, 1.57), TrainRecipe::Fast);  // skipper
   EXPECT_EQ(evo::better_recipe(TrainRecipe::Fast, swift), std::nullopt);
   EXPECT_EQ(evo::better_recipe(TrainRecipe::Paper, swift), std::nullopt);
+  // `train` without --recipe takes the one that suits the body.
+  EXPECT_EQ(evo::default_recipe(swift), TrainRecipe::Fast);
+  EXPECT_EQ(evo::default_recipe(1.57), TrainRecipe::Fast);  // skipper
+  EXPECT_EQ(evo::default_recipe(1.49), TrainRecipe::Paths);
+  EXPECT_EQ(evo::default_recipe(darter), TrainRecipe::Paths);
 }
 
 }  // namespace

@@ -121,20 +121,32 @@ TEST(TrainCommand, ARecipeIsItsOptionsAndAnOptionGivenChangesIt) {
   EXPECT_FALSE(std::filesystem::exists(d.file("q")));
 }
 
-TEST(TrainCommand, TheFastRecipeHintComesOnceAlsoWithRestarts) {
+TEST(TrainCommand, AFastBodyWithoutARecipeTrainsWithTheFastOneSaidOnceAlsoWithRestarts) {
   if (!std::filesystem::exists(EVQ_BINARY)) GTEST_SKIP() << "evoquarium not built";
-  const evo::test::ScratchDir d("cmd_train_hint");
-  // swift swims 2.40 BL/s: the paths recipe on it gets the hint, once for the whole set.
+  const evo::test::ScratchDir d("cmd_train_default_recipe");
+  // swift swims 2.40 BL/s: without --recipe it trains with fast, said once for the whole set.
   const std::string small = " --creature " + kAssets +
                             "creatures/swift.creature.json --population 6 --steps 150 --curriculum-length 3 "
                             "--generations 1 --threads 2 --restart-paths 2";
   const Result r = run("train" + small + " --restarts 2 --out " + d.file("r"));
   ASSERT_EQ(r.code, 0) << r.out;
-  const std::string hint = "train: hint: this body swims 2.40 BL/s; --recipe fast";
-  const size_t first = r.out.find(hint);
+  const std::string said = "train: this body swims 2.40 BL/s: --recipe fast, the default for bodies of 1.5 BL/s";
+  const size_t first = r.out.find(said);
   ASSERT_NE(first, std::string::npos) << r.out;
-  EXPECT_EQ(r.out.find(hint, first + 1), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find(said, first + 1), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("restart 2 of 2"), std::string::npos) << r.out;
+  for (const char* run_dir : {"/restart-1", "/restart-2"}) {
+    const nlohmann::json settings =
+        nlohmann::json::parse(evo::read_file(d.file("r") + run_dir + "/checkpoint.json"))["settings"];
+    EXPECT_EQ(settings["layout"], "rudder") << run_dir;
+    EXPECT_EQ(settings["relative_fitness"], true) << run_dir;
+    EXPECT_EQ(settings["generations"], 1) << run_dir;  // the option given still changes its field
+  }
+  // Asked for, paths it is, with nothing said.
+  const Result paths = run("train" + small + " --recipe paths --out " + d.file("p"));
+  ASSERT_EQ(paths.code, 0) << paths.out;
+  EXPECT_EQ(paths.out.find("train: this body swims"), std::string::npos) << paths.out;
+  EXPECT_EQ(nlohmann::json::parse(evo::read_file(d.file("p") + "/checkpoint.json"))["settings"]["layout"], "bend");
 }
 
 TEST(TrainCommand, RestartsTrainOneRunPerSeedAndKeepTheOneThatFollowsBestOnSetOne) {
