@@ -2,12 +2,15 @@
 // Named starting points for stage 2 (docs/training.md, Recipes): the settings `train --recipe`
 // and the Training panel start from, so the sandbox trains a brain as the command line does.
 // Every field of a recipe may still be changed by its own option or panel field.
-//   paths  (the default) generated paths each generation, a bend output per motor, speed
-//          discounted by distance (k4): what `train` has done by default since the curriculum
-//   fast   for bodies that swim 1.5 BL/s and more (swift, skipper): the preview input (corners
-//          seen 2 BL ahead) and a rudder held at an angle (layout rudder), the fitness relative to the body's own
-//          speed, a pace line, 100 generations with the heading-failure distance tightening from 5 BL: the recipe
-//          measured on swift (docs/training.md, Fast bodies; Seeing the corner coming)
+//   paths  (the default below 1.5 BL/s) generated paths each generation, a bend output per
+//          motor, speed discounted by distance (k4): what `train` has done by default since
+//          the curriculum
+//   fast   for bodies that swim 1.5 BL/s and more (swift, skipper): the preview input
+//          (corners seen 2 BL ahead) and a rudder held at an angle (layout rudder), the fitness
+//          relative to the body's own speed, a pace line, 100 generations with the
+//          heading-failure distance tightening from 5 BL: the recipe measured on swift
+//          (docs/training.md, Fast bodies; Seeing the corner coming); `train`'s default for
+//          such bodies (default_recipe)
 //   paper  Shim & Kim's form: one path (the one drawn, or --path), the paper's outputs, k4 = 0
 #include <optional>
 #include <string>

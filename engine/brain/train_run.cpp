@@ -44,8 +44,18 @@ void run_training(TrainState& st, const FollowCourse& course, const Creature& ba
   }
   if (bar) bar->finish();
   // The curriculum's champion (brain/trainer.h), also when a finished run is resumed.
-  if (st.settings.curriculum.active() && st.finished() && !st.population.empty() && st.generation >= 0)
-    choose_champion(st, course, evaluator);
+  if (st.settings.curriculum.active() && st.finished() && !st.population.empty() && st.generation >= 0 &&
+      st.settings.validation_paths > 0) {
+    const int paths = st.settings.validation_paths;
+    std::unique_ptr<ProgressBar> choosing;
+    if (o.show_progress) choosing = std::make_unique<ProgressBar>("choose", double(paths), 0.0, o.progress_out);
+    // In validation paths (each runs every elite): the brain to save (brain/trainer.h).
+    choose_champion(st, course, evaluator, [&](size_t done, size_t total) {
+      if (choosing)
+        choosing->update(double(paths) * double(done) / double(total), "the elites on the validation paths");
+    });
+    if (choosing) choosing->finish();
+  }
   // Again after the champion, and for a resumed finished run, whose loop wrote nothing.
   save();
 }

@@ -262,7 +262,8 @@ void choose_champion(TrainState& st, const FollowCourse& course, ThreadPool& poo
   choose_champion(st, course, evaluator);
 }
 
-void choose_champion(TrainState& st, const FollowCourse& course, BrainEvaluator& evaluator) {
+void choose_champion(TrainState& st, const FollowCourse& course, BrainEvaluator& evaluator,
+                     const std::function<void(size_t, size_t)>& on_progress) {
   st.champion = -1;
   const TrainSettings& s = st.settings;
   if (!s.curriculum.active() || s.validation_paths < 1 || st.population.empty()) return;
@@ -278,10 +279,16 @@ void choose_champion(TrainState& st, const FollowCourse& course, BrainEvaluator&
   const double bl = course.body_length;
   std::vector<std::vector<FollowResult>> runs;  // runs[path][elite]
   std::vector<double> lengths;
-  for (const Path& p : validation_paths(s, bl)) {
+  const std::vector<Path> paths = validation_paths(s, bl);
+  const size_t total = paths.size() * weights.size();
+  for (const Path& p : paths) {
     const double seconds = follow_seconds_limit(p.length(), course.straight_speed);
     rules.steps = std::max(1, int(std::lround(seconds / rules.follow.sim.dt)));
-    runs.push_back(evaluator.evaluate(weights, course_on_path(course, p), BrainTrial{st.hidden, rules, seconds}));
+    const size_t before = runs.size() * weights.size();
+    runs.push_back(
+        evaluator.evaluate(weights, course_on_path(course, p), BrainTrial{st.hidden, rules, seconds}, [&](size_t done) {
+          if (on_progress) on_progress(before + done, total);
+        }));
     lengths.push_back(p.length());
   }
   for (int e = 0; e < elites; ++e) {

@@ -173,16 +173,19 @@ TrainGenerationStats run_training_generation(TrainState& st, const FollowCourse&
 // limit, heading failures at 2 BL checked all along, no pace line. Better is: fewer runs that
 // stray beyond kValidationStrayBl (failures included), then fewer heading failures, then fewer
 // blow-ups, then the smaller median mean distance, then the better ranked. Strays come before
-// failures because they are the commoner event of the same kind: on skipper's elites the
-// stray count on 100 validation paths predicted the benchmark's failures where the failure
-// count (0 for nine elites of which four failed the benchmark) could not tell them apart
-// (docs/training.md, Choosing the brain to save). Sets st.champion and the figures; a pure
+// failures because they are the commoner event of the same kind: on one skipper run's elites
+// the stray count predicted the benchmark's failures where the failure count could not tell
+// the elites apart (on 50 paths, 0 for nine elites, four of which failed the benchmark;
+// docs/training.md, Choosing the brain to save). Sets st.champion and the figures; a pure
 // function of the state, so a resumed run chooses the same. Without a curriculum, or with
 // no validation paths, it leaves best().
 inline constexpr int kValidationSet = 2;
 inline constexpr double kValidationStrayBl = 1.5;
 std::vector<Path> validation_paths(const TrainSettings& s, double body_length);
-void choose_champion(TrainState& st, const FollowCourse& course, BrainEvaluator& evaluator);
+// `on_progress(done, total)` (optional) after each validation run, never concurrently with
+// itself: the choice runs every elite on every path, a minute or more on a slow body.
+void choose_champion(TrainState& st, const FollowCourse& course, BrainEvaluator& evaluator,
+                     const std::function<void(size_t, size_t)>& on_progress = {});
 void choose_champion(TrainState& st, const FollowCourse& course, ThreadPool& pool);
 
 }  // namespace evo

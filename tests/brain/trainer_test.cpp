@@ -5,6 +5,7 @@
 #include <cstring>
 #include <nlohmann/json.hpp>
 
+#include "brain/brain_evaluator.h"
 #include "brain/course.h"
 #include "brain/train_files.h"
 #include "brain/train_run.h"
@@ -208,7 +209,15 @@ TEST(Trainer, ACurriculumRunSavesTheEliteThatFollowsTheValidationPathsBest) {
   const ValidationSummary chosen = st.champion_summary;
   ASSERT_GE(champion, 0);
   EXPECT_EQ(chosen.paths, 3);
-  choose_champion(st, course, two);
+  // Through an evaluator, with progress: every elite on every path, counted up to the total.
+  ThreadBrainEvaluator evaluator(two);
+  std::vector<size_t> done;
+  choose_champion(st, course, evaluator, [&](size_t d, size_t total) {
+    EXPECT_EQ(total, 6u);  // 3 paths x 2 elites
+    done.push_back(d);
+  });
+  ASSERT_EQ(done.size(), 6u);
+  for (size_t i = 0; i < done.size(); ++i) EXPECT_EQ(done[i], i + 1);
   EXPECT_EQ(st.champion, champion);
   EXPECT_EQ(st.champion_summary.median_distance_bl, chosen.median_distance_bl);
   // An elite (the best 2 of 10) whose figures are the course's, and no elite validated better.
