@@ -50,9 +50,12 @@ void run_training(TrainState& st, const FollowCourse& course, const Creature& ba
     std::unique_ptr<ProgressBar> choosing;
     if (o.show_progress) choosing = std::make_unique<ProgressBar>("choose", double(paths), 0.0, o.progress_out);
     // In validation paths (each runs every elite): the brain to save (brain/trainer.h).
+    // A host sees the count move, and its stop ends the choice (the files keep the last
+    // generation's best; a resume chooses again).
     choose_champion(st, course, evaluator, [&](size_t done, size_t total) {
       if (choosing)
         choosing->update(double(paths) * double(done) / double(total), "the elites on the validation paths");
+      if (o.on_evaluated) o.on_evaluated(done, total);
     });
     if (choosing) choosing->finish();
   }

@@ -26,9 +26,11 @@ struct TrainRunOptions {
   std::FILE* progress_out = stderr;
 
   // For a host that steers and watches the run (each may be empty).
-  std::function<bool()> proceed;                     // before each generation: false ends the run there
-  std::function<void(size_t, size_t)> on_evaluated;  // after each evaluation; throwing abandons the generation
-  std::function<void(const TrainState&)> on_saved;   // after each generation's files (and the champion's)
+  std::function<bool()> proceed;  // before each generation: false ends the run there
+  // After each evaluation, also those choosing the brain to save at the end; throwing abandons
+  // the generation (or the choice).
+  std::function<void(size_t, size_t)> on_evaluated;
+  std::function<void(const TrainState&)> on_saved;  // after each generation's files (and the champion's)
 };
 
 // Runs `st` to the end on `course`; `base` is the creature the brain is added to (replacing

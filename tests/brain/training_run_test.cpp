@@ -65,6 +65,39 @@ bool wait_for(Pred p) {
   return true;
 }
 
+// Choosing the brain to save at the end counts through the host's hook too (every elite on
+// every validation path), and a stop there ends the run with the last generation's best.
+TEST(TrainingRun, TheChoiceOfTheBrainToSaveCountsThroughTheHookAndAStopEndsIt) {
+  const Creature c = trained_darter();
+  const BodyPlan plan = expand(c.genome);
+  const FollowCourse course = make_course(plan, probe_creature(plan, creature_sim(c)), straight());
+  TrainSettings s = tiny(10, 1, 150);
+  s.follow.sim = creature_sim(c);
+  s.curriculum.paths = 1;
+  s.curriculum.length_bl = 3.0;
+  s.validation_paths = 3;
+  std::vector<std::pair<size_t, size_t>> counts;
+  TrainRunOptions o;
+  o.threads = 1;
+  o.show_progress = false;
+  o.on_evaluated = [&](size_t done, size_t total) { counts.emplace_back(done, total); };
+  TrainState st = start_training(s, course.dof);
+  run_training(st, course, c, o);
+  ASSERT_GE(st.champion, 0);
+  ASSERT_GE(counts.size(), 6u);
+  for (size_t i = 0; i < 6; ++i)  // the choice's: 3 paths x 2 elites, after the generation's 10
+    EXPECT_EQ(counts[counts.size() - 6 + i], std::make_pair(i + 1, size_t(6)));
+
+  TrainState stopped = start_training(s, course.dof);
+  o.on_evaluated = [](size_t, size_t total) {
+    if (total == 6) throw RunCancelled{};
+  };
+  EXPECT_THROW(run_training(stopped, course, c, o), RunCancelled);
+  EXPECT_TRUE(stopped.finished());
+  EXPECT_EQ(stopped.champion, -1);
+  EXPECT_EQ(stopped.saved().weights, stopped.best().weights);
+}
+
 TEST(TrainingRun, WritesTheCommandLinesFilesAndPublishesTheBrainItSaves) {
   const test::ScratchDir background("tr_bg"), foreground("tr_fg");
   const Creature darter = trained_darter();
