@@ -253,8 +253,8 @@ int run_train(const TrainOptions& o, const CLI::App* app) {
                  "train: saved the elite best on %d validation paths: %d strayed over %.1f BL, %d heading failures, "
                  "mean distance median %.2f BL, worst %.2f, %.2f BL/s along; %.1f s -> %s/best.creature.json "
                  "(brain \"%s\")\n",
-                 v.paths, v.strays, kValidationStrayBl, v.heading_failures, v.median_distance_bl, v.worst_distance_bl,
-                 v.median_speed_bl_per_s, wall, o.out.c_str(), o.brain_name.c_str());
+                 v.course.paths, v.strays, kValidationStrayBl, v.course.heading_failures, v.course.median_distance_bl,
+                 v.course.worst_distance_bl, v.course.median_speed_bl_per_s, wall, o.out.c_str(), o.brain_name.c_str());
   } else {
     std::fprintf(stderr,
                  "train: best fitness %.4f (%s): mean distance %.2f BL, progress %.2f on the training path; "

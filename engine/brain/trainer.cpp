@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "brain/brain_evaluator.h"
-#include "brain/course.h"
 #include "brain/network.h"
 #include "brain/train_settings_fields.h"
 #include "core/thread_pool.h"
@@ -252,9 +251,7 @@ std::vector<Path> validation_paths(const TrainSettings& s, double body_length) {
 
 bool validates_better(const ValidationSummary& a, const ValidationSummary& b) {
   if (a.strays != b.strays) return a.strays < b.strays;
-  if (a.heading_failures != b.heading_failures) return a.heading_failures < b.heading_failures;
-  if (a.blow_ups != b.blow_ups) return a.blow_ups < b.blow_ups;
-  return a.median_distance_bl < b.median_distance_bl;
+  return follows_better(a.course, b.course);
 }
 
 void choose_champion(TrainState& st, const FollowCourse& course, ThreadPool& pool) {
@@ -278,36 +275,35 @@ void choose_champion(TrainState& st, const FollowCourse& course, BrainEvaluator&
   rules.follow.min_pace = 0.0;
   const double bl = course.body_length;
   std::vector<std::vector<FollowResult>> runs;  // runs[path][elite]
-  std::vector<double> lengths;
   const std::vector<Path> paths = validation_paths(s, bl);
+  std::vector<double> limits;  // s, per path
   const size_t total = paths.size() * weights.size();
   for (const Path& p : paths) {
-    const double seconds = follow_seconds_limit(p.length(), course.straight_speed);
-    rules.steps = std::max(1, int(std::lround(seconds / rules.follow.sim.dt)));
+    limits.push_back(follow_seconds_limit(p.length(), course.straight_speed));
+    rules.steps = std::max(1, int(std::lround(limits.back() / rules.follow.sim.dt)));
     const size_t before = runs.size() * weights.size();
-    runs.push_back(
-        evaluator.evaluate(weights, course_on_path(course, p), BrainTrial{st.hidden, rules, seconds}, [&](size_t done) {
-          if (on_progress) on_progress(before + done, total);
-        }));
-    lengths.push_back(p.length());
+    runs.push_back(evaluator.evaluate(weights, course_on_path(course, p), BrainTrial{st.hidden, rules, limits.back()},
+                                      [&](size_t done) {
+                                        if (on_progress) on_progress(before + done, total);
+                                      }));
   }
   for (int e = 0; e < elites; ++e) {
     std::vector<FollowResult> mine;
-    std::vector<double> distances, speeds;
+    std::vector<CourseRun> course_runs;  // as run_course reports them
     ValidationSummary v;
-    v.paths = int(runs.size());
     for (size_t i = 0; i < runs.size(); ++i) {
       const FollowResult& r = runs[i][size_t(e)];
       mine.push_back(r);
+      CourseRun c;
+      c.run.result = r;
+      c.run.path_length = paths[i].length();
+      c.run.body_length = bl;
+      c.run.seconds_limit = limits[i];
+      c.run.speed_bl_per_s = speed_along_path_bl(r, c.run.path_length, bl);
+      course_runs.push_back(c);
       v.strays += r.max_distance > kValidationStrayBl * bl || r.heading_failure() || r.blew_up();
-      v.heading_failures += r.heading_failure();
-      v.blow_ups += r.blew_up();
-      distances.push_back(r.mean_distance / bl);
-      speeds.push_back(speed_along_path_bl(r, lengths[i], bl));
-      v.worst_distance_bl = std::max(v.worst_distance_bl, r.mean_distance / bl);
     }
-    v.median_distance_bl = median(distances);
-    v.median_speed_bl_per_s = median(speeds);
+    v.course = summarise_course(course_runs);
     if (st.champion < 0 || validates_better(v, st.champion_summary)) {  // ties: the better ranked
       st.champion = ranked[size_t(e)];
       st.champion_summary = v;

@@ -29,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "brain/course.h"
 #include "brain/curriculum.h"
 #include "brain/follow.h"
 #include "core/rng.h"
@@ -103,15 +104,14 @@ struct TrainGenerationStats {
   int evaluations = 0;  // simulations actually run
 };
 
-// An elite's runs on the validation paths (choose_champion).
+// An elite's runs on the validation paths (choose_champion): as `course` summarises them,
+// and how many strayed.
 struct ValidationSummary {
-  int paths = 0;
+  CourseSummary course;
   int strays = 0;  // runs farther than kValidationStrayBl from the path at some time
-  int heading_failures = 0, blow_ups = 0;
-  double median_distance_bl = 0.0, worst_distance_bl = 0.0;  // of each run's mean distance
-  double median_speed_bl_per_s = 0.0;                        // along the path
 };
-// Whether a validates better than b (choose_champion's order, ties excluded).
+// Whether a validates better than b: fewer strays, then follows_better (choose_champion's
+// order, ties excluded).
 bool validates_better(const ValidationSummary& a, const ValidationSummary& b);
 
 struct TrainState {

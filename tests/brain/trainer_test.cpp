@@ -208,7 +208,7 @@ TEST(Trainer, ACurriculumRunSavesTheEliteThatFollowsTheValidationPathsBest) {
   const int champion = st.champion;
   const ValidationSummary chosen = st.champion_summary;
   ASSERT_GE(champion, 0);
-  EXPECT_EQ(chosen.paths, 3);
+  EXPECT_EQ(chosen.course.paths, 3);
   // Through an evaluator, with progress: every elite on every path, counted up to the total.
   ThreadBrainEvaluator evaluator(two);
   std::vector<size_t> done;
@@ -219,7 +219,7 @@ TEST(Trainer, ACurriculumRunSavesTheEliteThatFollowsTheValidationPathsBest) {
   ASSERT_EQ(done.size(), 6u);
   for (size_t i = 0; i < done.size(); ++i) EXPECT_EQ(done[i], i + 1);
   EXPECT_EQ(st.champion, champion);
-  EXPECT_EQ(st.champion_summary.median_distance_bl, chosen.median_distance_bl);
+  EXPECT_EQ(st.champion_summary.course.median_distance_bl, chosen.course.median_distance_bl);
   // An elite (the best 2 of 10) whose figures are the course's, and no elite validated better.
   const std::vector<int> ranked = rank_brains(st.population);
   EXPECT_TRUE(champion == ranked[0] || champion == ranked[1]);
@@ -228,22 +228,18 @@ TEST(Trainer, ACurriculumRunSavesTheEliteThatFollowsTheValidationPathsBest) {
   for (int e : {ranked[0], ranked[1]}) {
     const Network net({course.dof, st.hidden, s.layout}, st.population[size_t(e)].weights);
     const std::vector<CourseRun> runs = run_course(test::darter_plan(), rules, &net, set);
-    const CourseSummary c = summarise_course(runs);
     ValidationSummary mine;
-    mine.paths = c.paths;
-    mine.heading_failures = c.heading_failures;
-    mine.blow_ups = c.blow_ups;
-    mine.median_distance_bl = c.median_distance_bl;
+    mine.course = summarise_course(runs);
     for (const CourseRun& r : runs)
       mine.strays +=
           r.run.result.max_distance > kValidationStrayBl * r.run.body_length || r.run.result.heading_failure();
     EXPECT_FALSE(validates_better(mine, chosen)) << e;
     if (e == champion) {
       EXPECT_EQ(mine.strays, chosen.strays);
-      EXPECT_EQ(mine.heading_failures, chosen.heading_failures);
-      EXPECT_DOUBLE_EQ(mine.median_distance_bl, chosen.median_distance_bl);
-      EXPECT_DOUBLE_EQ(c.worst_distance_bl, chosen.worst_distance_bl);
-      EXPECT_DOUBLE_EQ(c.median_speed_bl_per_s, chosen.median_speed_bl_per_s);
+      EXPECT_EQ(mine.course.heading_failures, chosen.course.heading_failures);
+      EXPECT_DOUBLE_EQ(mine.course.median_distance_bl, chosen.course.median_distance_bl);
+      EXPECT_DOUBLE_EQ(mine.course.worst_distance_bl, chosen.course.worst_distance_bl);
+      EXPECT_DOUBLE_EQ(mine.course.median_speed_bl_per_s, chosen.course.median_speed_bl_per_s);
     }
   }
   EXPECT_EQ(best_brain_record(st, "b", "").weights, st.population[size_t(champion)].weights);
@@ -261,17 +257,17 @@ TEST(Trainer, ACurriculumRunSavesTheEliteThatFollowsTheValidationPathsBest) {
 // failures, blow-ups and the median distance; a tie is not better.
 TEST(Trainer, FewerStraysValidateBetterThanACloserMedian) {
   ValidationSummary a, b;
-  a.strays = 1, a.heading_failures = 1, a.median_distance_bl = 0.40;
-  b.strays = 4, b.heading_failures = 0, b.median_distance_bl = 0.25;
+  a.strays = 1, a.course.heading_failures = 1, a.course.median_distance_bl = 0.40;
+  b.strays = 4, b.course.heading_failures = 0, b.course.median_distance_bl = 0.25;
   EXPECT_TRUE(validates_better(a, b));
   EXPECT_FALSE(validates_better(b, a));
   b.strays = 1;
   EXPECT_TRUE(validates_better(b, a));  // as many strays, fewer failures
-  b.heading_failures = 1, b.blow_ups = 1;
+  b.course.heading_failures = 1, b.course.blow_ups = 1;
   EXPECT_TRUE(validates_better(a, b));
-  b.blow_ups = 0;
+  b.course.blow_ups = 0;
   EXPECT_TRUE(validates_better(b, a));  // closer
-  b.median_distance_bl = a.median_distance_bl;
+  b.course.median_distance_bl = a.course.median_distance_bl;
   EXPECT_FALSE(validates_better(a, b));
   EXPECT_FALSE(validates_better(b, a));
 }
